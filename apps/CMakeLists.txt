@@ -1,0 +1,10 @@
+add_executable(stn
+  stn/main.cpp
+  stn/common.cpp
+  stn/table.cpp
+  stn/cmd_check.cpp
+  stn/cmd_convert.cpp
+)
+target_include_directories(stn PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(stn PRIVATE STN_VERSION="${PROJECT_VERSION}")
+target_link_libraries(stn PRIVATE stn_core stn_options CLI11::CLI11)

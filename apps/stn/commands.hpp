@@ -1,0 +1,11 @@
+#pragma once
+/// The subcommands: each adds itself to the `stn` app and sets `status` when it runs.
+
+#include <CLI/CLI.hpp>
+
+namespace stn_cli {
+
+void setup_check(CLI::App& stn, int& status);
+void setup_convert(CLI::App& stn, int& status);
+
+}  // namespace stn_cli

@@ -1,0 +1,47 @@
+#pragma once
+/// What the subcommands share: input and output options, loading, and the conflict report.
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "stn/consistency.hpp"
+#include "stn/network.hpp"
+#include "stn/output.hpp"
+
+namespace stn_cli {
+
+/// Exit statuses, as diff and grep use them.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitNo = 1;
+
+struct InputOptions {
+  std::string file = "-";
+  std::string from = "auto";
+};
+
+/// Adds `[FILE]` and `--from`.
+void add_input_options(CLI::App& command, InputOptions& options);
+/// Adds `-o,--output FILE`.
+void add_output_option(CLI::App& command, std::string& path);
+/// Adds `--format` with the given choices; the first is the default.
+void add_format_option(CLI::App& command, std::string& format, const std::vector<std::string>& choices);
+
+/// Reads the network; warnings go to standard error, errors are thrown as stn::Error.
+[[nodiscard]] stn::Network load_network(const InputOptions& options);
+
+/// The conflict evidence of `stn check`: text lines or the JSON `negative_cycle` object.
+[[nodiscard]] std::string conflict_text(const stn::Network& network, const stn::NegativeCycle& cycle);
+[[nodiscard]] std::string conflict_json(const stn::Network& network, const stn::NegativeCycle& cycle);
+
+/// Checks consistency; when inconsistent, prints check's conflict text on standard output
+/// (never into an -o file) and returns nothing: the command then exits 1.
+[[nodiscard]] std::optional<stn::Consistency> require_consistent(const stn::Network& network,
+                                                                 const stn::DistanceGraph& graph);
+
+/// Registers a subcommand whose callback stores run()'s exit status in `status`.
+template <typename Options, typename Run>
+void on_run(CLI::App& command, std::shared_ptr<Options> options, int& status, Run run) {
+  command.callback([options, &status, run] { status = run(*options); });
+}
+
+}  // namespace stn_cli

@@ -1,0 +1,16 @@
+add_library(stn_core STATIC
+  stn/error.cpp
+  stn/ticks.cpp
+  stn/network.cpp
+  stn/distance_graph.cpp
+  stn/input.cpp
+  stn/json_reader.cpp
+  stn/dimacs_reader.cpp
+  stn/reader.cpp
+  stn/consistency.cpp
+  stn/json_writer.cpp
+  stn/dimacs_writer.cpp
+  stn/output.cpp
+)
+target_include_directories(stn_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(stn_core PUBLIC stn_options Threads::Threads PRIVATE nlohmann_json::nlohmann_json)

@@ -1,0 +1,45 @@
+#pragma once
+/// Consistency of an STN: single-source shortest paths from a virtual source by Bellman-Ford
+/// with Tarjan's subtree disassembly (BFCT; Cherkassky & Goldberg 1999), which notices a
+/// negative cycle as soon as it closes.
+
+#include <optional>
+#include <vector>
+
+#include "stn/distance_graph.hpp"
+
+namespace stn {
+
+/// One arc of a negative cycle: `t(to) - t(from) <= weight`, from the bound `source`.
+struct CycleArc {
+  TimepointId from = 0;
+  TimepointId to = 0;
+  Ticks weight = 0;
+  ArcSource source;
+};
+
+/// The evidence of inconsistency: arcs in cycle order, each arc's `to` the next one's `from`.
+struct NegativeCycle {
+  std::vector<CycleArc> arcs;
+  Ticks sum = 0;
+};
+
+/// The answer with its evidence: potentials when consistent, the cycle when not.
+struct Consistency {
+  /// Shortest distances from a virtual source joined to every timepoint by weight 0: every
+  /// arc u->v satisfies potential[v] <= potential[u] + weight. Empty when inconsistent.
+  std::vector<Ticks> potential;
+  std::optional<NegativeCycle> cycle;
+
+  [[nodiscard]] bool consistent() const { return !cycle.has_value(); }
+};
+
+/// Decides consistency of `graph`. Throws stn::Error when a path length leaves int64.
+[[nodiscard]] Consistency check_consistency(const DistanceGraph& graph);
+
+/// A schedule from potentials: the potentials shifted so that `origin` (or the earliest
+/// timepoint, without one) is at 0. It satisfies every arc of the graph they came from.
+[[nodiscard]] std::vector<Ticks> schedule_from_potentials(const std::vector<Ticks>& potential,
+                                                          std::optional<TimepointId> origin);
+
+}  // namespace stn

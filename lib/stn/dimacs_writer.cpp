@@ -1,0 +1,27 @@
+#include "stn/dimacs_writer.hpp"
+
+#include "stn/distance_graph.hpp"
+
+namespace stn {
+
+void write_dimacs(Output& out, const Network& network) {
+  const auto graph = distance_graph(network);
+  if (!network.name.empty()) out << "c name " << network.name << "\n";
+  if (!network.units.empty()) out << "c units " << network.units << "\n";
+  if (network.decimals > 0) out << "c decimals " << std::to_string(network.decimals) << "\n";
+  if (network.origin) out << "c origin " << network.timepoints.name(*network.origin) << "\n";
+  out << "p sp " << std::to_string(graph.size()) << " " << std::to_string(graph.arcs.size()) << "\n";
+  for (TimepointId v = 0; v < graph.size(); ++v) {
+    const auto& name = network.timepoints.name(v);
+    if (name != std::to_string(v + 1)) out << "n " << std::to_string(v + 1) << " " << name << "\n";
+  }
+  std::string line;
+  for (TimepointId v = 0; v < graph.size(); ++v) {
+    for (const auto& arc : graph.out(v)) {
+      line = "a " + std::to_string(v + 1) + " " + std::to_string(arc.head + 1) + " " + std::to_string(arc.weight) + "\n";
+      out << line;
+    }
+  }
+}
+
+}  // namespace stn

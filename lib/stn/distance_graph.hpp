@@ -1,0 +1,48 @@
+#pragma once
+/// The distance graph of an STN in compact arrays (CSR): `u` as arc from->to, `-l` as to->from.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "stn/network.hpp"
+
+namespace stn {
+
+/// Which bound of which input constraint an arc comes from, packed as constraint * 2 + bound.
+struct ArcSource {
+  std::uint32_t packed = 0;
+  [[nodiscard]] std::uint32_t constraint() const { return packed >> 1; }
+  [[nodiscard]] bool is_lower() const { return (packed & 1) != 0; }
+  static ArcSource upper_of(std::uint32_t c) { return {c * 2}; }
+  static ArcSource lower_of(std::uint32_t c) { return {c * 2 + 1}; }
+};
+
+/// `t(head) - t(tail) <= weight`, stored under its tail (or under its head when reversed).
+struct Arc {
+  TimepointId head = 0;
+  ArcSource source;
+  Ticks weight = 0;
+};
+
+/// Arcs grouped by tail: the arcs leaving v are arcs[begin[v] .. begin[v+1]).
+struct DistanceGraph {
+  std::vector<std::uint32_t> begin;  ///< size n + 1
+  std::vector<Arc> arcs;
+
+  [[nodiscard]] std::uint32_t size() const { return static_cast<std::uint32_t>(begin.size() - 1); }
+  [[nodiscard]] std::span<const Arc> out(TimepointId v) const {
+    return {arcs.data() + begin[v], arcs.data() + begin[v + 1]};
+  }
+};
+
+/// The maximum number of constraints: every arc index must fit in 32 bits.
+inline constexpr std::size_t kMaxConstraints = (std::size_t{1} << 31) - 1;
+
+/// The distance graph of `network`. REQUIRES: every bound negatable (readers ensure it).
+[[nodiscard]] DistanceGraph distance_graph(const Network& network);
+
+/// The same arcs grouped by head: arcs[begin[v] .. begin[v+1]) enter v, `head` holds the tail.
+[[nodiscard]] DistanceGraph reversed(const DistanceGraph& graph);
+
+}  // namespace stn

@@ -1,0 +1,473 @@
+#include "stn/json_reader.hpp"
+
+#include <iterator>
+#include <utility>
+#include <nlohmann/json.hpp>
+
+#include "stn/distance_graph.hpp"
+
+namespace stn {
+
+namespace {
+
+/// A char iterator that publishes how far the parser has read, so the handler knows places.
+class TrackingIterator {
+ public:
+  using iterator_category = std::input_iterator_tag;
+  using value_type = char;
+  using difference_type = std::ptrdiff_t;
+  using pointer = const char*;
+  using reference = const char&;
+
+  TrackingIterator(const char* p, const char** cursor) : p_(p), cursor_(cursor) {}
+  reference operator*() const { return *p_; }
+  TrackingIterator& operator++() {
+    *cursor_ = ++p_;
+    return *this;
+  }
+  bool operator==(const TrackingIterator& other) const { return p_ == other.p_; }
+
+ private:
+  const char* p_;
+  const char** cursor_;
+};
+
+bool is_number_char(char c) {
+  return (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.' || c == 'e' || c == 'E';
+}
+
+enum class State { start, top, top_value, timepoints, constraints, constraint, constraint_value, bounds, done };
+
+enum class Key : std::uint16_t {
+  stn = 1 << 0, name = 1 << 1, units = 1 << 2, origin = 1 << 3, timepoints = 1 << 4,
+  constraints = 1 << 5, meta = 1 << 6, id = 1 << 7, from = 1 << 8, to = 1 << 9,
+  bounds = 1 << 10, label = 1 << 11, unknown = 1 << 12, plan = 1 << 13,
+};
+
+Key top_key(std::string_view k) {
+  if (k == "stn") return Key::stn;
+  if (k == "name") return Key::name;
+  if (k == "units") return Key::units;
+  if (k == "origin") return Key::origin;
+  if (k == "timepoints") return Key::timepoints;
+  if (k == "constraints") return Key::constraints;
+  if (k == "meta") return Key::meta;
+  if (k == "activities" || k == "relations") return Key::plan;
+  return Key::unknown;
+}
+
+Key constraint_key(std::string_view k) {
+  if (k == "id") return Key::id;
+  if (k == "from") return Key::from;
+  if (k == "to") return Key::to;
+  if (k == "bounds") return Key::bounds;
+  if (k == "label") return Key::label;
+  if (k == "meta") return Key::meta;
+  return Key::unknown;
+}
+
+/// A constraint being read: names and bounds until its object closes.
+struct PendingConstraint {
+  std::size_t offset = 0;
+  std::size_t bounds_offset = 0;
+  std::string from, to;
+  std::size_t from_offset = 0, to_offset = 0;
+  std::optional<Ticks> bound[2];
+  int bound_count = 0;
+  Annotation annotation;
+  std::uint16_t seen = 0;
+};
+
+class Handler : public nlohmann::json_sax<nlohmann::json> {
+ public:
+  explicit Handler(std::string_view text) : text_(text), cursor_(text.data()) {}
+
+  const char** cursor() { return &cursor_; }
+  ParseResult finish();
+
+  bool null() override;
+  bool boolean(bool) override { return scalar("a boolean"); }
+  bool number_integer(number_integer_t value) override { return number(std::to_string(value)); }
+  bool number_unsigned(number_unsigned_t value) override { return number(std::to_string(value)); }
+  bool number_float(number_float_t, const string_t& text) override { return number(text); }
+  bool string(string_t& value) override;
+  bool binary(binary_t&) override { return scalar("binary data"); }
+  bool start_object(std::size_t) override;
+  bool key(string_t& key) override;
+  bool end_object() override;
+  bool start_array(std::size_t) override;
+  bool end_array() override;
+  bool parse_error(std::size_t position, const std::string& last_token,
+                   const nlohmann::detail::exception& ex) override;
+
+ private:
+  [[noreturn]] void fail(std::size_t offset, const std::string& message) const {
+    throw Error(message, place_at(text_, offset));
+  }
+  std::size_t offset() const { return static_cast<std::size_t>(cursor_ - text_.data()); }
+  std::size_t number_start() const;
+  std::size_t string_start() const;
+  bool scalar(const char* what);
+  bool number(const std::string& text);
+  void value_done();
+  void begin_skip(std::size_t start, bool capture);
+  bool skipping_scalar(std::size_t start);
+  void see_key(Key key, std::uint16_t& seen, const std::string& name);
+  void declare_timepoint(const std::string& name);
+  TimepointId use_timepoint(const std::string& name, std::size_t at);
+  void set_bound(Decimal value, const std::string& text, std::size_t at);
+  void finish_constraint();
+  void rescale(int places, std::size_t at);
+  [[noreturn]] void unexpected(const char* got, std::size_t at) const;
+  void store_meta(std::size_t start);
+  void renumber_in_declared_order();
+
+  std::string_view text_;
+  const char* cursor_;
+  State state_ = State::start;
+  Key key_ = Key::unknown;
+  std::string key_name_;
+  std::size_t key_offset_ = 0;
+  std::uint16_t top_seen_ = 0;
+  PendingConstraint pending_;
+  // Skipping (unknown keys) and capturing (meta) nested values.
+  int skip_depth_ = 0;
+  bool capture_ = false;
+  std::size_t capture_start_ = 0;
+  // The network under construction.
+  Network network_;
+  std::vector<Error> warnings_;
+  bool has_timepoint_list_ = false;
+  std::vector<std::size_t> first_use_;      // per timepoint: offset of its first use
+  std::vector<char> declared_;              // per timepoint: listed in "timepoints"
+  std::vector<TimepointId> declared_order_; // ids in the order "timepoints" lists them
+  std::string origin_name_;
+  std::size_t origin_offset_ = 0;
+};
+
+std::size_t Handler::number_start() const {
+  std::size_t end = offset();
+  if (end > 0 && !is_number_char(text_[end - 1])) --end;  // the parser read one char ahead
+  while (end > 0 && is_number_char(text_[end - 1])) --end;
+  return end;
+}
+
+std::size_t Handler::string_start() const {
+  std::size_t q = offset() >= 2 ? offset() - 2 : 0;
+  for (; q > 0; --q) {
+    if (text_[q] != '"') continue;
+    std::size_t backslashes = 0;
+    while (q > backslashes && text_[q - 1 - backslashes] == '\\') ++backslashes;
+    if (backslashes % 2 == 0) break;
+  }
+  return q;
+}
+
+void Handler::unexpected(const char* got, std::size_t at) const {
+  const char* what = "a string";
+  switch (state_) {
+    case State::start: what = "an STN JSON object"; break;
+    case State::timepoints: what = "a timepoint name (a string)"; break;
+    case State::constraints: what = "a constraint object"; break;
+    case State::bounds: what = "a number or null"; break;
+    case State::top_value:
+      if (key_ == Key::stn) what = "the number 1";
+      if (key_ == Key::timepoints) what = "an array of timepoint names";
+      if (key_ == Key::constraints) what = "an array of constraints";
+      break;
+    case State::constraint_value:
+      if (key_ == Key::bounds) what = "an array [lower, upper]";
+      break;
+    default: break;
+  }
+  const auto context = state_ == State::top_value || state_ == State::constraint_value ? " for " + quote_name(key_name_) : "";
+  fail(at, std::string("expected ") + what + context + ", got " + got);
+}
+
+/// Keeps the text from `start` to here as the meta value of the network or the constraint.
+void Handler::store_meta(std::size_t start) {
+  auto compact = nlohmann::json::parse(text_.substr(start, offset() - start)).dump();
+  (state_ == State::top_value ? network_.meta : pending_.annotation.meta) = std::move(compact);
+}
+
+void Handler::see_key(Key key, std::uint16_t& seen, const std::string& name) {
+  const auto bit = static_cast<std::uint16_t>(key);
+  if (key != Key::unknown && (seen & bit) != 0) fail(key_offset_, "duplicate key " + quote_name(name));
+  seen |= bit;
+}
+
+void Handler::begin_skip(std::size_t start, bool capture) {
+  skip_depth_ = 1;
+  capture_ = capture;
+  capture_start_ = start;
+}
+
+/// A scalar value where a key's value was expected, inside a skipped or captured value.
+bool Handler::skipping_scalar(std::size_t start) {
+  if (skip_depth_ > 0) return true;
+  if (state_ != State::top_value && state_ != State::constraint_value) return false;
+  if (key_ != Key::meta && key_ != Key::unknown) return false;
+  if (key_ == Key::meta) store_meta(start);
+  value_done();
+  return true;
+}
+
+void Handler::value_done() {
+  if (state_ == State::top_value) state_ = State::top;
+  if (state_ == State::constraint_value) state_ = State::constraint;
+}
+
+bool Handler::scalar(const char* what) {
+  if (skipping_scalar(offset() - 1)) return true;
+  unexpected(what, offset() - 1);
+}
+
+bool Handler::null() {
+  const auto start = offset() - 4;
+  if (skipping_scalar(start)) return true;
+  if (state_ != State::bounds) unexpected("null", start);
+  if (pending_.bound_count >= 2) fail(start, "\"bounds\" has more than two entries");
+  ++pending_.bound_count;
+  return true;
+}
+
+bool Handler::number(const std::string& text) {
+  const auto start = number_start();
+  if (skipping_scalar(start)) return true;
+  if (state_ == State::top_value && key_ == Key::stn) {
+    if (text != "1") fail(start, "unsupported \"stn\" version " + text + " (this stn reads version 1)");
+    value_done();
+    return true;
+  }
+  if (state_ != State::bounds) unexpected("a number", start);
+  if (pending_.bound_count >= 2) fail(start, "\"bounds\" has more than two entries");
+  const auto parsed = parse_decimal(text);
+  if (!parsed.value) fail(start, "bound " + text + " is " + parsed.error);
+  set_bound(*parsed.value, text, start);
+  return true;
+}
+
+void Handler::rescale(int places, std::size_t at) {
+  const int extra = places - network_.decimals;
+  for (std::size_t i = 0; i < network_.constraints.size(); ++i) {
+    auto& c = network_.constraints[i];
+    for (auto* bound : {&c.lower, &c.upper}) {
+      if (!*bound) continue;
+      *bound = checked_scale(**bound, extra);
+      if (!*bound) {
+        fail(at, "with " + std::to_string(places) + " decimal places, a bound of constraint " +
+                     network_.describe(i) + " no longer fits in int64 ticks");
+      }
+    }
+  }
+  for (auto& bound : pending_.bound) {
+    if (bound && !(bound = checked_scale(*bound, extra))) {
+      fail(at, "with " + std::to_string(places) + " decimal places, the other bound no longer fits in int64 ticks");
+    }
+  }
+  network_.decimals = places;
+}
+
+void Handler::set_bound(Decimal value, const std::string& text, std::size_t at) {
+  if (value.places > network_.decimals) rescale(value.places, at);
+  const auto scaled = checked_scale(value.mantissa, network_.decimals - value.places);
+  // Both bounds are negated to become arcs, so INT64_MIN is out of range too.
+  if (!scaled || *scaled == INT64_MIN) {
+    fail(at, "bound " + text + " does not fit in int64 ticks at " + std::to_string(network_.decimals) +
+                 " decimal places");
+  }
+  pending_.bound[pending_.bound_count++] = *scaled;
+}
+
+bool Handler::string(string_t& value) {
+  const auto start = string_start();
+  if (skipping_scalar(start)) return true;
+  if (state_ == State::timepoints) {
+    declare_timepoint(value);
+    return true;
+  }
+  if (state_ == State::top_value) {
+    if (key_ == Key::name) network_.name = value;
+    else if (key_ == Key::units) network_.units = value;
+    else if (key_ == Key::origin) origin_name_ = value, origin_offset_ = start;
+    else unexpected("a string", start);
+    value_done();
+    return true;
+  }
+  if (state_ == State::constraint_value) {
+    if (key_ == Key::id) pending_.annotation.id = value;
+    else if (key_ == Key::label) pending_.annotation.label = value;
+    else if (key_ == Key::from) pending_.from = value, pending_.from_offset = start;
+    else if (key_ == Key::to) pending_.to = value, pending_.to_offset = start;
+    else unexpected("a string", start);
+    value_done();
+    return true;
+  }
+  unexpected("a string", start);
+}
+
+bool Handler::start_object(std::size_t) {
+  const auto start = offset() - 1;
+  if (skip_depth_ > 0) return ++skip_depth_, true;
+  switch (state_) {
+    case State::start: state_ = State::top; return true;
+    case State::constraints:
+      pending_ = PendingConstraint{};
+      pending_.offset = start;
+      state_ = State::constraint;
+      return true;
+    case State::top_value:
+    case State::constraint_value:
+      if (key_ == Key::meta || key_ == Key::unknown) return begin_skip(start, key_ == Key::meta), true;
+      break;
+    default: break;
+  }
+  unexpected("an object", start);
+}
+
+bool Handler::start_array(std::size_t) {
+  const auto start = offset() - 1;
+  if (skip_depth_ > 0) return ++skip_depth_, true;
+  if (state_ == State::top_value && key_ == Key::timepoints) {
+    has_timepoint_list_ = true;
+    state_ = State::timepoints;
+    return true;
+  }
+  if (state_ == State::top_value && key_ == Key::constraints) return state_ = State::constraints, true;
+  if (state_ == State::constraint_value && key_ == Key::bounds) {
+    pending_.bounds_offset = start;
+    return state_ = State::bounds, true;
+  }
+  if ((state_ == State::top_value || state_ == State::constraint_value) &&
+      (key_ == Key::meta || key_ == Key::unknown)) {
+    return begin_skip(start, key_ == Key::meta), true;
+  }
+  unexpected("an array", start);
+}
+
+bool Handler::key(string_t& key) {
+  if (skip_depth_ > 0) return true;
+  key_offset_ = string_start();
+  key_name_ = key;
+  if (state_ == State::top) {
+    key_ = top_key(key);
+    if (key_ == Key::plan) fail(key_offset_, "this is a plan (" + quote_name(key) + "): compile it first with `stn compile`");
+    see_key(key_, top_seen_, key);
+    state_ = State::top_value;
+  } else {
+    key_ = constraint_key(key);
+    see_key(key_, pending_.seen, key);
+    state_ = State::constraint_value;
+  }
+  if (key_ == Key::unknown) {
+    warnings_.emplace_back("unknown key " + quote_name(key) + " ignored (keep extra data under \"meta\")",
+                           place_at(text_, key_offset_));
+  }
+  return true;
+}
+
+bool Handler::end_object() {
+  if (skip_depth_ > 0 && --skip_depth_ > 0) return true;
+  if (std::exchange(capture_, false)) store_meta(capture_start_);
+  if (state_ == State::top_value || state_ == State::constraint_value) return value_done(), true;
+  if (state_ == State::constraint) return finish_constraint(), state_ = State::constraints, true;
+  state_ = State::done;
+  return true;
+}
+
+bool Handler::end_array() {
+  if (skip_depth_ > 0 && --skip_depth_ > 0) return true;
+  if (std::exchange(capture_, false)) store_meta(capture_start_);
+  if (state_ == State::bounds) {
+    if (pending_.bound_count != 2) fail(pending_.bounds_offset, "\"bounds\" needs two entries, [lower, upper]");
+    state_ = State::constraint;
+    return true;
+  }
+  if (state_ == State::top_value || state_ == State::constraint_value) return value_done(), true;
+  state_ = State::top;  // end of "timepoints" or "constraints"
+  return true;
+}
+
+void Handler::declare_timepoint(const std::string& name) {
+  const auto start = string_start();
+  const auto id = network_.timepoints.intern(name);
+  if (id == first_use_.size()) first_use_.push_back(start), declared_.push_back(0);
+  if (declared_[id] != 0) fail(start, "duplicate timepoint " + quote_name(name));
+  declared_[id] = 1;
+  declared_order_.push_back(id);
+}
+
+TimepointId Handler::use_timepoint(const std::string& name, std::size_t at) {
+  const auto id = network_.timepoints.intern(name);
+  if (id == first_use_.size()) first_use_.push_back(at), declared_.push_back(0);
+  return id;
+}
+
+void Handler::finish_constraint() {
+  auto& p = pending_;
+  const auto index = network_.constraints.size();
+  const auto which = p.annotation.id.empty() ? "constraint #" + std::to_string(index) : "constraint " + quote_name(p.annotation.id);
+  if (p.from.empty() && (p.seen & static_cast<std::uint16_t>(Key::from)) == 0) fail(p.offset, which + " has no \"from\"");
+  if (p.to.empty() && (p.seen & static_cast<std::uint16_t>(Key::to)) == 0) fail(p.offset, which + " has no \"to\"");
+  if ((p.seen & static_cast<std::uint16_t>(Key::bounds)) == 0) fail(p.offset, which + " has no \"bounds\"");
+  if (p.bound[0] && p.bound[1] && *p.bound[0] > *p.bound[1]) {
+    fail(p.bounds_offset, which + ": lower bound " + network_.format(*p.bound[0]) + " exceeds upper bound " +
+                              network_.format(*p.bound[1]));
+  }
+  if (index >= kMaxConstraints) fail(p.offset, "too many constraints (at most " + std::to_string(kMaxConstraints) + ")");
+  const Constraint c{use_timepoint(p.from, p.from_offset), use_timepoint(p.to, p.to_offset), p.bound[0], p.bound[1]};
+  network_.add(c, std::move(p.annotation));
+}
+
+bool Handler::parse_error(std::size_t position, const std::string& last_token, const nlohmann::detail::exception& ex) {
+  if (ex.id == 406) {  // out_of_range.406: a number beyond double, such as 1e400
+    const auto start = position >= last_token.size() ? position - last_token.size() : 0;
+    fail(start, "number " + last_token + " is out of range");
+  }
+  std::string message = ex.what();
+  if (const auto colon = message.find(": "); colon != std::string::npos) message.erase(0, colon + 2);
+  std::string printable;
+  for (const char c : message) printable += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? '?' : c;
+  fail(position > 0 ? position - 1 : 0, "JSON " + printable);
+}
+
+/// Gives timepoints the ids of their order in "timepoints", which may differ from first use.
+void Handler::renumber_in_declared_order() {
+  bool in_order = true;
+  for (TimepointId i = 0; i < declared_order_.size(); ++i) in_order = in_order && declared_order_[i] == i;
+  if (in_order) return;
+  Timepoints renumbered;
+  std::vector<TimepointId> new_id(declared_order_.size());
+  for (const auto old : declared_order_) new_id[old] = renumbered.intern(network_.timepoints.name(old));
+  for (auto& c : network_.constraints) c.from = new_id[c.from], c.to = new_id[c.to];
+  if (network_.origin) network_.origin = new_id[*network_.origin];
+  network_.timepoints = std::move(renumbered);
+}
+
+ParseResult Handler::finish() {
+  if (state_ != State::done) fail(text_.size(), "unexpected end of input");
+  if (!origin_name_.empty() || (top_seen_ & static_cast<std::uint16_t>(Key::origin)) != 0) {
+    network_.origin = use_timepoint(origin_name_, origin_offset_);
+  }
+  if (has_timepoint_list_) {
+    for (TimepointId v = 0; v < declared_.size(); ++v) {
+      if (declared_[v] == 0) {
+        fail(first_use_[v], "timepoint " + quote_name(network_.timepoints.name(v)) + " is not declared in \"timepoints\"");
+      }
+    }
+    renumber_in_declared_order();
+  }
+  return {std::move(network_), std::move(warnings_)};
+}
+
+}  // namespace
+
+ParseResult read_json(std::string_view text) {
+  Handler handler(text);
+  const TrackingIterator first(text.data(), handler.cursor());
+  const TrackingIterator last(text.data() + text.size(), handler.cursor());
+  nlohmann::json::sax_parse(first, last, &handler);
+  return handler.finish();
+}
+
+}  // namespace stn

@@ -1,0 +1,76 @@
+#include "stn/json_writer.hpp"
+
+#include <cstdio>
+
+namespace stn {
+
+std::string json_quote(std::string_view text) {
+  std::string out;
+  out.reserve(text.size() + 2);
+  out += '"';
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      case '\r': out += "\\r"; break;
+      default:
+        if (c < 0x20) {
+          char buf[8];
+          std::snprintf(buf, sizeof buf, "\\u%04x", c);
+          out += buf;
+        } else {
+          out += ch;
+        }
+    }
+  }
+  out += '"';
+  return out;
+}
+
+std::string json_bound(const Network& network, std::optional<Ticks> bound) {
+  return bound ? network.format(*bound) : "null";
+}
+
+JsonNetworkWriter::JsonNetworkWriter(Output& out, const Network& header) : out_(out), header_(header) {
+  out_ << "{\n  \"stn\": 1";
+  if (!header.name.empty()) out_ << ",\n  \"name\": " << json_quote(header.name);
+  if (!header.units.empty()) out_ << ",\n  \"units\": " << json_quote(header.units);
+  if (header.origin) out_ << ",\n  \"origin\": " << json_quote(header.timepoints.name(*header.origin));
+  out_ << ",\n  \"timepoints\": [";
+  for (TimepointId v = 0; v < header.timepoints.size(); ++v) {
+    out_ << (v == 0 ? "" : ", ") << json_quote(header.timepoints.name(v));
+  }
+  out_ << "],\n  \"constraints\": [";
+}
+
+void JsonNetworkWriter::constraint(const Constraint& c, const Annotation* annotation) {
+  line_ = first_ ? "\n    {" : ",\n    {";
+  first_ = false;
+  if (annotation != nullptr && !annotation->id.empty()) line_ += "\"id\": " + json_quote(annotation->id) + ", ";
+  line_ += "\"from\": " + json_quote(header_.timepoints.name(c.from));
+  line_ += ", \"to\": " + json_quote(header_.timepoints.name(c.to));
+  line_ += ", \"bounds\": [" + json_bound(header_, c.lower) + ", " + json_bound(header_, c.upper) + "]";
+  if (annotation != nullptr && !annotation->label.empty()) line_ += ", \"label\": " + json_quote(annotation->label);
+  if (annotation != nullptr && !annotation->meta.empty()) line_ += ", \"meta\": " + annotation->meta;
+  line_ += '}';
+  out_ << line_;
+}
+
+void JsonNetworkWriter::finish() {
+  out_ << (first_ ? "]" : "\n  ]");
+  if (!header_.meta.empty()) out_ << ",\n  \"meta\": " << header_.meta;
+  out_ << "\n}\n";
+}
+
+void write_json(Output& out, const Network& network) {
+  JsonNetworkWriter writer(out, network);
+  for (std::size_t i = 0; i < network.constraints.size(); ++i) {
+    writer.constraint(network.constraints[i], network.annotation(i));
+  }
+  writer.finish();
+}
+
+}  // namespace stn

@@ -1,0 +1,78 @@
+#pragma once
+/// The STN model: interned timepoints and interval constraints in exact ticks.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "stn/ticks.hpp"
+
+namespace stn {
+
+using TimepointId = std::uint32_t;
+
+/// Timepoint names interned to dense ids 0..size()-1, in first-seen order.
+class Timepoints {
+ public:
+  Timepoints() = default;
+  Timepoints(const Timepoints& other);
+  Timepoints& operator=(const Timepoints& other);
+  Timepoints(Timepoints&&) noexcept = default;
+  Timepoints& operator=(Timepoints&&) noexcept = default;
+  ~Timepoints() = default;
+
+  /// The id of `name`, adding it when new.
+  TimepointId intern(std::string_view name);
+  [[nodiscard]] std::optional<TimepointId> find(std::string_view name) const;
+  [[nodiscard]] const std::string& name(TimepointId id) const { return *names_[id]; }
+  [[nodiscard]] std::size_t size() const { return names_.size(); }
+
+ private:
+  struct Hash {
+    using is_transparent = void;
+    std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+  };
+  std::unordered_map<std::string, TimepointId, Hash, std::equal_to<>> ids_;
+  std::vector<const std::string*> names_;  // keys of ids_: node-based, so they never move
+};
+
+/// `lower <= t(to) - t(from) <= upper`; an absent bound is unbounded.
+struct Constraint {
+  TimepointId from = 0;
+  TimepointId to = 0;
+  std::optional<Ticks> lower;
+  std::optional<Ticks> upper;
+};
+
+/// What a constraint carries besides its bounds, preserved through every stage.
+struct Annotation {
+  std::string id;
+  std::string label;
+  std::string meta;  ///< compact JSON text of its "meta" value, or empty
+};
+
+struct Network {
+  std::string name;
+  std::string units;
+  std::optional<TimepointId> origin;
+  int decimals = 0;  ///< ticks per file unit = 10^decimals
+  Timepoints timepoints;
+  std::vector<Constraint> constraints;
+  std::vector<Annotation> annotations;  ///< empty, or one per constraint
+  std::string meta;                     ///< compact JSON text of the top-level "meta", or empty
+
+  [[nodiscard]] const Annotation* annotation(std::size_t constraint) const {
+    return annotations.empty() ? nullptr : &annotations[constraint];
+  }
+  /// How messages name a constraint: `"c3"` when it has an id, else `#3 (A -> B)`.
+  [[nodiscard]] std::string describe(std::size_t constraint) const;
+  /// A tick count in the file's units, as text.
+  [[nodiscard]] std::string format(Ticks ticks) const { return format_ticks(ticks, decimals); }
+  /// Adds a constraint with its annotation (kept only when some constraint has one).
+  void add(const Constraint& constraint, Annotation annotation = {});
+};
+
+}  // namespace stn

@@ -1,0 +1,65 @@
+#include "stn/output.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+#include "stn/error.hpp"
+
+namespace stn {
+
+Output::Output(const std::string& path) {
+  if (path.empty() || path == "-") return;
+  path_ = path;
+  temporary_ = path + ".tmp.XXXXXX";
+  fd_ = ::mkstemp(temporary_.data());
+  if (fd_ < 0) throw Error(std::string("cannot create output: ") + std::strerror(errno), {}, path);
+  struct stat existing {};
+  const mode_t mode = ::stat(path.c_str(), &existing) == 0 ? existing.st_mode & 07777 : 0644;
+  ::fchmod(fd_, mode);
+}
+
+Output::~Output() {
+  if (path_.empty() || committed_) return;
+  ::close(fd_);
+  ::unlink(temporary_.c_str());
+}
+
+void Output::flush() {
+  std::string_view rest = buffer_;
+  while (!rest.empty()) {
+    const auto written = ::write(fd_, rest.data(), rest.size());
+    if (written < 0 && errno == EINTR) continue;
+    if (written < 0) {
+      const std::string reason = std::strerror(errno);
+      buffer_.clear();
+      throw Error("cannot write output: " + reason, {}, path_.empty() ? "<stdout>" : path_);
+    }
+    rest.remove_prefix(static_cast<std::size_t>(written));
+  }
+  buffer_.clear();
+}
+
+void Output::commit() {
+  flush();
+  if (path_.empty()) return;
+  if (::fsync(fd_) != 0 || ::close(fd_) != 0) {
+    const std::string reason = std::strerror(errno);
+    ::unlink(temporary_.c_str());
+    committed_ = true;
+    throw Error("cannot write output: " + reason, {}, path_);
+  }
+  committed_ = true;
+  if (::rename(temporary_.c_str(), path_.c_str()) != 0) {
+    const std::string reason = std::strerror(errno);
+    ::unlink(temporary_.c_str());
+    throw Error("cannot replace output: " + reason, {}, path_);
+  }
+}
+
+}  // namespace stn
