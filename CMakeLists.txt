@@ -15,6 +15,10 @@ option(STN_WERROR "Treat warnings as errors" OFF)
 # Warnings and sanitizers travel with this interface target.
 add_library(stn_options INTERFACE)
 target_compile_options(stn_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+# GCC 12 reports `"literal" + std::string` as overlapping memcpy (GCC bug 105651, a false positive).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(stn_options INTERFACE -Wno-restrict)
+endif()
 if(STN_WERROR)
   target_compile_options(stn_options INTERFACE -Werror)
 endif()

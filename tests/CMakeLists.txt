@@ -1,1 +1,20 @@
+find_package(doctest REQUIRED)
 
+add_executable(stn_tests
+  main.cpp
+  oracle.cpp
+  test_ticks.cpp
+  test_network.cpp
+  test_distance_graph.cpp
+  test_json_reader.cpp
+  test_dimacs_reader.cpp
+  test_consistency.cpp
+  test_writers.cpp
+)
+target_link_libraries(stn_tests PRIVATE stn_core stn_options doctest::doctest)
+add_test(NAME unit COMMAND stn_tests)
+
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME cli
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/run.py $<TARGET_FILE:stn>
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

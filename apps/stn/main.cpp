@@ -39,8 +39,10 @@ int main(int argc, char** argv) {
     if (e.get_exit_code() == 0) return app.exit(e);
     const auto subcommands = app.get_subcommands([&](const CLI::App* c) { return argc > 1 && c->check_name(argv[1]); });
     const bool unknown_command = argc > 1 && argv[1][0] != '-' && subcommands.empty();
-    std::cerr << "stn: error: " << (unknown_command ? "unknown command " + stn::quote_name(argv[1]) : e.what())
-              << "\n(try `stn --help`)\n";
+    const std::string message = argc == 1        ? std::string("a command is required")
+                                : unknown_command ? "unknown command " + stn::quote_name(argv[1])
+                                                  : e.what();
+    std::cerr << "stn: error: " << message << "\n(try `stn --help`)\n";
     return kExitUsage;
   } catch (const stn::Error& e) {
     std::cerr << "stn: error: " << e.located() << "\n";

@@ -184,9 +184,30 @@ void Handler::unexpected(const char* got, std::size_t at) const {
   fail(at, std::string("expected ") + what + context + ", got " + got);
 }
 
+/// Valid JSON text without the blanks between tokens; iterative, so any depth is fine.
+std::string compact_json(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      out += c;
+      if (c == '\\' && i + 1 < text.size()) out += text[++i];
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+      out += c;
+    } else if (c != ' ' && c != '\t' && c != '\n' && c != '\r') {
+      out += c;
+    }
+  }
+  return out;
+}
+
 /// Keeps the text from `start` to here as the meta value of the network or the constraint.
 void Handler::store_meta(std::size_t start) {
-  auto compact = nlohmann::json::parse(text_.substr(start, offset() - start)).dump();
+  auto compact = compact_json(text_.substr(start, offset() - start));
   (state_ == State::top_value ? network_.meta : pending_.annotation.meta) = std::move(compact);
 }
 

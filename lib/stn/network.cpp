@@ -36,9 +36,11 @@ std::string Network::describe(std::size_t constraint) const {
 
 void Network::add(const Constraint& constraint, Annotation annotation) {
   const bool annotated = !annotation.id.empty() || !annotation.label.empty() || !annotation.meta.empty();
-  if (annotated && annotations.empty()) annotations.resize(constraints.size());
+  if (annotated || !annotations.empty()) {
+    annotations.resize(constraints.size());
+    annotations.push_back(std::move(annotation));
+  }
   constraints.push_back(constraint);
-  if (!annotations.empty()) annotations.push_back(std::move(annotation));
 }
 
 }  // namespace stn

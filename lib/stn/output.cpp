@@ -16,18 +16,24 @@ namespace stn {
 Output::Output(const std::string& path) {
   if (path.empty() || path == "-") return;
   path_ = path;
+  struct stat existing {};
+  const bool exists = ::stat(path.c_str(), &existing) == 0;
+  if (exists && !S_ISREG(existing.st_mode)) {
+    // A device or a pipe (/dev/null, /dev/full, a fifo) is written in place, never replaced.
+    fd_ = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+    if (fd_ < 0) throw Error(std::string("cannot open output: ") + std::strerror(errno), {}, path);
+    return;
+  }
   temporary_ = path + ".tmp.XXXXXX";
   fd_ = ::mkstemp(temporary_.data());
   if (fd_ < 0) throw Error(std::string("cannot create output: ") + std::strerror(errno), {}, path);
-  struct stat existing {};
-  const mode_t mode = ::stat(path.c_str(), &existing) == 0 ? existing.st_mode & 07777 : 0644;
-  ::fchmod(fd_, mode);
+  ::fchmod(fd_, exists ? existing.st_mode & 07777 : 0644);
 }
 
 Output::~Output() {
   if (path_.empty() || committed_) return;
   ::close(fd_);
-  ::unlink(temporary_.c_str());
+  if (!temporary_.empty()) ::unlink(temporary_.c_str());
 }
 
 void Output::flush() {
@@ -48,6 +54,11 @@ void Output::flush() {
 void Output::commit() {
   flush();
   if (path_.empty()) return;
+  if (temporary_.empty()) {
+    committed_ = true;
+    if (::close(fd_) != 0) throw Error(std::string("cannot write output: ") + std::strerror(errno), {}, path_);
+    return;
+  }
   if (::fsync(fd_) != 0 || ::close(fd_) != 0) {
     const std::string reason = std::strerror(errno);
     ::unlink(temporary_.c_str());

@@ -1,0 +1,103 @@
+stn check: verdicts, exit statuses and the conflict certificate.
+
+The lecture's network is consistent; --witness gives a schedule from the potentials.
+
+  $ stn check data/lecture-abcd.json
+  consistent: 4 timepoints, 4 constraints, 7 arcs
+
+  $ stn check --witness data/lecture-abcd.json
+  consistent: 4 timepoints, 4 constraints, 7 arcs
+  a schedule that satisfies every constraint:
+    timepoint  time
+    A          0
+    B          1
+    C          0
+    D          2
+
+  $ stn check --format json --witness data/lecture-abcd.json
+  {"consistent": true, "timepoints": 4, "constraints": 4, "arcs": 7, "schedule": {"A": 0, "B": 1, "C": 0, "D": 2}}
+
+A deadline that the rigid chain cannot meet: the conflicting constraints, with their sum.
+
+  $ stn check data/lecture-abcd-late.json
+  inconsistent: 3 bounds conflict: their arcs form a cycle of weight -0.5 < 0
+    constraint                         bound  requires      arc     weight
+    #2 "BD"                            lower  D - B >= 1    D -> B  -1
+    #0 "AB"                            lower  B - A >= 1    B -> A  -1
+    #4 "deadline" (D within 1.5 of A)  upper  D - A <= 1.5  A -> D  1.5
+  [1]
+
+  $ stn check --format json data/lecture-abcd-late.json
+  {"consistent": false, "negative_cycle": {"sum": -0.5, "arcs": [{"from": "D", "to": "B", "weight": -1, "constraint": 2, "id": "BD", "bound": "lower"}, {"from": "B", "to": "A", "weight": -1, "constraint": 0, "id": "AB", "bound": "lower"}, {"from": "A", "to": "D", "weight": 1.5, "constraint": 4, "id": "deadline", "bound": "upper"}]}}
+  [1]
+
+  $ stn check -q data/lecture-abcd-late.json
+  [1]
+
+Standard input, DIMACS, and a round trip through convert.
+
+  $ stn convert --to dimacs data/lecture-abcd-late.json | stn check -
+  inconsistent: 3 bounds conflict: their arcs form a cycle of weight -0.5 < 0
+    constraint  bound  requires      arc     weight
+    #7          upper  B - D <= -1   D -> B  -1
+    #2          upper  A - B <= -1   B -> A  -1
+    #1          upper  D - A <= 1.5  A -> D  1.5
+  [1]
+
+  $ stn convert --to dimacs data/lecture-abcd.json
+  c name lecture-abcd
+  c origin A
+  p sp 4 7
+  n 1 A
+  n 2 B
+  n 3 C
+  n 4 D
+  a 1 2 10
+  a 2 1 -1
+  a 2 3 -1
+  a 2 4 1
+  a 3 2 1
+  a 3 1 0
+  a 4 2 -1
+
+  $ stn convert --to dimacs data/lecture-abcd.json | stn convert --from dimacs
+  {
+    "stn": 1,
+    "name": "lecture-abcd",
+    "origin": "A",
+    "timepoints": ["A", "B", "C", "D"],
+    "constraints": [
+      {"from": "A", "to": "B", "bounds": [null, 10]},
+      {"from": "B", "to": "A", "bounds": [null, -1]},
+      {"from": "B", "to": "C", "bounds": [null, -1]},
+      {"from": "B", "to": "D", "bounds": [null, 1]},
+      {"from": "C", "to": "B", "bounds": [null, 1]},
+      {"from": "C", "to": "A", "bounds": [null, 0]},
+      {"from": "D", "to": "B", "bounds": [null, -1]}
+    ]
+  }
+
+The literature's networks.
+
+  $ for f in data/literature/*.json; do printf '%s ' "$f"; stn check -q "$f"; echo $?; done
+  data/literature/chronoland_fig6b.json 0
+  data/literature/chronoland_fig7.json 1
+  data/literature/cstnu_stn01.json 0
+  data/literature/cstnu_stn20151201.json 0
+  data/literature/cstnu_stn20211230.json 0
+  data/literature/cstnu_stn20211230_implicit.json 0
+  data/literature/cstnu_testGraphML.json 0
+  data/literature/cstnu_testSTNCycle8nodes.json 0
+  data/literature/cstnu_testSTNwithNegativeCycle.json 1
+  data/literature/cstnu_testSTNwithNegativeCycle8nodes.json 0
+  data/literature/cstnu_twoRigidComponentsSTN.json 0
+  data/literature/cstnu_twoRigidComponentsSTN_implicit.json 0
+  data/literature/dc-1.json 0
+  data/literature/dc-3.json 0
+  data/literature/dc-5.json 0
+  data/literature/dc-hunsberger-0.json 0
+  data/literature/dc-hunsberger-1.json 0
+  data/literature/dc-hunsberger-2.json 0
+  data/literature/dc-original.json 0
+  data/literature/twentynode3-failed.json 0
+  data/literature/twentynode3-passed.json 0

@@ -1,0 +1,103 @@
+Every kind of bad input: a clear message with its place, exit status 2, nothing written.
+
+  $ printf '{"stn": 1, "constraints": [\n  {"id": "c3", "from": "a", "to": "b", "bounds": [5, -3]}]}' > $SCRATCH/bad.json; stn check $SCRATCH/bad.json 2>&1 | sed "s|$SCRATCH|SCRATCH|"
+  stn: error: SCRATCH/bad.json:2:50: constraint "c3": lower bound 5 exceeds upper bound -3
+
+  $ printf '{"stn": 1, "timepoints": ["a"], "constraints": [{"from": "a", "to": "b", "bounds": [0, 1]}]}' | stn check
+  stn: error: <stdin>:1:69: timepoint "b" is not declared in "timepoints"
+  [2]
+
+  $ printf '{"stn": 1, "timepoints": ["a", "a"]}' | stn check
+  stn: error: <stdin>:1:32: duplicate timepoint "a"
+  [2]
+
+  $ printf '{"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [0, "x"]}]}' | stn check
+  stn: error: <stdin>:1:67: expected a number or null, got a string
+  [2]
+
+  $ printf '{"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [0, NaN]}]}' | stn check
+  stn: error: <stdin>:1:67: JSON syntax error while parsing value - invalid literal; last read: '0, N'
+  [2]
+
+  $ printf '{"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [0, 1e400]}]}' | stn check
+  stn: error: <stdin>:1:67: number 1e400 is out of range
+  [2]
+
+  $ printf '{"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [0, 1234567890123456789012345678901234567890]}]}' | stn check
+  stn: error: <stdin>:1:67: bound 1234567890123456789012345678901234567890 is out of range
+  [2]
+
+  $ printf '{"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [0, 1]' | stn check
+  stn: error: <stdin>:1:69: JSON syntax error while parsing object - unexpected end of input; expected '}'
+  [2]
+
+Unknown keys are warnings, not errors.
+
+  $ printf '{"stn": 1, "extra": true}' | stn check
+  consistent: 0 timepoints, 0 constraints, 0 arcs
+  stn: warning: <stdin>:1:12: unknown key "extra" ignored (keep extra data under "meta")
+
+  $ printf '' | stn check
+  stn: error: <stdin>:1:1: empty input: expected an STN (JSON or DIMACS)
+  [2]
+
+  $ printf '   \n\t ' | stn check
+  stn: error: <stdin>:1:1: empty input: expected an STN (JSON or DIMACS)
+  [2]
+
+  $ printf '\x01\x02\xff binary' | stn check
+  stn: error: <stdin>:1:1: unrecognized input: expected STN JSON ('{') or DIMACS ('c', 'p' lines)
+  [2]
+
+  $ printf 'p sp 3 2\na 1 2 5\na 2 4 1\n' | stn check
+  stn: error: <stdin>:3:5: node 4 is out of range 1..3 (the p line declares 3 nodes)
+  [2]
+
+  $ printf 'p sp 3 9\na 1 2 5\n' | stn check
+  stn: error: <stdin>:1:1: the p line declares 9 arcs, the file has 1
+  [2]
+
+  $ printf 'p sp 2 1\na 1 2 2.5\n' | stn check
+  stn: error: <stdin>:2:7: expected an integer weight, got "2.5"
+  [2]
+
+  $ stn check /nonexistent.json
+  stn: error: /nonexistent.json: cannot open: No such file or directory
+  [2]
+
+  $ stn check data
+  stn: error: data: is a directory
+  [2]
+
+  $ stn check --format yaml data/lecture-abcd.json
+  stn: error: --format: yaml not in {text,json}
+  (try `stn --help`)
+  [2]
+
+  $ stn frobnicate
+  stn: error: unknown command "frobnicate"
+  (try `stn --help`)
+  [2]
+
+  $ stn
+  stn: error: a command is required
+  (try `stn --help`)
+  [2]
+
+A failed run leaves the old output file intact and no temporary file behind.
+
+  $ echo old > $SCRATCH/out.json; printf '{' | stn convert -o $SCRATCH/out.json; cat $SCRATCH/out.json; ls $SCRATCH | grep -c tmp
+  old
+  0
+  stn: error: <stdin>:1:2: JSON syntax error while parsing object key - unexpected end of input; expected string literal
+  [1]
+
+A full disk is an error, whether through -o or standard output.
+
+  $ stn convert data/lecture-abcd.json -o /dev/full
+  stn: error: /dev/full: cannot write output: No space left on device
+  [2]
+
+  $ stn convert data/lecture-abcd.json > /dev/full
+  stn: error: <stdout>: cannot write output: No space left on device
+  [2]

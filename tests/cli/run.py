@@ -1,0 +1,76 @@
+#!/usr/bin/env python3
+"""Command-line tests in the style of cram: run `  $ command` lines, compare the output.
+
+Each tests/cli/cases/*.t file holds commands (`  $ ...`, continued by `  > ...`), each followed
+by its expected standard output and standard error, merged (lines indented by two spaces),
+and `  [N]` when the exit status N is not 0. Other lines are comments. Commands run with bash
+in the repository root, with `stn` on PATH. `--update` rewrites the expected output.
+"""
+import difflib
+import os
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+
+def parse(path):
+    """Returns the (prose before it, command, expected lines) blocks and the trailing prose."""
+    blocks, prose, command, expected = [], [], None, []
+    for line in path.read_text().splitlines():
+        if line.startswith("  $ "):
+            if command is not None:
+                blocks.append((prose_before, command, expected))
+            prose_before, prose, command, expected = prose, [], line[4:], []
+        elif line.startswith("  > ") and command is not None and not expected:
+            command += "\n" + line[4:]
+        elif line.startswith("  ") and command is not None and not prose:
+            expected.append(line[2:])
+        else:
+            prose.append(line)
+    if command is not None:
+        blocks.append((prose_before, command, expected))
+    return blocks, prose
+
+
+def run(command, env, cwd):
+    result = subprocess.run(["bash", "-c", command], capture_output=True, env=env, cwd=cwd, timeout=300)
+    text = (result.stdout + result.stderr).decode("utf-8", "replace")
+    lines = text.splitlines()
+    if text and not text.endswith("\n"):
+        lines[-1] += " (no-eol)"
+    if result.returncode != 0:
+        lines.append(f"[{result.returncode}]")
+    return lines
+
+
+def main():
+    stn = Path(sys.argv[1]).resolve()
+    update = "--update" in sys.argv
+    root = Path(__file__).resolve().parents[2]
+    env = dict(os.environ, PATH=f"{stn.parent}:{os.environ['PATH']}", LC_ALL="C")
+    failures = 0
+    with tempfile.TemporaryDirectory() as scratch:
+        env["SCRATCH"] = scratch
+        for case in sorted((root / "tests/cli/cases").glob("*.t")):
+            blocks, trailing = parse(case)
+            out = []
+            for prose, command, expected in blocks:
+                actual = run(command, env, root)
+                if actual != expected:
+                    if not update:
+                        failures += 1
+                        print(f"FAIL {case.name}: $ {command}")
+                        sys.stdout.writelines(line + "\n" for line in difflib.unified_diff(expected, actual, "expected", "actual", lineterm=""))
+                for line in prose:
+                    out.append(line)
+                out.append("  $ " + command.replace("\n", "\n  > "))
+                out.extend("  " + line for line in (actual if update else expected))
+            if update:
+                case.write_text("\n".join(out + trailing) + "\n")
+            print(f"{'updated' if update else 'ok'} {case.name}" if not failures or update else f"checked {case.name}")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,39 @@
+#pragma once
+/// Test helpers: random networks and a slow, obviously right Floyd-Warshall oracle.
+
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "stn/network.hpp"
+
+namespace stn::test {
+
+__extension__ using Wide = __int128;  ///< wide enough that no test sum overflows
+
+/// Shortest distances d[i][j] (t(j) - t(i) <= d), nullopt when unbounded, by Floyd-Warshall
+/// over the constraints with wide integers. `negative_cycle` when some d[i][i] < 0.
+struct Oracle {
+  std::vector<std::vector<std::optional<Wide>>> d;
+  bool negative_cycle = false;
+};
+[[nodiscard]] Oracle floyd_warshall(const Network& network);
+
+struct RandomOptions {
+  int max_timepoints = 8;
+  bool consistent = false;  ///< bounds around a hidden schedule
+  bool decimals = false;    ///< sometimes one decimal place
+  bool rigid = false;       ///< many equality constraints
+};
+
+/// A small random network; the same seed gives the same network.
+[[nodiscard]] Network random_network(std::mt19937_64& rng, const RandomOptions& options);
+
+/// True when `times` satisfies every constraint of `network`.
+[[nodiscard]] bool satisfies(const Network& network, const std::vector<Ticks>& times);
+
+/// A network from `from to lower upper` rows ("-" is unbounded), timepoints named by rows.
+[[nodiscard]] Network make_network(const std::vector<std::vector<std::string>>& rows, int decimals = 0);
+
+}  // namespace stn::test

@@ -1,0 +1,110 @@
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <numeric>
+
+#include "oracle.hpp"
+#include "stn/consistency.hpp"
+#include "stn/error.hpp"
+
+using namespace stn;
+
+namespace {
+
+/// The cycle is closed, each arc is the bound of the input constraint it names, and the
+/// weights add up to the stated sum, which is negative.
+void check_cycle_evidence(const Network& network, const NegativeCycle& cycle) {
+  REQUIRE_FALSE(cycle.arcs.empty());
+  test::Wide sum = 0;
+  for (std::size_t i = 0; i < cycle.arcs.size(); ++i) {
+    const auto& arc = cycle.arcs[i];
+    CHECK(arc.to == cycle.arcs[(i + 1) % cycle.arcs.size()].from);
+    const auto& c = network.constraints[arc.source.constraint()];
+    if (arc.source.is_lower()) {
+      REQUIRE(c.lower.has_value());
+      CHECK(arc.from == c.to);
+      CHECK(arc.to == c.from);
+      CHECK(arc.weight == -*c.lower);
+    } else {
+      REQUIRE(c.upper.has_value());
+      CHECK(arc.from == c.from);
+      CHECK(arc.to == c.to);
+      CHECK(arc.weight == *c.upper);
+    }
+    sum += arc.weight;
+  }
+  CHECK(sum == cycle.sum);
+  CHECK(cycle.sum < 0);
+}
+
+void check_against_oracle(const Network& network) {
+  const auto oracle = test::floyd_warshall(network);
+  const auto result = check_consistency(distance_graph(network));
+  REQUIRE(result.consistent() == !oracle.negative_cycle);
+  if (!result.consistent()) return check_cycle_evidence(network, *result.cycle);
+  const auto schedule = schedule_from_potentials(result.potential, network.origin);
+  CHECK(test::satisfies(network, schedule));
+  if (network.origin) CHECK(schedule[*network.origin] == 0);
+}
+
+}  // namespace
+
+TEST_CASE("consistency::check_consistency against Floyd-Warshall") {
+  std::mt19937_64 rng(20261212);
+  int inconsistent = 0;
+  for (int round = 0; round < 3000; ++round) {
+    test::RandomOptions options;
+    options.consistent = round % 3 == 0;
+    options.rigid = round % 6 == 0;
+    options.decimals = round % 2 == 0;
+    options.max_timepoints = round % 5 == 0 ? 30 : 8;
+    const auto network = test::random_network(rng, options);
+    CAPTURE(round);
+    check_against_oracle(network);
+    inconsistent += test::floyd_warshall(network).negative_cycle ? 1 : 0;
+  }
+  // The generator must exercise both answers, or the test proves little.
+  CHECK(inconsistent > 300);
+  CHECK(inconsistent < 2700);
+}
+
+TEST_CASE("consistency::exact decimals") {
+  // 0.3 - 0.1 - 0.2 is exactly 0: consistent in every order of the arcs (doubles disagree).
+  std::vector<std::vector<std::string>> rows{{"a", "b", "-", "3"}, {"b", "c", "-", "-1"}, {"c", "a", "-", "-2"}};
+  std::sort(rows.begin(), rows.end());
+  do {
+    const auto network = test::make_network(rows, 1);
+    CHECK(check_consistency(distance_graph(network)).consistent());
+  } while (std::next_permutation(rows.begin(), rows.end()));
+  rows[0][3] = std::to_string(std::stoll(rows[0][3]) - 1);
+  CHECK_FALSE(check_consistency(distance_graph(test::make_network(rows, 1))).consistent());
+}
+
+TEST_CASE("consistency::special cases") {
+  SUBCASE("a self-loop with a positive lower bound is a one-arc cycle") {
+    const auto network = test::make_network({{"a", "a", "1", "-"}});
+    const auto result = check_consistency(distance_graph(network));
+    REQUIRE_FALSE(result.consistent());
+    CHECK(result.cycle->arcs.size() == 1);
+    CHECK(result.cycle->sum == -1);
+  }
+  SUBCASE("the empty network is consistent") {
+    CHECK(check_consistency(distance_graph(Network{})).consistent());
+  }
+  SUBCASE("a long chain is found in one pass per arc, closing cycle included") {
+    std::vector<std::vector<std::string>> rows;
+    for (int i = 0; i < 2000; ++i) rows.push_back({"p" + std::to_string(i + 1), "p" + std::to_string(i), "1", "5"});
+    const auto consistent = test::make_network(rows);
+    CHECK(check_consistency(distance_graph(consistent)).consistent());
+    rows.push_back({"p0", "p2000", "1", "-"});
+    const auto network = test::make_network(rows);
+    const auto result = check_consistency(distance_graph(network));
+    REQUIRE_FALSE(result.consistent());
+    CHECK(result.cycle->arcs.size() == 2001);
+    check_cycle_evidence(network, *result.cycle);
+  }
+  SUBCASE("path lengths beyond int64 are an error, not a wrap") {
+    const auto network = test::make_network({{"a", "b", "-", "-9223372036854775807"}, {"b", "c", "-", "-9223372036854775807"}});
+    CHECK_THROWS_AS((void)check_consistency(distance_graph(network)), Error);
+  }
+}

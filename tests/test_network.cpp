@@ -1,0 +1,43 @@
+#include <doctest/doctest.h>
+
+#include "stn/network.hpp"
+
+using namespace stn;
+
+TEST_CASE("network::Timepoints") {
+  Timepoints timepoints;
+  CHECK(timepoints.intern("start") == 0);
+  CHECK(timepoints.intern("end") == 1);
+  CHECK(timepoints.intern("start") == 0);
+  CHECK(timepoints.find("end") == 1);
+  CHECK_FALSE(timepoints.find("missing").has_value());
+  SUBCASE("copies own their names") {
+    Timepoints copy = timepoints;
+    timepoints = Timepoints{};
+    CHECK(copy.name(1) == "end");
+    CHECK(copy.find("start") == 0);
+  }
+  SUBCASE("names survive many insertions") {
+    for (int i = 0; i < 10000; ++i) timepoints.intern("p" + std::to_string(i));
+    CHECK(timepoints.name(0) == "start");
+    CHECK(timepoints.name(10001) == "p9999");
+  }
+}
+
+TEST_CASE("network::Network::describe") {
+  Network network;
+  const auto a = network.timepoints.intern("A");
+  const auto b = network.timepoints.intern("B");
+  network.add(Constraint{a, b, 1, 2});
+  CHECK(network.annotations.empty());
+  SUBCASE("the first constraint's annotation is kept") {
+    Network first;
+    first.add(Constraint{0, 0, {}, {}}, Annotation{"only", "", ""});
+    REQUIRE(first.annotation(0) != nullptr);
+    CHECK(first.annotation(0)->id == "only");
+  }
+  network.add(Constraint{b, a, {}, 3}, Annotation{"back", "", ""});
+  REQUIRE(network.annotations.size() == 2);
+  CHECK(network.describe(0) == "#0 (A -> B)");
+  CHECK(network.describe(1) == "\"back\"");
+}

@@ -1,0 +1,68 @@
+#include <doctest/doctest.h>
+
+#include "stn/error.hpp"
+#include "stn/ticks.hpp"
+
+using namespace stn;
+
+namespace {
+Decimal decimal(const char* text) {
+  const auto parsed = parse_decimal(text);
+  REQUIRE_MESSAGE(parsed.value, text << ": " << parsed.error);
+  return *parsed.value;
+}
+std::string error_of(const char* text) { return parse_decimal(text).error; }
+}  // namespace
+
+TEST_CASE("ticks::parse_decimal") {
+  SUBCASE("integers and fractions are exact and minimal") {
+    CHECK(decimal("0").mantissa == 0);
+    CHECK(decimal("-12").mantissa == -12);
+    CHECK(decimal("0.3").mantissa == 3);
+    CHECK(decimal("0.3").places == 1);
+    CHECK(decimal("1.250").mantissa == 125);
+    CHECK(decimal("1.250").places == 2);
+    CHECK(decimal("-0").mantissa == 0);
+    CHECK(decimal("-0.000").places == 0);
+  }
+  SUBCASE("exponents shift the point") {
+    CHECK(decimal("3e2").mantissa == 300);
+    CHECK(decimal("1E-3").mantissa == 1);
+    CHECK(decimal("1E-3").places == 3);
+    CHECK(decimal("2.5e+1").mantissa == 25);
+    CHECK(decimal("0e999999999").mantissa == 0);
+  }
+  SUBCASE("the int64 range is exact at both ends") {
+    CHECK(decimal("9223372036854775807").mantissa == INT64_MAX);
+    CHECK(decimal("-9223372036854775808").mantissa == INT64_MIN);
+    CHECK(error_of("9223372036854775808") == "out of range");
+    CHECK(error_of("1234567890123456789012345678901234567890") == "out of range");
+    CHECK(error_of("1e400") == "out of range");
+    CHECK(error_of("0.0000000000000000001") == "more than 18 decimal places");
+  }
+  SUBCASE("malformed text") {
+    for (const char* bad : {"", "-", "1.", ".5", "1e", "NaN", "inf", "1x", "--1", "1e+"}) {
+      CHECK_MESSAGE(error_of(bad) == "not a number", bad);
+    }
+  }
+}
+
+TEST_CASE("ticks::format_ticks") {
+  CHECK(format_ticks(0, 0) == "0");
+  CHECK(format_ticks(1250, 3) == "1.25");
+  CHECK(format_ticks(-5, 1) == "-0.5");
+  CHECK(format_ticks(-1000, 3) == "-1");
+  CHECK(format_ticks(7, 3) == "0.007");
+  CHECK(format_ticks(INT64_MIN, 0) == "-9223372036854775808");
+  CHECK(format_ticks(INT64_MIN, 18) == "-9.223372036854775808");
+}
+
+TEST_CASE("ticks::checked arithmetic") {
+  CHECK(add(2, 3) == 5);
+  CHECK_THROWS_AS((void)add(INT64_MAX, 1), Error);
+  CHECK_THROWS_AS((void)add(INT64_MIN, -1), Error);
+  CHECK_THROWS_AS((void)negate(INT64_MIN), Error);
+  CHECK(checked_scale(5, 3) == 5000);
+  CHECK_FALSE(checked_scale(INT64_MAX / 5, 1).has_value());
+  CHECK_FALSE(checked_add(INT64_MAX, 1).has_value());
+}

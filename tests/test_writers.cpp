@@ -1,0 +1,96 @@
+#include <doctest/doctest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+#include "oracle.hpp"
+#include "stn/dimacs_reader.hpp"
+#include "stn/dimacs_writer.hpp"
+#include "stn/json_reader.hpp"
+#include "stn/json_writer.hpp"
+
+using namespace stn;
+
+namespace {
+
+/// Runs `write` into a temporary file and returns what it wrote.
+template <typename Write>
+std::string written(Write write) {
+  char path[] = "/tmp/stn-test-XXXXXX";
+  const int fd = ::mkstemp(path);
+  ::close(fd);
+  {
+    Output out(path);
+    write(out);
+    out.commit();
+  }
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::remove(path);
+  return text.str();
+}
+
+bool same_constraints(const Network& a, const Network& b) {
+  if (a.constraints.size() != b.constraints.size()) return false;
+  const auto text = [](const Network& n, std::optional<Ticks> t) { return t ? n.format(*t) : "null"; };
+  for (std::size_t i = 0; i < a.constraints.size(); ++i) {
+    const auto &x = a.constraints[i], &y = b.constraints[i];
+    if (a.timepoints.name(x.from) != b.timepoints.name(y.from) || a.timepoints.name(x.to) != b.timepoints.name(y.to) ||
+        text(a, x.lower) != text(b, y.lower) || text(a, x.upper) != text(b, y.upper)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("json_writer::write_json round trip") {
+  std::mt19937_64 rng(3);
+  for (int round = 0; round < 300; ++round) {
+    auto network = test::random_network(rng, {.max_timepoints = 8, .consistent = false, .decimals = true});
+    if (network.constraints.empty()) continue;
+    network.name = "n\"ame\n";
+    network.annotations.assign(network.constraints.size(), Annotation{"id\\", "label\t", "{\"k\":[1]}"});
+    const auto text = written([&](Output& out) { write_json(out, network); });
+    const auto back = read_json(text).network;
+    CHECK(back.name == network.name);
+    CHECK(back.origin == network.origin);
+    CHECK(back.annotations[0].id == "id\\");
+    CHECK(back.annotations[0].meta == "{\"k\":[1]}");
+    CHECK(same_constraints(network, back));
+  }
+}
+
+TEST_CASE("json_writer::json_quote") {
+  CHECK(json_quote("a\"b\\c\x01") == "\"a\\\"b\\\\c\\u0001\"");
+}
+
+TEST_CASE("dimacs_writer::write_dimacs keeps the distance graph") {
+  const auto network = test::make_network({{"A", "B", "5", "15"}, {"B", "C", "-", "25"}}, 1);
+  const auto text = written([&](Output& out) { write_dimacs(out, network); });
+  CHECK(text == "c decimals 1\np sp 3 3\nn 1 A\nn 2 B\nn 3 C\na 1 2 15\na 2 1 -5\na 2 3 25\n");
+  const auto back = read_dimacs(text).network;
+  CHECK(back.decimals == 1);
+  CHECK(back.timepoints.name(2) == "C");
+  CHECK(back.constraints.size() == 3);
+}
+
+TEST_CASE("output::Output leaves the old file until commit") {
+  char path[] = "/tmp/stn-test-XXXXXX";
+  const int fd = ::mkstemp(path);
+  CHECK(::write(fd, "old", 3) == 3);
+  ::close(fd);
+  {
+    Output out(path);
+    out << "new";
+  }  // destroyed without commit, as when an error is thrown
+  std::ifstream in(path);
+  std::string text;
+  in >> text;
+  CHECK(text == "old");
+  std::remove(path);
+}
