@@ -3,6 +3,8 @@ add_executable(stn
   stn/common.cpp
   stn/table.cpp
   stn/cmd_check.cpp
+  stn/cmd_apsp.cpp
+  stn/cmd_minimize.cpp
   stn/cmd_convert.cpp
 )
 target_include_directories(stn PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -8,6 +8,11 @@ add_library(stn_core STATIC
   stn/dimacs_reader.cpp
   stn/reader.cpp
   stn/consistency.cpp
+  stn/dijkstra.cpp
+  stn/apsp.cpp
+  stn/rigid.cpp
+  stn/minimize.cpp
+  stn/result_network.cpp
   stn/json_writer.cpp
   stn/dimacs_writer.cpp
   stn/output.cpp

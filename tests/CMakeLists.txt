@@ -10,6 +10,9 @@ add_executable(stn_tests
   test_dimacs_reader.cpp
   test_consistency.cpp
   test_writers.cpp
+  test_apsp.cpp
+  test_rigid.cpp
+  test_minimize.cpp
 )
 target_link_libraries(stn_tests PRIVATE stn_core stn_options doctest::doctest)
 add_test(NAME unit COMMAND stn_tests)

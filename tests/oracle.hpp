@@ -33,6 +33,19 @@ struct RandomOptions {
 /// True when `times` satisfies every constraint of `network`.
 [[nodiscard]] bool satisfies(const Network& network, const std::vector<Ticks>& times);
 
+/// Equal shortest distances on every pair (both oracles' matrices).
+[[nodiscard]] bool same_distances(const Oracle& a, const Oracle& b);
+
+/// Exact dispatchability test for small networks (Morris 2014): every pair with a finite
+/// distance is joined by a shortest vee-path (negative arcs first, then non-negative ones).
+/// Timepoints joined by weight 0 both ways are simultaneous: one event for the executive.
+[[nodiscard]] bool vee_dispatchable(const Network& network);
+
+/// One run of a randomized greedy dispatcher that propagates along `network`'s own arcs only:
+/// it picks any enabled event (simultaneous ones together) that can run before every pending
+/// deadline, at a random time in its window. Returns the times, or nothing when it got stuck (empty window, no candidate).
+[[nodiscard]] std::optional<std::vector<Ticks>> greedy_dispatch(const Network& network, std::mt19937_64& rng);
+
 /// A network from `from to lower upper` rows ("-" is unbounded), timepoints named by rows.
 [[nodiscard]] Network make_network(const std::vector<std::vector<std::string>>& rows, int decimals = 0);
 

@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "stn/apsp.hpp"
 #include "stn/json_writer.hpp"
 #include "stn/reader.hpp"
 #include "stn/table.hpp"
@@ -27,6 +28,47 @@ stn::Network load_network(const InputOptions& options) {
   auto parsed = stn::read_network(stn::Input::open(options.file), stn::parse_format_name(options.from));
   for (const auto& warning : parsed.warnings) std::cerr << "stn: warning: " << warning.located() << "\n";
   return std::move(parsed.network);
+}
+
+void add_resource_options(CLI::App& command, ResourceOptions& options) {
+  command.add_option("--threads", options.threads, "threads to use (0: all cores)")->capture_default_str();
+  command.add_option("--max-memory", options.max_memory, "refuse an n x n answer larger than this (bytes; K, M, G suffixes)")
+      ->capture_default_str();
+}
+
+namespace {
+
+std::uint64_t parse_bytes(const std::string& text) {
+  std::size_t used = 0;
+  unsigned long long value = 0;
+  try {
+    value = std::stoull(text, &used);
+  } catch (const std::exception&) {
+    throw stn::Error("--max-memory: expected a size such as 512M or 4G, got " + stn::quote_name(text));
+  }
+  const auto suffix = text.substr(used);
+  const int shift = suffix.empty() ? 0 : suffix == "K" ? 10 : suffix == "M" ? 20 : suffix == "G" ? 30 : suffix == "T" ? 40 : -1;
+  if (shift < 0 || (value >> (63 - shift)) != 0) {
+    throw stn::Error("--max-memory: expected a size such as 512M or 4G, got " + stn::quote_name(text));
+  }
+  return std::uint64_t{value} << shift;
+}
+
+std::string gib(std::uint64_t bytes) {
+  const auto tenths = (bytes * 10 + (1ULL << 29)) >> 30;
+  return std::to_string(tenths / 10) + "." + std::to_string(tenths % 10) + " GiB";
+}
+
+}  // namespace
+
+void require_matrix_fits(const stn::Network& network, const ResourceOptions& options) {
+  const auto limit = parse_bytes(options.max_memory);
+  const auto needed = stn::DistanceMatrix::bytes_for(network.timepoints.size());
+  if (needed > limit) {
+    throw stn::Error("the " + std::to_string(network.timepoints.size()) + " x " +
+                     std::to_string(network.timepoints.size()) + " answer needs " + gib(needed) +
+                     ", more than --max-memory " + options.max_memory + "; raise --max-memory to allow it");
+  }
 }
 
 namespace {

@@ -26,6 +26,18 @@ void add_output_option(CLI::App& command, std::string& path);
 /// Adds `--format` with the given choices; the first is the default.
 void add_format_option(CLI::App& command, std::string& format, const std::vector<std::string>& choices);
 
+/// Limits on what a command may use.
+struct ResourceOptions {
+  unsigned threads = 0;                      ///< 0: all cores
+  std::string max_memory = "4G";             ///< for answers of n x n
+};
+
+/// Adds `--threads` and `--max-memory`.
+void add_resource_options(CLI::App& command, ResourceOptions& options);
+
+/// Refuses, before any work, an n x n answer above --max-memory (exit 2 with the bound to raise).
+void require_matrix_fits(const stn::Network& network, const ResourceOptions& options);
+
 /// Reads the network; warnings go to standard error, errors are thrown as stn::Error.
 [[nodiscard]] stn::Network load_network(const InputOptions& options);
 

@@ -16,6 +16,8 @@ constexpr int kExitInternal = 3;
 using Setup = void (*)(CLI::App&, int&);
 constexpr Setup kCommands[] = {
     stn_cli::setup_check,
+    stn_cli::setup_apsp,
+    stn_cli::setup_minimize,
     stn_cli::setup_convert,
 };
 

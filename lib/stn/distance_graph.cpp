@@ -2,23 +2,6 @@
 
 namespace stn {
 
-namespace {
-
-/// Counting sort of (tail, arc) pairs into CSR form; `emit(visit)` calls visit(tail, arc).
-template <typename Emit>
-DistanceGraph group_by_tail(std::uint32_t n, std::size_t arc_count, Emit emit) {
-  DistanceGraph graph;
-  graph.begin.assign(std::size_t{n} + 1, 0);
-  emit([&](TimepointId tail, const Arc&) { ++graph.begin[tail + 1]; });
-  for (std::uint32_t v = 0; v < n; ++v) graph.begin[v + 1] += graph.begin[v];
-  graph.arcs.resize(arc_count);
-  std::vector<std::uint32_t> next(graph.begin.begin(), graph.begin.end() - 1);
-  emit([&](TimepointId tail, const Arc& arc) { graph.arcs[next[tail]++] = arc; });
-  return graph;
-}
-
-}  // namespace
-
 DistanceGraph distance_graph(const Network& network) {
   std::size_t arc_count = 0;
   for (const auto& c : network.constraints) arc_count += c.upper.has_value() + c.lower.has_value();

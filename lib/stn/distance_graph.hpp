@@ -39,6 +39,20 @@ struct DistanceGraph {
 /// The maximum number of constraints: every arc index must fit in 32 bits.
 inline constexpr std::size_t kMaxConstraints = (std::size_t{1} << 31) - 1;
 
+/// CSR by counting sort: `emit(visit)` must call visit(tail, arc) for every arc, the same way
+/// each time; it is called twice (count, then place).
+template <typename Emit>
+[[nodiscard]] DistanceGraph group_by_tail(std::uint32_t n, std::size_t arc_count, Emit emit) {
+  DistanceGraph graph;
+  graph.begin.assign(std::size_t{n} + 1, 0);
+  emit([&](TimepointId tail, const Arc&) { ++graph.begin[tail + 1]; });
+  for (std::uint32_t v = 0; v < n; ++v) graph.begin[v + 1] += graph.begin[v];
+  graph.arcs.resize(arc_count);
+  std::vector<std::uint32_t> next(graph.begin.begin(), graph.begin.end() - 1);
+  emit([&](TimepointId tail, const Arc& arc) { graph.arcs[next[tail]++] = arc; });
+  return graph;
+}
+
 /// The distance graph of `network`. REQUIRES: every bound negatable (readers ensure it).
 [[nodiscard]] DistanceGraph distance_graph(const Network& network);
 

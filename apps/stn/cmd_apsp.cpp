@@ -1,0 +1,66 @@
+#include "stn/apsp.hpp"
+
+#include "stn/commands.hpp"
+#include "stn/common.hpp"
+#include "stn/result_network.hpp"
+
+namespace stn_cli {
+
+namespace {
+
+struct ApspOptions {
+  InputOptions input;
+  std::string algorithm = "auto";
+  std::string format;
+  std::string output;
+  ResourceOptions resources;
+};
+
+stn::ApspAlgorithm algorithm_named(const std::string& name) {
+  if (name == "johnson") return stn::ApspAlgorithm::johnson;
+  if (name == "floyd-warshall") return stn::ApspAlgorithm::floyd_warshall;
+  return stn::ApspAlgorithm::automatic;
+}
+
+int run_apsp(const ApspOptions& options) {
+  const auto network = load_network(options.input);
+  require_matrix_fits(network, options.resources);
+  const auto graph = stn::distance_graph(network);
+  const auto consistency = require_consistent(network, graph);
+  if (!consistency) return kExitNo;
+  const auto distances =
+      stn::apsp(graph, consistency->potential, algorithm_named(options.algorithm), options.resources.threads);
+  stn::Output out(options.output);
+  if (options.format == "table") {
+    stn::write_apsp_table(out, network, distances);
+  } else {
+    stn::write_apsp_json(out, network, distances);
+  }
+  out.commit();
+  return kExitOk;
+}
+
+}  // namespace
+
+void setup_apsp(CLI::App& stn, int& status) {
+  auto options = std::make_shared<ApspOptions>();
+  auto* command = stn.add_subcommand("apsp", "The minimal network: the tightest bound implied between every two timepoints");
+  command->footer(
+      "All-pairs shortest paths of the distance graph. JSON output has one constraint per pair\n"
+      "with a finite bound either way, oriented and named like the input's constraint on that\n"
+      "pair; the table has rows `from`, columns `to`: entry d means t(to) - t(from) <= d.\n"
+      "auto picks Johnson's algorithm (Dijkstra from every source on all cores) for sparse\n"
+      "networks and a cache-blocked Floyd-Warshall for dense ones.\n\n"
+      "Exit status: 0 success, 1 inconsistent (the conflict is printed), 2 bad usage or input\n"
+      "or an answer above --max-memory, 3 internal error.");
+  add_input_options(*command, options->input);
+  command->add_option("--algorithm", options->algorithm, "all-pairs algorithm")
+      ->check(CLI::IsMember({"auto", "johnson", "floyd-warshall"}))
+      ->capture_default_str();
+  add_format_option(*command, options->format, {"json", "table"});
+  add_output_option(*command, options->output);
+  add_resource_options(*command, options->resources);
+  on_run(*command, options, status, run_apsp);
+}
+
+}  // namespace stn_cli

@@ -1,0 +1,60 @@
+#include "stn/minimize.hpp"
+
+#include "stn/commands.hpp"
+#include "stn/common.hpp"
+#include "stn/json_writer.hpp"
+#include "stn/result_network.hpp"
+
+namespace stn_cli {
+
+namespace {
+
+struct MinimizeOptions {
+  InputOptions input;
+  std::string algorithm = "fast";
+  std::string output;
+  ResourceOptions resources;
+};
+
+int run_minimize(const MinimizeOptions& options) {
+  const auto network = load_network(options.input);
+  if (options.algorithm == "filter") require_matrix_fits(network, options.resources);
+  const auto graph = stn::distance_graph(network);
+  const auto consistency = require_consistent(network, graph);
+  if (!consistency) return kExitNo;
+  const auto threads = options.resources.threads;
+  const auto minimal =
+      options.algorithm == "filter"
+          ? stn::minimize_filter(stn::apsp(graph, consistency->potential, stn::ApspAlgorithm::automatic, threads))
+          : stn::minimize_fast(graph, consistency->potential, threads);
+  stn::Output out(options.output);
+  stn::write_json(out, stn::minimal_network(network, minimal));
+  out.commit();
+  return kExitOk;
+}
+
+}  // namespace
+
+void setup_minimize(CLI::App& stn, int& status) {
+  auto options = std::make_shared<MinimizeOptions>();
+  auto* command = stn.add_subcommand("minimize", "The minimal dispatchable network: the fewest edges an executive needs");
+  command->footer(
+      "Muscettola, Morris & Tsamardinos (1998): the all-pairs network with every dominated edge\n"
+      "removed, so that an executive propagating only to neighbours never gets stuck. Rigid\n"
+      "components (timepoints at fixed offsets) are collapsed onto their earliest member,\n"
+      "chained in time order, and the other edges attached to that member.\n"
+      "fast (default): Tsamardinos, Muscettola & Morris (AAAI 1998), one Dijkstra per timepoint,\n"
+      "memory O(n + m) per thread. filter: the triangle rules on the full matrix, O(n^3).\n"
+      "An edge kept in one direction only has the other bound null.\n\n"
+      "Exit status: 0 success, 1 inconsistent (the conflict is printed), 2 bad usage or input,\n"
+      "3 internal error.");
+  add_input_options(*command, options->input);
+  command->add_option("--algorithm", options->algorithm, "minimization algorithm")
+      ->check(CLI::IsMember({"fast", "filter"}))
+      ->capture_default_str();
+  add_output_option(*command, options->output);
+  add_resource_options(*command, options->resources);
+  on_run(*command, options, status, run_minimize);
+}
+
+}  // namespace stn_cli

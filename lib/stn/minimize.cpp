@@ -1,0 +1,149 @@
+#include "stn/minimize.hpp"
+
+#include <algorithm>
+
+#include "stn/dijkstra.hpp"
+#include "stn/parallel.hpp"
+
+namespace stn {
+
+namespace {
+
+/// Both arcs of every link of every rigid chain: x -> y with delta and y -> x with -delta.
+void add_rigid_chains(const RigidComponents& rc, std::vector<KeptArc>& arcs) {
+  for (const auto& members : rc.groups()) {
+    for (std::size_t k = 0; k + 1 < members.size(); ++k) {
+      const auto x = members[k], y = members[k + 1];
+      const auto delta = add(rc.offset[y], negate(rc.offset[x]));
+      arcs.push_back({x, y, delta});
+      arcs.push_back({y, x, negate(delta)});
+    }
+  }
+}
+
+MinimalNetwork sorted(std::vector<KeptArc> arcs) {
+  std::sort(arcs.begin(), arcs.end(), [](const KeptArc& a, const KeptArc& b) {
+    return a.from != b.from ? a.from < b.from : a.to < b.to;
+  });
+  return {std::move(arcs)};
+}
+
+/// The graph over representatives: arc x -> y becomes rep(x) -> rep(y) with weight
+/// w + offset(x) - offset(y); arcs inside a component disappear.
+DistanceGraph collapse(const DistanceGraph& graph, const RigidComponents& rc) {
+  const auto each_arc = [&](auto&& visit) {
+    for (TimepointId x = 0; x < graph.size(); ++x) {
+      for (const auto& arc : graph.out(x)) {
+        const auto from = rc.representative[x], to = rc.representative[arc.head];
+        if (from != to) visit(from, Arc{to, arc.source, add(add(arc.weight, rc.offset[x]), negate(rc.offset[arc.head]))});
+      }
+    }
+  };
+  std::size_t count = 0;
+  each_arc([&](TimepointId, const Arc&) { ++count; });
+  return group_by_tail(graph.size(), count, each_arc);
+}
+
+/// Per-thread scratch of the fast algorithm: Dijkstra plus the DAG pass over its tight arcs.
+class SourceFilter {
+ public:
+  explicit SourceFilter(std::uint32_t n)
+      : dijkstra_(n), indegree_(n, 0), below_(n, 0), lowest_(n, 0), has_ancestor_(n, 0) {}
+
+  /// Appends the undominated arcs that leave `a`.
+  void run(const DistanceGraph& g, const std::vector<Ticks>& reduced, const std::vector<Ticks>& potential,
+           TimepointId a, std::vector<KeptArc>& kept);
+
+ private:
+  Dijkstra dijkstra_;
+  std::vector<std::uint32_t> indegree_;
+  std::vector<char> below_;      // some ancestor B != A has d(A,B) < 0
+  std::vector<Ticks> lowest_;    // the least d(A,B) over ancestors B != A
+  std::vector<char> has_ancestor_;
+  std::vector<TimepointId> order_;
+};
+
+void SourceFilter::run(const DistanceGraph& g, const std::vector<Ticks>& reduced, const std::vector<Ticks>& potential,
+                       TimepointId a, std::vector<KeptArc>& kept) {
+  dijkstra_.run(g, reduced, a);
+  const auto& settled = dijkstra_.settled();
+  const auto tight = [&](TimepointId u, std::uint32_t arc) {
+    const auto v = g.arcs[arc].head;
+    return dijkstra_.reached(v) && add(dijkstra_.distance(u), reduced[arc]) == dijkstra_.distance(v);
+  };
+  const auto shift = negate(potential[a]);
+  const auto d = [&](TimepointId v) { return add(add(dijkstra_.distance(v), shift), potential[v]); };
+  for (const auto v : settled) indegree_[v] = 0, below_[v] = 0, has_ancestor_[v] = 0;
+  for (const auto u : settled) {
+    for (auto arc = g.begin[u]; arc < g.begin[u + 1]; ++arc) indegree_[g.arcs[arc].head] += tight(u, arc);
+  }
+  // Kahn's order over the shortest-path DAG (acyclic: no zero cycles once rigid parts are collapsed).
+  order_.assign(1, a);
+  for (std::size_t i = 0; i < order_.size(); ++i) {
+    const auto u = order_[i];
+    const auto du = d(u);
+    for (auto arc = g.begin[u]; arc < g.begin[u + 1]; ++arc) {
+      if (!tight(u, arc)) continue;
+      const auto v = g.arcs[arc].head;
+      if (u != a) {
+        const auto through = has_ancestor_[u] ? std::min(du, lowest_[u]) : du;
+        lowest_[v] = has_ancestor_[v] ? std::min(lowest_[v], through) : through;
+        has_ancestor_[v] = 1;
+        below_[v] = below_[v] || below_[u] || du < 0;
+      }
+      if (--indegree_[v] == 0) order_.push_back(v);
+    }
+  }
+  for (const auto c : settled) {
+    if (c == a) continue;
+    const auto dc = d(c);
+    // Lower-dominated: a negative d(A,B) on the way. Upper-dominated: some B with d(B,C) >= 0.
+    const bool dominated = dc < 0 ? below_[c] != 0 : has_ancestor_[c] != 0 && lowest_[c] <= dc;
+    if (!dominated) kept.push_back({a, c, dc});
+  }
+}
+
+}  // namespace
+
+MinimalNetwork minimize_fast(const DistanceGraph& graph, const std::vector<Ticks>& potential, unsigned threads) {
+  const auto rc = rigid_components(graph, potential);
+  const auto collapsed = collapse(graph, rc);
+  const auto reduced = reduced_weights(collapsed, potential);
+  threads = thread_count(threads);
+  std::vector<SourceFilter> scratch;
+  std::vector<std::vector<KeptArc>> kept(threads);
+  for (unsigned t = 0; t < threads; ++t) scratch.emplace_back(graph.size());
+  parallel_for(graph.size(), threads, [&](unsigned worker, std::uint32_t source) {
+    if (rc.is_representative(source)) scratch[worker].run(collapsed, reduced, potential, source, kept[worker]);
+  });
+  std::vector<KeptArc> arcs;
+  for (auto& part : kept) arcs.insert(arcs.end(), part.begin(), part.end());
+  add_rigid_chains(rc, arcs);
+  return sorted(std::move(arcs));
+}
+
+MinimalNetwork minimize_filter(const DistanceMatrix& d) {
+  const auto rc = rigid_components(d);
+  std::vector<TimepointId> reps;
+  for (TimepointId v = 0; v < d.size(); ++v) {
+    if (rc.is_representative(v)) reps.push_back(v);
+  }
+  std::vector<KeptArc> arcs;
+  for (const auto a : reps) {
+    for (const auto c : reps) {
+      const auto ac = d.at(a, c);
+      if (a == c || !ac) continue;
+      bool dominated = false;
+      for (const auto b : reps) {
+        const auto ab = d.at(a, b), bc = d.at(b, c);
+        if (b == a || b == c || !ab || !bc || add(*ab, *bc) != *ac) continue;
+        dominated = dominated || (*ac >= 0 && *bc >= 0) || (*ab < 0 && *ac < 0);
+      }
+      if (!dominated) arcs.push_back({a, c, *ac});
+    }
+  }
+  add_rigid_chains(rc, arcs);
+  return sorted(std::move(arcs));
+}
+
+}  // namespace stn

@@ -1,0 +1,105 @@
+#include "stn/result_network.hpp"
+
+#include <algorithm>
+
+#include "stn/json_writer.hpp"
+
+namespace stn {
+
+namespace {
+
+std::uint64_t pair_key(TimepointId a, TimepointId b) {
+  return (std::uint64_t{std::min(a, b)} << 32) | std::max(a, b);
+}
+
+std::optional<Ticks> negated(std::optional<Ticks> bound) {
+  return bound ? std::optional<Ticks>(negate(*bound)) : std::nullopt;
+}
+
+}  // namespace
+
+PairNaming::PairNaming(const Network& input) : input_(input) {
+  for (std::uint32_t i = 0; i < input.constraints.size(); ++i) {
+    first_constraint_.emplace(pair_key(input.constraints[i].from, input.constraints[i].to), i);
+  }
+}
+
+std::optional<std::uint32_t> PairNaming::first(TimepointId a, TimepointId b) const {
+  const auto it = first_constraint_.find(pair_key(a, b));
+  return it == first_constraint_.end() ? std::nullopt : std::optional<std::uint32_t>(it->second);
+}
+
+Constraint PairNaming::constraint(TimepointId a, TimepointId b, std::optional<Ticks> forward,
+                                  std::optional<Ticks> backward) const {
+  const auto index = first(a, b);
+  if (index && input_.constraints[*index].from == b && a != b) return {b, a, negated(forward), backward};
+  return {a, b, negated(backward), forward};
+}
+
+const Annotation* PairNaming::annotation(TimepointId a, TimepointId b) const {
+  const auto index = first(a, b);
+  return index ? input_.annotation(*index) : nullptr;
+}
+
+Network minimal_network(const Network& input, const MinimalNetwork& minimal) {
+  Network result;
+  result.name = input.name;
+  result.units = input.units;
+  result.origin = input.origin;
+  result.decimals = input.decimals;
+  result.timepoints = input.timepoints;
+  result.meta = input.meta;
+  const PairNaming naming(input);
+  // Pair each arc with its reverse, if kept; the first of the two to appear places the pair.
+  std::unordered_map<std::uint64_t, Ticks> weight;
+  for (const auto& arc : minimal.arcs) weight.emplace((std::uint64_t{arc.from} << 32) | arc.to, arc.weight);
+  const auto kept = [&](TimepointId a, TimepointId b) -> std::optional<Ticks> {
+    const auto it = weight.find((std::uint64_t{a} << 32) | b);
+    return it == weight.end() ? std::nullopt : std::optional<Ticks>(it->second);
+  };
+  for (const auto& arc : minimal.arcs) {
+    const auto reverse = kept(arc.to, arc.from);
+    if (reverse && (arc.to < arc.from)) continue;  // placed with its reverse already
+    const auto* annotation = naming.annotation(arc.from, arc.to);
+    result.add(naming.constraint(arc.from, arc.to, arc.weight, reverse), annotation ? *annotation : Annotation{});
+  }
+  return result;
+}
+
+void write_apsp_json(Output& out, const Network& input, const DistanceMatrix& d) {
+  const PairNaming naming(input);
+  JsonNetworkWriter writer(out, input);
+  for (TimepointId i = 0; i < d.size(); ++i) {
+    for (TimepointId j = i + 1; j < d.size(); ++j) {
+      const auto forward = d.at(i, j), backward = d.at(j, i);
+      if (forward || backward) writer.constraint(naming.constraint(i, j, forward, backward), naming.annotation(i, j));
+    }
+  }
+  writer.finish();
+}
+
+void write_apsp_table(Output& out, const Network& input, const DistanceMatrix& d) {
+  const auto n = d.size();
+  const auto cell = [&](TimepointId i, TimepointId j) {
+    const auto distance = d.at(i, j);
+    return distance ? input.format(*distance) : std::string("inf");
+  };
+  std::size_t width = 0;
+  for (TimepointId i = 0; i < n; ++i) {
+    width = std::max(width, input.timepoints.name(i).size());
+    for (TimepointId j = 0; j < n; ++j) width = std::max(width, cell(i, j).size());
+  }
+  const auto row = [&](std::string head, auto text_of) {
+    std::string line = head.append(width + 2 - head.size(), ' ');
+    for (TimepointId j = 0; j < n; ++j) {
+      auto text = text_of(j);
+      line += j + 1 < n ? text.append(width + 2 - text.size(), ' ') : text;
+    }
+    while (!line.empty() && line.back() == ' ') line.pop_back();
+    out << line << "\n";
+  };
+  row("", [&](TimepointId j) { return input.timepoints.name(j); });
+  for (TimepointId i = 0; i < n; ++i) row(input.timepoints.name(i), [&](TimepointId j) { return cell(i, j); });
+}
+
+}  // namespace stn

@@ -1,0 +1,94 @@
+#include <doctest/doctest.h>
+
+#include "oracle.hpp"
+#include "stn/consistency.hpp"
+#include "stn/minimize.hpp"
+#include "stn/result_network.hpp"
+
+using namespace stn;
+
+namespace {
+
+struct Minimized {
+  MinimalNetwork fast, filter;
+  Network network;  // the fast result as a network
+};
+
+Minimized minimize_both(const Network& input, unsigned threads) {
+  const auto graph = distance_graph(input);
+  const auto consistency = check_consistency(graph);
+  REQUIRE(consistency.consistent());
+  Minimized m;
+  m.fast = minimize_fast(graph, consistency.potential, threads);
+  m.filter = minimize_filter(apsp_floyd_warshall(graph));
+  m.network = minimal_network(input, m.fast);
+  return m;
+}
+
+/// Minimal: dropping any one arc loses equivalence or dispatchability.
+bool every_arc_needed(const Network& minimal, const test::Oracle& input_distances) {
+  for (std::size_t c = 0; c < minimal.constraints.size(); ++c) {
+    for (const bool lower : {false, true}) {
+      auto smaller = minimal;
+      auto& bound = lower ? smaller.constraints[c].lower : smaller.constraints[c].upper;
+      if (!bound) continue;
+      bound.reset();
+      if (test::same_distances(test::floyd_warshall(smaller), input_distances) && test::vee_dispatchable(smaller)) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("minimize::fast equals filter, equivalent, dispatchable, minimal") {
+  std::mt19937_64 rng(1998);
+  std::size_t arcs_seen = 0;
+  for (int round = 0; round < 1500; ++round) {
+    test::RandomOptions options;
+    options.consistent = true;
+    options.rigid = round % 2 == 0;
+    options.decimals = round % 4 == 0;
+    options.max_timepoints = 9;
+    const auto input = test::random_network(rng, options);
+    const auto m = minimize_both(input, 1 + round % 2);
+    CAPTURE(round);
+    CHECK(m.fast.arcs == m.filter.arcs);
+    const auto input_distances = test::floyd_warshall(input);
+    CHECK(test::same_distances(test::floyd_warshall(m.network), input_distances));
+    CHECK(test::vee_dispatchable(m.network));
+    CHECK(every_arc_needed(m.network, input_distances));
+    for (int run = 0; run < 20; ++run) {
+      const auto times = test::greedy_dispatch(m.network, rng);
+      REQUIRE(times.has_value());
+      CHECK(test::satisfies(input, *times));
+    }
+    arcs_seen += m.fast.arcs.size();
+  }
+  CHECK(arcs_seen > 5000);
+}
+
+TEST_CASE("minimize::larger networks, fast against filter") {
+  std::mt19937_64 rng(77);
+  for (int round = 0; round < 60; ++round) {
+    const auto input = test::random_network(rng, {.max_timepoints = 80, .consistent = true, .decimals = false, .rigid = round % 2 == 0});
+    const auto m = minimize_both(input, 2);
+    CHECK(m.fast.arcs == m.filter.arcs);
+    for (int run = 0; run < 5; ++run) {
+      const auto times = test::greedy_dispatch(m.network, rng);
+      REQUIRE(times.has_value());
+      CHECK(test::satisfies(input, *times));
+    }
+  }
+}
+
+TEST_CASE("minimize::the lecture's network") {
+  // A -> B [1, 10], C -> B [1, 1], B -> D [1, 1], A -> C [0, inf): B, C, D rigid.
+  const auto input = test::make_network({{"A", "B", "1", "10"}, {"C", "B", "1", "1"}, {"B", "D", "1", "1"}, {"A", "C", "0", "-"}});
+  const auto m = minimize_both(input, 1);
+  // C is the earliest of the rigid three: A -> C [0, 9], then the chain C -> B -> D.
+  CHECK(m.fast.arcs == std::vector<KeptArc>{{0, 2, 9}, {1, 2, -1}, {1, 3, 1}, {2, 0, 0}, {2, 1, 1}, {3, 1, -1}});
+  CHECK(m.network.constraints.size() == 3);
+}
