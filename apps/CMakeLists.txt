@@ -6,6 +6,7 @@ add_executable(stn
   stn/cmd_apsp.cpp
   stn/cmd_minimize.cpp
   stn/cmd_convert.cpp
+  stn/cmd_gen.cpp
 )
 target_include_directories(stn PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(stn PRIVATE STN_VERSION="${PROJECT_VERSION}")

@@ -13,6 +13,7 @@ add_library(stn_core STATIC
   stn/rigid.cpp
   stn/minimize.cpp
   stn/result_network.cpp
+  stn/generate.cpp
   stn/json_writer.cpp
   stn/dimacs_writer.cpp
   stn/output.cpp

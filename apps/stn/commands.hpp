@@ -9,5 +9,6 @@ void setup_check(CLI::App& stn, int& status);
 void setup_convert(CLI::App& stn, int& status);
 void setup_apsp(CLI::App& stn, int& status);
 void setup_minimize(CLI::App& stn, int& status);
+void setup_gen(CLI::App& stn, int& status);
 
 }  // namespace stn_cli

@@ -19,6 +19,7 @@ constexpr Setup kCommands[] = {
     stn_cli::setup_apsp,
     stn_cli::setup_minimize,
     stn_cli::setup_convert,
+    stn_cli::setup_gen,
 };
 
 }  // namespace

@@ -8,95 +8,131 @@ namespace {
 
 constexpr std::uint32_t kNone = UINT32_MAX;
 
-/// The shortest-path tree of BFCT, threaded in preorder with depths, so the subtree of v is
-/// v and the nodes after it of greater depth. The virtual source is node n, the thread's head.
-class ShortestPathTree {
+/// Bellman-Ford-Tarjan over a FIFO queue. The shortest-path tree is threaded in preorder
+/// with depths, so the subtree of v is v and the nodes after it of greater depth. Distances
+/// live apart from the tree records: scanning an arc reads 8 bytes, only a relaxation more.
+class Bfct {
  public:
-  explicit ShortestPathTree(std::uint32_t n)
-      : next_(n + 1), prev_(n + 1), depth_(n + 1, 1), parent_(n + 1, n), parent_arc_(n + 1, kNone),
-        in_tree_(n + 1, 1) {
-    // The thread starts as root, 0, 1, ..., n-1: every timepoint a child of the source.
-    for (std::uint32_t v = 0; v < n; ++v) link(v == 0 ? n : v - 1, v);
-    link(n == 0 ? n : n - 1, n);
-    depth_[n] = 0;
-  }
-
-  [[nodiscard]] bool in_tree(TimepointId v) const { return in_tree_[v] != 0; }
-  [[nodiscard]] TimepointId parent(TimepointId v) const { return parent_[v]; }
-  [[nodiscard]] std::uint32_t parent_arc(TimepointId v) const { return parent_arc_[v]; }
-
-  /// Removes the subtree of v from the tree; returns true when `u` was in it (a cycle).
-  bool disassemble(TimepointId v, TimepointId u) {
-    if (!in_tree(v)) return false;
-    bool found = v == u;
-    const auto top = depth_[v];
-    auto x = next_[v];
-    in_tree_[v] = 0;
-    while (depth_[x] > top) {
-      found = found || x == u;
-      in_tree_[x] = 0;
-      x = next_[x];
-    }
-    link(prev_[v], x);
-    return found;
-  }
-
-  /// Hangs leaf v under u by arc `arc`.
-  void attach(TimepointId v, TimepointId u, std::uint32_t arc) {
-    parent_[v] = u;
-    parent_arc_[v] = arc;
-    depth_[v] = depth_[u] + 1;
-    in_tree_[v] = 1;
-    link(v, next_[u]);
-    link(u, v);
-  }
+  explicit Bfct(const DistanceGraph& graph);
+  /// Runs to the end; returns the closing arc's index when a negative cycle closes, else kNone.
+  std::uint32_t run();
+  std::vector<Ticks> distances() const;
+  NegativeCycle cycle_closed_by(std::uint32_t closing) const;
 
  private:
+  /// 16 bytes, four to a cache line. A parent is the tail of parent_arc.
+  struct Node {
+    std::uint32_t next = 0, prev = 0;
+    std::uint32_t depth : 31 = 1;
+    std::uint32_t in_tree : 1 = 1;
+    std::uint32_t parent_arc = kNone;
+  };
+
   void link(std::uint32_t a, std::uint32_t b) {
-    next_[a] = b;
-    prev_[b] = a;
+    nodes_[a].next = b;
+    nodes_[b].prev = a;
+  }
+  bool disassemble(TimepointId v, TimepointId u);
+  void attach(TimepointId v, TimepointId u, std::uint32_t arc);
+  void push(TimepointId v);
+  TimepointId pop();
+
+  [[nodiscard]] TimepointId tail_of(std::uint32_t arc) const {
+    return static_cast<TimepointId>(std::upper_bound(graph_.begin.begin(), graph_.begin.end(), arc) - graph_.begin.begin() - 1);
   }
 
-  std::vector<std::uint32_t> next_, prev_, depth_, parent_, parent_arc_;
-  std::vector<char> in_tree_;
-};
-
-/// A FIFO of distinct nodes in a ring of n slots.
-class NodeQueue {
- public:
-  explicit NodeQueue(std::uint32_t n) : ring_(std::max<std::uint32_t>(n, 1)), queued_(n, 0) {}
-  void push(TimepointId v) {
-    if (queued_[v] != 0) return;
-    queued_[v] = 1;
-    ring_[tail_] = v;
-    tail_ = tail_ + 1 == ring_.size() ? 0 : tail_ + 1;
-    ++size_;
-  }
-  TimepointId pop() {
-    const auto v = ring_[head_];
-    head_ = head_ + 1 == ring_.size() ? 0 : head_ + 1;
-    --size_;
-    queued_[v] = 0;
-    return v;
-  }
-  [[nodiscard]] bool empty() const { return size_ == 0; }
-
- private:
+  const DistanceGraph& graph_;
+  std::vector<Ticks> distance_;
+  std::vector<Node> nodes_;  // n timepoints, then the virtual source
+  std::vector<char> queued_flag_;
   std::vector<TimepointId> ring_;
-  std::vector<char> queued_;
-  std::size_t head_ = 0, tail_ = 0, size_ = 0;
+  std::size_t head_ = 0, tail_ = 0, queued_ = 0;
 };
+
+Bfct::Bfct(const DistanceGraph& graph)
+    : graph_(graph), distance_(graph.size(), 0), nodes_(graph.size() + 1), queued_flag_(graph.size(), 0), ring_(std::max(graph.size(), 1U)) {
+  // The thread starts as source, 0, 1, ..., n-1: every timepoint a child of the source.
+  const auto n = graph.size();
+  for (std::uint32_t v = 0; v < n; ++v) link(v == 0 ? n : v - 1, v);
+  link(n == 0 ? n : n - 1, n);
+  nodes_[n].depth = 0;
+  for (TimepointId v = 0; v < n; ++v) push(v);
+}
+
+void Bfct::push(TimepointId v) {
+  if (queued_flag_[v] != 0) return;
+  queued_flag_[v] = 1;
+  ring_[tail_] = v;
+  tail_ = tail_ + 1 == ring_.size() ? 0 : tail_ + 1;
+  ++queued_;
+}
+
+TimepointId Bfct::pop() {
+  const auto v = ring_[head_];
+  head_ = head_ + 1 == ring_.size() ? 0 : head_ + 1;
+  --queued_;
+  queued_flag_[v] = 0;
+  return v;
+}
+
+/// Removes the subtree of v from the tree; true when `u` was in it (a cycle closes).
+bool Bfct::disassemble(TimepointId v, TimepointId u) {
+  if (!nodes_[v].in_tree) return false;
+  bool found = v == u;
+  const auto top = nodes_[v].depth;
+  nodes_[v].in_tree = false;
+  auto x = nodes_[v].next;
+  while (nodes_[x].depth > top) {
+    found = found || x == u;
+    nodes_[x].in_tree = false;
+    x = nodes_[x].next;
+  }
+  link(nodes_[v].prev, x);
+  return found;
+}
+
+/// Hangs leaf v under u by `arc`, right after u in the thread.
+void Bfct::attach(TimepointId v, TimepointId u, std::uint32_t arc) {
+  auto& node = nodes_[v];
+  node.parent_arc = arc;
+  node.depth = nodes_[u].depth + 1;
+  node.in_tree = true;
+  link(v, nodes_[u].next);
+  link(u, v);
+}
+
+std::uint32_t Bfct::run() {
+  while (queued_ > 0) {
+    const auto u = pop();
+    if (!nodes_[u].in_tree) continue;  // its distance is stale: an ancestor improved since
+    const auto du = distance_[u];
+    for (auto a = graph_.begin[u]; a < graph_.begin[u + 1]; ++a) {
+      const auto& arc = graph_.arcs[a];
+      const auto candidate = add(du, arc.weight);
+      if (candidate >= distance_[arc.head]) continue;
+      distance_[arc.head] = candidate;
+      if (disassemble(arc.head, u)) return a;
+      attach(arc.head, u, a);
+      push(arc.head);
+    }
+  }
+  return kNone;
+}
+
+std::vector<Ticks> Bfct::distances() const { return distance_; }
 
 /// The cycle closed by arc `closing` (u -> v): the tree path from v down to u, then the arc.
-NegativeCycle cycle_through(const DistanceGraph& graph, const ShortestPathTree& tree, TimepointId u,
-                            std::uint32_t closing) {
-  NegativeCycle cycle;
+NegativeCycle Bfct::cycle_closed_by(std::uint32_t closing) const {
   const auto arc_of = [&](TimepointId tail, std::uint32_t index) {
-    const auto& arc = graph.arcs[index];
+    const auto& arc = graph_.arcs[index];
     return CycleArc{tail, arc.head, arc.weight, arc.source};
   };
-  const auto v = graph.arcs[closing].head;
-  for (auto x = u; x != v; x = tree.parent(x)) cycle.arcs.push_back(arc_of(tree.parent(x), tree.parent_arc(x)));
+  const auto v = graph_.arcs[closing].head;
+  const auto u = tail_of(closing);
+  NegativeCycle cycle;
+  for (auto x = u; x != v; x = tail_of(nodes_[x].parent_arc)) {
+    cycle.arcs.push_back(arc_of(tail_of(nodes_[x].parent_arc), nodes_[x].parent_arc));
+  }
   std::reverse(cycle.arcs.begin(), cycle.arcs.end());
   cycle.arcs.push_back(arc_of(u, closing));
   for (const auto& arc : cycle.arcs) cycle.sum = add(cycle.sum, arc.weight);
@@ -106,25 +142,10 @@ NegativeCycle cycle_through(const DistanceGraph& graph, const ShortestPathTree& 
 }  // namespace
 
 Consistency check_consistency(const DistanceGraph& graph) {
-  const auto n = graph.size();
-  std::vector<Ticks> distance(n, 0);
-  ShortestPathTree tree(n);
-  NodeQueue queue(n);
-  for (TimepointId v = 0; v < n; ++v) queue.push(v);
-  while (!queue.empty()) {
-    const auto u = queue.pop();
-    if (!tree.in_tree(u)) continue;  // its distance is stale: an ancestor improved since
-    for (auto a = graph.begin[u]; a < graph.begin[u + 1]; ++a) {
-      const auto& arc = graph.arcs[a];
-      const auto candidate = add(distance[u], arc.weight);
-      if (candidate >= distance[arc.head]) continue;
-      distance[arc.head] = candidate;
-      if (tree.disassemble(arc.head, u)) return {{}, cycle_through(graph, tree, u, a)};
-      tree.attach(arc.head, u, a);
-      queue.push(arc.head);
-    }
-  }
-  return {std::move(distance), std::nullopt};
+  Bfct bfct(graph);
+  const auto closing = bfct.run();
+  if (closing != kNone) return {{}, bfct.cycle_closed_by(closing)};
+  return {bfct.distances(), std::nullopt};
 }
 
 std::vector<Ticks> schedule_from_potentials(const std::vector<Ticks>& potential,

@@ -139,12 +139,15 @@ void read_line(LineReader& line, DimacsState& state, std::uint64_t line_number) 
   state.network.constraints.push_back(Constraint{from, to, std::nullopt, weight});
 }
 
-/// Interns node names in node order, so that node k has id k - 1.
+/// Names nodes in node order, so that node k has id k - 1; numbers need no duplicate check.
 void name_nodes(DimacsState& state) {
-  for (std::uint64_t v = 0; v < state.nodes; ++v) {
-    const bool named = !state.names.empty() && !state.names[v].empty();
-    const auto name = named ? state.names[v] : std::to_string(v + 1);
-    if (state.network.timepoints.intern(name) != v) {
+  auto& timepoints = state.network.timepoints;
+  if (state.names.empty()) {
+    for (std::uint64_t v = 0; v < state.nodes; ++v) timepoints.append_new(std::to_string(v + 1));
+  }
+  for (std::uint64_t v = 0; v < state.nodes && !state.names.empty(); ++v) {
+    const auto name = state.names[v].empty() ? std::to_string(v + 1) : state.names[v];
+    if (timepoints.intern(name) != v) {
       throw Error("two nodes are named " + quote_name(name) + " (node " + std::to_string(v + 1) + " and an earlier one)");
     }
   }

@@ -53,7 +53,7 @@ Input Input::open(const std::string& path) {
   if (S_ISDIR(info.st_mode)) throw Error("is a directory", {}, path);
   if (!S_ISREG(info.st_mode) || info.st_size == 0) return from_text(path, read_all(fd, path));
   const auto size = static_cast<std::size_t>(info.st_size);
-  void* mapped = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
+  void* mapped = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
   if (mapped == MAP_FAILED) return from_text(path, read_all(fd, path));
   ::madvise(mapped, size, MADV_SEQUENTIAL);
   Input input;

@@ -4,25 +4,30 @@
 
 namespace stn {
 
-Timepoints::Timepoints(const Timepoints& other) {
-  ids_.reserve(other.size());
-  for (const auto* name : other.names_) intern(*name);
-}
-
 Timepoints& Timepoints::operator=(const Timepoints& other) {
   if (this != &other) *this = Timepoints(other);
   return *this;
 }
 
+void Timepoints::index() const {
+  if (indexed_ == names_.size()) return;
+  ids_.reserve(names_.size());
+  for (; indexed_ < names_.size(); ++indexed_) ids_.emplace(names_[indexed_], static_cast<TimepointId>(indexed_));
+}
+
 TimepointId Timepoints::intern(std::string_view name) {
+  index();
   if (const auto it = ids_.find(name); it != ids_.end()) return it->second;
-  const auto id = static_cast<TimepointId>(names_.size());
-  const auto [it, inserted] = ids_.emplace(std::string(name), id);
-  names_.push_back(&it->first);
-  return id;
+  return append_new(std::string(name));
+}
+
+TimepointId Timepoints::append_new(std::string name) {
+  names_.push_back(std::move(name));
+  return static_cast<TimepointId>(names_.size() - 1);
 }
 
 std::optional<TimepointId> Timepoints::find(std::string_view name) const {
+  index();
   if (const auto it = ids_.find(name); it != ids_.end()) return it->second;
   return std::nullopt;
 }

@@ -2,6 +2,7 @@
 /// The STN model: interned timepoints and interval constraints in exact ticks.
 
 #include <cstdint>
+#include <deque>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -14,11 +15,12 @@ namespace stn {
 
 using TimepointId = std::uint32_t;
 
-/// Timepoint names interned to dense ids 0..size()-1, in first-seen order.
+/// Timepoint names interned to dense ids 0..size()-1, in first-seen order. The name index is
+/// built lazily, so bulk loading numbered nodes costs no hashing. Not safe for concurrent use.
 class Timepoints {
  public:
   Timepoints() = default;
-  Timepoints(const Timepoints& other);
+  Timepoints(const Timepoints& other) : names_(other.names_) {}
   Timepoints& operator=(const Timepoints& other);
   Timepoints(Timepoints&&) noexcept = default;
   Timepoints& operator=(Timepoints&&) noexcept = default;
@@ -26,17 +28,18 @@ class Timepoints {
 
   /// The id of `name`, adding it when new.
   TimepointId intern(std::string_view name);
+  /// Adds `name`. REQUIRES: no timepoint has that name yet (the caller knows it is new).
+  TimepointId append_new(std::string name);
   [[nodiscard]] std::optional<TimepointId> find(std::string_view name) const;
-  [[nodiscard]] const std::string& name(TimepointId id) const { return *names_[id]; }
+  [[nodiscard]] const std::string& name(TimepointId id) const { return names_[id]; }
   [[nodiscard]] std::size_t size() const { return names_.size(); }
 
  private:
-  struct Hash {
-    using is_transparent = void;
-    std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
-  };
-  std::unordered_map<std::string, TimepointId, Hash, std::equal_to<>> ids_;
-  std::vector<const std::string*> names_;  // keys of ids_: node-based, so they never move
+  void index() const;
+
+  std::deque<std::string> names_;  // a deque never moves its elements: views into them stay valid
+  mutable std::unordered_map<std::string_view, TimepointId> ids_;
+  mutable std::size_t indexed_ = 0;  // names_[0, indexed_) are in ids_
 };
 
 /// `lower <= t(to) - t(from) <= upper`; an absent bound is unbounded.

@@ -1,0 +1,83 @@
+#include "stn/generate.hpp"
+
+#include "stn/commands.hpp"
+#include "stn/common.hpp"
+#include "stn/dimacs_writer.hpp"
+#include "stn/error.hpp"
+#include "stn/json_writer.hpp"
+
+namespace stn_cli {
+
+namespace {
+
+struct GenOptions {
+  std::string family = "random";
+  stn::GenerateOptions generate;
+  bool keep_order = false;
+  std::string to = "json";
+  std::string output;
+};
+
+stn::Family family_named(const std::string& name) {
+  if (name == "chains") return stn::Family::chains;
+  if (name == "jobshop") return stn::Family::jobshop;
+  if (name == "grid") return stn::Family::grid;
+  if (name == "scalefree") return stn::Family::scalefree;
+  return stn::Family::random;
+}
+
+void validate(const stn::GenerateOptions& o) {
+  const bool sized = o.family == stn::Family::random || o.family == stn::Family::scalefree;
+  if (sized && o.timepoints < 2) throw stn::Error("--timepoints must be at least 2");
+  if (!sized && (o.width == 0 || o.length == 0)) throw stn::Error("this family needs --width and --length");
+  const std::uint64_t n = sized ? o.timepoints : std::uint64_t{o.width} * o.length * (o.family == stn::Family::jobshop ? 2 : 1);
+  if (n > 100'000'000 || o.constraints > 1'000'000'000) throw stn::Error("too large: at most 10^8 timepoints and 10^9 constraints");
+}
+
+int run_gen(GenOptions options) {
+  options.generate.family = family_named(options.family);
+  options.generate.permute = !options.keep_order;
+  validate(options.generate);
+  const auto network = stn::generate(options.generate);
+  stn::Output out(options.output);
+  if (options.to == "dimacs") {
+    stn::write_dimacs(out, network);
+  } else {
+    stn::write_json(out, network);
+  }
+  out.commit();
+  return kExitOk;
+}
+
+}  // namespace
+
+void setup_gen(CLI::App& stn, int& status) {
+  auto options = std::make_shared<GenOptions>();
+  auto* command = stn.add_subcommand("gen", "Generate a reproducible random network of a family, for tests and benchmarks");
+  command->footer(
+      "Families (consistent by construction, around a hidden schedule):\n"
+      "  random     --timepoints N --constraints M between random pairs\n"
+      "  chains     --width W chains of --length L timepoints, plus W*L/4 cross links (deep)\n"
+      "  jobshop    --width J jobs of --length L tasks (start, end), plus cross constraints\n"
+      "  grid       --width R rows by --length C columns, the DIMACS Long/Square grids\n"
+      "  scalefree  --timepoints N, each linked to M/N earlier ones (Barabasi-Albert)\n"
+      "--inconsistent K plants K negative cycles. Timepoint numbers are shuffled unless\n"
+      "--keep-order, so that the order of the file gives nothing away.\n\n"
+      "Exit status: 0 success, 2 bad usage, 3 internal error.");
+  command->add_option("family", options->family, "the family")
+      ->check(CLI::IsMember({"random", "chains", "jobshop", "grid", "scalefree"}))
+      ->capture_default_str();
+  auto& g = options->generate;
+  command->add_option("-n,--timepoints", g.timepoints, "timepoints (random, scalefree)")->capture_default_str();
+  command->add_option("-m,--constraints", g.constraints, "constraints (random, scalefree)")->capture_default_str();
+  command->add_option("--width", g.width, "chains, jobs or grid rows");
+  command->add_option("--length", g.length, "timepoints per chain, tasks per job, or grid columns");
+  command->add_option("--inconsistent", g.inconsistent, "negative cycles to plant")->capture_default_str();
+  command->add_option("--seed", g.seed, "random seed")->capture_default_str();
+  command->add_flag("--keep-order", options->keep_order, "do not shuffle timepoint numbers");
+  command->add_option("--to", options->to, "output format")->check(CLI::IsMember({"json", "dimacs"}))->capture_default_str();
+  add_output_option(*command, options->output);
+  on_run(*command, options, status, run_gen);
+}
+
+}  // namespace stn_cli
