@@ -5,6 +5,8 @@ add_executable(stn
   stn/cmd_check.cpp
   stn/cmd_apsp.cpp
   stn/cmd_minimize.cpp
+  stn/cmd_schedule.cpp
+  stn/cmd_dispatch.cpp
   stn/cmd_convert.cpp
   stn/cmd_gen.cpp
 )

@@ -14,6 +14,9 @@ add_library(stn_core STATIC
   stn/minimize.cpp
   stn/result_network.cpp
   stn/generate.cpp
+  stn/schedule.cpp
+  stn/dispatch.cpp
+  stn/executive.cpp
   stn/json_writer.cpp
   stn/dimacs_writer.cpp
   stn/output.cpp

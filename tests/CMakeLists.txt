@@ -13,6 +13,8 @@ add_executable(stn_tests
   test_apsp.cpp
   test_rigid.cpp
   test_minimize.cpp
+  test_schedule.cpp
+  test_dispatch.cpp
 )
 target_link_libraries(stn_tests PRIVATE stn_core stn_options doctest::doctest)
 add_test(NAME unit COMMAND stn_tests)

@@ -10,5 +10,7 @@ void setup_convert(CLI::App& stn, int& status);
 void setup_apsp(CLI::App& stn, int& status);
 void setup_minimize(CLI::App& stn, int& status);
 void setup_gen(CLI::App& stn, int& status);
+void setup_schedule(CLI::App& stn, int& status);
+void setup_dispatch(CLI::App& stn, int& status);
 
 }  // namespace stn_cli

@@ -120,6 +120,29 @@ std::string conflict_json(const stn::Network& network, const stn::NegativeCycle&
   return out + "]}";
 }
 
+std::string window_text(const stn::Network& network, const stn::Window& window) {
+  return "[" + (window.earliest ? network.format(*window.earliest) : "-inf") + ", " +
+         (window.latest ? network.format(*window.latest) : "inf") + "]";
+}
+
+std::string window_json(const stn::Network& network, const stn::Window& window) {
+  return "[" + stn::json_bound(network, window.earliest) + ", " + stn::json_bound(network, window.latest) + "]";
+}
+
+void add_pick_options(CLI::App& command, PickOptions& options) {
+  command.add_option("--pick", options.pick, "which time in a window: earliest, latest, middle or random")
+      ->check(CLI::IsMember({"earliest", "latest", "middle", "random"}))
+      ->capture_default_str();
+  command.add_option("--seed", options.seed, "random seed for --pick random")->capture_default_str();
+}
+
+stn::Pick pick_named(const std::string& name) {
+  if (name == "latest") return stn::Pick::latest;
+  if (name == "middle") return stn::Pick::middle;
+  if (name == "random") return stn::Pick::random;
+  return stn::Pick::earliest;
+}
+
 std::optional<stn::Consistency> require_consistent(const stn::Network& network, const stn::DistanceGraph& graph) {
   auto result = stn::check_consistency(graph);
   if (result.consistent()) return result;

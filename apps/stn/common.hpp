@@ -5,6 +5,8 @@
 #include <string>
 
 #include "stn/consistency.hpp"
+#include "stn/executive.hpp"
+#include "stn/schedule.hpp"
 #include "stn/network.hpp"
 #include "stn/output.hpp"
 
@@ -49,6 +51,18 @@ void require_matrix_fits(const stn::Network& network, const ResourceOptions& opt
 /// (never into an -o file) and returns nothing: the command then exits 1.
 [[nodiscard]] std::optional<stn::Consistency> require_consistent(const stn::Network& network,
                                                                  const stn::DistanceGraph& graph);
+
+/// A window as `[lo, hi]`, with `-inf`/`inf` for unbounded sides, or as a JSON pair with nulls.
+[[nodiscard]] std::string window_text(const stn::Network& network, const stn::Window& window);
+[[nodiscard]] std::string window_json(const stn::Network& network, const stn::Window& window);
+
+/// Adds `--pick` and `--seed`, shared by schedule and dispatch.
+struct PickOptions {
+  std::string pick = "earliest";
+  std::uint64_t seed = 1;
+};
+void add_pick_options(CLI::App& command, PickOptions& options);
+[[nodiscard]] stn::Pick pick_named(const std::string& name);
 
 /// Registers a subcommand whose callback stores run()'s exit status in `status`.
 template <typename Options, typename Run>

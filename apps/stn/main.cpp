@@ -18,6 +18,8 @@ constexpr Setup kCommands[] = {
     stn_cli::setup_check,
     stn_cli::setup_apsp,
     stn_cli::setup_minimize,
+    stn_cli::setup_schedule,
+    stn_cli::setup_dispatch,
     stn_cli::setup_convert,
     stn_cli::setup_gen,
 };

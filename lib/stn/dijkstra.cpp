@@ -23,9 +23,14 @@ Dijkstra::Dijkstra(std::uint32_t n) : distance_(n), stamp_(n, 0), position_(n, k
 }
 
 void Dijkstra::run(const DistanceGraph& graph, const std::vector<Ticks>& reduced, TimepointId source) {
+  run(graph, reduced, {{source, 0}});
+}
+
+void Dijkstra::run(const DistanceGraph& graph, const std::vector<Ticks>& reduced,
+                   const std::vector<std::pair<TimepointId, Ticks>>& sources) {
   ++run_;
   settled_.clear();
-  push_or_decrease(source, 0);
+  for (const auto& [source, distance] : sources) push_or_decrease(source, distance);
   while (!heap_.empty()) {
     const auto u = pop();
     settled_.push_back(u);

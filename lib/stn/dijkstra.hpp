@@ -18,6 +18,9 @@ class Dijkstra {
 
   /// Shortest reduced distances from `source`. REQUIRES: reduced[a] >= 0 for every arc a.
   void run(const DistanceGraph& graph, const std::vector<Ticks>& reduced, TimepointId source);
+  /// From several sources at once, each starting at its own distance.
+  void run(const DistanceGraph& graph, const std::vector<Ticks>& reduced,
+           const std::vector<std::pair<TimepointId, Ticks>>& sources);
 
   /// The reached timepoints in the order they were settled (non-decreasing distance).
   [[nodiscard]] const std::vector<TimepointId>& settled() const { return settled_; }

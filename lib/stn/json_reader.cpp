@@ -269,24 +269,15 @@ bool Handler::number(const std::string& text) {
 }
 
 void Handler::rescale(int places, std::size_t at) {
-  const int extra = places - network_.decimals;
-  for (std::size_t i = 0; i < network_.constraints.size(); ++i) {
-    auto& c = network_.constraints[i];
-    for (auto* bound : {&c.lower, &c.upper}) {
-      if (!*bound) continue;
-      *bound = checked_scale(**bound, extra);
-      if (!*bound) {
-        fail(at, "with " + std::to_string(places) + " decimal places, a bound of constraint " +
-                     network_.describe(i) + " no longer fits in int64 ticks");
-      }
-    }
-  }
   for (auto& bound : pending_.bound) {
-    if (bound && !(bound = checked_scale(*bound, extra))) {
+    if (bound && !(bound = checked_scale(*bound, places - network_.decimals))) {
       fail(at, "with " + std::to_string(places) + " decimal places, the other bound no longer fits in int64 ticks");
     }
   }
-  network_.decimals = places;
+  if (const auto overflow = network_.rescale(places)) {
+    fail(at, "with " + std::to_string(places) + " decimal places, a bound of constraint " + network_.describe(*overflow) +
+                 " no longer fits in int64 ticks");
+  }
 }
 
 void Handler::set_bound(Decimal value, const std::string& text, std::size_t at) {

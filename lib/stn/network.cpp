@@ -39,6 +39,22 @@ std::string Network::describe(std::size_t constraint) const {
          timepoints.name(c.to) + ")";
 }
 
+std::optional<std::size_t> Network::rescale(int new_decimals) {
+  const int extra = new_decimals - decimals;
+  const auto scaled = [extra](std::optional<Ticks> bound) -> std::optional<std::optional<Ticks>> {
+    if (!bound) return std::optional<Ticks>{};
+    const auto value = checked_scale(*bound, extra);
+    if (!value || *value == INT64_MIN) return std::nullopt;
+    return value;
+  };
+  for (std::size_t i = 0; i < constraints.size(); ++i) {
+    if (!scaled(constraints[i].lower) || !scaled(constraints[i].upper)) return i;
+  }
+  for (auto& c : constraints) c.lower = *scaled(c.lower), c.upper = *scaled(c.upper);
+  decimals = new_decimals;
+  return std::nullopt;
+}
+
 void Network::add(const Constraint& constraint, Annotation annotation) {
   const bool annotated = !annotation.id.empty() || !annotation.label.empty() || !annotation.meta.empty();
   if (annotated || !annotations.empty()) {

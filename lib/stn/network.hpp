@@ -74,6 +74,9 @@ struct Network {
   [[nodiscard]] std::string describe(std::size_t constraint) const;
   /// A tick count in the file's units, as text.
   [[nodiscard]] std::string format(Ticks ticks) const { return format_ticks(ticks, decimals); }
+  /// Rescales every bound to `decimals` (>= the current) places, all or nothing. Returns the
+  /// first constraint whose bound would leave int64 (then nothing changed), or nothing.
+  [[nodiscard]] std::optional<std::size_t> rescale(int new_decimals);
   /// Adds a constraint with its annotation (kept only when some constraint has one).
   void add(const Constraint& constraint, Annotation annotation = {});
 };

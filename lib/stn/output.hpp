@@ -26,10 +26,11 @@ class Output {
   }
   /// Flushes everything and, for a file, renames it into place. Throws stn::Error on failure.
   void commit();
+  /// Writes what is buffered now (for output that a pipeline reads as it comes).
+  void flush();
 
  private:
   static constexpr std::size_t kFlushSize = 1 << 20;
-  void flush();
 
   std::string path_;
   std::string temporary_;

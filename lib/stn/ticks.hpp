@@ -36,6 +36,14 @@ struct DecimalParse {
 };
 [[nodiscard]] DecimalParse parse_decimal(std::string_view text);
 
+/// `text` in file units as ticks of 10^-decimals, or the reason it cannot be (not a number,
+/// out of range, more decimal places than the file uses).
+struct TicksParse {
+  std::optional<Ticks> value;
+  std::string error;
+};
+[[nodiscard]] TicksParse parse_ticks(std::string_view text, int decimals);
+
 /// Ticks back to file units: 1250 with 3 decimals is "1.25"; no trailing zeros.
 [[nodiscard]] std::string format_ticks(Ticks ticks, int decimals);
 

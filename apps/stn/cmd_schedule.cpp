@@ -1,0 +1,115 @@
+#include "stn/schedule.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+#include "stn/commands.hpp"
+#include "stn/common.hpp"
+#include "stn/error.hpp"
+#include "stn/json_writer.hpp"
+#include "stn/table.hpp"
+
+namespace stn_cli {
+
+namespace {
+
+struct ScheduleOptions {
+  InputOptions input;
+  std::string policy = "earliest";
+  PickOptions pick;
+  std::string format;
+  std::string output;
+  unsigned threads = 0;
+};
+
+/// The lecture's offline scheduling on the dispatchable form: run every event in turn at a
+/// time its window allows, propagating to its neighbours.
+std::vector<stn::Ticks> greedy_schedule(const stn::Network& network, const ScheduleOptions& options) {
+  const auto form = stn::dispatchable_form(network, options.threads);
+  stn::Dispatcher dispatcher(form.network, form.windows);
+  std::mt19937_64 rng(options.pick.seed);
+  while (!dispatcher.finished()) {
+    const auto step = stn::next_step(dispatcher, pick_named(options.pick.pick), rng);
+    if (!step || dispatcher.execute(step->event, step->time)) throw std::logic_error("the dispatcher got stuck");
+  }
+  std::vector<stn::Ticks> times(network.timepoints.size());
+  for (stn::TimepointId v = 0; v < times.size(); ++v) times[v] = *dispatcher.time(v);
+  return times;
+}
+
+void verify(const stn::Network& network, const std::vector<stn::Ticks>& times) {
+  for (const auto& c : network.constraints) {
+    const auto gap = stn::add(times[c.to], stn::negate(times[c.from]));
+    if ((c.lower && gap < *c.lower) || (c.upper && gap > *c.upper)) throw std::logic_error("a schedule violates a constraint");
+  }
+}
+
+std::string schedule_text(const stn::Network& network, const std::vector<stn::Ticks>& times,
+                          const std::vector<stn::Window>& windows) {
+  std::vector<stn::TimepointId> order(times.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return times[a] < times[b]; });
+  std::vector<Row> rows{{"timepoint", "time", "window"}};
+  for (const auto v : order) rows.push_back({network.timepoints.name(v), network.format(times[v]), window_text(network, windows[v])});
+  return format_table(rows);
+}
+
+std::string schedule_json(const stn::Network& network, const std::vector<stn::Ticks>& times,
+                          const std::vector<stn::Window>& windows) {
+  std::string schedule, window;
+  for (stn::TimepointId v = 0; v < times.size(); ++v) {
+    const auto name = stn::json_quote(network.timepoints.name(v));
+    schedule += (v == 0 ? "" : ", ") + name + ": " + network.format(times[v]);
+    window += (v == 0 ? "" : ", ") + name + ": " + window_json(network, windows[v]);
+  }
+  return "{\"schedule\": {" + schedule + "}, \"windows\": {" + window + "}}\n";
+}
+
+int run_schedule(const ScheduleOptions& options) {
+  const auto network = load_network(options.input);
+  const auto graph = stn::distance_graph(network);
+  const auto consistency = require_consistent(network, graph);
+  if (!consistency) return kExitNo;
+  const stn::ScheduleInput input{graph, consistency->potential, network.origin};
+  const auto windows = stn::execution_windows(input);
+  std::vector<stn::Ticks> times;
+  if (options.policy == "greedy") {
+    times = greedy_schedule(network, options);
+  } else {
+    times = stn::earliest_schedule(input, windows);
+    if (options.policy == "latest") times = stn::latest_schedule(input, windows, times);
+  }
+  verify(network, times);
+  stn::Output out(options.output);
+  out << (options.format == "json" ? schedule_json(network, times, windows) : schedule_text(network, times, windows));
+  out.commit();
+  return kExitOk;
+}
+
+}  // namespace
+
+void setup_schedule(CLI::App& stn, int& status) {
+  auto options = std::make_shared<ScheduleOptions>();
+  auto* command = stn.add_subcommand("schedule", "A time for every timepoint, and each timepoint's window");
+  command->footer(
+      "Windows are relative to the origin (at 0): [-d(v, origin), d(origin, v)], from two\n"
+      "single-source shortest paths. Without an origin, a virtual one precedes every timepoint:\n"
+      "windows start at the earliest possible time and are open-ended.\n"
+      "Policies: earliest (every timepoint at its earliest), latest (at its latest, within the\n"
+      "earliest schedule's makespan), greedy (the lecture's offline scheduling on the minimal\n"
+      "dispatchable network: each event in turn at the time --pick chooses in its window).\n"
+      "Every schedule printed is checked against every constraint first.\n\n"
+      "Exit status: 0 success, 1 inconsistent (the conflict is printed), 2 bad usage or input,\n"
+      "3 internal error.");
+  add_input_options(*command, options->input);
+  command->add_option("--policy", options->policy, "how to choose the times")
+      ->check(CLI::IsMember({"earliest", "latest", "greedy"}))
+      ->capture_default_str();
+  add_pick_options(*command, options->pick);
+  add_format_option(*command, options->format, {"text", "json"});
+  add_output_option(*command, options->output);
+  command->add_option("--threads", options->threads, "threads for the dispatchable form (0: all cores)");
+  on_run(*command, options, status, run_schedule);
+}
+
+}  // namespace stn_cli

@@ -1,0 +1,40 @@
+#pragma once
+/// Offline scheduling: every timepoint's window relative to the origin, from single-source
+/// shortest paths to and from it (no APSP), and the earliest and latest schedules.
+
+#include <optional>
+#include <vector>
+
+#include "stn/distance_graph.hpp"
+
+namespace stn {
+
+/// `[earliest, latest]` relative to the origin; absent sides are unbounded.
+struct Window {
+  std::optional<Ticks> earliest;
+  std::optional<Ticks> latest;
+  friend bool operator==(const Window&, const Window&) = default;
+};
+
+/// What the schedules are computed from: the graph, feasible potentials, the origin.
+struct ScheduleInput {
+  const DistanceGraph& graph;
+  const std::vector<Ticks>& potential;  ///< from check_consistency(graph)
+  std::optional<TimepointId> origin;    ///< none: a virtual origin precedes every timepoint
+};
+
+/// Each timepoint's window: with an origin O, [-d(v,O), d(O,v)]; without one, earliest is the
+/// longest chain of lower bounds that must come before v (>= 0) and latest is unbounded.
+[[nodiscard]] std::vector<Window> execution_windows(const ScheduleInput& input);
+
+/// Every timepoint at its earliest time. Timepoints that the network lets be arbitrarily early
+/// relative to the origin are placed no earlier than the plan's horizon before it: the earliest
+/// that any bounded timepoint (or some schedule) reaches.
+[[nodiscard]] std::vector<Ticks> earliest_schedule(const ScheduleInput& input, const std::vector<Window>& windows);
+
+/// Every timepoint at its latest time; those without one no later than the plan's horizon:
+/// the largest finite latest time or earliest-schedule time.
+[[nodiscard]] std::vector<Ticks> latest_schedule(const ScheduleInput& input, const std::vector<Window>& windows,
+                                                 const std::vector<Ticks>& earliest);
+
+}  // namespace stn
