@@ -166,6 +166,7 @@ int observe(const DispatchOptions& options, const stn::DispatchableForm& form, s
   const auto input = stn::Input::open(options.observe);
   const auto text = input.text();
   std::size_t start = 0;
+  int status = kExitOk;
   for (std::uint64_t line_number = 1; start < text.size(); ++line_number) {
     auto end = text.find('\n', start);
     if (end == std::string_view::npos) end = text.size();
@@ -189,12 +190,13 @@ int observe(const DispatchOptions& options, const stn::DispatchableForm& form, s
     const auto window = dispatcher.window(*event);
     trace.before();
     if (const auto refusal = dispatcher.execute(*event, *time.value)) {
-      trace.refused(std::string(name), net.format(*time.value), *refusal);
-      return kExitNo;
+      trace.refused(std::string(name), net.format(*time.value), *refusal);  // the state stays as it was
+      status = kExitNo;
+      continue;
     }
     trace.step(*event, window, "", true);
   }
-  return kExitOk;
+  return status;
 }
 
 int run_dispatch(const DispatchOptions& options) {
@@ -232,7 +234,8 @@ void setup_dispatch(CLI::App& stn, int& status) {
       "  --simulate (default)  a clock runs the plan; --pick chooses times, --delay and --noise\n"
       "                        perturb them to show what the flexibility absorbs\n"
       "  --observe FILE        reads `EVENT TIME` lines (- for standard input); after each, the\n"
-      "                        enabled events and their windows; a refused one ends the run\n"
+      "                        enabled events and their windows; a refused one changes nothing\n"
+      "                        (the run goes on and exits 1)\n"
       "  --realtime            prints `TIME EVENT` when each event is due on the wall clock\n"
       "                        (--time-scale seconds per unit), for pipelines to act on\n\n"
       "Exit status: 0 success, 1 inconsistent plan or a refused execution (the violated\n"
@@ -240,7 +243,8 @@ void setup_dispatch(CLI::App& stn, int& status) {
   add_input_options(*command, options->input);
   command->add_flag("--simulate", options->simulate, "run the plan on a simulated clock (the default)");
   add_pick_options(*command, options->pick);
-  command->add_option("--delay", options->delays, "EVENT=+VALUE: run EVENT that much after its planned time")->take_all();
+  command->add_option("--delay", options->delays, "EVENT=+VALUE: run EVENT that much after its planned time (repeatable)")
+      ->allow_extra_args(false);
   command->add_option("--noise", options->noise, "delay every event by a random time in [0, VALUE] (with --seed)");
   command->add_option("--observe", options->observe, "read observed `EVENT TIME` lines from FILE (- for standard input)");
   command->add_flag("--realtime", options->realtime, "emit each event when its time comes on the wall clock");
