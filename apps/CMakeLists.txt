@@ -7,6 +7,7 @@ add_executable(stn
   stn/cmd_minimize.cpp
   stn/cmd_schedule.cpp
   stn/cmd_dispatch.cpp
+  stn/cmd_dot.cpp
   stn/cmd_convert.cpp
   stn/cmd_gen.cpp
 )

@@ -17,9 +17,11 @@ add_library(stn_core STATIC
   stn/schedule.cpp
   stn/dispatch.cpp
   stn/executive.cpp
+  stn/drawing.cpp
+  stn/dot_writer.cpp
   stn/json_writer.cpp
   stn/dimacs_writer.cpp
   stn/output.cpp
 )
 target_include_directories(stn_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(stn_core PUBLIC stn_options Threads::Threads PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(stn_core PUBLIC stn_options Threads::Threads PRIVATE nlohmann_json::nlohmann_json PkgConfig::CGRAPH)

@@ -15,8 +15,9 @@ add_executable(stn_tests
   test_minimize.cpp
   test_schedule.cpp
   test_dispatch.cpp
+  test_dot_writer.cpp
 )
-target_link_libraries(stn_tests PRIVATE stn_core stn_options doctest::doctest)
+target_link_libraries(stn_tests PRIVATE stn_core stn_options doctest::doctest PkgConfig::CGRAPH)
 add_test(NAME unit COMMAND stn_tests)
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

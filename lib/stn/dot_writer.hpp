@@ -1,0 +1,13 @@
+#pragma once
+/// Graphviz DOT output of a Drawing, built and written with libcgraph (the only file that
+/// includes it), so that quoting and escaping are Graphviz's own.
+
+#include "stn/drawing.hpp"
+#include "stn/output.hpp"
+
+namespace stn {
+
+/// Writes `drawing` as a DOT digraph: time flows left to right, the origin is a double circle.
+void write_dot(Output& out, const Drawing& drawing);
+
+}  // namespace stn

@@ -1,0 +1,55 @@
+#pragma once
+/// What a picture of a stage shows, as plain data: nodes, edges and their styles. The dot
+/// writer turns it into Graphviz; this file decides what each stage looks like.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "stn/consistency.hpp"
+#include "stn/network.hpp"
+#include "stn/schedule.hpp"
+
+namespace stn {
+
+struct DrawingNode {
+  std::string label;
+  std::string tooltip;
+  bool origin = false;
+};
+
+enum class EdgeKind { constraint, upper, lower, negative };
+
+struct DrawingEdge {
+  TimepointId from = 0;
+  TimepointId to = 0;
+  std::string label;
+  std::string tooltip;
+  EdgeKind kind = EdgeKind::constraint;
+  bool in_cycle = false;  ///< part of the negative cycle: highlighted
+};
+
+struct Drawing {
+  std::string title;
+  std::vector<DrawingNode> nodes;  ///< one per timepoint, by id
+  std::vector<DrawingEdge> edges;
+  std::vector<std::vector<TimepointId>> ranks;  ///< left to right, for the schedule stage
+};
+
+/// One edge per constraint, labelled [l, u]; the cycle's constraints highlighted.
+[[nodiscard]] Drawing input_drawing(const Network& network, const std::optional<NegativeCycle>& cycle,
+                                    const std::string& stage = "input");
+
+/// The distance graph: upper arcs solid, lower arcs dashed (no effect on the left-to-right
+/// order of time); the cycle's arcs highlighted.
+[[nodiscard]] Drawing distance_drawing(const Network& network, const std::optional<NegativeCycle>& cycle);
+
+/// A minimal dispatchable network as its arcs: non-negative ones solid, negative (ordering)
+/// ones distinguished.
+[[nodiscard]] Drawing minimal_drawing(const Network& minimal);
+
+/// Timepoints left to right in time order, each labelled with its time and window.
+[[nodiscard]] Drawing schedule_drawing(const Network& network, const std::vector<Ticks>& times,
+                                       const std::vector<Window>& windows);
+
+}  // namespace stn
