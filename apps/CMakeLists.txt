@@ -8,6 +8,7 @@ add_executable(stn
   stn/cmd_schedule.cpp
   stn/cmd_dispatch.cpp
   stn/cmd_dot.cpp
+  stn/cmd_compile.cpp
   stn/cmd_convert.cpp
   stn/cmd_gen.cpp
 )

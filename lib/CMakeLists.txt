@@ -4,6 +4,7 @@ add_library(stn_core STATIC
   stn/network.cpp
   stn/distance_graph.cpp
   stn/input.cpp
+  stn/json_cursor.cpp
   stn/json_reader.cpp
   stn/dimacs_reader.cpp
   stn/reader.cpp
@@ -19,6 +20,9 @@ add_library(stn_core STATIC
   stn/executive.cpp
   stn/drawing.cpp
   stn/dot_writer.cpp
+  stn/json_tree.cpp
+  stn/plan.cpp
+  stn/rmpl.cpp
   stn/json_writer.cpp
   stn/dimacs_writer.cpp
   stn/output.cpp

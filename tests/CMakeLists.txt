@@ -16,7 +16,10 @@ add_executable(stn_tests
   test_schedule.cpp
   test_dispatch.cpp
   test_dot_writer.cpp
+  test_plan.cpp
+  test_rmpl.cpp
 )
+target_compile_definitions(stn_tests PRIVATE STN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(stn_tests PRIVATE stn_core stn_options doctest::doctest PkgConfig::CGRAPH)
 add_test(NAME unit COMMAND stn_tests)
 

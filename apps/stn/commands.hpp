@@ -13,5 +13,6 @@ void setup_gen(CLI::App& stn, int& status);
 void setup_schedule(CLI::App& stn, int& status);
 void setup_dispatch(CLI::App& stn, int& status);
 void setup_dot(CLI::App& stn, int& status);
+void setup_compile(CLI::App& stn, int& status);
 
 }  // namespace stn_cli

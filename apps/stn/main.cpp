@@ -21,6 +21,7 @@ constexpr Setup kCommands[] = {
     stn_cli::setup_schedule,
     stn_cli::setup_dispatch,
     stn_cli::setup_dot,
+    stn_cli::setup_compile,
     stn_cli::setup_convert,
     stn_cli::setup_gen,
 };

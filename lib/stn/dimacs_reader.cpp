@@ -179,7 +179,7 @@ ParseResult read_dimacs(std::string_view text) {
                 Place{state.problem_line, 1});
   }
   name_nodes(state);
-  return {std::move(state.network), {}};
+  return {std::move(state.network), {}, std::nullopt};
 }
 
 }  // namespace stn

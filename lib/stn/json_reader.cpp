@@ -4,44 +4,20 @@
 #include <utility>
 #include <nlohmann/json.hpp>
 
+#include "stn/json_cursor.hpp"
+
 #include "stn/distance_graph.hpp"
 
 namespace stn {
 
 namespace {
 
-/// A char iterator that publishes how far the parser has read, so the handler knows places.
-class TrackingIterator {
- public:
-  using iterator_category = std::input_iterator_tag;
-  using value_type = char;
-  using difference_type = std::ptrdiff_t;
-  using pointer = const char*;
-  using reference = const char&;
-
-  TrackingIterator(const char* p, const char** cursor) : p_(p), cursor_(cursor) {}
-  reference operator*() const { return *p_; }
-  TrackingIterator& operator++() {
-    *cursor_ = ++p_;
-    return *this;
-  }
-  bool operator==(const TrackingIterator& other) const { return p_ == other.p_; }
-
- private:
-  const char* p_;
-  const char** cursor_;
-};
-
-bool is_number_char(char c) {
-  return (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.' || c == 'e' || c == 'E';
-}
-
 enum class State { start, top, top_value, timepoints, constraints, constraint, constraint_value, bounds, done };
 
 enum class Key : std::uint16_t {
   stn = 1 << 0, name = 1 << 1, units = 1 << 2, origin = 1 << 3, timepoints = 1 << 4,
   constraints = 1 << 5, meta = 1 << 6, id = 1 << 7, from = 1 << 8, to = 1 << 9,
-  bounds = 1 << 10, label = 1 << 11, unknown = 1 << 12, plan = 1 << 13,
+  bounds = 1 << 10, label = 1 << 11, unknown = 1 << 12, plan = 1 << 13, activities = 1 << 14, relations = 1 << 15,
 };
 
 Key top_key(std::string_view k) {
@@ -80,7 +56,9 @@ struct PendingConstraint {
 
 class Handler : public nlohmann::json_sax<nlohmann::json> {
  public:
-  explicit Handler(std::string_view text) : text_(text), cursor_(text.data()) {}
+  Handler(std::string_view text, bool plan) : text_(text), cursor_(text.data()) {
+    if (plan) plan_.emplace();
+  }
 
   const char** cursor() { return &cursor_; }
   ParseResult finish();
@@ -143,25 +121,12 @@ class Handler : public nlohmann::json_sax<nlohmann::json> {
   std::vector<TimepointId> declared_order_; // ids in the order "timepoints" lists them
   std::string origin_name_;
   std::size_t origin_offset_ = 0;
+  std::optional<PlanParts> plan_;
 };
 
-std::size_t Handler::number_start() const {
-  std::size_t end = offset();
-  if (end > 0 && !is_number_char(text_[end - 1])) --end;  // the parser read one char ahead
-  while (end > 0 && is_number_char(text_[end - 1])) --end;
-  return end;
-}
+std::size_t Handler::number_start() const { return json_number_start(text_, offset()); }
 
-std::size_t Handler::string_start() const {
-  std::size_t q = offset() >= 2 ? offset() - 2 : 0;
-  for (; q > 0; --q) {
-    if (text_[q] != '"') continue;
-    std::size_t backslashes = 0;
-    while (q > backslashes && text_[q - 1 - backslashes] == '\\') ++backslashes;
-    if (backslashes % 2 == 0) break;
-  }
-  return q;
-}
+std::size_t Handler::string_start() const { return json_string_start(text_, offset()); }
 
 void Handler::unexpected(const char* got, std::size_t at) const {
   const char* what = "a string";
@@ -172,6 +137,8 @@ void Handler::unexpected(const char* got, std::size_t at) const {
     case State::bounds: what = "a number or null"; break;
     case State::top_value:
       if (key_ == Key::stn) what = "the number 1";
+      if (key_ == Key::activities) what = "an array of activities";
+      if (key_ == Key::relations) what = "an array of relations";
       if (key_ == Key::timepoints) what = "an array of timepoint names";
       if (key_ == Key::constraints) what = "an array of constraints";
       break;
@@ -205,8 +172,13 @@ std::string compact_json(std::string_view text) {
   return out;
 }
 
-/// Keeps the text from `start` to here as the meta value of the network or the constraint.
+/// Keeps the text from `start` to here as the meta value of the network or the constraint,
+/// or as a plan section.
 void Handler::store_meta(std::size_t start) {
+  if (key_ == Key::activities || key_ == Key::relations) {
+    plan_->sections.push_back({key_name_, std::string(text_.substr(start, offset() - start)), start});
+    return;
+  }
   auto compact = compact_json(text_.substr(start, offset() - start));
   (state_ == State::top_value ? network_.meta : pending_.annotation.meta) = std::move(compact);
 }
@@ -351,8 +323,8 @@ bool Handler::start_array(std::size_t) {
     return state_ = State::bounds, true;
   }
   if ((state_ == State::top_value || state_ == State::constraint_value) &&
-      (key_ == Key::meta || key_ == Key::unknown)) {
-    return begin_skip(start, key_ == Key::meta), true;
+      (key_ == Key::meta || key_ == Key::unknown || key_ == Key::activities || key_ == Key::relations)) {
+    return begin_skip(start, key_ != Key::unknown), true;
   }
   unexpected("an array", start);
 }
@@ -363,7 +335,10 @@ bool Handler::key(string_t& key) {
   key_name_ = key;
   if (state_ == State::top) {
     key_ = top_key(key);
-    if (key_ == Key::plan) fail(key_offset_, "this is a plan (" + quote_name(key) + "): compile it first with `stn compile`");
+    if (key_ == Key::plan && !plan_) {
+      fail(key_offset_, "this is a plan (" + quote_name(key) + "): compile it first with `stn compile`");
+    }
+    if (key_ == Key::plan) key_ = key == "activities" ? Key::activities : Key::relations;
     see_key(key_, top_seen_, key);
     state_ = State::top_value;
   } else {
@@ -463,19 +438,19 @@ ParseResult Handler::finish() {
   }
   if (has_timepoint_list_) {
     for (TimepointId v = 0; v < declared_.size(); ++v) {
-      if (declared_[v] == 0) {
-        fail(first_use_[v], "timepoint " + quote_name(network_.timepoints.name(v)) + " is not declared in \"timepoints\"");
-      }
+      if (declared_[v] != 0) continue;
+      if (!plan_) fail(first_use_[v], "timepoint " + quote_name(network_.timepoints.name(v)) + " is not declared in \"timepoints\"");
+      plan_->undeclared.emplace_back(v, first_use_[v]);
     }
-    renumber_in_declared_order();
+    if (!plan_ || plan_->undeclared.empty()) renumber_in_declared_order();
   }
-  return {std::move(network_), std::move(warnings_)};
+  return {std::move(network_), std::move(warnings_), std::move(plan_)};
 }
 
 }  // namespace
 
-ParseResult read_json(std::string_view text) {
-  Handler handler(text);
+ParseResult read_json(std::string_view text, bool plan) {
+  Handler handler(text, plan);
   const TrackingIterator first(text.data(), handler.cursor());
   const TrackingIterator last(text.data() + text.size(), handler.cursor());
   nlohmann::json::sax_parse(first, last, &handler);

@@ -8,6 +8,7 @@
 namespace stn {
 
 /// Parses STN JSON v1. Throws stn::Error with the place of the offending value (no file name).
-[[nodiscard]] ParseResult read_json(std::string_view text);
+/// With `plan`, "activities" and "relations" are kept for the plan compiler, not refused.
+[[nodiscard]] ParseResult read_json(std::string_view text, bool plan = false);
 
 }  // namespace stn

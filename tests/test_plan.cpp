@@ -1,0 +1,109 @@
+#include <doctest/doctest.h>
+
+#include <array>
+#include <functional>
+#include <map>
+
+#include "oracle.hpp"
+#include "stn/plan.hpp"
+
+using namespace stn;
+
+namespace {
+
+std::string error_of(const std::string& text, const CompileOptions& options = {}) {
+  try {
+    (void)compile_json_plan(Input::from_text("plan.json", text), options);
+  } catch (const Error& e) {
+    return e.located();
+  }
+  return "no error";
+}
+
+/// Allen's definitions over endpoints a0 < a1 and b0 < b1, strict `<` as written.
+using Times = std::array<Ticks, 4>;  // A-, A+, B-, B+
+const std::map<std::string, std::function<bool(const Times&)>>& definitions() {
+  static const std::map<std::string, std::function<bool(const Times&)>> d{
+      {"before", [](const Times& t) { return t[1] < t[2]; }},
+      {"after", [](const Times& t) { return t[3] < t[0]; }},
+      {"meets", [](const Times& t) { return t[1] == t[2]; }},
+      {"met-by", [](const Times& t) { return t[3] == t[0]; }},
+      {"overlaps", [](const Times& t) { return t[0] < t[2] && t[2] < t[1] && t[1] < t[3]; }},
+      {"overlapped-by", [](const Times& t) { return t[2] < t[0] && t[0] < t[3] && t[3] < t[1]; }},
+      {"during", [](const Times& t) { return t[2] < t[0] && t[1] < t[3]; }},
+      {"contains", [](const Times& t) { return t[0] < t[2] && t[3] < t[1]; }},
+      {"starts", [](const Times& t) { return t[0] == t[2] && t[1] < t[3]; }},
+      {"started-by", [](const Times& t) { return t[0] == t[2] && t[3] < t[1]; }},
+      {"finishes", [](const Times& t) { return t[2] < t[0] && t[1] == t[3]; }},
+      {"finished-by", [](const Times& t) { return t[0] < t[2] && t[1] == t[3]; }},
+      {"equals", [](const Times& t) { return t[0] == t[2] && t[1] == t[3]; }},
+  };
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("plan::each Allen relation means exactly its definition") {
+  // Integer times: a strict < is a gap of at least one tick, the default epsilon.
+  for (const auto& [rel, holds] : definitions()) {
+    CAPTURE(rel);
+    CHECK(is_allen_relation(rel));
+    const auto plan = R"({"stn": 1, "activities": [{"id": "A", "duration": [1, 4]}, {"id": "B", "duration": [1, 4]}],
+                          "relations": [{"a": "A", "rel": ")" + rel + R"(", "b": "B"}]})";
+    const auto network = compile_json_plan(Input::from_text("p", plan), {}).network;
+    const TimepointId ids[] = {*network.timepoints.find("A.start"), *network.timepoints.find("A.end"),
+                               *network.timepoints.find("B.start"), *network.timepoints.find("B.end")};
+    int solutions = 0;
+    std::vector<Ticks> times(network.timepoints.size());
+    for (Ticks w = 0; w < 7 * 7 * 7 * 7; ++w) {
+      const Times t{w % 7, w / 7 % 7, w / 49 % 7, w / 343};
+      for (int k = 0; k < 4; ++k) times[ids[k]] = t[k];
+      const bool durations = t[1] - t[0] >= 1 && t[1] - t[0] <= 4 && t[3] - t[2] >= 1 && t[3] - t[2] <= 4;
+      CHECK(test::satisfies(network, times) == (durations && holds(t)));
+      solutions += test::satisfies(network, times);
+    }
+    CHECK(solutions > 0);
+  }
+}
+
+TEST_CASE("plan::epsilon and gaps") {
+  const auto plan = R"({"stn": 1, "activities": [{"id": "A", "duration": [1, 2]}, {"id": "B"}],
+                        "relations": [{"a": "A", "rel": "overlaps", "b": "B"}, {"a": "B", "rel": "before", "b": "A", "gap": [5, 10]}]})";
+  auto network = compile_json_plan(Input::from_text("p", plan), {"0.25"}).network;
+  CHECK(network.decimals == 2);
+  const auto& overlap = network.constraints[2];  // A- < B- by at least 0.25
+  CHECK(overlap.lower == 25);
+  const auto& gap = network.constraints.back();
+  CHECK(gap.lower == 500);
+  CHECK(gap.upper == 1000);
+  CHECK(network.annotation(2)->label == "A overlaps B");
+}
+
+TEST_CASE("plan::mixed with timepoints and constraints") {
+  const auto plan = R"({"stn": 1, "origin": "go", "timepoints": ["go"],
+    "constraints": [{"from": "go", "to": "drive.start", "bounds": [0, 5]}],
+    "activities": [{"id": "drive", "duration": [30, 45], "label": "drive to the store"}], "meta": {"kept": true}})";
+  const auto network = compile_json_plan(Input::from_text("p", plan), {}).network;
+  CHECK(network.timepoints.size() == 3);
+  CHECK(network.constraints.size() == 2);
+  CHECK(network.annotation(1)->label == "drive to the store");
+  CHECK(network.meta == R"({"kept":true})");
+}
+
+TEST_CASE("plan::errors") {
+  CHECK(error_of(R"({"stn": 1, "activities": [{"id": "A"}, {"id": "B"}], "relations": [{"a": "A", "rel": "disjoint", "b": "B"}]})") ==
+        "plan.json:1:86: \"disjoint\" (before or after) is a disjunction, which an STN cannot express; choose \"before\" or \"after\"");
+  CHECK(error_of(R"({"stn": 1, "activities": [{"id": "A"}], "relations": [{"a": "A", "rel": "near", "b": "A"}]})").starts_with(
+      "plan.json:1:73: unknown relation \"near\""));
+  CHECK(error_of(R"({"stn": 1, "activities": [{"id": "A"}], "relations": [{"a": "A", "rel": "meets", "b": "Z"}]})") ==
+        "plan.json:1:87: unknown activity \"Z\"");
+  CHECK(error_of(R"({"stn": 1, "activities": [{"id": "A", "duration": [5, 2]}]})") ==
+        "plan.json:1:51: activity \"A\": lower bound 5 exceeds upper bound 2");
+  CHECK(error_of(R"({"stn": 1, "activities": [{"duration": [1, 2]}]})") == "plan.json:1:27: an activity has no \"id\"");
+  CHECK(error_of(R"({"stn": 1, "activities": [{"id": "A"}, {"id": "A"}]})") == "plan.json:1:40: duplicate activity \"A\"");
+  CHECK(error_of(R"({"stn": 1, "activities": [{"id": "A"}, {"id": "B"}], "relations": [{"a": "A", "rel": "meets", "b": "B", "gap": [1, 2]}]})") ==
+        "plan.json:1:112: \"gap\" applies to before and after only");
+  CHECK(error_of(R"({"stn": 1, "timepoints": ["x"], "constraints": [{"from": "x", "to": "y", "bounds": [0, 1]}]})") ==
+        "plan.json:1:69: timepoint \"y\" is not declared in \"timepoints\" nor by an activity");
+  CHECK(error_of(R"({"stn": 1, "activities": {}})") == "plan.json:1:26: expected an array of activities for \"activities\", got an object");
+}
