@@ -63,7 +63,10 @@ void write_dot(Output& out, const Drawing& drawing) {
   for (std::size_t v = 0; v < drawing.nodes.size(); ++v) {
     auto* node = agnode(g, text("t" + std::to_string(v)), 1);
     set(node, "label", drawing.nodes[v].label);
-    set(node, "shape", drawing.nodes[v].origin ? "doublecircle" : "circle");
+    // Circles for short names; long names would make huge circles, so they get ellipses.
+    const bool short_name = drawing.nodes[v].label.size() <= 4;
+    set(node, "shape", short_name ? (drawing.nodes[v].origin ? "doublecircle" : "circle") : "ellipse");
+    if (!short_name && drawing.nodes[v].origin) set(node, "peripheries", "2");
     if (!drawing.nodes[v].tooltip.empty()) set(node, "tooltip", drawing.nodes[v].tooltip);
     nodes.push_back(node);
   }
