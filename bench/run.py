@@ -1,0 +1,136 @@
+#!/usr/bin/python3
+"""scripts/bench: stn side by side with the peers users would pick, on the same files.
+
+Builds a Release stn and the peer programs in bench/, generates the instances (seeded, cached
+in bench/cache), runs every tool on every instance alternately, several times, and prints a
+table of median wall times, peak memory (from /usr/bin/time) and ratios stn/peer. Timed as
+whole processes. --quick uses small instances and one run; --write updates BENCHMARKS.md.
+"""
+import argparse
+import os
+import statistics
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+STN = ROOT / "build-release/apps/stn"
+PEERS = ROOT / "build-bench"
+CACHE = ROOT / "bench/cache"
+PY = ["/usr/bin/python3", str(ROOT / "bench/python_peers.py")]
+
+
+def case(name, target, gen, tools, quick_gen=None):
+    return {"name": name, "target": target, "gen": gen, "quick_gen": quick_gen or gen, "tools": tools}
+
+
+def check_tools(with_python):
+    tools = {"stn check": [str(STN), "check", "-q"], "Boost BF": [str(PEERS / "boost_bellman_ford")],
+             "LEMON BF": [str(PEERS / "lemon_bellman_ford")]}
+    if with_python:
+        tools["SciPy BF"] = PY + ["scipy-bellman-ford"]
+    return tools
+
+
+CASES = [
+    case("check random 1M/5M", "<= 1.2 s, <= Boost", ["random", "-n", "1000000", "-m", "2500000"], check_tools(True),
+         ["random", "-n", "100000", "-m", "250000"]),
+    case("check chains 1000x1000", "<= 2 s, >= 10x Boost/LEMON", ["chains", "--width", "1000", "--length", "1000"],
+         check_tools(False), ["chains", "--width", "100", "--length", "1000"]),
+    case("check grid 16x62500", "<= 2 s, >= 10x Boost/LEMON", ["grid", "--width", "16", "--length", "62500"],
+         check_tools(False), ["grid", "--width", "16", "--length", "6250"]),
+    case("check inconsistent 1M/5M", "<= 0.5 s", ["random", "-n", "1000000", "-m", "2500000", "--inconsistent", "1"],
+         check_tools(True), ["random", "-n", "100000", "-m", "250000", "--inconsistent", "1"]),
+    case("check JSON 5M constraints", "<= 2.5 s, <= 1.5 GB", ["random", "-n", "1000000", "-m", "5000000", "--to", "json"],
+         {"stn check": [str(STN), "check", "-q"]}, ["random", "-n", "100000", "-m", "500000", "--to", "json"]),
+    case("schedule 1M/5M", "<= 1 s beyond reading", ["random", "-n", "1000000", "-m", "2500000"],
+         {"stn schedule": [str(STN), "schedule", "--format", "json"], "stn check": [str(STN), "check", "-q"]},
+         ["random", "-n", "100000", "-m", "250000"]),
+    case("apsp n=10000 m=50000", "<= 8 s (Boost ~20 s)", ["random", "-n", "10000", "-m", "25000"],
+         {"stn apsp": [str(STN), "apsp"], "Boost Johnson": [str(PEERS / "boost_johnson")], "SciPy Johnson": PY + ["scipy-johnson"]},
+         ["random", "-n", "2000", "-m", "5000"]),
+    case("apsp dense n=5000 (Floyd-Warshall)", "<= 12 s", ["random", "-n", "5000", "-m", "3000000"],
+         {"stn apsp": [str(STN), "apsp", "--algorithm", "floyd-warshall", "--format", "table"],
+          "Boost Floyd": [str(PEERS / "boost_johnson"), "--floyd"]},
+         ["random", "-n", "800", "-m", "80000"]),
+    case("minimize random n=10000 m=60000", "<= 12 s, O(n+m) memory", ["random", "-n", "10000", "-m", "60000"],
+         {"stn minimize": [str(STN), "minimize"]}, ["random", "-n", "2000", "-m", "12000"]),
+    case("minimize jobshop n=50000", "<= 5 min, <= 2 GB", ["jobshop", "--width", "50", "--length", "500"],
+         {"stn minimize": [str(STN), "minimize"]}, ["jobshop", "--width", "10", "--length", "250"]),
+]
+
+
+def build():
+    subprocess.run([str(ROOT / "scripts/setup")], check=True)
+    subprocess.run([str(ROOT / "scripts/build"), "build-release"], check=True, stdout=subprocess.DEVNULL)
+    subprocess.run(["cmake", "-S", str(ROOT / "bench"), "-B", str(PEERS), "-DCMAKE_BUILD_TYPE=Release"], check=True,
+                   stdout=subprocess.DEVNULL)
+    subprocess.run(["cmake", "--build", str(PEERS), "-j", str(os.cpu_count())], check=True, stdout=subprocess.DEVNULL)
+
+
+def instance(gen):
+    fmt = "json" if "json" in gen else "dimacs"
+    name = "_".join(a.strip("-") for a in gen if a not in ("--to", "json")) + "." + fmt
+    path = CACHE / name
+    if not path.exists():
+        CACHE.mkdir(parents=True, exist_ok=True)
+        args = [a for a in gen if a not in ("--to", "json")]
+        subprocess.run([str(STN), "gen", *args, "--seed", "1", "--to", fmt, "-o", str(path)], check=True)
+    return path
+
+
+def measure(argv, path, timeout):
+    """(seconds, peak MB, exit status) of one whole-process run."""
+    try:
+        result = subprocess.run(["/usr/bin/time", "-f", "%e %M", *argv, str(path)], stdout=subprocess.DEVNULL,
+                                stderr=subprocess.PIPE, text=True, timeout=timeout)
+    except subprocess.TimeoutExpired:
+        return None, None, "timeout"
+    seconds, kb = result.stderr.strip().splitlines()[-1].split()[-2:]
+    status = result.returncode
+    return float(seconds), int(kb) / 1024, status
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--quick", action="store_true", help="small instances, one run: a few minutes")
+    parser.add_argument("--runs", type=int, default=3, help="runs per tool and instance (median reported)")
+    parser.add_argument("--only", help="run the cases whose name contains this")
+    parser.add_argument("--timeout", type=float, default=600, help="seconds before a run counts as a timeout")
+    parser.add_argument("--write", action="store_true", help="write the table into BENCHMARKS.md")
+    options = parser.parse_args()
+    runs = 1 if options.quick else options.runs
+    build()
+    lines = ["| case | target | tool | median s | peak MB | stn / tool | answer |", "|---|---|---|---:|---:|---:|---|"]
+    print("\n".join(lines), flush=True)
+    for c in CASES:
+        if options.only and options.only not in c["name"]:
+            continue
+        path = instance(c["quick_gen"] if options.quick else c["gen"])
+        samples = {tool: [] for tool in c["tools"]}
+        for _ in range(runs):
+            for tool, argv in c["tools"].items():  # alternate the tools, run by run
+                samples[tool].append(measure(argv, path, options.timeout))
+        first = next(iter(c["tools"]))
+        medians = {}
+        for tool, runs_of in samples.items():
+            times = [s for s, _, _ in runs_of if s is not None]
+            medians[tool] = statistics.median(times) if len(times) == len(runs_of) else None
+        for tool, runs_of in samples.items():
+            median, peak = medians[tool], max((m for _, m, _ in runs_of if m is not None), default=None)
+            status = runs_of[-1][2]
+            answer = {0: "consistent", 1: "inconsistent"}.get(status, str(status))
+            ratio = f"{medians[first] / median:.2f}" if median and medians[first] and tool != first else ""
+            row = f"| {c['name']} | {c['target']} | {tool} | {median:.2f} | {peak:.0f} | {ratio} | {answer} |" if median else \
+                  f"| {c['name']} | {c['target']} | {tool} | > {options.timeout:.0f} | | | timeout |"
+            lines.append(row)
+            print(row, flush=True)
+    if options.write:
+        text = (ROOT / "BENCHMARKS.md").read_text()
+        start, end = text.index("<!-- table -->"), text.index("<!-- end -->")
+        (ROOT / "BENCHMARKS.md").write_text(text[:start] + "<!-- table -->\n" + "\n".join(lines) + "\n" + text[end:])
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

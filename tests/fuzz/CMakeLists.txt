@@ -1,0 +1,10 @@
+# libFuzzer targets (clang): configure with -DSTN_FUZZ=ON and CXX=clang++; scripts/fuzz runs them.
+foreach(format automatic json dimacs)
+  add_executable(fuzz_reader_${format} fuzz_reader.cpp)
+  target_compile_definitions(fuzz_reader_${format} PRIVATE STN_FUZZ_FORMAT=${format})
+  target_link_libraries(fuzz_reader_${format} PRIVATE stn_core)
+  target_link_options(fuzz_reader_${format} PRIVATE -fsanitize=fuzzer)
+endforeach()
+add_executable(fuzz_compile fuzz_compile.cpp)
+target_link_libraries(fuzz_compile PRIVATE stn_core)
+target_link_options(fuzz_compile PRIVATE -fsanitize=fuzzer)
