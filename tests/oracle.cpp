@@ -1,5 +1,11 @@
 #include "oracle.hpp"
 
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
 namespace stn::test {
 
 Oracle floyd_warshall(const Network& network) {
@@ -208,6 +214,21 @@ std::optional<std::vector<Ticks>> greedy_dispatch(const Network& network, std::m
       if (!s.done[u] && s.lower[u] && s.upper[u] && *s.lower[u] > *s.upper[u]) return std::nullopt;
     }
   }
+}
+
+std::string written(const std::function<void(Output&)>& write) {
+  char path[] = "/tmp/stn-test-XXXXXX";
+  ::close(::mkstemp(path));
+  {
+    Output out(path);
+    write(out);
+    out.commit();
+  }
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::remove(path);
+  return text.str();
 }
 
 Network make_network(const std::vector<std::vector<std::string>>& rows, int decimals) {

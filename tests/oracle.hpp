@@ -1,12 +1,14 @@
 #pragma once
 /// Test helpers: random networks and a slow, obviously right Floyd-Warshall oracle.
 
+#include <functional>
 #include <optional>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "stn/network.hpp"
+#include "stn/output.hpp"
 
 namespace stn::test {
 
@@ -45,6 +47,9 @@ struct RandomOptions {
 /// it picks any enabled event (simultaneous ones together) that can run before every pending
 /// deadline, at a random time in its window. Returns the times, or nothing when it got stuck (empty window, no candidate).
 [[nodiscard]] std::optional<std::vector<Ticks>> greedy_dispatch(const Network& network, std::mt19937_64& rng);
+
+/// What `write(Output&)` writes, through a temporary file.
+[[nodiscard]] std::string written(const std::function<void(Output&)>& write);
 
 /// A network from `from to lower upper` rows ("-" is unbounded), timepoints named by rows.
 [[nodiscard]] Network make_network(const std::vector<std::vector<std::string>>& rows, int decimals = 0);

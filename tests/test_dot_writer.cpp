@@ -20,18 +20,7 @@ namespace {
 
 /// The DOT text of a drawing.
 std::string dot_of(const Drawing& drawing) {
-  char path[] = "/tmp/stn-dot-XXXXXX";
-  ::close(::mkstemp(path));
-  {
-    Output out(path);
-    write_dot(out, drawing);
-    out.commit();
-  }
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::remove(path);
-  return text.str();
+  return test::written([&](Output& out) { write_dot(out, drawing); });
 }
 
 /// What cgraph reads back: node labels, and edges as "FROM->TO label color".

@@ -15,24 +15,6 @@ using namespace stn;
 
 namespace {
 
-/// Runs `write` into a temporary file and returns what it wrote.
-template <typename Write>
-std::string written(Write write) {
-  char path[] = "/tmp/stn-test-XXXXXX";
-  const int fd = ::mkstemp(path);
-  ::close(fd);
-  {
-    Output out(path);
-    write(out);
-    out.commit();
-  }
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::remove(path);
-  return text.str();
-}
-
 bool same_constraints(const Network& a, const Network& b) {
   if (a.constraints.size() != b.constraints.size()) return false;
   const auto text = [](const Network& n, std::optional<Ticks> t) { return t ? n.format(*t) : "null"; };
@@ -55,7 +37,7 @@ TEST_CASE("json_writer::write_json round trip") {
     if (network.constraints.empty()) continue;
     network.name = "n\"ame\n";
     network.annotations.assign(network.constraints.size(), Annotation{"id\\", "label\t", "{\"k\":[1]}"});
-    const auto text = written([&](Output& out) { write_json(out, network); });
+    const auto text = test::written([&](Output& out) { write_json(out, network); });
     const auto back = read_json(text).network;
     CHECK(back.name == network.name);
     CHECK(back.origin == network.origin);
@@ -71,7 +53,7 @@ TEST_CASE("json_writer::json_quote") {
 
 TEST_CASE("dimacs_writer::write_dimacs keeps the distance graph") {
   const auto network = test::make_network({{"A", "B", "5", "15"}, {"B", "C", "-", "25"}}, 1);
-  const auto text = written([&](Output& out) { write_dimacs(out, network); });
+  const auto text = test::written([&](Output& out) { write_dimacs(out, network); });
   CHECK(text == "c decimals 1\np sp 3 3\nn 1 A\nn 2 B\nn 3 C\na 1 2 15\na 2 1 -5\na 2 3 25\n");
   const auto back = read_dimacs(text).network;
   CHECK(back.decimals == 1);

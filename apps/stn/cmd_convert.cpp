@@ -1,7 +1,5 @@
 #include "stn/commands.hpp"
 #include "stn/common.hpp"
-#include "stn/dimacs_writer.hpp"
-#include "stn/json_writer.hpp"
 
 namespace stn_cli {
 
@@ -14,14 +12,7 @@ struct ConvertOptions {
 };
 
 int run_convert(const ConvertOptions& options) {
-  const auto network = load_network(options.input);
-  stn::Output out(options.output);
-  if (options.to == "dimacs") {
-    stn::write_dimacs(out, network);
-  } else {
-    stn::write_json(out, network);
-  }
-  out.commit();
+  write_network(load_network(options.input), options.to, options.output);
   return kExitOk;
 }
 
@@ -35,9 +26,7 @@ void setup_convert(CLI::App& stn, int& status) {
       "with names in `n ID NAME` lines and the tick scale in a `c decimals K` line.\n\n"
       "Exit status: 0 success, 2 bad usage or input, 3 internal error.");
   add_input_options(*command, options->input);
-  command->add_option("--to", options->to, "output format")
-      ->check(CLI::IsMember({"json", "dimacs"}))
-      ->capture_default_str();
+  add_to_option(*command, options->to);
   add_output_option(*command, options->output);
   on_run(*command, options, status, run_convert);
 }

@@ -2,9 +2,7 @@
 
 #include "stn/commands.hpp"
 #include "stn/common.hpp"
-#include "stn/dimacs_writer.hpp"
 #include "stn/error.hpp"
-#include "stn/json_writer.hpp"
 
 namespace stn_cli {
 
@@ -38,14 +36,7 @@ int run_gen(GenOptions options) {
   options.generate.family = family_named(options.family);
   options.generate.permute = !options.keep_order;
   validate(options.generate);
-  const auto network = stn::generate(options.generate);
-  stn::Output out(options.output);
-  if (options.to == "dimacs") {
-    stn::write_dimacs(out, network);
-  } else {
-    stn::write_json(out, network);
-  }
-  out.commit();
+  write_network(stn::generate(options.generate), options.to, options.output);
   return kExitOk;
 }
 
@@ -75,7 +66,7 @@ void setup_gen(CLI::App& stn, int& status) {
   command->add_option("--inconsistent", g.inconsistent, "negative cycles to plant")->capture_default_str();
   command->add_option("--seed", g.seed, "random seed")->capture_default_str();
   command->add_flag("--keep-order", options->keep_order, "do not shuffle timepoint numbers");
-  command->add_option("--to", options->to, "output format")->check(CLI::IsMember({"json", "dimacs"}))->capture_default_str();
+  add_to_option(*command, options->to);
   add_output_option(*command, options->output);
   on_run(*command, options, status, run_gen);
 }

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "stn/apsp.hpp"
+#include "stn/dimacs_writer.hpp"
 #include "stn/json_writer.hpp"
 #include "stn/reader.hpp"
 #include "stn/table.hpp"
@@ -22,6 +23,21 @@ void add_output_option(CLI::App& command, std::string& path) {
 void add_format_option(CLI::App& command, std::string& format, const std::vector<std::string>& choices) {
   format = choices.front();
   command.add_option("--format", format, "output format")->check(CLI::IsMember(choices))->capture_default_str();
+}
+
+void write_network(const stn::Network& network, const std::string& format, const std::string& path) {
+  stn::Output out(path);
+  if (format == "dimacs") {
+    stn::write_dimacs(out, network);
+  } else {
+    stn::write_json(out, network);
+  }
+  out.commit();
+}
+
+void add_to_option(CLI::App& command, std::string& format) {
+  format = "json";
+  command.add_option("--to", format, "output format")->check(CLI::IsMember({"json", "dimacs"}))->capture_default_str();
 }
 
 stn::Network load_network(const InputOptions& options) {

@@ -40,6 +40,11 @@ void add_resource_options(CLI::App& command, ResourceOptions& options);
 /// Refuses, before any work, an n x n answer above --max-memory (exit 2 with the bound to raise).
 void require_matrix_fits(const stn::Network& network, const ResourceOptions& options);
 
+/// Writes `network` as STN JSON or DIMACS (`format`) to `path` (standard output when empty).
+void write_network(const stn::Network& network, const std::string& format, const std::string& path);
+/// Adds `--to json|dimacs`.
+void add_to_option(CLI::App& command, std::string& format);
+
 /// Reads the network; warnings go to standard error, errors are thrown as stn::Error.
 [[nodiscard]] stn::Network load_network(const InputOptions& options);
 

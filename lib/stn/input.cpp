@@ -53,7 +53,11 @@ Input Input::open(const std::string& path) {
   if (S_ISDIR(info.st_mode)) throw Error("is a directory", {}, path);
   if (!S_ISREG(info.st_mode) || info.st_size == 0) return from_text(path, read_all(fd, path));
   const auto size = static_cast<std::size_t>(info.st_size);
-  void* mapped = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+  // Small files are faulted in at once (faster); large ones page in on demand as clean,
+  // file-backed pages that the kernel can drop again: reading costs page cache, not heap.
+  constexpr std::size_t kPopulateLimit = std::size_t{1} << 30;
+  const int flags = MAP_PRIVATE | (size <= kPopulateLimit ? MAP_POPULATE : 0);
+  void* mapped = ::mmap(nullptr, size, PROT_READ, flags, fd, 0);
   if (mapped == MAP_FAILED) return from_text(path, read_all(fd, path));
   ::madvise(mapped, size, MADV_SEQUENTIAL);
   Input input;
