@@ -45,7 +45,9 @@ const std::map<std::string, std::function<bool(const Times&)>>& definitions() {
 
 TEST_CASE("plan::each Allen relation means exactly its definition") {
   // Integer times: a strict < is a gap of at least one tick, the default epsilon.
-  for (const auto& [rel, holds] : definitions()) {
+  for (const auto& definition : definitions()) {
+    const auto& rel = definition.first;
+    const auto& holds = definition.second;
     CAPTURE(rel);
     CHECK(is_allen_relation(rel));
     const auto plan = R"({"stn": 1, "activities": [{"id": "A", "duration": [1, 4]}, {"id": "B", "duration": [1, 4]}],
