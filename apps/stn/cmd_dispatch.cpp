@@ -11,6 +11,7 @@
 #include "stn/error.hpp"
 #include "stn/input.hpp"
 #include "stn/json_writer.hpp"
+#include "stn/table.hpp"
 
 namespace stn_cli {
 
@@ -47,7 +48,7 @@ class Trace {
   void refused(const std::string& event, const std::string& time, const stn::Refusal& refusal);
   [[nodiscard]] std::string enabled_list() const;
   void line(const std::string& text) {
-    out_ << text << "\n";
+    out_ << (json_ ? text : printable(text)) << "\n";
     out_.flush();
   }
 

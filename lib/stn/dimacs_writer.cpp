@@ -1,6 +1,7 @@
 #include "stn/dimacs_writer.hpp"
 
 #include "stn/distance_graph.hpp"
+#include "stn/error.hpp"
 
 namespace stn {
 
@@ -13,7 +14,12 @@ void write_dimacs(Output& out, const Network& network) {
   out << "p sp " << std::to_string(graph.size()) << " " << std::to_string(graph.arcs.size()) << "\n";
   for (TimepointId v = 0; v < graph.size(); ++v) {
     const auto& name = network.timepoints.name(v);
-    if (name != std::to_string(v + 1)) out << "n " << std::to_string(v + 1) << " " << name << "\n";
+    if (name == std::to_string(v + 1)) continue;
+    // An `n` line holds the rest of its line, blanks trimmed: other names would not read back.
+    const bool fits = !name.empty() && name.find_first_of("\n\r") == std::string::npos &&
+                      name.front() != ' ' && name.front() != '\t' && name.back() != ' ' && name.back() != '\t';
+    if (!fits) throw Error("timepoint " + quote_name(name) + " cannot be written to DIMACS: line breaks or edge blanks");
+    out << "n " << std::to_string(v + 1) << " " << name << "\n";
   }
   std::string line;
   for (TimepointId v = 0; v < graph.size(); ++v) {

@@ -1,0 +1,68 @@
+Hostile and broken input: a clear error or a right answer, never a crash, a hang or a
+half-written file.
+
+A timepoint name of 10 MB:
+
+  $ python3 -c 'import sys; n = "x" * 10_000_000; sys.stdout.write("{\"stn\": 1, \"constraints\": [{\"from\": \"%s\", \"to\": \"b\", \"bounds\": [0, 1]}]}" % n)' | stn check
+  consistent: 2 timepoints, 1 constraint, 2 arcs
+
+Nesting 100,000 levels deep, under meta and under an unknown key (read iteratively):
+
+  $ python3 -c 'print("{\"stn\": 1, \"meta\": " + "[" * 100000 + "]" * 100000 + "}")' | stn check
+  consistent: 0 timepoints, 0 constraints, 0 arcs
+
+  $ python3 -c 'print("{\"stn\": 1, \"deep\": " + "{\"a\": " * 100000 + "1" + "}" * 100000 + "}")' | stn check
+  consistent: 0 timepoints, 0 constraints, 0 arcs
+  stn: warning: <stdin>:1:12: unknown key "deep" ignored (keep extra data under "meta")
+
+A truncated file:
+
+  $ head -c 200 data/lecture-abcd.json | stn check
+  stn: error: <stdin>:8:26: JSON syntax error while parsing value - unexpected end of input; expected '[', '{', or a literal
+  [2]
+
+Duplicate keys, a UTF-8 byte order mark, a name with control characters:
+
+  $ printf '{"stn": 1, "stn": 1}' | stn check
+  stn: error: <stdin>:1:12: duplicate key "stn"
+  [2]
+
+  $ printf '\xef\xbb\xbf{"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [1, 2]}]}' | stn check
+  consistent: 2 timepoints, 1 constraint, 2 arcs
+
+  $ printf '{"stn": 1, "constraints": [{"from": "a\\u0007b", "to": "a\\u0007b", "bounds": [1, 2]}]}' | stn check
+  inconsistent: 1 bound conflicts: their arcs form a cycle of weight -1 < 0
+    constraint  bound  requires              arc               weight
+    #0          lower  a\x07b - a\x07b >= 1  a\x07b -> a\x07b  -1
+  [1]
+
+Names that DIMACS lines cannot hold are refused, not written half-right:
+
+  $ printf '{"stn": 1, "constraints": [{"from": "a\\nb", "to": " c", "bounds": [1, 2]}]}' | stn convert --to dimacs
+  stn: error: timepoint "a\x0ab" cannot be written to DIMACS: line breaks or edge blanks
+  [2]
+
+A million timepoints and no constraints, in both formats:
+
+  $ printf 'p sp 1000000 0\n' | stn check
+  consistent: 1000000 timepoints, 0 constraints, 0 arcs
+
+  $ python3 -c 'print("{\"stn\": 1, \"timepoints\": [" + ", ".join("\"t%d\"" % i for i in range(1000000)) + "]}")' | stn check
+  consistent: 1000000 timepoints, 0 constraints, 0 arcs
+
+A network too big for the n x n answer is refused up front, not after minutes of swapping:
+
+  $ printf 'p sp 1000000 0\n' | stn apsp
+  stn: error: the 1000000 x 1000000 answer needs 7450.6 GiB, more than --max-memory 4G; raise --max-memory to allow it
+  [2]
+
+Killed in the middle of writing -o, the old file is intact:
+
+  $ echo old > $SCRATCH/big.json; (stn gen random -n 2000000 -m 30000000 -o $SCRATCH/big.json & pid=$!; sleep 1; kill -9 $pid; wait $pid 2>/dev/null); cat $SCRATCH/big.json
+  old
+
+A reader that goes away ends the writer quietly (SIGPIPE, as any Unix filter):
+
+  $ stn gen random -n 100000 -m 1000000 | head -c 10; echo " ${PIPESTATUS[0]}"
+  {
+    "stn": 141
