@@ -4,7 +4,8 @@ namespace stn {
 
 namespace {
 constexpr std::uint32_t kSettled = UINT32_MAX;
-}
+constexpr std::uint32_t kArity = 4;
+}  // namespace
 
 std::vector<Ticks> reduced_weights(const DistanceGraph& graph, const std::vector<Ticks>& potential) {
   std::vector<Ticks> reduced(graph.arcs.size());
@@ -17,7 +18,7 @@ std::vector<Ticks> reduced_weights(const DistanceGraph& graph, const std::vector
   return reduced;
 }
 
-Dijkstra::Dijkstra(std::uint32_t n) : distance_(n), stamp_(n, 0), position_(n, kSettled) {
+Dijkstra::Dijkstra(std::uint32_t n) : nodes_(n) {
   heap_.reserve(n);
   settled_.reserve(n);
 }
@@ -34,36 +35,35 @@ void Dijkstra::run(const DistanceGraph& graph, const std::vector<Ticks>& reduced
   while (!heap_.empty()) {
     const auto u = pop();
     settled_.push_back(u);
-    const auto du = distance_[u];
+    const auto du = nodes_[u].distance;
     for (auto a = graph.begin[u]; a < graph.begin[u + 1]; ++a) {
       const auto v = graph.arcs[a].head;
-      if (stamp_[v] == run_ && position_[v] == kSettled) continue;
+      if (nodes_[v].stamp == run_ && nodes_[v].position == kSettled) continue;
       push_or_decrease(v, add(du, reduced[a]));
     }
   }
 }
 
 void Dijkstra::push_or_decrease(TimepointId v, Ticks d) {
-  if (stamp_[v] != run_) {
-    stamp_[v] = run_;
-    distance_[v] = d;
-    position_[v] = static_cast<std::uint32_t>(heap_.size());
+  auto& node = nodes_[v];
+  if (node.stamp != run_) {
+    node = {d, run_, static_cast<std::uint32_t>(heap_.size())};
     heap_.push_back(v);
-    sift_up(position_[v]);
-  } else if (d < distance_[v]) {
-    distance_[v] = d;
-    sift_up(position_[v]);
+    sift_up(node.position);
+  } else if (d < node.distance) {
+    node.distance = d;
+    sift_up(node.position);
   }
 }
 
 TimepointId Dijkstra::pop() {
   const auto top = heap_.front();
-  position_[top] = kSettled;
+  nodes_[top].position = kSettled;
   const auto last = heap_.back();
   heap_.pop_back();
   if (!heap_.empty()) {
     heap_[0] = last;
-    position_[last] = 0;
+    nodes_[last].position = 0;
     sift_down(0);
   }
   return top;
@@ -71,31 +71,36 @@ TimepointId Dijkstra::pop() {
 
 void Dijkstra::sift_up(std::uint32_t i) {
   const auto v = heap_[i];
+  const auto d = nodes_[v].distance;
   while (i > 0) {
-    const auto parent = (i - 1) / 2;
-    if (distance_[heap_[parent]] <= distance_[v]) break;
+    const auto parent = (i - 1) / kArity;
+    if (key(parent) <= d) break;
     heap_[i] = heap_[parent];
-    position_[heap_[i]] = i;
+    nodes_[heap_[i]].position = i;
     i = parent;
   }
   heap_[i] = v;
-  position_[v] = i;
+  nodes_[v].position = i;
 }
 
 void Dijkstra::sift_down(std::uint32_t i) {
   const auto v = heap_[i];
+  const auto d = nodes_[v].distance;
   const auto size = static_cast<std::uint32_t>(heap_.size());
   for (;;) {
-    auto child = 2 * i + 1;
-    if (child >= size) break;
-    if (child + 1 < size && distance_[heap_[child + 1]] < distance_[heap_[child]]) ++child;
-    if (distance_[heap_[child]] >= distance_[v]) break;
-    heap_[i] = heap_[child];
-    position_[heap_[i]] = i;
-    i = child;
+    const auto first = kArity * i + 1;
+    if (first >= size) break;
+    auto best = first;
+    for (auto c = first + 1; c < std::min(first + kArity, size); ++c) {
+      if (key(c) < key(best)) best = c;
+    }
+    if (key(best) >= d) break;
+    heap_[i] = heap_[best];
+    nodes_[heap_[i]].position = i;
+    i = best;
   }
   heap_[i] = v;
-  position_[v] = i;
+  nodes_[v].position = i;
 }
 
 }  // namespace stn

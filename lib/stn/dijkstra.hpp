@@ -24,20 +24,25 @@ class Dijkstra {
 
   /// The reached timepoints in the order they were settled (non-decreasing distance).
   [[nodiscard]] const std::vector<TimepointId>& settled() const { return settled_; }
-  [[nodiscard]] bool reached(TimepointId v) const { return stamp_[v] == run_; }
+  [[nodiscard]] bool reached(TimepointId v) const { return nodes_[v].stamp == run_; }
   /// REQUIRES: reached(v).
-  [[nodiscard]] Ticks distance(TimepointId v) const { return distance_[v]; }
+  [[nodiscard]] Ticks distance(TimepointId v) const { return nodes_[v].distance; }
 
  private:
+  /// All that a relaxation touches, in one 16-byte record.
+  struct Node {
+    Ticks distance = 0;
+    std::uint32_t stamp = 0;     // run_ when distance is from this run
+    std::uint32_t position = 0;  // index in heap_, or kSettled
+  };
   void push_or_decrease(TimepointId v, Ticks d);
   TimepointId pop();
   void sift_up(std::uint32_t i);
   void sift_down(std::uint32_t i);
+  [[nodiscard]] Ticks key(std::uint32_t i) const { return nodes_[heap_[i]].distance; }
 
-  std::vector<Ticks> distance_;
-  std::vector<std::uint32_t> stamp_;     // run_ when distance_ is from this run
-  std::vector<std::uint32_t> position_;  // index in heap_, or kSettled
-  std::vector<TimepointId> heap_;
+  std::vector<Node> nodes_;
+  std::vector<TimepointId> heap_;  // a 4-ary heap: shallower than binary, children adjacent
   std::vector<TimepointId> settled_;
   std::uint32_t run_ = 0;
 };

@@ -11,7 +11,8 @@ Timepoints& Timepoints::operator=(const Timepoints& other) {
 
 void Timepoints::index() const {
   if (indexed_ == names_.size()) return;
-  ids_.reserve(names_.size());
+  // Reserve only for a large batch (bulk-loaded names): per name, it would rehash again and again.
+  if (names_.size() - indexed_ > ids_.size()) ids_.reserve(names_.size());
   for (; indexed_ < names_.size(); ++indexed_) ids_.emplace(names_[indexed_], static_cast<TimepointId>(indexed_));
 }
 

@@ -1,6 +1,7 @@
 #include "stn/result_network.hpp"
 
 #include <algorithm>
+#include <unordered_map>
 
 #include "stn/json_writer.hpp"
 
@@ -8,25 +9,31 @@ namespace stn {
 
 namespace {
 
-std::uint64_t pair_key(TimepointId a, TimepointId b) {
-  return (std::uint64_t{std::min(a, b)} << 32) | std::max(a, b);
-}
-
 std::optional<Ticks> negated(std::optional<Ticks> bound) {
   return bound ? std::optional<Ticks>(negate(*bound)) : std::nullopt;
 }
 
 }  // namespace
 
-PairNaming::PairNaming(const Network& input) : input_(input) {
+PairNaming::PairNaming(const Network& input) : input_(input), begin_(input.timepoints.size() + 1, 0) {
+  for (const auto& c : input.constraints) ++begin_[c.from + 1], ++begin_[c.to + 1];
+  for (std::size_t v = 1; v < begin_.size(); ++v) begin_[v] += begin_[v - 1];
+  neighbours_.resize(begin_.back());
+  auto next = begin_;
   for (std::uint32_t i = 0; i < input.constraints.size(); ++i) {
-    first_constraint_.emplace(pair_key(input.constraints[i].from, input.constraints[i].to), i);
+    const auto& c = input.constraints[i];
+    neighbours_[next[c.from]++] = {c.to, i};
+    neighbours_[next[c.to]++] = {c.from, i};
+  }
+  for (std::size_t v = 0; v + 1 < begin_.size(); ++v) {
+    std::sort(neighbours_.begin() + begin_[v], neighbours_.begin() + begin_[v + 1]);
   }
 }
 
 std::optional<std::uint32_t> PairNaming::first(TimepointId a, TimepointId b) const {
-  const auto it = first_constraint_.find(pair_key(a, b));
-  return it == first_constraint_.end() ? std::nullopt : std::optional<std::uint32_t>(it->second);
+  const auto end = neighbours_.begin() + begin_[a + 1];
+  const auto it = std::lower_bound(neighbours_.begin() + begin_[a], end, std::pair<TimepointId, std::uint32_t>{b, 0});
+  return it != end && it->first == b ? std::optional<std::uint32_t>(it->second) : std::nullopt;
 }
 
 Constraint PairNaming::constraint(TimepointId a, TimepointId b, std::optional<Ticks> forward,

@@ -2,7 +2,7 @@
 /// Results as networks over the input's timepoints: each pair's constraint oriented like the
 /// input's constraint on that pair, carrying its id, label and meta.
 
-#include <unordered_map>
+#include <vector>
 
 #include "stn/apsp.hpp"
 #include "stn/minimize.hpp"
@@ -29,7 +29,10 @@ class PairNaming {
  private:
   [[nodiscard]] std::optional<std::uint32_t> first(TimepointId a, TimepointId b) const;
   const Network& input_;
-  std::unordered_map<std::uint64_t, std::uint32_t> first_constraint_;
+  /// Per timepoint, its neighbours in the input with the first constraint to each, sorted by
+  /// neighbour: a lookup is a binary search in one short list.
+  std::vector<std::uint32_t> begin_;
+  std::vector<std::pair<TimepointId, std::uint32_t>> neighbours_;
 };
 
 /// The minimal dispatchable network as STN JSON: the input's header, one constraint per pair
