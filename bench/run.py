@@ -96,33 +96,41 @@ def main():
     parser.add_argument("--quick", action="store_true", help="small instances, one run: a few minutes")
     parser.add_argument("--runs", type=int, default=3, help="runs per tool and instance (median reported)")
     parser.add_argument("--only", help="run the cases whose name contains this")
-    parser.add_argument("--timeout", type=float, default=600, help="seconds before a run counts as a timeout")
+    parser.add_argument("--timeout", type=float, help="seconds before a run counts as a timeout (600; --quick: 30)")
     parser.add_argument("--write", action="store_true", help="write the table into BENCHMARKS.md")
     options = parser.parse_args()
     runs = 1 if options.quick else options.runs
+    options.timeout = options.timeout or (30 if options.quick else 600)
     build()
-    lines = ["| case | target | tool | median s | peak MB | stn / tool | answer |", "|---|---|---|---:|---:|---:|---|"]
+    lines = ["| case | instance | target | tool | median s | peak MB | stn / tool | answer |",
+             "|---|---|---|---|---:|---:|---:|---|"]
     print("\n".join(lines), flush=True)
     for c in CASES:
         if options.only and options.only not in c["name"]:
             continue
-        path = instance(c["quick_gen"] if options.quick else c["gen"])
+        gen = c["quick_gen"] if options.quick else c["gen"]
+        path = instance(gen)
+        described = " ".join(a for a in gen if a not in ("--to", "json"))
         samples = {tool: [] for tool in c["tools"]}
-        for _ in range(runs):
+        for run in range(runs):
             for tool, argv in c["tools"].items():  # alternate the tools, run by run
+                seconds = samples[tool][0][0] if samples[tool] else 0
+                if run > 0 and (seconds is None or seconds > 60):
+                    continue  # a timeout, or a run over a minute: once is enough
                 samples[tool].append(measure(argv, path, options.timeout))
         first = next(iter(c["tools"]))
         medians = {}
         for tool, runs_of in samples.items():
-            times = [s for s, _, _ in runs_of if s is not None]
+            times = [t for t, _, _ in runs_of if t is not None]
             medians[tool] = statistics.median(times) if len(times) == len(runs_of) else None
         for tool, runs_of in samples.items():
             median, peak = medians[tool], max((m for _, m, _ in runs_of if m is not None), default=None)
             status = runs_of[-1][2]
             answer = {0: "consistent", 1: "inconsistent"}.get(status, str(status))
             ratio = f"{medians[first] / median:.2f}" if median and medians[first] and tool != first else ""
-            row = f"| {c['name']} | {c['target']} | {tool} | {median:.2f} | {peak:.0f} | {ratio} | {answer} |" if median else \
-                  f"| {c['name']} | {c['target']} | {tool} | > {options.timeout:.0f} | | | timeout |"
+            head = f"| {c['name']} | {described} | {c['target']} | {tool} |"
+            row = f"{head} {median:.2f} | {peak:.0f} | {ratio} | {answer} |" if median is not None else \
+                  f"{head} > {options.timeout:.0f} | | | timeout |"
             lines.append(row)
             print(row, flush=True)
     if options.write:

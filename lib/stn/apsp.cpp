@@ -36,34 +36,85 @@ namespace {
 
 constexpr std::uint32_t kBlock = 64;
 
-/// Relaxes d[i][j] through k for i in block bi, j in block bj, k in block bk.
-void relax_block(std::vector<Ticks>& d, std::uint32_t n, std::uint32_t bi, std::uint32_t bj, std::uint32_t bk,
-                 Ticks unbounded) {
-  const auto end = [n](std::uint32_t b) { return std::min(n, b + kBlock); };
-  for (auto k = bk; k < end(bk); ++k) {
-    const Ticks* row_k = &d[std::size_t{k} * n];
-    for (auto i = bi; i < end(bi); ++i) {
-      Ticks* row_i = &d[std::size_t{i} * n];
-      const auto dik = row_i[k];
-      if (dik == unbounded) continue;
-      for (auto j = bj; j < end(bj); ++j) {
-        if (row_k[j] == unbounded) continue;
-        Ticks through = 0;
-        if (__builtin_add_overflow(dik, row_k[j], &through) || through == unbounded) {
-          throw Error("arithmetic overflow: a path length leaves the int64 range of ticks");
-        }
-        row_i[j] = std::min(row_i[j], through);
-      }
+/// A plain "unbounded" that no sum reaches when every |distance| stays below 2^60: then the
+/// kernel may add without checks, and vectorizes.
+constexpr Ticks kFastUnbounded = Ticks{1} << 62;
+
+/// row_i[j] = min(row_i[j], dik + row_k[j]), with no overflow possible (see kFastUnbounded).
+__attribute__((target_clones("avx512f", "avx2", "default"))) void relax_row_fast(Ticks* __restrict row_i,
+                                                                                const Ticks* __restrict row_k,
+                                                                                Ticks dik, std::uint32_t count) {
+  for (std::uint32_t j = 0; j < count; ++j) row_i[j] = std::min(row_i[j], dik + row_k[j]);
+}
+
+/// The same with every sum checked, for networks whose bounds are too large for the fast kernel.
+void relax_row_checked(Ticks* row_i, const Ticks* row_k, Ticks dik, std::uint32_t count) {
+  for (std::uint32_t j = 0; j < count; ++j) {
+    if (row_k[j] == DistanceMatrix::kUnbounded) continue;
+    Ticks through = 0;
+    if (__builtin_add_overflow(dik, row_k[j], &through) || through == DistanceMatrix::kUnbounded) {
+      throw Error("arithmetic overflow: a path length leaves the int64 range of ticks");
     }
+    row_i[j] = std::min(row_i[j], through);
   }
 }
 
+/// Floyd-Warshall over n x n cells, blocked for the cache, rounds spread over threads.
+class BlockedFloydWarshall {
+ public:
+  BlockedFloydWarshall(std::vector<Ticks>& d, std::uint32_t n, bool fast, unsigned threads)
+      : d_(d), n_(n), fast_(fast), unbounded_(fast ? kFastUnbounded : DistanceMatrix::kUnbounded), threads_(threads) {}
+
+  void run() {
+    const auto blocks = (n_ + kBlock - 1) / kBlock;
+    for (std::uint32_t k = 0; k < blocks; ++k) {
+      relax(k, k, k);  // the diagonal block first, then its row and column, then the rest
+      parallel_for(blocks, threads_, [&](unsigned, std::uint32_t b) {
+        if (b != k) relax(k, b, k), relax(b, k, k);
+      });
+      parallel_for(blocks, threads_, [&](unsigned, std::uint32_t bi) {
+        for (std::uint32_t bj = 0; bj < blocks && bi != k; ++bj) {
+          if (bj != k) relax(bi, bj, k);
+        }
+      });
+    }
+  }
+
+ private:
+  /// Relaxes block (bi, bj) through the intermediates of block bk.
+  void relax(std::uint32_t bi, std::uint32_t bj, std::uint32_t bk) {
+    const auto end = [this](std::uint32_t b) { return std::min(n_, (b + 1) * kBlock); };
+    const auto j0 = bj * kBlock, width = end(bj) - j0;
+    for (auto k = bk * kBlock; k < end(bk); ++k) {
+      const Ticks* row_k = &d_[std::size_t{k} * n_ + j0];
+      for (auto i = bi * kBlock; i < end(bi); ++i) {
+        Ticks* row_i = &d_[std::size_t{i} * n_ + j0];
+        const auto dik = d_[std::size_t{i} * n_ + k];
+        // Row k through k changes nothing (no negative cycle); unbounded d(i,k) offers no path.
+        if (i == k || (fast_ ? dik >= unbounded_ / 2 : dik == unbounded_)) continue;
+        fast_ ? relax_row_fast(row_i, row_k, dik, width) : relax_row_checked(row_i, row_k, dik, width);
+      }
+    }
+  }
+
+  std::vector<Ticks>& d_;
+  std::uint32_t n_;
+  bool fast_;
+  Ticks unbounded_;
+  unsigned threads_;
+};
+
 }  // namespace
 
-DistanceMatrix apsp_floyd_warshall(const DistanceGraph& graph) {
+DistanceMatrix apsp_floyd_warshall(const DistanceGraph& graph, unsigned threads) {
   const auto n = graph.size();
   DistanceMatrix matrix(n);
   auto& d = matrix.cells_;
+  // No path is longer than n times the largest |weight|: below 2^60, the fast kernel is exact.
+  std::uint64_t largest = 0;
+  for (const auto& arc : graph.arcs) largest = std::max<std::uint64_t>(largest, arc.weight < 0 ? -static_cast<std::uint64_t>(arc.weight) : arc.weight);
+  const bool fast = n == 0 || largest < (std::uint64_t{1} << 60) / n;
+  if (fast) std::fill(d.begin(), d.end(), kFastUnbounded);
   for (TimepointId u = 0; u < n; ++u) {
     d[matrix.index(u, u)] = std::min<Ticks>(d[matrix.index(u, u)], 0);
     for (const auto& arc : graph.out(u)) {
@@ -72,20 +123,9 @@ DistanceMatrix apsp_floyd_warshall(const DistanceGraph& graph) {
       cell = std::min(cell, arc.weight);
     }
   }
-  // Blocked order: the diagonal block of each round first, then its row and column, then the rest.
-  for (std::uint32_t bk = 0; bk < n; bk += kBlock) {
-    relax_block(d, n, bk, bk, bk, DistanceMatrix::kUnbounded);
-    for (std::uint32_t b = 0; b < n; b += kBlock) {
-      if (b == bk) continue;
-      relax_block(d, n, bk, b, bk, DistanceMatrix::kUnbounded);
-      relax_block(d, n, b, bk, bk, DistanceMatrix::kUnbounded);
-    }
-    for (std::uint32_t bi = 0; bi < n; bi += kBlock) {
-      if (bi == bk) continue;
-      for (std::uint32_t bj = 0; bj < n; bj += kBlock) {
-        if (bj != bk) relax_block(d, n, bi, bj, bk, DistanceMatrix::kUnbounded);
-      }
-    }
+  BlockedFloydWarshall(d, n, fast, thread_count(threads)).run();
+  if (fast) {
+    for (auto& cell : d) cell = cell >= kFastUnbounded / 2 ? DistanceMatrix::kUnbounded : cell;
   }
   return matrix;
 }
@@ -99,7 +139,7 @@ ApspAlgorithm choose_apsp_algorithm(const DistanceGraph& graph) {
 DistanceMatrix apsp(const DistanceGraph& graph, const std::vector<Ticks>& potential, ApspAlgorithm algorithm,
                     unsigned threads) {
   if (algorithm == ApspAlgorithm::automatic) algorithm = choose_apsp_algorithm(graph);
-  return algorithm == ApspAlgorithm::johnson ? apsp_johnson(graph, potential, threads) : apsp_floyd_warshall(graph);
+  return algorithm == ApspAlgorithm::johnson ? apsp_johnson(graph, potential, threads) : apsp_floyd_warshall(graph, threads);
 }
 
 }  // namespace stn

@@ -23,10 +23,11 @@ class DistanceMatrix {
   void set(TimepointId i, TimepointId j, Ticks d);
   /// Bytes an n x n matrix takes.
   [[nodiscard]] static std::uint64_t bytes_for(std::uint64_t n) { return n * n * sizeof(Ticks); }
+  /// How a cell stores "unbounded"; at() turns it into nothing. Finite distances never reach it.
+  static constexpr Ticks kUnbounded = INT64_MAX;
 
  private:
-  friend DistanceMatrix apsp_floyd_warshall(const DistanceGraph& graph);
-  static constexpr Ticks kUnbounded = INT64_MAX;
+  friend DistanceMatrix apsp_floyd_warshall(const DistanceGraph& graph, unsigned threads);
   [[nodiscard]] std::size_t index(TimepointId i, TimepointId j) const { return std::size_t{i} * n_ + j; }
 
   std::uint32_t n_;
@@ -40,8 +41,9 @@ enum class ApspAlgorithm { automatic, johnson, floyd_warshall };
 [[nodiscard]] DistanceMatrix apsp_johnson(const DistanceGraph& graph, const std::vector<Ticks>& potential,
                                           unsigned threads = 0);
 
-/// Floyd-Warshall, blocked for the cache. REQUIRES: no negative cycle.
-[[nodiscard]] DistanceMatrix apsp_floyd_warshall(const DistanceGraph& graph);
+/// Floyd-Warshall, blocked for the cache, rounds spread over `threads` threads (0: all cores),
+/// unchecked vector arithmetic where no sum can overflow. REQUIRES: no negative cycle.
+[[nodiscard]] DistanceMatrix apsp_floyd_warshall(const DistanceGraph& graph, unsigned threads = 0);
 
 /// Johnson for sparse graphs, Floyd-Warshall for dense ones.
 [[nodiscard]] ApspAlgorithm choose_apsp_algorithm(const DistanceGraph& graph);
