@@ -20,15 +20,18 @@ int main(int argc, char** argv) {
   edges.reserve(input.arcs.size() + input.nodes);
   for (const auto& a : input.arcs) edges.emplace_back(a.from, a.to), weights.push_back({a.weight});
   for (int v = 0; v < input.nodes; ++v) edges.emplace_back(source, v), weights.push_back({0});
-  const Graph g(boost::edges_are_unsorted_multi_pass, edges.begin(), edges.end(), weights.data(), input.nodes + 1);
+  const Graph g(boost::edges_are_unsorted_multi_pass, edges.begin(), edges.end(), weights.data(),
+                input.nodes + 1);
   std::vector<long long> distance(input.nodes + 1, std::numeric_limits<long long>::max());
   std::vector<int> parent(input.nodes + 1);
   distance[source] = 0;
   const bool ok = boost::bellman_ford_shortest_paths(
       g, input.nodes + 1,
       boost::weight_map(boost::get(&Weight::value, g))
-          .distance_map(boost::make_iterator_property_map(distance.begin(), boost::get(boost::vertex_index, g)))
-          .predecessor_map(boost::make_iterator_property_map(parent.begin(), boost::get(boost::vertex_index, g))));
+          .distance_map(boost::make_iterator_property_map(distance.begin(),
+                                                          boost::get(boost::vertex_index, g)))
+          .predecessor_map(boost::make_iterator_property_map(parent.begin(),
+                                                             boost::get(boost::vertex_index, g))));
   std::puts(ok ? "consistent" : "inconsistent");
   return ok ? 0 : 1;
 }

@@ -5,6 +5,7 @@ add_library(stn_core STATIC
   stn/distance_graph.cpp
   stn/input.cpp
   stn/json_cursor.cpp
+  stn/json_network.cpp
   stn/json_reader.cpp
   stn/dimacs_reader.cpp
   stn/reader.cpp

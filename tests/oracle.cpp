@@ -27,7 +27,8 @@ Oracle floyd_warshall(const Network& network) {
       }
     }
   }
-  for (std::size_t i = 0; i < n; ++i) oracle.negative_cycle = oracle.negative_cycle || *oracle.d[i][i] < 0;
+  for (std::size_t i = 0; i < n; ++i)
+    oracle.negative_cycle = oracle.negative_cycle || *oracle.d[i][i] < 0;
   return oracle;
 }
 
@@ -42,7 +43,8 @@ Network random_network(std::mt19937_64& rng, const RandomOptions& options) {
   for (auto& t : hidden) t = pick(0, 30 * scale);
   const int m = pick(0, 3 * n);
   for (int i = 0; i < m; ++i) {
-    Constraint c{static_cast<TimepointId>(pick(0, n - 1)), static_cast<TimepointId>(pick(0, n - 1)), {}, {}};
+    Constraint c{
+        static_cast<TimepointId>(pick(0, n - 1)), static_cast<TimepointId>(pick(0, n - 1)), {}, {}};
     if (options.consistent) {
       const Ticks gap = hidden[c.to] - hidden[c.from];
       const bool equal = options.rigid && pick(0, 2) == 0;
@@ -67,7 +69,9 @@ bool satisfies(const Network& network, const std::vector<Ticks>& times) {
   return true;
 }
 
-bool same_distances(const Oracle& a, const Oracle& b) { return a.d == b.d; }
+bool same_distances(const Oracle& a, const Oracle& b) {
+  return a.d == b.d;
+}
 
 namespace {
 
@@ -98,7 +102,8 @@ Matrix closure(std::size_t n, const std::vector<TestArc>& arcs, Use use) {
   for (std::size_t k = 0; k < n; ++k) {
     for (std::size_t i = 0; i < n; ++i) {
       for (std::size_t j = 0; j < n; ++j) {
-        if (d[i][k] && d[k][j] && (!d[i][j] || *d[i][k] + *d[k][j] < *d[i][j])) d[i][j] = *d[i][k] + *d[k][j];
+        if (d[i][k] && d[k][j] && (!d[i][j] || *d[i][k] + *d[k][j] < *d[i][j]))
+          d[i][j] = *d[i][k] + *d[k][j];
       }
     }
   }
@@ -118,7 +123,8 @@ std::vector<std::size_t> zero_groups(std::size_t n, const std::vector<TestArc>& 
   };
   for (const auto& a : arcs) {
     for (const auto& b : arcs) {
-      if (a.weight == 0 && b.weight == 0 && a.from == b.to && a.to == b.from) leader[find(a.from)] = find(a.to);
+      if (a.weight == 0 && b.weight == 0 && a.from == b.to && a.to == b.from)
+        leader[find(a.from)] = find(a.to);
     }
   }
   for (std::size_t v = 0; v < n; ++v) leader[v] = find(v);
@@ -131,13 +137,16 @@ bool vee_dispatchable(const Network& network) {
   const auto full = floyd_warshall(network).d;
   const auto group = zero_groups(n, arcs);
   // Inside a zero-group arcs are free in both parts of the path: the group is one event.
-  const auto negative = closure(n, arcs, [&](const TestArc& a) { return a.weight < 0 || (a.weight == 0 && group[a.from] == group[a.to]); });
+  const auto negative = closure(n, arcs, [&](const TestArc& a) {
+    return a.weight < 0 || (a.weight == 0 && group[a.from] == group[a.to]);
+  });
   const auto non_negative = closure(n, arcs, [](const TestArc& a) { return a.weight >= 0; });
   for (std::size_t a = 0; a < n; ++a) {
     for (std::size_t b = 0; b < n; ++b) {
       std::optional<Wide> vee;
       for (std::size_t x = 0; x < n; ++x) {
-        if (negative[a][x] && non_negative[x][b] && (!vee || *negative[a][x] + *non_negative[x][b] < *vee)) {
+        if (negative[a][x] && non_negative[x][b] &&
+            (!vee || *negative[a][x] + *non_negative[x][b] < *vee)) {
           vee = *negative[a][x] + *non_negative[x][b];
         }
       }
@@ -157,15 +166,18 @@ struct DispatchState {
 };
 
 /// The earliest time the zero-group of `leader` could run, and the latest, or nothing.
-std::optional<std::pair<Wide, Wide>> group_window(const DispatchState& s, const std::vector<std::size_t>& group,
-                                                  const std::vector<TestArc>& arcs, std::size_t leader,
+std::optional<std::pair<Wide, Wide>> group_window(const DispatchState& s,
+                                                  const std::vector<std::size_t>& group,
+                                                  const std::vector<TestArc>& arcs,
+                                                  std::size_t leader,
                                                   std::optional<Wide> deadline) {
   std::optional<Wide> lo = s.now, hi = deadline;
   for (std::size_t v = 0; v < group.size(); ++v) {
     if (group[v] != leader) continue;
     if (s.done[v]) return std::nullopt;
     for (const auto& a : arcs) {
-      if (a.from == v && a.weight < 0 && !s.done[a.to] && group[a.to] != leader) return std::nullopt;  // not enabled
+      if (a.from == v && a.weight < 0 && !s.done[a.to] && group[a.to] != leader)
+        return std::nullopt;  // not enabled
     }
     if (s.lower[v] && (!lo || *s.lower[v] > *lo)) lo = s.lower[v];
     if (s.upper[v] && (!hi || *s.upper[v] < *hi)) hi = s.upper[v];
@@ -181,7 +193,10 @@ std::optional<std::vector<Ticks>> greedy_dispatch(const Network& network, std::m
   const auto n = network.timepoints.size();
   const auto arcs = arcs_of(network);
   const auto group = zero_groups(n, arcs);
-  DispatchState s{std::vector<std::optional<Wide>>(n), std::vector<std::optional<Wide>>(n), std::vector<char>(n, 0), {}};
+  DispatchState s{std::vector<std::optional<Wide>>(n),
+                  std::vector<std::optional<Wide>>(n),
+                  std::vector<char>(n, 0),
+                  {}};
   std::vector<Ticks> time(n, 0);
   for (;;) {
     std::optional<Wide> deadline;
@@ -194,20 +209,25 @@ std::optional<std::vector<Ticks>> greedy_dispatch(const Network& network, std::m
     std::vector<std::pair<std::size_t, std::pair<Wide, Wide>>> candidates;
     for (std::size_t v = 0; v < n; ++v) {
       if (group[v] != v) continue;
-      if (const auto window = group_window(s, group, arcs, v, deadline)) candidates.emplace_back(v, *window);
+      if (const auto window = group_window(s, group, arcs, v, deadline))
+        candidates.emplace_back(v, *window);
     }
     if (candidates.empty()) return std::nullopt;
-    const auto& [leader, window] = candidates[std::uniform_int_distribution<std::size_t>(0, candidates.size() - 1)(rng)];
-    const Wide t = window.first + static_cast<Wide>(std::uniform_int_distribution<long long>(
-                                      0, static_cast<long long>(window.second - window.first))(rng));
+    const auto& [leader, window] =
+        candidates[std::uniform_int_distribution<std::size_t>(0, candidates.size() - 1)(rng)];
+    const Wide t =
+        window.first + static_cast<Wide>(std::uniform_int_distribution<long long>(
+                           0, static_cast<long long>(window.second - window.first))(rng));
     s.now = t;
     for (std::size_t v = 0; v < n; ++v) {
       if (group[v] != leader) continue;
       time[v] = static_cast<Ticks>(t);
       s.done[v] = 1;
       for (const auto& a : arcs) {
-        if (a.from == v && (!s.upper[a.to] || t + a.weight < *s.upper[a.to])) s.upper[a.to] = t + a.weight;
-        if (a.to == v && (!s.lower[a.from] || t - a.weight > *s.lower[a.from])) s.lower[a.from] = t - a.weight;
+        if (a.from == v && (!s.upper[a.to] || t + a.weight < *s.upper[a.to]))
+          s.upper[a.to] = t + a.weight;
+        if (a.to == v && (!s.lower[a.from] || t - a.weight > *s.lower[a.from]))
+          s.lower[a.from] = t - a.weight;
       }
     }
     for (std::size_t u = 0; u < n; ++u) {
@@ -239,8 +259,8 @@ Network make_network(const std::vector<std::vector<std::string>>& rows, int deci
       if (text == "-") return std::nullopt;
       return std::stoll(text);
     };
-    network.add(Constraint{network.timepoints.intern(row[0]), network.timepoints.intern(row[1]), bound(row[2]),
-                           bound(row[3])});
+    network.add(Constraint{network.timepoints.intern(row[0]), network.timepoints.intern(row[1]),
+                           bound(row[2]), bound(row[3])});
   }
   return network;
 }

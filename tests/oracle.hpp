@@ -45,13 +45,16 @@ struct RandomOptions {
 
 /// One run of a randomized greedy dispatcher that propagates along `network`'s own arcs only:
 /// it picks any enabled event (simultaneous ones together) that can run before every pending
-/// deadline, at a random time in its window. Returns the times, or nothing when it got stuck (empty window, no candidate).
-[[nodiscard]] std::optional<std::vector<Ticks>> greedy_dispatch(const Network& network, std::mt19937_64& rng);
+/// deadline, at a random time in its window. Returns the times, or nothing when it got stuck (empty
+/// window, no candidate).
+[[nodiscard]] std::optional<std::vector<Ticks>> greedy_dispatch(const Network& network,
+                                                                std::mt19937_64& rng);
 
 /// What `write(Output&)` writes, through a temporary file.
 [[nodiscard]] std::string written(const std::function<void(Output&)>& write);
 
 /// A network from `from to lower upper` rows ("-" is unbounded), timepoints named by rows.
-[[nodiscard]] Network make_network(const std::vector<std::vector<std::string>>& rows, int decimals = 0);
+[[nodiscard]] Network make_network(const std::vector<std::vector<std::string>>& rows,
+                                   int decimals = 0);
 
 }  // namespace stn::test

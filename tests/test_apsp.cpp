@@ -42,18 +42,22 @@ TEST_CASE("apsp::johnson and floyd_warshall against the oracle") {
 
 TEST_CASE("apsp::choose_apsp_algorithm") {
   std::vector<std::vector<std::string>> chain;
-  for (int i = 0; i < 100; ++i) chain.push_back({"p" + std::to_string(i), "p" + std::to_string(i + 1), "0", "1"});
+  for (int i = 0; i < 100; ++i)
+    chain.push_back({"p" + std::to_string(i), "p" + std::to_string(i + 1), "0", "1"});
   const auto sparse = test::make_network(chain);
   CHECK(choose_apsp_algorithm(distance_graph(sparse)) == ApspAlgorithm::johnson);
   std::vector<std::vector<std::string>> rows;
   for (int i = 0; i < 6; ++i) {
-    for (int j = 0; j < 6; ++j) rows.push_back({"p" + std::to_string(i), "p" + std::to_string(j), "-5", "5"});
+    for (int j = 0; j < 6; ++j)
+      rows.push_back({"p" + std::to_string(i), "p" + std::to_string(j), "-5", "5"});
   }
-  CHECK(choose_apsp_algorithm(distance_graph(test::make_network(rows))) == ApspAlgorithm::floyd_warshall);
+  CHECK(choose_apsp_algorithm(distance_graph(test::make_network(rows))) ==
+        ApspAlgorithm::floyd_warshall);
 }
 
 TEST_CASE("apsp::overflow is an error") {
-  const auto network = test::make_network({{"a", "b", "-", "9223372036854775806"}, {"b", "c", "-", "9223372036854775806"}});
+  const auto network = test::make_network(
+      {{"a", "b", "-", "9223372036854775806"}, {"b", "c", "-", "9223372036854775806"}});
   const auto graph = distance_graph(network);
   const auto consistency = check_consistency(graph);
   CHECK_THROWS_AS((void)apsp_johnson(graph, consistency.potential), Error);

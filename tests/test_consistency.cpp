@@ -70,7 +70,8 @@ TEST_CASE("consistency::check_consistency against Floyd-Warshall") {
 
 TEST_CASE("consistency::exact decimals") {
   // 0.3 - 0.1 - 0.2 is exactly 0: consistent in every order of the arcs (doubles disagree).
-  std::vector<std::vector<std::string>> rows{{"a", "b", "-", "3"}, {"b", "c", "-", "-1"}, {"c", "a", "-", "-2"}};
+  std::vector<std::vector<std::string>> rows{
+      {"a", "b", "-", "3"}, {"b", "c", "-", "-1"}, {"c", "a", "-", "-2"}};
   std::sort(rows.begin(), rows.end());
   do {
     const auto network = test::make_network(rows, 1);
@@ -93,7 +94,8 @@ TEST_CASE("consistency::special cases") {
   }
   SUBCASE("a long chain is found in one pass per arc, closing cycle included") {
     std::vector<std::vector<std::string>> rows;
-    for (int i = 0; i < 2000; ++i) rows.push_back({"p" + std::to_string(i + 1), "p" + std::to_string(i), "1", "5"});
+    for (int i = 0; i < 2000; ++i)
+      rows.push_back({"p" + std::to_string(i + 1), "p" + std::to_string(i), "1", "5"});
     const auto consistent = test::make_network(rows);
     CHECK(check_consistency(distance_graph(consistent)).consistent());
     rows.push_back({"p0", "p2000", "1", "-"});
@@ -104,7 +106,8 @@ TEST_CASE("consistency::special cases") {
     check_cycle_evidence(network, *result.cycle);
   }
   SUBCASE("path lengths beyond int64 are an error, not a wrap") {
-    const auto network = test::make_network({{"a", "b", "-", "-9223372036854775807"}, {"b", "c", "-", "-9223372036854775807"}});
+    const auto network = test::make_network(
+        {{"a", "b", "-", "-9223372036854775807"}, {"b", "c", "-", "-9223372036854775807"}});
     CHECK_THROWS_AS((void)check_consistency(distance_graph(network)), Error);
   }
 }

@@ -19,10 +19,11 @@ std::string error_of(const std::string& text) {
 
 TEST_CASE("dimacs_reader::read_dimacs") {
   SUBCASE("arcs become upper bounds; names and header travel in comments") {
-    const auto n = read_dimacs(
-                       "c a comment\nc name tiny\nc decimals 1\nc origin start\np sp 3 2\nn 1 start\n"
-                       "a 1 2 15\n\na 2 3\t-5\r\n")
-                       .network;
+    const auto n =
+        read_dimacs(
+            "c a comment\nc name tiny\nc decimals 1\nc origin start\np sp 3 2\nn 1 start\n"
+            "a 1 2 15\n\na 2 3\t-5\r\n")
+            .network;
     CHECK(n.name == "tiny");
     CHECK(n.decimals == 1);
     REQUIRE(n.timepoints.size() == 3);
@@ -35,23 +36,30 @@ TEST_CASE("dimacs_reader::read_dimacs") {
     CHECK(n.constraints[1].upper == -5);
     CHECK_FALSE(n.constraints[1].lower.has_value());
   }
-  SUBCASE("isolated nodes exist") { CHECK(read_dimacs("p sp 5 0\n").network.timepoints.size() == 5); }
+  SUBCASE("isolated nodes exist") {
+    CHECK(read_dimacs("p sp 5 0\n").network.timepoints.size() == 5);
+  }
 }
 
 TEST_CASE("dimacs_reader::errors") {
-  CHECK(error_of("p sp 3 1\na 1 4 2\n") == "2:5: node 4 is out of range 1..3 (the p line declares 3 nodes)");
-  CHECK(error_of("p sp 3 1\na 0 1 2\n") == "2:3: node 0 is out of range 1..3 (the p line declares 3 nodes)");
+  CHECK(error_of("p sp 3 1\na 1 4 2\n") ==
+        "2:5: node 4 is out of range 1..3 (the p line declares 3 nodes)");
+  CHECK(error_of("p sp 3 1\na 0 1 2\n") ==
+        "2:3: node 0 is out of range 1..3 (the p line declares 3 nodes)");
   CHECK(error_of("a 1 2 3\n") == "1:1: a line \"a\" before the \"p sp NODES ARCS\" line");
   CHECK(error_of("p sp 3 1\np sp 3 1\n") == "2:1: a second p line (the first is on line 1)");
   CHECK(error_of("p max 3 1\n") == "1:3: expected \"p sp NODES ARCS\", got problem type \"max\"");
   CHECK(error_of("p sp 3\n") == "1:7: expected the number of arcs, got end of line");
   CHECK(error_of("p sp 2 1\na 1 2 x\n") == "2:7: expected an integer weight, got \"x\"");
   CHECK(error_of("p sp 2 1\na 1 2 1.5\n") == "2:7: expected an integer weight, got \"1.5\"");
-  CHECK(error_of("p sp 2 1\na 1 2 99999999999999999999\n") == "2:7: weight 99999999999999999999 does not fit in int64 ticks");
+  CHECK(error_of("p sp 2 1\na 1 2 99999999999999999999\n") ==
+        "2:7: weight 99999999999999999999 does not fit in int64 ticks");
   CHECK(error_of("p sp 2 1\na 1 2 3 4\n") == "2:9: unexpected \"4\" at the end of the line");
   CHECK(error_of("p sp 2 5\na 1 2 3\n") == "1:1: the p line declares 5 arcs, the file has 1");
   CHECK(error_of("p sp 2 0\nx 1\n") == "2:1: unknown line type \"x\" (expected c, p, n or a)");
-  CHECK(error_of("p sp 2 0\nn 1 a\nn 2 a\n") == "two nodes are named \"a\" (node 2 and an earlier one)");
+  CHECK(error_of("p sp 2 0\nn 1 a\nn 2 a\n") ==
+        "two nodes are named \"a\" (node 2 and an earlier one)");
   CHECK(error_of("c only a comment\n") == "2:1: no \"p sp NODES ARCS\" line");
-  CHECK(error_of("p sp 999999999999 0\n") == "1:6: too many nodes: 999999999999 (at most 100000000)");
+  CHECK(error_of("p sp 999999999999 0\n") ==
+        "1:6: too many nodes: 999999999999 (at most 100000000)");
 }

@@ -21,8 +21,8 @@ std::vector<std::string> snapshot(const Dispatcher& d, std::size_t n) {
   std::vector<std::string> state;
   for (TimepointId v = 0; v < n; ++v) {
     const auto w = d.window(v);
-    state.push_back(std::to_string(d.executed(v)) + ":" + std::to_string(w.earliest.value_or(-1)) + ":" +
-                    std::to_string(w.latest.value_or(-1)));
+    state.push_back(std::to_string(d.executed(v)) + ":" + std::to_string(w.earliest.value_or(-1)) +
+                    ":" + std::to_string(w.latest.value_or(-1)));
   }
   for (const auto v : d.enabled()) state.push_back("e" + std::to_string(v));
   return state;
@@ -41,7 +41,8 @@ TEST_CASE("dispatch::every run satisfies every constraint, whatever the choices"
     const auto input = test::random_network(rng, options);
     const auto form = dispatchable_form(input, 1);
     CAPTURE(round);
-    for (const auto pick : {Pick::earliest, Pick::latest, Pick::middle, Pick::random, Pick::random}) {
+    for (const auto pick :
+         {Pick::earliest, Pick::latest, Pick::middle, Pick::random, Pick::random}) {
       Dispatcher dispatcher(form.network, form.windows);
       while (!dispatcher.finished()) {
         const auto step = next_step(dispatcher, pick, rng);
@@ -53,11 +54,13 @@ TEST_CASE("dispatch::every run satisfies every constraint, whatever the choices"
   }
 }
 
-TEST_CASE("dispatch::observations outside their window are refused, explained, and change nothing") {
+TEST_CASE(
+    "dispatch::observations outside their window are refused, explained, and change nothing") {
   std::mt19937_64 rng(99);
   int refusals = 0;
   for (int round = 0; round < 1500; ++round) {
-    const auto input = test::random_network(rng, {.max_timepoints = 8, .consistent = true, .decimals = false, .rigid = round % 2 == 0});
+    const auto input = test::random_network(
+        rng, {.max_timepoints = 8, .consistent = true, .decimals = false, .rigid = round % 2 == 0});
     const auto form = dispatchable_form(input, 1);
     Dispatcher dispatcher(form.network, form.windows);
     while (!dispatcher.finished()) {
@@ -74,7 +77,8 @@ TEST_CASE("dispatch::observations outside their window are refused, explained, a
         // or, when no executed event set it, it is the plan's window relative to the origin.
         bool explains = false;
         for (const auto m : dispatcher.unit(step->event)) {
-          explains = explains || (refusal->constraints.empty() && !dispatcher.upper_cause(m) && form.windows[m].latest == w.latest);
+          explains = explains || (refusal->constraints.empty() && !dispatcher.upper_cause(m) &&
+                                  form.windows[m].latest == w.latest);
         }
         for (const auto m : dispatcher.unit(step->event)) {
           if (refusal->constraints.size() != 1) break;
@@ -82,8 +86,10 @@ TEST_CASE("dispatch::observations outside their window are refused, explained, a
           const auto& cause = dispatcher.upper_cause(m);
           if (!cause || cause->constraint != refusal->constraints[0]) continue;
           const auto t = *dispatcher.time(cause->executed);
-          explains = explains || (c.from == cause->executed && c.to == m && c.upper && t + *c.upper == *w.latest) ||
-                     (c.to == cause->executed && c.from == m && c.lower && t - *c.lower == *w.latest);
+          explains =
+              explains ||
+              (c.from == cause->executed && c.to == m && c.upper && t + *c.upper == *w.latest) ||
+              (c.to == cause->executed && c.from == m && c.lower && t - *c.lower == *w.latest);
         }
         CHECK(explains);
       }
@@ -96,7 +102,8 @@ TEST_CASE("dispatch::observations outside their window are refused, explained, a
 
 TEST_CASE("dispatch::the lecture's example") {
   // A -> B [1, 10], C -> B [1, 1], B -> D [1, 1], A -> C [0, inf), origin A.
-  auto input = test::make_network({{"A", "B", "1", "10"}, {"C", "B", "1", "1"}, {"B", "D", "1", "1"}, {"A", "C", "0", "-"}});
+  auto input = test::make_network(
+      {{"A", "B", "1", "10"}, {"C", "B", "1", "1"}, {"B", "D", "1", "1"}, {"A", "C", "0", "-"}});
   input.origin = 0;
   const auto form = dispatchable_form(input, 1);
   Dispatcher dispatcher(form.network, form.windows);

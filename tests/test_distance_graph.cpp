@@ -6,11 +6,13 @@
 using namespace stn;
 
 TEST_CASE("distance_graph::distance_graph") {
-  const auto network = test::make_network({{"A", "B", "1", "10"}, {"B", "C", "-", "4"}, {"C", "A", "-2", "-"}});
+  const auto network =
+      test::make_network({{"A", "B", "1", "10"}, {"B", "C", "-", "4"}, {"C", "A", "-2", "-"}});
   const auto graph = distance_graph(network);
   REQUIRE(graph.size() == 3);
   CHECK(graph.arcs.size() == 4);
-  // A: upper of #0 (A->B 10); B: lower of #0 (B->A -1), upper of #1 (B->C 4); C: lower of #2 (A->C 2).
+  // A: upper of #0 (A->B 10); B: lower of #0 (B->A -1), upper of #1 (B->C 4); C: lower of #2 (A->C
+  // 2).
   const auto out_a = graph.out(0);
   REQUIRE(out_a.size() == 2);
   CHECK(out_a[0].head == 1);
@@ -36,7 +38,8 @@ TEST_CASE("distance_graph::reversed") {
       for (const auto& arc : graph.out(tail)) {
         bool found = false;
         for (const auto& in : back.out(arc.head)) {
-          found = found || (in.head == tail && in.source.packed == arc.source.packed && in.weight == arc.weight);
+          found = found || (in.head == tail && in.source.packed == arc.source.packed &&
+                            in.weight == arc.weight);
         }
         CHECK(found);
       }

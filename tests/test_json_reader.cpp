@@ -49,7 +49,8 @@ TEST_CASE("json_reader::read_json") {
   }
   SUBCASE("decimals scale every bound to the finest") {
     const auto n = read_json(R"({"stn": 1, "constraints": [
-      {"from": "a", "to": "b", "bounds": [1, 2.5]}, {"from": "b", "to": "c", "bounds": [0.125, 3e1]}]})").network;
+      {"from": "a", "to": "b", "bounds": [1, 2.5]}, {"from": "b", "to": "c", "bounds": [0.125, 3e1]}]})")
+                       .network;
     CHECK(n.decimals == 3);
     CHECK(n.constraints[0].lower == 1000);
     CHECK(n.constraints[0].upper == 2500);
@@ -58,16 +59,21 @@ TEST_CASE("json_reader::read_json") {
   }
   SUBCASE("timepoints take the order of their list, wherever it stands") {
     const auto n = read_json(R"({"constraints": [{"from": "b", "to": "a", "bounds": [0, 1]}],
-      "timepoints": ["a", "b"], "stn": 1})").network;
+      "timepoints": ["a", "b"], "stn": 1})")
+                       .network;
     CHECK(n.timepoints.name(0) == "a");
     CHECK(n.constraints[0].from == 1);
     CHECK(n.constraints[0].to == 0);
   }
   SUBCASE("unknown keys are warnings with their place") {
-    const auto parsed = read_json("{\"stn\": 1, \"extra\": {\"deep\": [1, {}]},\n \"constraints\": [{\"from\": \"a\", \"to\": \"b\", \"bounds\": [0, 1], \"x\": null}]}");
+    const auto parsed = read_json(
+        "{\"stn\": 1, \"extra\": {\"deep\": [1, {}]},\n \"constraints\": [{\"from\": \"a\", "
+        "\"to\": \"b\", \"bounds\": [0, 1], \"x\": null}]}");
     REQUIRE(parsed.warnings.size() == 2);
-    CHECK(parsed.warnings[0].located() == "1:12: unknown key \"extra\" ignored (keep extra data under \"meta\")");
-    CHECK(parsed.warnings[1].located() == "2:61: unknown key \"x\" ignored (keep extra data under \"meta\")");
+    CHECK(parsed.warnings[0].located() ==
+          "1:12: unknown key \"extra\" ignored (keep extra data under \"meta\")");
+    CHECK(parsed.warnings[1].located() ==
+          "2:61: unknown key \"x\" ignored (keep extra data under \"meta\")");
     CHECK(parsed.network.constraints.size() == 1);
   }
   SUBCASE("an empty network") {
@@ -78,13 +84,19 @@ TEST_CASE("json_reader::read_json") {
 }
 
 TEST_CASE("json_reader::errors") {
-  CHECK(error_of(R"({"stn": 1, "constraints": [{"id": "c3", "from": "a", "to": "b", "bounds": [5, -3]}]})") ==
-        "1:75: constraint \"c3\": lower bound 5 exceeds upper bound -3");
-  CHECK(error_of("{\"stn\": 1, \"timepoints\": [\"a\"],\n\"constraints\": [{\"from\": \"a\", \"to\": \"bb\", \"bounds\": [0, 1]}]}") ==
+  CHECK(
+      error_of(
+          R"({"stn": 1, "constraints": [{"id": "c3", "from": "a", "to": "b", "bounds": [5, -3]}]})") ==
+      "1:75: constraint \"c3\": lower bound 5 exceeds upper bound -3");
+  CHECK(error_of("{\"stn\": 1, \"timepoints\": [\"a\"],\n\"constraints\": [{\"from\": \"a\", "
+                 "\"to\": \"bb\", \"bounds\": [0, 1]}]}") ==
         "2:37: timepoint \"bb\" is not declared in \"timepoints\"");
-  CHECK(error_of(R"({"stn": 1, "timepoints": ["a", "b", "a"]})") == "1:37: duplicate timepoint \"a\"");
-  CHECK(error_of(R"({"stn": 2})") == "1:9: unsupported \"stn\" version 2 (this stn reads version 1)");
-  CHECK(error_of(R"({"stn": 1, "name": 5})") == "1:20: expected a string for \"name\", got a number");
+  CHECK(error_of(R"({"stn": 1, "timepoints": ["a", "b", "a"]})") ==
+        "1:37: duplicate timepoint \"a\"");
+  CHECK(error_of(R"({"stn": 2})") ==
+        "1:9: unsupported \"stn\" version 2 (this stn reads version 1)");
+  CHECK(error_of(R"({"stn": 1, "name": 5})") ==
+        "1:20: expected a string for \"name\", got a number");
   CHECK(error_of(R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": ["1", 2]}]})") ==
         "1:64: expected a number or null, got a string");
   CHECK(error_of(R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [1]}]})") ==
@@ -93,34 +105,50 @@ TEST_CASE("json_reader::errors") {
         "1:70: \"bounds\" has more than two entries");
   CHECK(error_of(R"({"stn": 1, "constraints": [{"from": "a", "bounds": [1, 2]}]})") ==
         "1:28: constraint #0 has no \"to\"");
-  CHECK(error_of(R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [0, 1], "to": "c"}]})") ==
-        "1:71: duplicate key \"to\"");
-  CHECK(error_of(R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [0, 1e400]}]})") ==
-        "1:67: number 1e400 is out of range");
-  CHECK(error_of(R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [0, 12345678901234567890123]}]})") ==
-        "1:67: bound 12345678901234567890123 is out of range");
-  CHECK(error_of(R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [0, 9223372036854775807]},
+  CHECK(
+      error_of(
+          R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [0, 1], "to": "c"}]})") ==
+      "1:71: duplicate key \"to\"");
+  CHECK(
+      error_of(R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [0, 1e400]}]})") ==
+      "1:67: number 1e400 is out of range");
+  CHECK(
+      error_of(
+          R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [0, 12345678901234567890123]}]})") ==
+      "1:67: bound 12345678901234567890123 is out of range");
+  CHECK(
+      error_of(
+          R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [0, 9223372036854775807]},
     {"from": "a", "to": "b", "bounds": [0.5, 1]}]})") ==
-        "2:41: with 1 decimal places, a bound of constraint #0 (a -> b) no longer fits in int64 ticks");
-  CHECK(error_of(R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [-9223372036854775808, 0]}]})") ==
-        "1:64: bound -9223372036854775808 does not fit in int64 ticks at 0 decimal places");
-  CHECK(error_of(R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [NaN, 1]}]})") ==
-        "1:64: JSON syntax error while parsing value - invalid literal; last read: '\"bounds\": [N'");
+      "2:41: with 1 decimal places, a bound of constraint #0 (a -> b) no longer fits in int64 "
+      "ticks");
+  CHECK(
+      error_of(
+          R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [-9223372036854775808, 0]}]})") ==
+      "1:64: bound -9223372036854775808 does not fit in int64 ticks at 0 decimal places");
+  CHECK(
+      error_of(R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [NaN, 1]}]})") ==
+      "1:64: JSON syntax error while parsing value - invalid literal; last read: '\"bounds\": [N'");
   CHECK(error_of(R"({"stn": 1, "constraints": [}]})") ==
-        "1:28: JSON syntax error while parsing value - unexpected '}'; expected '[', '{', or a literal");
+        "1:28: JSON syntax error while parsing value - unexpected '}'; expected '[', '{', or a "
+        "literal");
   CHECK(error_of(R"([1, 2])") == "1:1: expected an STN JSON object, got an array");
   CHECK(error_of(R"({"stn": 1, "activities": []})") ==
         "1:12: this is a plan (\"activities\"): compile it first with `stn compile`");
-  CHECK(error_of("{\"stn\": 1,") == "1:11: JSON syntax error while parsing object key - unexpected end of input; expected string literal");
+  CHECK(error_of("{\"stn\": 1,") ==
+        "1:11: JSON syntax error while parsing object key - unexpected end of input; expected "
+        "string literal");
   CHECK(error_of(R"({"stn": 1, "origin": "z", "timepoints": ["a"]})") ==
         "1:22: timepoint \"z\" is not declared in \"timepoints\"");
 }
 
 TEST_CASE("json_reader::hostile") {
   SUBCASE("deep nesting does not overflow the stack") {
-    const std::string deep = "{\"stn\": 1, \"meta\": " + std::string(100000, '[') + std::string(100000, ']') + "}";
+    const std::string deep =
+        "{\"stn\": 1, \"meta\": " + std::string(100000, '[') + std::string(100000, ']') + "}";
     CHECK(read_json(deep).network.meta.size() == 200000);
-    const std::string unknown = "{\"stn\": 1, \"x\": " + std::string(100000, '[') + std::string(100000, ']') + "}";
+    const std::string unknown =
+        "{\"stn\": 1, \"x\": " + std::string(100000, '[') + std::string(100000, ']') + "}";
     CHECK(read_json(unknown).warnings.size() == 1);
   }
   SUBCASE("a byte order mark is skipped") {
@@ -128,11 +156,15 @@ TEST_CASE("json_reader::hostile") {
   }
   SUBCASE("long names") {
     const std::string name(1 << 20, 'x');
-    const auto n = read_json("{\"stn\": 1, \"constraints\": [{\"from\": \"" + name + "\", \"to\": \"b\", \"bounds\": [0, 1]}]}").network;
+    const auto n = read_json("{\"stn\": 1, \"constraints\": [{\"from\": \"" + name +
+                             "\", \"to\": \"b\", \"bounds\": [0, 1]}]}")
+                       .network;
     CHECK(n.timepoints.name(0).size() == name.size());
   }
   SUBCASE("negative zero") {
-    const auto n = read_json(R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [-0, -0.0]}]})").network;
+    const auto n =
+        read_json(R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [-0, -0.0]}]})")
+            .network;
     CHECK(n.constraints[0].lower == 0);
     CHECK(n.constraints[0].upper == 0);
   }

@@ -33,7 +33,8 @@ bool every_arc_needed(const Network& minimal, const test::Oracle& input_distance
       auto& bound = lower ? smaller.constraints[c].lower : smaller.constraints[c].upper;
       if (!bound) continue;
       bound.reset();
-      if (test::same_distances(test::floyd_warshall(smaller), input_distances) && test::vee_dispatchable(smaller)) {
+      if (test::same_distances(test::floyd_warshall(smaller), input_distances) &&
+          test::vee_dispatchable(smaller)) {
         return false;
       }
     }
@@ -73,7 +74,9 @@ TEST_CASE("minimize::fast equals filter, equivalent, dispatchable, minimal") {
 TEST_CASE("minimize::larger networks, fast against filter") {
   std::mt19937_64 rng(77);
   for (int round = 0; round < 60; ++round) {
-    const auto input = test::random_network(rng, {.max_timepoints = 80, .consistent = true, .decimals = false, .rigid = round % 2 == 0});
+    const auto input = test::random_network(
+        rng,
+        {.max_timepoints = 80, .consistent = true, .decimals = false, .rigid = round % 2 == 0});
     const auto m = minimize_both(input, 2);
     CHECK(m.fast.arcs == m.filter.arcs);
     for (int run = 0; run < 5; ++run) {
@@ -86,9 +89,11 @@ TEST_CASE("minimize::larger networks, fast against filter") {
 
 TEST_CASE("minimize::the lecture's network") {
   // A -> B [1, 10], C -> B [1, 1], B -> D [1, 1], A -> C [0, inf): B, C, D rigid.
-  const auto input = test::make_network({{"A", "B", "1", "10"}, {"C", "B", "1", "1"}, {"B", "D", "1", "1"}, {"A", "C", "0", "-"}});
+  const auto input = test::make_network(
+      {{"A", "B", "1", "10"}, {"C", "B", "1", "1"}, {"B", "D", "1", "1"}, {"A", "C", "0", "-"}});
   const auto m = minimize_both(input, 1);
   // C is the earliest of the rigid three: A -> C [0, 9], then the chain C -> B -> D.
-  CHECK(m.fast.arcs == std::vector<KeptArc>{{0, 2, 9}, {1, 2, -1}, {1, 3, 1}, {2, 0, 0}, {2, 1, 1}, {3, 1, -1}});
+  CHECK(m.fast.arcs ==
+        std::vector<KeptArc>{{0, 2, 9}, {1, 2, -1}, {1, 3, 1}, {2, 0, 0}, {2, 1, 1}, {3, 1, -1}});
   CHECK(m.network.constraints.size() == 3);
 }

@@ -50,17 +50,21 @@ TEST_CASE("plan::each Allen relation means exactly its definition") {
     const auto& holds = definition.second;
     CAPTURE(rel);
     CHECK(is_allen_relation(rel));
-    const auto plan = R"({"stn": 1, "activities": [{"id": "A", "duration": [1, 4]}, {"id": "B", "duration": [1, 4]}],
-                          "relations": [{"a": "A", "rel": ")" + rel + R"(", "b": "B"}]})";
+    const auto plan =
+        R"({"stn": 1, "activities": [{"id": "A", "duration": [1, 4]}, {"id": "B", "duration": [1, 4]}],
+                          "relations": [{"a": "A", "rel": ")" +
+        rel + R"(", "b": "B"}]})";
     const auto network = compile_json_plan(Input::from_text("p", plan), {}).network;
-    const TimepointId ids[] = {*network.timepoints.find("A.start"), *network.timepoints.find("A.end"),
-                               *network.timepoints.find("B.start"), *network.timepoints.find("B.end")};
+    const TimepointId ids[] = {
+        *network.timepoints.find("A.start"), *network.timepoints.find("A.end"),
+        *network.timepoints.find("B.start"), *network.timepoints.find("B.end")};
     int solutions = 0;
     std::vector<Ticks> times(network.timepoints.size());
     for (Ticks w = 0; w < 7 * 7 * 7 * 7; ++w) {
       const Times t{w % 7, w / 7 % 7, w / 49 % 7, w / 343};
       for (int k = 0; k < 4; ++k) times[ids[k]] = t[k];
-      const bool durations = t[1] - t[0] >= 1 && t[1] - t[0] <= 4 && t[3] - t[2] >= 1 && t[3] - t[2] <= 4;
+      const bool durations =
+          t[1] - t[0] >= 1 && t[1] - t[0] <= 4 && t[3] - t[2] >= 1 && t[3] - t[2] <= 4;
       CHECK(test::satisfies(network, times) == (durations && holds(t)));
       solutions += test::satisfies(network, times);
     }
@@ -93,19 +97,33 @@ TEST_CASE("plan::mixed with timepoints and constraints") {
 }
 
 TEST_CASE("plan::errors") {
-  CHECK(error_of(R"({"stn": 1, "activities": [{"id": "A"}, {"id": "B"}], "relations": [{"a": "A", "rel": "disjoint", "b": "B"}]})") ==
-        "plan.json:1:86: \"disjoint\" (before or after) is a disjunction, which an STN cannot express; choose \"before\" or \"after\"");
-  CHECK(error_of(R"({"stn": 1, "activities": [{"id": "A"}], "relations": [{"a": "A", "rel": "near", "b": "A"}]})").starts_with(
-      "plan.json:1:73: unknown relation \"near\""));
-  CHECK(error_of(R"({"stn": 1, "activities": [{"id": "A"}], "relations": [{"a": "A", "rel": "meets", "b": "Z"}]})") ==
-        "plan.json:1:87: unknown activity \"Z\"");
+  CHECK(
+      error_of(
+          R"({"stn": 1, "activities": [{"id": "A"}, {"id": "B"}], "relations": [{"a": "A", "rel": "disjoint", "b": "B"}]})") ==
+      "plan.json:1:86: \"disjoint\" (before or after) is a disjunction, which an STN cannot "
+      "express; choose \"before\" or \"after\"");
+  CHECK(
+      error_of(
+          R"({"stn": 1, "activities": [{"id": "A"}], "relations": [{"a": "A", "rel": "near", "b": "A"}]})")
+          .starts_with("plan.json:1:73: unknown relation \"near\""));
+  CHECK(
+      error_of(
+          R"({"stn": 1, "activities": [{"id": "A"}], "relations": [{"a": "A", "rel": "meets", "b": "Z"}]})") ==
+      "plan.json:1:87: unknown activity \"Z\"");
   CHECK(error_of(R"({"stn": 1, "activities": [{"id": "A", "duration": [5, 2]}]})") ==
         "plan.json:1:51: activity \"A\": lower bound 5 exceeds upper bound 2");
-  CHECK(error_of(R"({"stn": 1, "activities": [{"duration": [1, 2]}]})") == "plan.json:1:27: an activity has no \"id\"");
-  CHECK(error_of(R"({"stn": 1, "activities": [{"id": "A"}, {"id": "A"}]})") == "plan.json:1:40: duplicate activity \"A\"");
-  CHECK(error_of(R"({"stn": 1, "activities": [{"id": "A"}, {"id": "B"}], "relations": [{"a": "A", "rel": "meets", "b": "B", "gap": [1, 2]}]})") ==
-        "plan.json:1:112: \"gap\" applies to before and after only");
-  CHECK(error_of(R"({"stn": 1, "timepoints": ["x"], "constraints": [{"from": "x", "to": "y", "bounds": [0, 1]}]})") ==
-        "plan.json:1:69: timepoint \"y\" is not declared in \"timepoints\" nor by an activity");
-  CHECK(error_of(R"({"stn": 1, "activities": {}})") == "plan.json:1:26: expected an array of activities for \"activities\", got an object");
+  CHECK(error_of(R"({"stn": 1, "activities": [{"duration": [1, 2]}]})") ==
+        "plan.json:1:27: an activity has no \"id\"");
+  CHECK(error_of(R"({"stn": 1, "activities": [{"id": "A"}, {"id": "A"}]})") ==
+        "plan.json:1:40: duplicate activity \"A\"");
+  CHECK(
+      error_of(
+          R"({"stn": 1, "activities": [{"id": "A"}, {"id": "B"}], "relations": [{"a": "A", "rel": "meets", "b": "B", "gap": [1, 2]}]})") ==
+      "plan.json:1:112: \"gap\" applies to before and after only");
+  CHECK(
+      error_of(
+          R"({"stn": 1, "timepoints": ["x"], "constraints": [{"from": "x", "to": "y", "bounds": [0, 1]}]})") ==
+      "plan.json:1:69: timepoint \"y\" is not declared in \"timepoints\" nor by an activity");
+  CHECK(error_of(R"({"stn": 1, "activities": {}})") ==
+        "plan.json:1:26: expected an array of activities for \"activities\", got an object");
 }

@@ -10,7 +10,8 @@ TEST_CASE("rigid::rigid_components from potentials equals the matrix definition"
   std::mt19937_64 rng(5);
   int with_rigid = 0;
   for (int round = 0; round < 2000; ++round) {
-    const auto network = test::random_network(rng, {.max_timepoints = 10, .consistent = true, .decimals = false, .rigid = true});
+    const auto network = test::random_network(
+        rng, {.max_timepoints = 10, .consistent = true, .decimals = false, .rigid = true});
     const auto graph = distance_graph(network);
     const auto potential = check_consistency(graph).potential;
     const auto fast = rigid_components(graph, potential);
@@ -32,7 +33,8 @@ TEST_CASE("rigid::rigid_components from potentials equals the matrix definition"
 
 TEST_CASE("rigid::groups are in time order") {
   // c = a + 2, b = a + 2 (simultaneous with c), d alone.
-  const auto network = test::make_network({{"a", "c", "2", "2"}, {"c", "b", "0", "0"}, {"a", "d", "0", "5"}});
+  const auto network =
+      test::make_network({{"a", "c", "2", "2"}, {"c", "b", "0", "0"}, {"a", "d", "0", "5"}});
   const auto graph = distance_graph(network);
   const auto rc = rigid_components(graph, check_consistency(graph).potential);
   const auto groups = rc.groups();

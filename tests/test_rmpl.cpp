@@ -29,7 +29,9 @@ const char* kRovers = R"(imageScienceTargets(Rover1, Rover2)
 }
 )";
 
-Network compile(const std::string& text) { return compile_rmpl(Input::from_text("plan.rmpl", text)); }
+Network compile(const std::string& text) {
+  return compile_rmpl(Input::from_text("plan.rmpl", text));
+}
 
 std::string error_of(const std::string& text) {
   try {
@@ -41,7 +43,9 @@ std::string error_of(const std::string& text) {
 }
 
 /// The tightest [lower, upper] of t(to) - t(from), from the oracle.
-std::pair<std::optional<test::Wide>, std::optional<test::Wide>> span(const Network& n, const std::string& from, const std::string& to) {
+std::pair<std::optional<test::Wide>, std::optional<test::Wide>> span(const Network& n,
+                                                                     const std::string& from,
+                                                                     const std::string& to) {
   const auto d = test::floyd_warshall(n).d;
   const auto f = *n.timepoints.find(from), t = *n.timepoints.find(to);
   std::optional<test::Wide> lower;
@@ -58,7 +62,8 @@ TEST_CASE("rmpl::the rover program") {
   CHECK(check_consistency(distance_graph(network)).consistent());
   // Each rover's sequence spans exactly [5+5+2+5, 10+10+5+10] = [17, 35].
   for (const auto* seq : {"Sequence#1", "Sequence#2"}) {
-    CHECK(span(network, std::string(seq) + ".start", std::string(seq) + ".end") == std::pair<std::optional<test::Wide>, std::optional<test::Wide>>{17, 35});
+    CHECK(span(network, std::string(seq) + ".start", std::string(seq) + ".end") ==
+          std::pair<std::optional<test::Wide>, std::optional<test::Wide>>{17, 35});
   }
   // The plan ends no earlier than the later rover and has no upper bound.
   const auto makespan = span(network, "imageScienceTargets.start", "imageScienceTargets.end");
@@ -76,11 +81,13 @@ TEST_CASE("rmpl::the shipped file is the issue's program, verbatim") {
 }
 
 TEST_CASE("rmpl::a block bound that its children cannot meet is a conflict naming them") {
-  const auto network = compile("p() { Parallel [0, 15] {Sequence [10, 20] a.x(); [6, 8] b.y(); } }");
+  const auto network =
+      compile("p() { Parallel [0, 15] {Sequence [10, 20] a.x(); [6, 8] b.y(); } }");
   const auto result = check_consistency(distance_graph(network));
   REQUIRE_FALSE(result.consistent());
   std::set<std::string> named;
-  for (const auto& arc : result.cycle->arcs) named.insert(network.annotation(arc.source.constraint())->label);
+  for (const auto& arc : result.cycle->arcs)
+    named.insert(network.annotation(arc.source.constraint())->label);
   CHECK(named.count("a.x()") == 1);
   CHECK(named.count("b.y()") == 1);
   CHECK(named.count("the bound of Sequence#1") == 1);
@@ -101,16 +108,23 @@ TEST_CASE("rmpl::nesting, repeats, comments, bounds") {
 }
 
 TEST_CASE("rmpl::errors") {
-  CHECK(error_of("p()\n{Sequence\n  [1, 2] a.b()\n  }") == "plan.rmpl:4:3: expected ';' after activity, got '}'");
-  CHECK(error_of("p() {Serial }") == "plan.rmpl:1:6: expected Sequence or Parallel after '{', got name \"Serial\"");
-  CHECK(error_of("p() {Sequence [3, 1] a(); }") == "plan.rmpl:1:15: lower bound 3 exceeds upper bound 1");
-  CHECK(error_of("p() {Sequence [x, 1] a(); }") == "plan.rmpl:1:16: expected a number, got name \"x\"");
-  CHECK(error_of("p() {Sequence a();") == "plan.rmpl:1:19: expected '}' to close the Sequence block, got end of input");
-  CHECK(error_of("p() {Sequence } extra") == "plan.rmpl:1:17: expected the end of the program, got name \"extra\"");
+  CHECK(error_of("p()\n{Sequence\n  [1, 2] a.b()\n  }") ==
+        "plan.rmpl:4:3: expected ';' after activity, got '}'");
+  CHECK(error_of("p() {Serial }") ==
+        "plan.rmpl:1:6: expected Sequence or Parallel after '{', got name \"Serial\"");
+  CHECK(error_of("p() {Sequence [3, 1] a(); }") ==
+        "plan.rmpl:1:15: lower bound 3 exceeds upper bound 1");
+  CHECK(error_of("p() {Sequence [x, 1] a(); }") ==
+        "plan.rmpl:1:16: expected a number, got name \"x\"");
+  CHECK(error_of("p() {Sequence a();") ==
+        "plan.rmpl:1:19: expected '}' to close the Sequence block, got end of input");
+  CHECK(error_of("p() {Sequence } extra") ==
+        "plan.rmpl:1:17: expected the end of the program, got name \"extra\"");
   CHECK(error_of("p( {Sequence }") == "plan.rmpl:1:4: expected a parameter name, got '{'");
   CHECK(error_of("/* open") == "plan.rmpl:1:1: unterminated comment: '/*' without '*/'");
   CHECK(error_of("p() {Sequence a(); @ }") == "plan.rmpl:1:20: unexpected character \"@\"");
-  CHECK(error_of("") == "plan.rmpl:1:1: expected '{' to open the program's block, got end of input");
+  CHECK(error_of("") ==
+        "plan.rmpl:1:1: expected '{' to open the program's block, got end of input");
   std::string deep = "p() ";
   for (int i = 0; i < 5000; ++i) deep += "{Sequence ";
   CHECK(error_of(deep).find("nested deeper than 1000") != std::string::npos);

@@ -31,7 +31,9 @@ std::vector<Window> oracle_windows(const Network& network) {
 
 bool within(const std::vector<Ticks>& times, const std::vector<Window>& windows) {
   for (std::size_t v = 0; v < times.size(); ++v) {
-    if ((windows[v].earliest && times[v] < *windows[v].earliest) || (windows[v].latest && times[v] > *windows[v].latest)) return false;
+    if ((windows[v].earliest && times[v] < *windows[v].earliest) ||
+        (windows[v].latest && times[v] > *windows[v].latest))
+      return false;
   }
   return true;
 }

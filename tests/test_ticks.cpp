@@ -11,7 +11,9 @@ Decimal decimal(const char* text) {
   REQUIRE_MESSAGE(parsed.value, text << ": " << parsed.error);
   return *parsed.value;
 }
-std::string error_of(const char* text) { return parse_decimal(text).error; }
+std::string error_of(const char* text) {
+  return parse_decimal(text).error;
+}
 }  // namespace
 
 TEST_CASE("ticks::parse_decimal") {

@@ -1,9 +1,9 @@
 #include <doctest/doctest.h>
 
+#include <unistd.h>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "oracle.hpp"
 #include "stn/dimacs_reader.hpp"
@@ -17,10 +17,13 @@ namespace {
 
 bool same_constraints(const Network& a, const Network& b) {
   if (a.constraints.size() != b.constraints.size()) return false;
-  const auto text = [](const Network& n, std::optional<Ticks> t) { return t ? n.format(*t) : "null"; };
+  const auto text = [](const Network& n, std::optional<Ticks> t) {
+    return t ? n.format(*t) : "null";
+  };
   for (std::size_t i = 0; i < a.constraints.size(); ++i) {
     const auto &x = a.constraints[i], &y = b.constraints[i];
-    if (a.timepoints.name(x.from) != b.timepoints.name(y.from) || a.timepoints.name(x.to) != b.timepoints.name(y.to) ||
+    if (a.timepoints.name(x.from) != b.timepoints.name(y.from) ||
+        a.timepoints.name(x.to) != b.timepoints.name(y.to) ||
         text(a, x.lower) != text(b, y.lower) || text(a, x.upper) != text(b, y.upper)) {
       return false;
     }
@@ -33,10 +36,12 @@ bool same_constraints(const Network& a, const Network& b) {
 TEST_CASE("json_writer::write_json round trip") {
   std::mt19937_64 rng(3);
   for (int round = 0; round < 300; ++round) {
-    auto network = test::random_network(rng, {.max_timepoints = 8, .consistent = false, .decimals = true});
+    auto network =
+        test::random_network(rng, {.max_timepoints = 8, .consistent = false, .decimals = true});
     if (network.constraints.empty()) continue;
     network.name = "n\"ame\n";
-    network.annotations.assign(network.constraints.size(), Annotation{"id\\", "label\t", "{\"k\":[1]}"});
+    network.annotations.assign(network.constraints.size(),
+                               Annotation{"id\\", "label\t", "{\"k\":[1]}"});
     const auto text = test::written([&](Output& out) { write_json(out, network); });
     const auto back = read_json(text).network;
     CHECK(back.name == network.name);

@@ -28,8 +28,8 @@ int run_apsp(const ApspOptions& options) {
   const auto graph = stn::distance_graph(network);
   const auto consistency = require_consistent(network, graph);
   if (!consistency) return kExitNo;
-  const auto distances =
-      stn::apsp(graph, consistency->potential, algorithm_named(options.algorithm), options.resources.threads);
+  const auto distances = stn::apsp(graph, consistency->potential,
+                                   algorithm_named(options.algorithm), options.resources.threads);
   stn::Output out(options.output);
   if (options.format == "table") {
     stn::write_apsp_table(out, network, distances);
@@ -44,7 +44,8 @@ int run_apsp(const ApspOptions& options) {
 
 void setup_apsp(CLI::App& stn, int& status) {
   auto options = std::make_shared<ApspOptions>();
-  auto* command = stn.add_subcommand("apsp", "The minimal network: the tightest bound implied between every two timepoints");
+  auto* command = stn.add_subcommand(
+      "apsp", "The minimal network: the tightest bound implied between every two timepoints");
   command->footer(
       "All-pairs shortest paths of the distance graph. JSON output has one constraint per pair\n"
       "with a finite bound either way, oriented and named like the input's constraint on that\n"

@@ -17,7 +17,8 @@ struct CheckOptions {
 std::string consistent_text(const stn::Network& network, const stn::DistanceGraph& graph,
                             const std::vector<stn::Ticks>& schedule) {
   std::string text = "consistent: " + counted(network.timepoints.size(), "timepoint") + ", " +
-                     counted(network.constraints.size(), "constraint") + ", " + counted(graph.arcs.size(), "arc") + "\n";
+                     counted(network.constraints.size(), "constraint") + ", " +
+                     counted(graph.arcs.size(), "arc") + "\n";
   if (schedule.empty()) return text;
   std::vector<Row> rows{{"timepoint", "time"}};
   for (stn::TimepointId v = 0; v < schedule.size(); ++v) {
@@ -28,13 +29,15 @@ std::string consistent_text(const stn::Network& network, const stn::DistanceGrap
 
 std::string consistent_json(const stn::Network& network, const stn::DistanceGraph& graph,
                             const std::vector<stn::Ticks>& schedule) {
-  std::string text = "{\"consistent\": true, \"timepoints\": " + std::to_string(network.timepoints.size()) +
-                     ", \"constraints\": " + std::to_string(network.constraints.size()) +
-                     ", \"arcs\": " + std::to_string(graph.arcs.size());
+  std::string text =
+      "{\"consistent\": true, \"timepoints\": " + std::to_string(network.timepoints.size()) +
+      ", \"constraints\": " + std::to_string(network.constraints.size()) +
+      ", \"arcs\": " + std::to_string(graph.arcs.size());
   if (!schedule.empty()) {
     text += ", \"schedule\": {";
     for (stn::TimepointId v = 0; v < schedule.size(); ++v) {
-      text += (v == 0 ? "" : ", ") + stn::json_quote(network.timepoints.name(v)) + ": " + network.format(schedule[v]);
+      text += (v == 0 ? "" : ", ") + stn::json_quote(network.timepoints.name(v)) + ": " +
+              network.format(schedule[v]);
     }
     text += "}";
   }
@@ -49,16 +52,19 @@ int run_check(const CheckOptions& options) {
   stn::Output out("-");
   if (!result.consistent()) {
     if (!options.quiet) {
-      out << (json ? "{\"consistent\": false, \"negative_cycle\": " + conflict_json(network, *result.cycle) + "}\n"
+      out << (json ? "{\"consistent\": false, \"negative_cycle\": " +
+                         conflict_json(network, *result.cycle) + "}\n"
                    : conflict_text(network, *result.cycle));
     }
     out.commit();
     return kExitNo;
   }
-  const auto schedule = options.witness ? stn::schedule_from_potentials(result.potential, network.origin)
-                                        : std::vector<stn::Ticks>{};
+  const auto schedule = options.witness
+                            ? stn::schedule_from_potentials(result.potential, network.origin)
+                            : std::vector<stn::Ticks>{};
   if (!options.quiet) {
-    out << (json ? consistent_json(network, graph, schedule) : consistent_text(network, graph, schedule));
+    out << (json ? consistent_json(network, graph, schedule)
+                 : consistent_text(network, graph, schedule));
   }
   out.commit();
   return kExitOk;
@@ -77,8 +83,9 @@ void setup_check(CLI::App& stn, int& status) {
   add_input_options(*command, options->input);
   add_format_option(*command, options->format, {"text", "json"});
   command->add_flag("-q,--quiet", options->quiet, "print nothing: the exit status tells");
-  command->add_flag("--witness", options->witness,
-                    "when consistent, print a schedule that satisfies every constraint (origin at 0)");
+  command->add_flag(
+      "--witness", options->witness,
+      "when consistent, print a schedule that satisfies every constraint (origin at 0)");
   on_run(*command, options, status, run_check);
 }
 

@@ -26,16 +26,19 @@ bool looks_like_json(std::string_view text) {
 
 int run_compile(const CompileOptions& options) {
   const auto input = stn::Input::open(options.file);
-  const bool json = options.from == "json" || (options.from == "auto" && looks_like_json(input.text()));
+  const bool json =
+      options.from == "json" || (options.from == "auto" && looks_like_json(input.text()));
   stn::Network network;
   if (json) {
     stn::CompileOptions compile;
     if (!options.epsilon.empty()) compile.epsilon = options.epsilon;
     auto result = stn::compile_json_plan(input, compile);
-    for (const auto& warning : result.warnings) std::cerr << "stn: warning: " << warning.located() << "\n";
+    for (const auto& warning : result.warnings)
+      std::cerr << "stn: warning: " << warning.located() << "\n";
     network = std::move(result.network);
   } else {
-    if (!options.epsilon.empty()) throw stn::Error("--epsilon applies to JSON plans (RMPL plans have no strict relations)");
+    if (!options.epsilon.empty())
+      throw stn::Error("--epsilon applies to JSON plans (RMPL plans have no strict relations)");
     network = stn::compile_rmpl(input);
   }
   stn::Output out(options.output);
@@ -48,18 +51,24 @@ int run_compile(const CompileOptions& options) {
 
 void setup_compile(CLI::App& stn, int& status) {
   auto options = std::make_shared<CompileOptions>();
-  auto* command = stn.add_subcommand("compile", "Turn a plan (activities, Allen relations, RMPL) into STN JSON");
+  auto* command = stn.add_subcommand(
+      "compile", "Turn a plan (activities, Allen relations, RMPL) into STN JSON");
   command->footer(
-      "JSON plans: STN JSON plus \"activities\": [{\"id\": \"drive\", \"duration\": [30, 45]}] (timepoints\n"
-      "drive.start and drive.end) and \"relations\": [{\"a\": \"load\", \"rel\": \"meets\", \"b\": \"drive\"}]\n"
+      "JSON plans: STN JSON plus \"activities\": [{\"id\": \"drive\", \"duration\": [30, 45]}] "
+      "(timepoints\n"
+      "drive.start and drive.end) and \"relations\": [{\"a\": \"load\", \"rel\": \"meets\", \"b\": "
+      "\"drive\"}]\n"
       "with Allen's relations before, meets, overlaps, during, starts, finishes, equals and their\n"
-      "inverses after, met-by, overlapped-by, contains, started-by, finished-by; \"gap\": [l, u] on\n"
+      "inverses after, met-by, overlapped-by, contains, started-by, finished-by; \"gap\": [l, u] "
+      "on\n"
       "before/after. A strict < is a gap of at least --epsilon (default: one tick, the smallest\n"
       "step of the file's numbers, 1 in an integer file). disjoint is refused: not an STN.\n"
-      "RMPL text: name(params) {Sequence ...} / {Parallel ...} blocks of `[l, u] Agent.action(args);`\n"
+      "RMPL text: name(params) {Sequence ...} / {Parallel ...} blocks of `[l, u] "
+      "Agent.action(args);`\n"
       "activities, any block optionally bounded `[l, u] {...}`; see the README for the grammar.\n\n"
       "Exit status: 0 success, 2 bad usage or input, 3 internal error.");
-  command->add_option("FILE", options->file, "the plan (JSON or RMPL text); - or absent: standard input");
+  command->add_option("FILE", options->file,
+                      "the plan (JSON or RMPL text); - or absent: standard input");
   command->add_option("--from", options->from, "plan format, detected from the content by default")
       ->check(CLI::IsMember({"auto", "json", "rmpl"}));
   command->add_option("--epsilon", options->epsilon, "the least gap of a strict < (file units)");

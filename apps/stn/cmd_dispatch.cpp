@@ -44,7 +44,8 @@ class Trace {
       if (!dispatcher_.executed(v)) windows_.emplace(v, dispatcher_.window(v));
     }
   }
-  void step(stn::TimepointId event, const stn::Window& window, const std::string& note, bool with_enabled);
+  void step(stn::TimepointId event, const stn::Window& window, const std::string& note,
+            bool with_enabled);
   void refused(const std::string& event, const std::string& time, const stn::Refusal& refusal);
   [[nodiscard]] std::string enabled_list() const;
   void line(const std::string& text) {
@@ -53,7 +54,9 @@ class Trace {
   }
 
  private:
-  [[nodiscard]] std::string name(stn::TimepointId v) const { return form_.network.timepoints.name(v); }
+  [[nodiscard]] std::string name(stn::TimepointId v) const {
+    return form_.network.timepoints.name(v);
+  }
   [[nodiscard]] std::string constraint_text(std::uint32_t c) const;
 
   const stn::DispatchableForm& form_;
@@ -68,7 +71,10 @@ std::string Trace::enabled_list() const {
   for (const auto v : dispatcher_.enabled()) {
     const auto w = window_text(form_.network, dispatcher_.window(v));
     const auto j = window_json(form_.network, dispatcher_.window(v));
-    text += (text.empty() ? "" : json_ ? ", " : ", ") + (json_ ? stn::json_quote(name(v)) + ": " + j : name(v) + " " + w);
+    text += (text.empty() ? ""
+             : json_      ? ", "
+                          : ", ") +
+            (json_ ? stn::json_quote(name(v)) + ": " + j : name(v) + " " + w);
   }
   return text;
 }
@@ -81,80 +87,107 @@ std::string Trace::constraint_text(std::uint32_t c) const {
   return id + name(k.from) + " -> " + name(k.to) + " " + window_text(net, {k.lower, k.upper});
 }
 
-void Trace::step(stn::TimepointId event, const stn::Window& window, const std::string& note, bool with_enabled) {
+void Trace::step(stn::TimepointId event, const stn::Window& window, const std::string& note,
+                 bool with_enabled) {
   const auto& net = form_.network;
   const auto time = net.format(*dispatcher_.time(event));
   std::string members, updates;
-  for (const auto m : dispatcher_.unit(event)) members += (members.empty() ? "" : json_ ? ", " : "+") + (json_ ? stn::json_quote(name(m)) : name(m));
+  for (const auto m : dispatcher_.unit(event))
+    members += (members.empty() ? ""
+                : json_         ? ", "
+                                : "+") +
+               (json_ ? stn::json_quote(name(m)) : name(m));
   for (const auto& [v, old] : windows_) {
     if (dispatcher_.executed(v) || dispatcher_.window(v) == old) continue;
-    updates += (updates.empty() ? "" : ", ") + (json_ ? stn::json_quote(name(v)) + ": " + window_json(net, dispatcher_.window(v))
-                                                      : name(v) + " " + window_text(net, dispatcher_.window(v)));
+    updates += (updates.empty() ? "" : ", ") +
+               (json_ ? stn::json_quote(name(v)) + ": " + window_json(net, dispatcher_.window(v))
+                      : name(v) + " " + window_text(net, dispatcher_.window(v)));
   }
   if (json_) {
-    line("{\"time\": " + time + ", \"events\": [" + members + "], \"window\": " + window_json(net, window) +
-         (note.empty() ? "" : ", \"note\": " + stn::json_quote(note)) + ", \"updates\": {" + updates + "}" +
-         (with_enabled ? ", \"enabled\": {" + enabled_list() + "}" : "") + "}");
+    line("{\"time\": " + time + ", \"events\": [" + members +
+         "], \"window\": " + window_json(net, window) +
+         (note.empty() ? "" : ", \"note\": " + stn::json_quote(note)) + ", \"updates\": {" +
+         updates + "}" + (with_enabled ? ", \"enabled\": {" + enabled_list() + "}" : "") + "}");
     return;
   }
-  line(time + "  " + members + "  window " + window_text(net, window) + (note.empty() ? "" : "  (" + note + ")") +
-       (updates.empty() ? "" : "  ->  " + updates));
-  if (with_enabled) line("enabled: " + (dispatcher_.finished() ? std::string("(all executed)") : enabled_list()));
+  line(time + "  " + members + "  window " + window_text(net, window) +
+       (note.empty() ? "" : "  (" + note + ")") + (updates.empty() ? "" : "  ->  " + updates));
+  if (with_enabled)
+    line("enabled: " + (dispatcher_.finished() ? std::string("(all executed)") : enabled_list()));
 }
 
-void Trace::refused(const std::string& event, const std::string& time, const stn::Refusal& refusal) {
+void Trace::refused(const std::string& event, const std::string& time,
+                    const stn::Refusal& refusal) {
   std::string constraints;
-  for (const auto c : refusal.constraints) constraints += (constraints.empty() ? "" : "; ") + constraint_text(c);
+  for (const auto c : refusal.constraints)
+    constraints += (constraints.empty() ? "" : "; ") + constraint_text(c);
   if (json_) {
-    line("{\"refused\": " + stn::json_quote(event) + ", \"time\": " + time + ", \"reason\": " + stn::json_quote(refusal.reason) +
-         ", \"violates\": [" + (constraints.empty() ? "" : stn::json_quote(constraints)) + "]}");
+    line("{\"refused\": " + stn::json_quote(event) + ", \"time\": " + time +
+         ", \"reason\": " + stn::json_quote(refusal.reason) + ", \"violates\": [" +
+         (constraints.empty() ? "" : stn::json_quote(constraints)) + "]}");
     return;
   }
-  line("refused: " + event + " at " + time + ": " + refusal.reason + (constraints.empty() ? "" : " (violates " + constraints + ")"));
+  line("refused: " + event + " at " + time + ": " + refusal.reason +
+       (constraints.empty() ? "" : " (violates " + constraints + ")"));
 }
 
 /// --delay EVENT=+VALUE, in ticks, by event.
-std::map<stn::TimepointId, stn::Ticks> parse_delays(const std::vector<std::string>& delays, const stn::Network& network) {
+std::map<stn::TimepointId, stn::Ticks> parse_delays(const std::vector<std::string>& delays,
+                                                    const stn::Network& network) {
   std::map<stn::TimepointId, stn::Ticks> result;
   for (const auto& text : delays) {
     const auto equals = text.rfind('=');
-    if (equals == std::string::npos) throw stn::Error("--delay: expected EVENT=+VALUE, got " + stn::quote_name(text));
+    if (equals == std::string::npos)
+      throw stn::Error("--delay: expected EVENT=+VALUE, got " + stn::quote_name(text));
     const auto event = network.timepoints.find(text.substr(0, equals));
-    if (!event) throw stn::Error("--delay: unknown event " + stn::quote_name(text.substr(0, equals)));
+    if (!event)
+      throw stn::Error("--delay: unknown event " + stn::quote_name(text.substr(0, equals)));
     auto value = text.substr(equals + 1);
     if (!value.empty() && value[0] == '+') value.erase(0, 1);
     const auto ticks = stn::parse_ticks(value, network.decimals);
-    if (!ticks.value) throw stn::Error("--delay: " + stn::quote_name(text) + ": the delay is " + ticks.error);
+    if (!ticks.value)
+      throw stn::Error("--delay: " + stn::quote_name(text) + ": the delay is " + ticks.error);
     result[*event] = *ticks.value;
   }
   return result;
 }
 
-int simulate(const DispatchOptions& options, const stn::DispatchableForm& form, stn::Dispatcher& dispatcher, Trace& trace) {
+int simulate(const DispatchOptions& options, const stn::DispatchableForm& form,
+             stn::Dispatcher& dispatcher, Trace& trace) {
   const auto& net = form.network;
   const auto delays = parse_delays(options.delays, net);
-  const auto noise = options.noise.empty() ? stn::TicksParse{0, {}} : stn::parse_ticks(options.noise, net.decimals);
-  if (!noise.value || *noise.value < 0) throw stn::Error("--noise: expected a non-negative time, got " + stn::quote_name(options.noise));
+  const auto noise = options.noise.empty() ? stn::TicksParse{0, {}}
+                                           : stn::parse_ticks(options.noise, net.decimals);
+  if (!noise.value || *noise.value < 0)
+    throw stn::Error("--noise: expected a non-negative time, got " +
+                     stn::quote_name(options.noise));
   std::mt19937_64 rng(options.pick.seed);
   const auto started = std::chrono::steady_clock::now();
   while (!dispatcher.finished()) {
-    const auto step = stn::next_step(dispatcher, options.realtime ? stn::Pick::earliest : pick_named(options.pick.pick), rng);
+    const auto step = stn::next_step(
+        dispatcher, options.realtime ? stn::Pick::earliest : pick_named(options.pick.pick), rng);
     if (!step) throw std::logic_error("the dispatcher got stuck");
     auto time = step->time;
     std::string note;
     if (const auto it = delays.find(step->event); it != delays.end() && it->second != 0) {
-      time = stn::add(time, it->second), note = "planned " + net.format(step->time) + ", delayed by " + net.format(it->second);
+      time = stn::add(time, it->second),
+      note = "planned " + net.format(step->time) + ", delayed by " + net.format(it->second);
     }
-    if (*noise.value > 0) time = stn::add(time, std::uniform_int_distribution<stn::Ticks>(0, *noise.value)(rng));
+    if (*noise.value > 0)
+      time = stn::add(time, std::uniform_int_distribution<stn::Ticks>(0, *noise.value)(rng));
     if (time != step->time && note.empty()) note = "planned " + net.format(step->time);
-    if (options.realtime) std::this_thread::sleep_until(started + std::chrono::duration<double>(static_cast<double>(time) * options.time_scale / std::pow(10.0, net.decimals)));
+    if (options.realtime)
+      std::this_thread::sleep_until(
+          started + std::chrono::duration<double>(static_cast<double>(time) * options.time_scale /
+                                                  std::pow(10.0, net.decimals)));
     trace.before();
     if (const auto refusal = dispatcher.execute(step->event, time)) {
       trace.refused(net.timepoints.name(step->event), net.format(time), *refusal);
       return kExitNo;
     }
     if (options.realtime) {
-      for (const auto m : dispatcher.unit(step->event)) trace.line(net.format(time) + " " + net.timepoints.name(m));
+      for (const auto m : dispatcher.unit(step->event))
+        trace.line(net.format(time) + " " + net.timepoints.name(m));
     } else {
       trace.step(step->event, step->window, note, false);
     }
@@ -162,7 +195,8 @@ int simulate(const DispatchOptions& options, const stn::DispatchableForm& form, 
   return kExitOk;
 }
 
-int observe(const DispatchOptions& options, const stn::DispatchableForm& form, stn::Dispatcher& dispatcher, Trace& trace) {
+int observe(const DispatchOptions& options, const stn::DispatchableForm& form,
+            stn::Dispatcher& dispatcher, Trace& trace) {
   const auto& net = form.network;
   const auto input = stn::Input::open(options.observe);
   const auto text = input.text();
@@ -173,25 +207,32 @@ int observe(const DispatchOptions& options, const stn::DispatchableForm& form, s
     if (end == std::string_view::npos) end = text.size();
     auto line = text.substr(start, end - start);
     start = end + 1;
-    if (const auto hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
-    while (!line.empty() && (line.back() == ' ' || line.back() == '\t' || line.back() == '\r')) line.remove_suffix(1);
+    if (const auto hash = line.find('#'); hash != std::string_view::npos)
+      line = line.substr(0, hash);
+    while (!line.empty() && (line.back() == ' ' || line.back() == '\t' || line.back() == '\r'))
+      line.remove_suffix(1);
     const auto first = line.find_first_not_of(" \t");
     if (first == std::string_view::npos) continue;
     const auto space = line.find_last_of(" \t");
     if (space == std::string_view::npos || space < first) {
-      throw stn::Error("expected `EVENT TIME`, got " + stn::quote_name(line), {line_number, first + 1}, input.name());
+      throw stn::Error("expected `EVENT TIME`, got " + stn::quote_name(line),
+                       {line_number, first + 1}, input.name());
     }
     const auto name = line.substr(first, line.find_last_not_of(" \t", space) + 1 - first);
     const auto event = net.timepoints.find(name);
-    if (!event) throw stn::Error("unknown event " + stn::quote_name(name), {line_number, first + 1}, input.name());
+    if (!event)
+      throw stn::Error("unknown event " + stn::quote_name(name), {line_number, first + 1},
+                       input.name());
     const auto time = stn::parse_ticks(line.substr(space + 1), net.decimals);
     if (!time.value) {
-      throw stn::Error("the time " + stn::quote_name(line.substr(space + 1)) + " is " + time.error, {line_number, space + 2}, input.name());
+      throw stn::Error("the time " + stn::quote_name(line.substr(space + 1)) + " is " + time.error,
+                       {line_number, space + 2}, input.name());
     }
     const auto window = dispatcher.window(*event);
     trace.before();
     if (const auto refusal = dispatcher.execute(*event, *time.value)) {
-      trace.refused(std::string(name), net.format(*time.value), *refusal);  // the state stays as it was
+      trace.refused(std::string(name), net.format(*time.value),
+                    *refusal);  // the state stays as it was
       status = kExitNo;
       continue;
     }
@@ -203,9 +244,11 @@ int observe(const DispatchOptions& options, const stn::DispatchableForm& form, s
 int run_dispatch(const DispatchOptions& options) {
   auto network = load_network(options.input);
   if (options.decimals > network.decimals) {
-    if (options.decimals > stn::kMaxDecimals) throw stn::Error("--decimals: at most " + std::to_string(stn::kMaxDecimals));
+    if (options.decimals > stn::kMaxDecimals)
+      throw stn::Error("--decimals: at most " + std::to_string(stn::kMaxDecimals));
     if (const auto overflow = network.rescale(options.decimals)) {
-      throw stn::Error("--decimals " + std::to_string(options.decimals) + ": a bound of constraint " + network.describe(*overflow) +
+      throw stn::Error("--decimals " + std::to_string(options.decimals) +
+                       ": a bound of constraint " + network.describe(*overflow) +
                        " no longer fits in int64 ticks; use fewer decimals");
     }
   }
@@ -215,17 +258,21 @@ int run_dispatch(const DispatchOptions& options) {
   const auto form = stn::dispatchable_form(network, options.threads);
   stn::Dispatcher dispatcher(form.network, form.windows);
   Trace trace(form, dispatcher, options.format == "json");
-  if (form.virtual_origin) (void)dispatcher.execute(form.origin, 0);  // it precedes everything, at 0
-  if (!options.observe.empty()) trace.line(options.format == "json" ? "{\"enabled\": {" + trace.enabled_list() + "}}"
-                                                                    : "enabled: " + trace.enabled_list());
-  return options.observe.empty() ? simulate(options, form, dispatcher, trace) : observe(options, form, dispatcher, trace);
+  if (form.virtual_origin)
+    (void)dispatcher.execute(form.origin, 0);  // it precedes everything, at 0
+  if (!options.observe.empty())
+    trace.line(options.format == "json" ? "{\"enabled\": {" + trace.enabled_list() + "}}"
+                                        : "enabled: " + trace.enabled_list());
+  return options.observe.empty() ? simulate(options, form, dispatcher, trace)
+                                 : observe(options, form, dispatcher, trace);
 }
 
 }  // namespace
 
 void setup_dispatch(CLI::App& stn, int& status) {
   auto options = std::make_shared<DispatchOptions>();
-  auto* command = stn.add_subcommand("dispatch", "Execute the plan online, event by event, as real times are observed");
+  auto* command = stn.add_subcommand(
+      "dispatch", "Execute the plan online, event by event, as real times are observed");
   command->footer(
       "The dispatcher of Muscettola, Morris & Tsamardinos (1998) on the minimal dispatchable\n"
       "network: an event runs only when enabled (every event it must follow over a negative edge\n"
@@ -242,17 +289,27 @@ void setup_dispatch(CLI::App& stn, int& status) {
       "Exit status: 0 success, 1 inconsistent plan or a refused execution (the violated\n"
       "constraint is named), 2 bad usage or input, 3 internal error.");
   add_input_options(*command, options->input);
-  command->add_flag("--simulate", options->simulate, "run the plan on a simulated clock (the default)");
+  command->add_flag("--simulate", options->simulate,
+                    "run the plan on a simulated clock (the default)");
   add_pick_options(*command, options->pick);
-  command->add_option("--delay", options->delays, "EVENT=+VALUE: run EVENT that much after its planned time (repeatable)")
+  command
+      ->add_option("--delay", options->delays,
+                   "EVENT=+VALUE: run EVENT that much after its planned time (repeatable)")
       ->allow_extra_args(false);
-  command->add_option("--noise", options->noise, "delay every event by a random time in [0, VALUE] (with --seed)");
-  command->add_option("--observe", options->observe, "read observed `EVENT TIME` lines from FILE (- for standard input)");
-  command->add_flag("--realtime", options->realtime, "emit each event when its time comes on the wall clock");
-  command->add_option("--time-scale", options->time_scale, "seconds of wall clock per time unit")->capture_default_str();
-  command->add_option("--decimals", options->decimals, "decimal places of observed times and delays")->capture_default_str();
+  command->add_option("--noise", options->noise,
+                      "delay every event by a random time in [0, VALUE] (with --seed)");
+  command->add_option("--observe", options->observe,
+                      "read observed `EVENT TIME` lines from FILE (- for standard input)");
+  command->add_flag("--realtime", options->realtime,
+                    "emit each event when its time comes on the wall clock");
+  command->add_option("--time-scale", options->time_scale, "seconds of wall clock per time unit")
+      ->capture_default_str();
+  command
+      ->add_option("--decimals", options->decimals, "decimal places of observed times and delays")
+      ->capture_default_str();
   add_format_option(*command, options->format, {"text", "json"});
-  command->add_option("--threads", options->threads, "threads for the dispatchable form (0: all cores)");
+  command->add_option("--threads", options->threads,
+                      "threads for the dispatchable form (0: all cores)");
   on_run(*command, options, status, run_dispatch);
 }
 

@@ -36,20 +36,24 @@ stn::Network apsp_network(const stn::Network& network, const stn::DistanceGraph&
 
 /// The drawing of a stage that needs a consistent network; nothing when it is not (after
 /// printing the conflict, as check does).
-std::optional<stn::Drawing> consistent_stage(const stn::Network& network, const DotOptions& options) {
+std::optional<stn::Drawing> consistent_stage(const stn::Network& network,
+                                             const DotOptions& options) {
   const auto graph = stn::distance_graph(network);
   const auto consistency = require_consistent(network, graph);
   if (!consistency) return std::nullopt;
   if (options.stage == "minimal") {
-    const auto minimal = stn::minimal_network(network, stn::minimize_fast(graph, consistency->potential, options.threads));
+    const auto minimal = stn::minimal_network(
+        network, stn::minimize_fast(graph, consistency->potential, options.threads));
     return stn::minimal_drawing(minimal);
   }
   if (options.stage == "apsp") {
     if (network.timepoints.size() > options.max_nodes) {
       throw stn::Error("the all-pairs drawing of " + std::to_string(network.timepoints.size()) +
-                       " timepoints would be unreadable (more than --max-nodes " + std::to_string(options.max_nodes) + ")");
+                       " timepoints would be unreadable (more than --max-nodes " +
+                       std::to_string(options.max_nodes) + ")");
     }
-    return stn::input_drawing(apsp_network(network, graph, consistency->potential, options.threads), std::nullopt, "apsp");
+    return stn::input_drawing(apsp_network(network, graph, consistency->potential, options.threads),
+                              std::nullopt, "apsp");
   }
   const stn::ScheduleInput input{graph, consistency->potential, network.origin};
   const auto windows = stn::execution_windows(input);
@@ -68,7 +72,8 @@ int run_dot(const DotOptions& options) {
     if (!drawing) return kExitNo;
   }
   if (drawing->nodes.size() > options.max_nodes) {
-    std::cerr << "stn: warning: " << drawing->nodes.size() << " timepoints make a drawing that is hard to read\n";
+    std::cerr << "stn: warning: " << drawing->nodes.size()
+              << " timepoints make a drawing that is hard to read\n";
   }
   stn::Output out(options.output);
   stn::write_dot(out, *drawing);
@@ -80,7 +85,8 @@ int run_dot(const DotOptions& options) {
 
 void setup_dot(CLI::App& stn, int& status) {
   auto options = std::make_shared<DotOptions>();
-  auto* command = stn.add_subcommand("dot", "A Graphviz drawing of a stage: stn minimize plan.json | stn dot | dot -Tpng");
+  auto* command = stn.add_subcommand(
+      "dot", "A Graphviz drawing of a stage: stn minimize plan.json | stn dot | dot -Tpng");
   command->footer(
       "Stages: input (one edge per constraint, [l, u]), distance (upper bounds as solid arcs,\n"
       "lower bounds dashed), apsp (the minimal network), minimal (the minimal dispatchable\n"
@@ -88,12 +94,15 @@ void setup_dot(CLI::App& stn, int& status) {
       "time order, with their time and window). Time flows left to right; the origin is a double\n"
       "circle. An inconsistent network is drawn at the input and distance stages with its\n"
       "negative cycle in red; the other stages exit 1 with the conflict, as check does.\n\n"
-      "Exit status: 0 success, 1 inconsistent (later stages), 2 bad usage or input, 3 internal error.");
+      "Exit status: 0 success, 1 inconsistent (later stages), 2 bad usage or input, 3 internal "
+      "error.");
   add_input_options(*command, options->input);
   command->add_option("--stage", options->stage, "what to draw")
       ->check(CLI::IsMember({"input", "distance", "apsp", "minimal", "schedule"}))
       ->capture_default_str();
-  command->add_option("--max-nodes", options->max_nodes, "refuse the apsp drawing, warn for others, above this size")
+  command
+      ->add_option("--max-nodes", options->max_nodes,
+                   "refuse the apsp drawing, warn for others, above this size")
       ->capture_default_str();
   add_output_option(*command, options->output);
   command->add_option("--threads", options->threads, "threads for apsp and minimal (0: all cores)");

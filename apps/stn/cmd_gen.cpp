@@ -27,9 +27,13 @@ stn::Family family_named(const std::string& name) {
 void validate(const stn::GenerateOptions& o) {
   const bool sized = o.family == stn::Family::random || o.family == stn::Family::scalefree;
   if (sized && o.timepoints < 2) throw stn::Error("--timepoints must be at least 2");
-  if (!sized && (o.width == 0 || o.length == 0)) throw stn::Error("this family needs --width and --length");
-  const std::uint64_t n = sized ? o.timepoints : std::uint64_t{o.width} * o.length * (o.family == stn::Family::jobshop ? 2 : 1);
-  if (n > 100'000'000 || o.constraints > 1'000'000'000) throw stn::Error("too large: at most 10^8 timepoints and 10^9 constraints");
+  if (!sized && (o.width == 0 || o.length == 0))
+    throw stn::Error("this family needs --width and --length");
+  const std::uint64_t n =
+      sized ? o.timepoints
+            : std::uint64_t{o.width} * o.length * (o.family == stn::Family::jobshop ? 2 : 1);
+  if (n > 100'000'000 || o.constraints > 1'000'000'000)
+    throw stn::Error("too large: at most 10^8 timepoints and 10^9 constraints");
 }
 
 int run_gen(GenOptions options) {
@@ -44,7 +48,8 @@ int run_gen(GenOptions options) {
 
 void setup_gen(CLI::App& stn, int& status) {
   auto options = std::make_shared<GenOptions>();
-  auto* command = stn.add_subcommand("gen", "Generate a reproducible random network of a family, for tests and benchmarks");
+  auto* command = stn.add_subcommand(
+      "gen", "Generate a reproducible random network of a family, for tests and benchmarks");
   command->footer(
       "Families (consistent by construction, around a hidden schedule):\n"
       "  random     --timepoints N --constraints M between random pairs\n"
@@ -59,11 +64,14 @@ void setup_gen(CLI::App& stn, int& status) {
       ->check(CLI::IsMember({"random", "chains", "jobshop", "grid", "scalefree"}))
       ->capture_default_str();
   auto& g = options->generate;
-  command->add_option("-n,--timepoints", g.timepoints, "timepoints (random, scalefree)")->capture_default_str();
-  command->add_option("-m,--constraints", g.constraints, "constraints (random, scalefree)")->capture_default_str();
+  command->add_option("-n,--timepoints", g.timepoints, "timepoints (random, scalefree)")
+      ->capture_default_str();
+  command->add_option("-m,--constraints", g.constraints, "constraints (random, scalefree)")
+      ->capture_default_str();
   command->add_option("--width", g.width, "chains, jobs or grid rows");
   command->add_option("--length", g.length, "timepoints per chain, tasks per job, or grid columns");
-  command->add_option("--inconsistent", g.inconsistent, "negative cycles to plant")->capture_default_str();
+  command->add_option("--inconsistent", g.inconsistent, "negative cycles to plant")
+      ->capture_default_str();
   command->add_option("--seed", g.seed, "random seed")->capture_default_str();
   command->add_flag("--keep-order", options->keep_order, "do not shuffle timepoint numbers");
   add_to_option(*command, options->to);

@@ -23,10 +23,10 @@ int run_minimize(const MinimizeOptions& options) {
   const auto consistency = require_consistent(network, graph);
   if (!consistency) return kExitNo;
   const auto threads = options.resources.threads;
-  const auto minimal =
-      options.algorithm == "filter"
-          ? stn::minimize_filter(stn::apsp(graph, consistency->potential, stn::ApspAlgorithm::automatic, threads))
-          : stn::minimize_fast(graph, consistency->potential, threads);
+  const auto minimal = options.algorithm == "filter"
+                           ? stn::minimize_filter(stn::apsp(graph, consistency->potential,
+                                                            stn::ApspAlgorithm::automatic, threads))
+                           : stn::minimize_fast(graph, consistency->potential, threads);
   stn::Output out(options.output);
   stn::write_json(out, stn::minimal_network(network, minimal));
   out.commit();
@@ -37,7 +37,8 @@ int run_minimize(const MinimizeOptions& options) {
 
 void setup_minimize(CLI::App& stn, int& status) {
   auto options = std::make_shared<MinimizeOptions>();
-  auto* command = stn.add_subcommand("minimize", "The minimal dispatchable network: the fewest edges an executive needs");
+  auto* command = stn.add_subcommand(
+      "minimize", "The minimal dispatchable network: the fewest edges an executive needs");
   command->footer(
       "Muscettola, Morris & Tsamardinos (1998): the all-pairs network with every dominated edge\n"
       "removed, so that an executive propagating only to neighbours never gets stuck. Rigid\n"

@@ -24,13 +24,15 @@ struct ScheduleOptions {
 
 /// The lecture's offline scheduling on the dispatchable form: run every event in turn at a
 /// time its window allows, propagating to its neighbours.
-std::vector<stn::Ticks> greedy_schedule(const stn::Network& network, const ScheduleOptions& options) {
+std::vector<stn::Ticks> greedy_schedule(const stn::Network& network,
+                                        const ScheduleOptions& options) {
   const auto form = stn::dispatchable_form(network, options.threads);
   stn::Dispatcher dispatcher(form.network, form.windows);
   std::mt19937_64 rng(options.pick.seed);
   while (!dispatcher.finished()) {
     const auto step = stn::next_step(dispatcher, pick_named(options.pick.pick), rng);
-    if (!step || dispatcher.execute(step->event, step->time)) throw std::logic_error("the dispatcher got stuck");
+    if (!step || dispatcher.execute(step->event, step->time))
+      throw std::logic_error("the dispatcher got stuck");
   }
   std::vector<stn::Ticks> times(network.timepoints.size());
   for (stn::TimepointId v = 0; v < times.size(); ++v) times[v] = *dispatcher.time(v);
@@ -40,7 +42,8 @@ std::vector<stn::Ticks> greedy_schedule(const stn::Network& network, const Sched
 void verify(const stn::Network& network, const std::vector<stn::Ticks>& times) {
   for (const auto& c : network.constraints) {
     const auto gap = stn::add(times[c.to], stn::negate(times[c.from]));
-    if ((c.lower && gap < *c.lower) || (c.upper && gap > *c.upper)) throw std::logic_error("a schedule violates a constraint");
+    if ((c.lower && gap < *c.lower) || (c.upper && gap > *c.upper))
+      throw std::logic_error("a schedule violates a constraint");
   }
 }
 
@@ -50,7 +53,9 @@ std::string schedule_text(const stn::Network& network, const std::vector<stn::Ti
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return times[a] < times[b]; });
   std::vector<Row> rows{{"timepoint", "time", "window"}};
-  for (const auto v : order) rows.push_back({network.timepoints.name(v), network.format(times[v]), window_text(network, windows[v])});
+  for (const auto v : order)
+    rows.push_back(
+        {network.timepoints.name(v), network.format(times[v]), window_text(network, windows[v])});
   return format_table(rows);
 }
 
@@ -81,7 +86,8 @@ int run_schedule(const ScheduleOptions& options) {
   }
   verify(network, times);
   stn::Output out(options.output);
-  out << (options.format == "json" ? schedule_json(network, times, windows) : schedule_text(network, times, windows));
+  out << (options.format == "json" ? schedule_json(network, times, windows)
+                                   : schedule_text(network, times, windows));
   out.commit();
   return kExitOk;
 }
@@ -90,7 +96,8 @@ int run_schedule(const ScheduleOptions& options) {
 
 void setup_schedule(CLI::App& stn, int& status) {
   auto options = std::make_shared<ScheduleOptions>();
-  auto* command = stn.add_subcommand("schedule", "A time for every timepoint, and each timepoint's window");
+  auto* command =
+      stn.add_subcommand("schedule", "A time for every timepoint, and each timepoint's window");
   command->footer(
       "Windows are relative to the origin (at 0): [-d(v, origin), d(origin, v)], from two\n"
       "single-source shortest paths. Without an origin, a virtual one precedes every timepoint:\n"
@@ -108,7 +115,8 @@ void setup_schedule(CLI::App& stn, int& status) {
   add_pick_options(*command, options->pick);
   add_format_option(*command, options->format, {"text", "json"});
   add_output_option(*command, options->output);
-  command->add_option("--threads", options->threads, "threads for the dispatchable form (0: all cores)");
+  command->add_option("--threads", options->threads,
+                      "threads for the dispatchable form (0: all cores)");
   on_run(*command, options, status, run_schedule);
 }
 

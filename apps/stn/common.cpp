@@ -11,7 +11,8 @@
 namespace stn_cli {
 
 void add_input_options(CLI::App& command, InputOptions& options) {
-  command.add_option("FILE", options.file, "input network (STN JSON or DIMACS); - or absent: standard input");
+  command.add_option("FILE", options.file,
+                     "input network (STN JSON or DIMACS); - or absent: standard input");
   command.add_option("--from", options.from, "input format, detected from the content by default")
       ->check(CLI::IsMember({"auto", "json", "dimacs"}));
 }
@@ -20,12 +21,16 @@ void add_output_option(CLI::App& command, std::string& path) {
   command.add_option("-o,--output", path, "write the result to FILE (replaced only when complete)");
 }
 
-void add_format_option(CLI::App& command, std::string& format, const std::vector<std::string>& choices) {
+void add_format_option(CLI::App& command, std::string& format,
+                       const std::vector<std::string>& choices) {
   format = choices.front();
-  command.add_option("--format", format, "output format")->check(CLI::IsMember(choices))->capture_default_str();
+  command.add_option("--format", format, "output format")
+      ->check(CLI::IsMember(choices))
+      ->capture_default_str();
 }
 
-void write_network(const stn::Network& network, const std::string& format, const std::string& path) {
+void write_network(const stn::Network& network, const std::string& format,
+                   const std::string& path) {
   stn::Output out(path);
   if (format == "dimacs") {
     stn::write_dimacs(out, network);
@@ -37,18 +42,25 @@ void write_network(const stn::Network& network, const std::string& format, const
 
 void add_to_option(CLI::App& command, std::string& format) {
   format = "json";
-  command.add_option("--to", format, "output format")->check(CLI::IsMember({"json", "dimacs"}))->capture_default_str();
+  command.add_option("--to", format, "output format")
+      ->check(CLI::IsMember({"json", "dimacs"}))
+      ->capture_default_str();
 }
 
 stn::Network load_network(const InputOptions& options) {
-  auto parsed = stn::read_network(stn::Input::open(options.file), stn::parse_format_name(options.from));
-  for (const auto& warning : parsed.warnings) std::cerr << "stn: warning: " << warning.located() << "\n";
+  auto parsed =
+      stn::read_network(stn::Input::open(options.file), stn::parse_format_name(options.from));
+  for (const auto& warning : parsed.warnings)
+    std::cerr << "stn: warning: " << warning.located() << "\n";
   return std::move(parsed.network);
 }
 
 void add_resource_options(CLI::App& command, ResourceOptions& options) {
-  command.add_option("--threads", options.threads, "threads to use (0: all cores)")->capture_default_str();
-  command.add_option("--max-memory", options.max_memory, "refuse an n x n answer larger than this (bytes; K, M, G suffixes)")
+  command.add_option("--threads", options.threads, "threads to use (0: all cores)")
+      ->capture_default_str();
+  command
+      .add_option("--max-memory", options.max_memory,
+                  "refuse an n x n answer larger than this (bytes; K, M, G suffixes)")
       ->capture_default_str();
 }
 
@@ -60,12 +72,19 @@ std::uint64_t parse_bytes(const std::string& text) {
   try {
     value = std::stoull(text, &used);
   } catch (const std::exception&) {
-    throw stn::Error("--max-memory: expected a size such as 512M or 4G, got " + stn::quote_name(text));
+    throw stn::Error("--max-memory: expected a size such as 512M or 4G, got " +
+                     stn::quote_name(text));
   }
   const auto suffix = text.substr(used);
-  const int shift = suffix.empty() ? 0 : suffix == "K" ? 10 : suffix == "M" ? 20 : suffix == "G" ? 30 : suffix == "T" ? 40 : -1;
+  const int shift = suffix.empty()  ? 0
+                    : suffix == "K" ? 10
+                    : suffix == "M" ? 20
+                    : suffix == "G" ? 30
+                    : suffix == "T" ? 40
+                                    : -1;
   if (shift < 0 || (value >> (63 - shift)) != 0) {
-    throw stn::Error("--max-memory: expected a size such as 512M or 4G, got " + stn::quote_name(text));
+    throw stn::Error("--max-memory: expected a size such as 512M or 4G, got " +
+                     stn::quote_name(text));
   }
   return std::uint64_t{value} << shift;
 }
@@ -83,7 +102,8 @@ void require_matrix_fits(const stn::Network& network, const ResourceOptions& opt
   if (needed > limit) {
     throw stn::Error("the " + std::to_string(network.timepoints.size()) + " x " +
                      std::to_string(network.timepoints.size()) + " answer needs " + gib(needed) +
-                     ", more than --max-memory " + options.max_memory + "; raise --max-memory to allow it");
+                     ", more than --max-memory " + options.max_memory +
+                     "; raise --max-memory to allow it");
   }
 }
 
@@ -100,7 +120,8 @@ std::string arc_meaning(const stn::Network& network, const stn::CycleArc& arc) {
 std::string constraint_column(const stn::Network& network, std::uint32_t constraint) {
   const auto* annotation = network.annotation(constraint);
   std::string text = "#" + std::to_string(constraint);
-  if (annotation != nullptr && !annotation->id.empty()) text += " " + stn::quote_name(annotation->id);
+  if (annotation != nullptr && !annotation->id.empty())
+    text += " " + stn::quote_name(annotation->id);
   if (annotation != nullptr && !annotation->label.empty()) text += " (" + annotation->label + ")";
   return text;
 }
@@ -110,14 +131,16 @@ std::string constraint_column(const stn::Network& network, std::uint32_t constra
 std::string conflict_text(const stn::Network& network, const stn::NegativeCycle& cycle) {
   std::vector<Row> rows{{"constraint", "bound", "requires", "arc", "weight"}};
   for (const auto& arc : cycle.arcs) {
-    rows.push_back({constraint_column(network, arc.source.constraint()), arc.source.is_lower() ? "lower" : "upper",
-                    arc_meaning(network, arc),
+    rows.push_back({constraint_column(network, arc.source.constraint()),
+                    arc.source.is_lower() ? "lower" : "upper", arc_meaning(network, arc),
                     network.timepoints.name(arc.from) + " -> " + network.timepoints.name(arc.to),
                     network.format(arc.weight)});
   }
   const auto count = cycle.arcs.size();
-  return "inconsistent: " + std::to_string(count) + (count == 1 ? " bound conflicts" : " bounds conflict") +
-         ": their arcs form a cycle of weight " + network.format(cycle.sum) + " < 0\n" + format_table(rows, 2);
+  return "inconsistent: " + std::to_string(count) +
+         (count == 1 ? " bound conflicts" : " bounds conflict") +
+         ": their arcs form a cycle of weight " + network.format(cycle.sum) + " < 0\n" +
+         format_table(rows, 2);
 }
 
 std::string conflict_json(const stn::Network& network, const stn::NegativeCycle& cycle) {
@@ -130,7 +153,8 @@ std::string conflict_json(const stn::Network& network, const stn::NegativeCycle&
            ", \"to\": " + stn::json_quote(network.timepoints.name(arc.to)) +
            ", \"weight\": " + network.format(arc.weight) +
            ", \"constraint\": " + std::to_string(arc.source.constraint());
-    if (annotation != nullptr && !annotation->id.empty()) out += ", \"id\": " + stn::json_quote(annotation->id);
+    if (annotation != nullptr && !annotation->id.empty())
+      out += ", \"id\": " + stn::json_quote(annotation->id);
     out += std::string(", \"bound\": ") + (arc.source.is_lower() ? "\"lower\"" : "\"upper\"") + "}";
   }
   return out + "]}";
@@ -142,14 +166,18 @@ std::string window_text(const stn::Network& network, const stn::Window& window) 
 }
 
 std::string window_json(const stn::Network& network, const stn::Window& window) {
-  return "[" + stn::json_bound(network, window.earliest) + ", " + stn::json_bound(network, window.latest) + "]";
+  return "[" + stn::json_bound(network, window.earliest) + ", " +
+         stn::json_bound(network, window.latest) + "]";
 }
 
 void add_pick_options(CLI::App& command, PickOptions& options) {
-  command.add_option("--pick", options.pick, "which time in a window: earliest, latest, middle or random")
+  command
+      .add_option("--pick", options.pick,
+                  "which time in a window: earliest, latest, middle or random")
       ->check(CLI::IsMember({"earliest", "latest", "middle", "random"}))
       ->capture_default_str();
-  command.add_option("--seed", options.seed, "random seed for --pick random")->capture_default_str();
+  command.add_option("--seed", options.seed, "random seed for --pick random")
+      ->capture_default_str();
 }
 
 stn::Pick pick_named(const std::string& name) {
@@ -159,7 +187,8 @@ stn::Pick pick_named(const std::string& name) {
   return stn::Pick::earliest;
 }
 
-std::optional<stn::Consistency> require_consistent(const stn::Network& network, const stn::DistanceGraph& graph) {
+std::optional<stn::Consistency> require_consistent(const stn::Network& network,
+                                                   const stn::DistanceGraph& graph) {
   auto result = stn::check_consistency(graph);
   if (result.consistent()) return result;
   stn::Output out("-");

@@ -6,9 +6,9 @@
 
 #include "stn/consistency.hpp"
 #include "stn/executive.hpp"
-#include "stn/schedule.hpp"
 #include "stn/network.hpp"
 #include "stn/output.hpp"
+#include "stn/schedule.hpp"
 
 namespace stn_cli {
 
@@ -26,12 +26,13 @@ void add_input_options(CLI::App& command, InputOptions& options);
 /// Adds `-o,--output FILE`.
 void add_output_option(CLI::App& command, std::string& path);
 /// Adds `--format` with the given choices; the first is the default.
-void add_format_option(CLI::App& command, std::string& format, const std::vector<std::string>& choices);
+void add_format_option(CLI::App& command, std::string& format,
+                       const std::vector<std::string>& choices);
 
 /// Limits on what a command may use.
 struct ResourceOptions {
-  unsigned threads = 0;                      ///< 0: all cores
-  std::string max_memory = "4G";             ///< for answers of n x n
+  unsigned threads = 0;           ///< 0: all cores
+  std::string max_memory = "4G";  ///< for answers of n x n
 };
 
 /// Adds `--threads` and `--max-memory`.
@@ -49,8 +50,10 @@ void add_to_option(CLI::App& command, std::string& format);
 [[nodiscard]] stn::Network load_network(const InputOptions& options);
 
 /// The conflict evidence of `stn check`: text lines or the JSON `negative_cycle` object.
-[[nodiscard]] std::string conflict_text(const stn::Network& network, const stn::NegativeCycle& cycle);
-[[nodiscard]] std::string conflict_json(const stn::Network& network, const stn::NegativeCycle& cycle);
+[[nodiscard]] std::string conflict_text(const stn::Network& network,
+                                        const stn::NegativeCycle& cycle);
+[[nodiscard]] std::string conflict_json(const stn::Network& network,
+                                        const stn::NegativeCycle& cycle);
 
 /// Checks consistency; when inconsistent, prints check's conflict text on standard output
 /// (never into an -o file) and returns nothing: the command then exits 1.

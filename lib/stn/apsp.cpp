@@ -11,11 +11,13 @@ namespace stn {
 DistanceMatrix::DistanceMatrix(std::uint32_t n) : n_(n), cells_(std::size_t{n} * n, kUnbounded) {}
 
 void DistanceMatrix::set(TimepointId i, TimepointId j, Ticks d) {
-  if (d == kUnbounded) throw Error("arithmetic overflow: a distance reaches the int64 limit of ticks");
+  if (d == kUnbounded)
+    throw Error("arithmetic overflow: a distance reaches the int64 limit of ticks");
   cells_[index(i, j)] = d;
 }
 
-DistanceMatrix apsp_johnson(const DistanceGraph& graph, const std::vector<Ticks>& potential, unsigned threads) {
+DistanceMatrix apsp_johnson(const DistanceGraph& graph, const std::vector<Ticks>& potential,
+                            unsigned threads) {
   const auto n = graph.size();
   DistanceMatrix matrix(n);
   const auto reduced = reduced_weights(graph, potential);
@@ -27,7 +29,8 @@ DistanceMatrix apsp_johnson(const DistanceGraph& graph, const std::vector<Ticks>
     auto& dijkstra = scratch[worker];
     dijkstra.run(graph, reduced, source);
     const auto shift = negate(potential[source]);
-    for (const auto v : dijkstra.settled()) matrix.set(source, v, add(add(dijkstra.distance(v), shift), potential[v]));
+    for (const auto v : dijkstra.settled())
+      matrix.set(source, v, add(add(dijkstra.distance(v), shift), potential[v]));
   });
   return matrix;
 }
@@ -41,9 +44,8 @@ constexpr std::uint32_t kBlock = 64;
 constexpr Ticks kFastUnbounded = Ticks{1} << 62;
 
 /// row_i[j] = min(row_i[j], dik + row_k[j]), with no overflow possible (see kFastUnbounded).
-__attribute__((target_clones("avx512f", "avx2", "default"))) void relax_row_fast(Ticks* __restrict row_i,
-                                                                                const Ticks* __restrict row_k,
-                                                                                Ticks dik, std::uint32_t count) {
+__attribute__((target_clones("avx512f", "avx2", "default"))) void relax_row_fast(
+    Ticks* __restrict row_i, const Ticks* __restrict row_k, Ticks dik, std::uint32_t count) {
   for (std::uint32_t j = 0; j < count; ++j) row_i[j] = std::min(row_i[j], dik + row_k[j]);
 }
 
@@ -63,7 +65,11 @@ void relax_row_checked(Ticks* row_i, const Ticks* row_k, Ticks dik, std::uint32_
 class BlockedFloydWarshall {
  public:
   BlockedFloydWarshall(std::vector<Ticks>& d, std::uint32_t n, bool fast, unsigned threads)
-      : d_(d), n_(n), fast_(fast), unbounded_(fast ? kFastUnbounded : DistanceMatrix::kUnbounded), threads_(threads) {}
+      : d_(d),
+        n_(n),
+        fast_(fast),
+        unbounded_(fast ? kFastUnbounded : DistanceMatrix::kUnbounded),
+        threads_(threads) {}
 
   void run() {
     const auto blocks = (n_ + kBlock - 1) / kBlock;
@@ -92,7 +98,8 @@ class BlockedFloydWarshall {
         const auto dik = d_[std::size_t{i} * n_ + k];
         // Row k through k changes nothing (no negative cycle); unbounded d(i,k) offers no path.
         if (i == k || (fast_ ? dik >= unbounded_ / 2 : dik == unbounded_)) continue;
-        fast_ ? relax_row_fast(row_i, row_k, dik, width) : relax_row_checked(row_i, row_k, dik, width);
+        fast_ ? relax_row_fast(row_i, row_k, dik, width)
+              : relax_row_checked(row_i, row_k, dik, width);
       }
     }
   }
@@ -112,14 +119,17 @@ DistanceMatrix apsp_floyd_warshall(const DistanceGraph& graph, unsigned threads)
   auto& d = matrix.cells_;
   // No path is longer than n times the largest |weight|: below 2^60, the fast kernel is exact.
   std::uint64_t largest = 0;
-  for (const auto& arc : graph.arcs) largest = std::max<std::uint64_t>(largest, arc.weight < 0 ? -static_cast<std::uint64_t>(arc.weight) : arc.weight);
+  for (const auto& arc : graph.arcs)
+    largest = std::max<std::uint64_t>(
+        largest, arc.weight < 0 ? -static_cast<std::uint64_t>(arc.weight) : arc.weight);
   const bool fast = n == 0 || largest < (std::uint64_t{1} << 60) / n;
   if (fast) std::fill(d.begin(), d.end(), kFastUnbounded);
   for (TimepointId u = 0; u < n; ++u) {
     d[matrix.index(u, u)] = std::min<Ticks>(d[matrix.index(u, u)], 0);
     for (const auto& arc : graph.out(u)) {
       auto& cell = d[matrix.index(u, arc.head)];
-      if (arc.weight == DistanceMatrix::kUnbounded) throw Error("arithmetic overflow: a bound reaches the int64 limit");
+      if (arc.weight == DistanceMatrix::kUnbounded)
+        throw Error("arithmetic overflow: a bound reaches the int64 limit");
       cell = std::min(cell, arc.weight);
     }
   }
@@ -136,10 +146,11 @@ ApspAlgorithm choose_apsp_algorithm(const DistanceGraph& graph) {
   return graph.arcs.size() * 8.0 > n * n ? ApspAlgorithm::floyd_warshall : ApspAlgorithm::johnson;
 }
 
-DistanceMatrix apsp(const DistanceGraph& graph, const std::vector<Ticks>& potential, ApspAlgorithm algorithm,
-                    unsigned threads) {
+DistanceMatrix apsp(const DistanceGraph& graph, const std::vector<Ticks>& potential,
+                    ApspAlgorithm algorithm, unsigned threads) {
   if (algorithm == ApspAlgorithm::automatic) algorithm = choose_apsp_algorithm(graph);
-  return algorithm == ApspAlgorithm::johnson ? apsp_johnson(graph, potential, threads) : apsp_floyd_warshall(graph, threads);
+  return algorithm == ApspAlgorithm::johnson ? apsp_johnson(graph, potential, threads)
+                                             : apsp_floyd_warshall(graph, threads);
 }
 
 }  // namespace stn

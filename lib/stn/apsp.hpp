@@ -28,7 +28,9 @@ class DistanceMatrix {
 
  private:
   friend DistanceMatrix apsp_floyd_warshall(const DistanceGraph& graph, unsigned threads);
-  [[nodiscard]] std::size_t index(TimepointId i, TimepointId j) const { return std::size_t{i} * n_ + j; }
+  [[nodiscard]] std::size_t index(TimepointId i, TimepointId j) const {
+    return std::size_t{i} * n_ + j;
+  }
 
   std::uint32_t n_;
   std::vector<Ticks> cells_;
@@ -38,7 +40,8 @@ enum class ApspAlgorithm { automatic, johnson, floyd_warshall };
 
 /// Johnson's algorithm: Dijkstra from every source over weights reduced by `potential`
 /// (from check_consistency), sources spread over `threads` threads (0: all cores).
-[[nodiscard]] DistanceMatrix apsp_johnson(const DistanceGraph& graph, const std::vector<Ticks>& potential,
+[[nodiscard]] DistanceMatrix apsp_johnson(const DistanceGraph& graph,
+                                          const std::vector<Ticks>& potential,
                                           unsigned threads = 0);
 
 /// Floyd-Warshall, blocked for the cache, rounds spread over `threads` threads (0: all cores),

@@ -38,7 +38,8 @@ class Bfct {
   TimepointId pop();
 
   [[nodiscard]] TimepointId tail_of(std::uint32_t arc) const {
-    return static_cast<TimepointId>(std::upper_bound(graph_.begin.begin(), graph_.begin.end(), arc) - graph_.begin.begin() - 1);
+    return static_cast<TimepointId>(
+        std::upper_bound(graph_.begin.begin(), graph_.begin.end(), arc) - graph_.begin.begin() - 1);
   }
 
   const DistanceGraph& graph_;
@@ -50,7 +51,11 @@ class Bfct {
 };
 
 Bfct::Bfct(const DistanceGraph& graph)
-    : graph_(graph), distance_(graph.size(), 0), nodes_(graph.size() + 1), queued_flag_(graph.size(), 0), ring_(std::max(graph.size(), 1U)) {
+    : graph_(graph),
+      distance_(graph.size(), 0),
+      nodes_(graph.size() + 1),
+      queued_flag_(graph.size(), 0),
+      ring_(std::max(graph.size(), 1U)) {
   // The thread starts as source, 0, 1, ..., n-1: every timepoint a child of the source.
   const auto n = graph.size();
   for (std::uint32_t v = 0; v < n; ++v) link(v == 0 ? n : v - 1, v);
@@ -119,7 +124,9 @@ std::uint32_t Bfct::run() {
   return kNone;
 }
 
-std::vector<Ticks> Bfct::distances() const { return distance_; }
+std::vector<Ticks> Bfct::distances() const {
+  return distance_;
+}
 
 /// The cycle closed by arc `closing` (u -> v): the tree path from v down to u, then the arc.
 NegativeCycle Bfct::cycle_closed_by(std::uint32_t closing) const {
@@ -151,7 +158,8 @@ Consistency check_consistency(const DistanceGraph& graph) {
 std::vector<Ticks> schedule_from_potentials(const std::vector<Ticks>& potential,
                                             std::optional<TimepointId> origin) {
   if (potential.empty()) return {};
-  const auto zero = origin ? potential[*origin] : *std::min_element(potential.begin(), potential.end());
+  const auto zero =
+      origin ? potential[*origin] : *std::min_element(potential.begin(), potential.end());
   std::vector<Ticks> times(potential.size());
   for (std::size_t v = 0; v < potential.size(); ++v) times[v] = add(potential[v], negate(zero));
   return times;

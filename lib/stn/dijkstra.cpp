@@ -7,7 +7,8 @@ constexpr std::uint32_t kSettled = UINT32_MAX;
 constexpr std::uint32_t kArity = 4;
 }  // namespace
 
-std::vector<Ticks> reduced_weights(const DistanceGraph& graph, const std::vector<Ticks>& potential) {
+std::vector<Ticks> reduced_weights(const DistanceGraph& graph,
+                                   const std::vector<Ticks>& potential) {
   std::vector<Ticks> reduced(graph.arcs.size());
   for (TimepointId u = 0; u < graph.size(); ++u) {
     for (auto a = graph.begin[u]; a < graph.begin[u + 1]; ++a) {
@@ -23,7 +24,8 @@ Dijkstra::Dijkstra(std::uint32_t n) : nodes_(n) {
   settled_.reserve(n);
 }
 
-void Dijkstra::run(const DistanceGraph& graph, const std::vector<Ticks>& reduced, TimepointId source) {
+void Dijkstra::run(const DistanceGraph& graph, const std::vector<Ticks>& reduced,
+                   TimepointId source) {
   run(graph, reduced, {{source, 0}});
 }
 

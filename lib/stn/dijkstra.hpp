@@ -10,7 +10,8 @@ namespace stn {
 
 /// Johnson's reweighting: weight + potential[tail] - potential[head] >= 0 for every arc, by
 /// arc index. REQUIRES: `potential` feasible (from check_consistency).
-[[nodiscard]] std::vector<Ticks> reduced_weights(const DistanceGraph& graph, const std::vector<Ticks>& potential);
+[[nodiscard]] std::vector<Ticks> reduced_weights(const DistanceGraph& graph,
+                                                 const std::vector<Ticks>& potential);
 
 class Dijkstra {
  public:

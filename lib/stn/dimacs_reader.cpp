@@ -15,7 +15,8 @@ constexpr std::uint64_t kMaxNodes = 100'000'000;
 /// Reads the whitespace-separated fields of one line, knowing where each starts.
 class LineReader {
  public:
-  LineReader(std::string_view line, std::uint64_t line_number) : line_(line), line_number_(line_number) {}
+  LineReader(std::string_view line, std::uint64_t line_number)
+      : line_(line), line_number_(line_number) {}
 
   /// The next field, or an empty view at the end of the line.
   std::string_view field() {
@@ -40,8 +41,10 @@ class LineReader {
     std::uint64_t value = 0;
     const auto [end, ec] = std::from_chars(f.data(), f.data() + f.size(), value);
     if (f.empty()) fail(std::string("expected ") + what + ", got end of line");
-    if (ec == std::errc::result_out_of_range) fail(std::string(what) + " " + std::string(f) + " is out of range");
-    if (ec != std::errc{} || end != f.data() + f.size()) fail(std::string("expected ") + what + ", got " + quote_name(f));
+    if (ec == std::errc::result_out_of_range)
+      fail(std::string(what) + " " + std::string(f) + " is out of range");
+    if (ec != std::errc{} || end != f.data() + f.size())
+      fail(std::string("expected ") + what + ", got " + quote_name(f));
     return value;
   }
   Ticks ticks_field(const char* what) {
@@ -58,7 +61,8 @@ class LineReader {
     return value;
   }
   void end_of_line() {
-    if (const auto f = field(); !f.empty()) fail("unexpected " + quote_name(f) + " at the end of the line");
+    if (const auto f = field(); !f.empty())
+      fail("unexpected " + quote_name(f) + " at the end of the line");
   }
 
  private:
@@ -83,21 +87,28 @@ struct DimacsState {
 TimepointId node_field(LineReader& line, const DimacsState& state) {
   const auto node = line.unsigned_field("a node number");
   if (node < 1 || node > state.nodes) {
-    line.fail("node " + std::to_string(node) + " is out of range 1.." + std::to_string(state.nodes) +
-              " (the p line declares " + std::to_string(state.nodes) + " nodes)");
+    line.fail("node " + std::to_string(node) + " is out of range 1.." +
+              std::to_string(state.nodes) + " (the p line declares " + std::to_string(state.nodes) +
+              " nodes)");
   }
   return static_cast<TimepointId>(node - 1);
 }
 
 void read_problem(LineReader& line, DimacsState& state, std::uint64_t line_number) {
-  if (state.has_problem) line.fail("a second p line (the first is on line " + std::to_string(state.problem_line) + ")");
-  if (const auto kind = line.field(); kind != "sp") line.fail("expected \"p sp NODES ARCS\", got problem type " + quote_name(kind));
+  if (state.has_problem)
+    line.fail("a second p line (the first is on line " + std::to_string(state.problem_line) + ")");
+  if (const auto kind = line.field(); kind != "sp")
+    line.fail("expected \"p sp NODES ARCS\", got problem type " + quote_name(kind));
   state.nodes = line.unsigned_field("the number of nodes");
-  if (state.nodes > kMaxNodes) line.fail("too many nodes: " + std::to_string(state.nodes) + " (at most " + std::to_string(kMaxNodes) + ")");
+  if (state.nodes > kMaxNodes)
+    line.fail("too many nodes: " + std::to_string(state.nodes) + " (at most " +
+              std::to_string(kMaxNodes) + ")");
   state.arcs_declared = line.unsigned_field("the number of arcs");
   line.end_of_line();
-  // An arc line takes at least 8 bytes: a p line that overstates the count cannot make us reserve more.
-  state.network.constraints.reserve(std::min<std::uint64_t>(state.arcs_declared, state.text_size / 8));
+  // An arc line takes at least 8 bytes: a p line that overstates the count cannot make us reserve
+  // more.
+  state.network.constraints.reserve(
+      std::min<std::uint64_t>(state.arcs_declared, state.text_size / 8));
   state.has_problem = true;
   state.problem_line = line_number;
 }
@@ -106,7 +117,8 @@ void read_comment(LineReader& line, DimacsState& state) {
   const auto word = line.field();
   if (word == "decimals") {
     const auto decimals = line.unsigned_field("a number of decimal places");
-    if (decimals > kMaxDecimals) line.fail("more than " + std::to_string(kMaxDecimals) + " decimal places");
+    if (decimals > kMaxDecimals)
+      line.fail("more than " + std::to_string(kMaxDecimals) + " decimal places");
     state.network.decimals = static_cast<int>(decimals);
   } else if (word == "name") {
     state.network.name = line.rest();
@@ -121,8 +133,10 @@ void read_line(LineReader& line, DimacsState& state, std::uint64_t line_number) 
   const auto kind = line.field();
   if (kind.empty() || kind == "c") return kind.empty() ? void() : read_comment(line, state);
   if (kind == "p") return read_problem(line, state, line_number);
-  if (kind != "a" && kind != "n") line.fail("unknown line type " + quote_name(kind) + " (expected c, p, n or a)");
-  if (!state.has_problem) line.fail("a line " + quote_name(kind) + " before the \"p sp NODES ARCS\" line");
+  if (kind != "a" && kind != "n")
+    line.fail("unknown line type " + quote_name(kind) + " (expected c, p, n or a)");
+  if (!state.has_problem)
+    line.fail("a line " + quote_name(kind) + " before the \"p sp NODES ARCS\" line");
   if (kind == "n") {
     const auto node = node_field(line, state);
     const auto name = line.rest();
@@ -148,12 +162,14 @@ void name_nodes(DimacsState& state) {
   for (std::uint64_t v = 0; v < state.nodes && !state.names.empty(); ++v) {
     const auto name = state.names[v].empty() ? std::to_string(v + 1) : state.names[v];
     if (timepoints.intern(name) != v) {
-      throw Error("two nodes are named " + quote_name(name) + " (node " + std::to_string(v + 1) + " and an earlier one)");
+      throw Error("two nodes are named " + quote_name(name) + " (node " + std::to_string(v + 1) +
+                  " and an earlier one)");
     }
   }
   if (!state.origin_name.empty()) {
     state.network.origin = state.network.timepoints.find(state.origin_name);
-    if (!state.network.origin) throw Error("the origin " + quote_name(state.origin_name) + " is not a node");
+    if (!state.network.origin)
+      throw Error("the origin " + quote_name(state.origin_name) + " is not a node");
   }
 }
 
@@ -174,8 +190,8 @@ ParseResult read_dimacs(std::string_view text) {
   }
   if (!state.has_problem) throw Error("no \"p sp NODES ARCS\" line", place_at(text, text.size()));
   if (state.network.constraints.size() != state.arcs_declared) {
-    throw Error("the p line declares " + std::to_string(state.arcs_declared) + " arcs, the file has " +
-                    std::to_string(state.network.constraints.size()),
+    throw Error("the p line declares " + std::to_string(state.arcs_declared) +
+                    " arcs, the file has " + std::to_string(state.network.constraints.size()),
                 Place{state.problem_line, 1});
   }
   name_nodes(state);

@@ -11,20 +11,25 @@ void write_dimacs(Output& out, const Network& network) {
   if (!network.units.empty()) out << "c units " << network.units << "\n";
   if (network.decimals > 0) out << "c decimals " << std::to_string(network.decimals) << "\n";
   if (network.origin) out << "c origin " << network.timepoints.name(*network.origin) << "\n";
-  out << "p sp " << std::to_string(graph.size()) << " " << std::to_string(graph.arcs.size()) << "\n";
+  out << "p sp " << std::to_string(graph.size()) << " " << std::to_string(graph.arcs.size())
+      << "\n";
   for (TimepointId v = 0; v < graph.size(); ++v) {
     const auto& name = network.timepoints.name(v);
     if (name == std::to_string(v + 1)) continue;
     // An `n` line holds the rest of its line, blanks trimmed: other names would not read back.
     const bool fits = !name.empty() && name.find_first_of("\n\r") == std::string::npos &&
-                      name.front() != ' ' && name.front() != '\t' && name.back() != ' ' && name.back() != '\t';
-    if (!fits) throw Error("timepoint " + quote_name(name) + " cannot be written to DIMACS: line breaks or edge blanks");
+                      name.front() != ' ' && name.front() != '\t' && name.back() != ' ' &&
+                      name.back() != '\t';
+    if (!fits)
+      throw Error("timepoint " + quote_name(name) +
+                  " cannot be written to DIMACS: line breaks or edge blanks");
     out << "n " << std::to_string(v + 1) << " " << name << "\n";
   }
   std::string line;
   for (TimepointId v = 0; v < graph.size(); ++v) {
     for (const auto& arc : graph.out(v)) {
-      line = "a " + std::to_string(v + 1) + " " + std::to_string(arc.head + 1) + " " + std::to_string(arc.weight) + "\n";
+      line = "a " + std::to_string(v + 1) + " " + std::to_string(arc.head + 1) + " " +
+             std::to_string(arc.weight) + "\n";
       out << line;
     }
   }

@@ -25,22 +25,33 @@ std::vector<std::uint32_t> simultaneous_units(const Network& network) {
 }  // namespace
 
 Dispatcher::Dispatcher(const Network& network, const std::vector<Window>& windows)
-    : network_(network), out_(network.timepoints.size()), in_(network.timepoints.size()),
-      unit_of_(network.timepoints.size()), lower_(network.timepoints.size()), upper_(network.timepoints.size()),
-      time_(network.timepoints.size()), lower_cause_(network.timepoints.size()), upper_cause_(network.timepoints.size()) {
+    : network_(network),
+      out_(network.timepoints.size()),
+      in_(network.timepoints.size()),
+      unit_of_(network.timepoints.size()),
+      lower_(network.timepoints.size()),
+      upper_(network.timepoints.size()),
+      time_(network.timepoints.size()),
+      lower_cause_(network.timepoints.size()),
+      upper_cause_(network.timepoints.size()) {
   for (std::uint32_t i = 0; i < network.constraints.size(); ++i) {
     const auto& c = network.constraints[i];
-    if (c.upper) out_[c.from].push_back({c.to, *c.upper, i}), in_[c.to].push_back({c.from, *c.upper, i});
-    if (c.lower) out_[c.to].push_back({c.from, negate(*c.lower), i}), in_[c.from].push_back({c.to, negate(*c.lower), i});
+    if (c.upper)
+      out_[c.from].push_back({c.to, *c.upper, i}), in_[c.to].push_back({c.from, *c.upper, i});
+    if (c.lower)
+      out_[c.to].push_back({c.from, negate(*c.lower), i}),
+          in_[c.from].push_back({c.to, negate(*c.lower), i});
   }
   const auto leader = simultaneous_units(network);
   std::vector<std::uint32_t> index(leader.size(), UINT32_MAX);
   for (TimepointId v = 0; v < leader.size(); ++v) {
-    if (index[leader[v]] == UINT32_MAX) index[leader[v]] = static_cast<std::uint32_t>(units_.size()), units_.emplace_back();
+    if (index[leader[v]] == UINT32_MAX)
+      index[leader[v]] = static_cast<std::uint32_t>(units_.size()), units_.emplace_back();
     unit_of_[v] = index[leader[v]];
     units_[unit_of_[v]].push_back(v);
   }
-  for (TimepointId v = 0; v < windows.size(); ++v) lower_[v] = windows[v].earliest, upper_[v] = windows[v].latest;
+  for (TimepointId v = 0; v < windows.size(); ++v)
+    lower_[v] = windows[v].earliest, upper_[v] = windows[v].latest;
 }
 
 bool Dispatcher::waits_for_others(TimepointId member) const {
@@ -53,7 +64,8 @@ std::vector<TimepointId> Dispatcher::enabled() const {
   std::vector<TimepointId> result;
   for (const auto& members : units_) {
     if (executed(members.front())) continue;
-    if (std::none_of(members.begin(), members.end(), [&](TimepointId m) { return waits_for_others(m); })) {
+    if (std::none_of(members.begin(), members.end(),
+                     [&](TimepointId m) { return waits_for_others(m); })) {
       result.push_back(members.front());
     }
   }
@@ -79,11 +91,14 @@ std::optional<Ticks> Dispatcher::deadline() const {
 
 std::optional<Refusal> Dispatcher::execute(TimepointId v, Ticks t) {
   if (executed(v)) return Refusal{"it has already run, at " + network_.format(*time_[v]), {}};
-  if (now_ && t < *now_) return Refusal{"time runs forward: it is already " + network_.format(*now_), {}};
+  if (now_ && t < *now_)
+    return Refusal{"time runs forward: it is already " + network_.format(*now_), {}};
   for (const auto m : unit(v)) {
     for (const auto& e : out_[m]) {
       if (e.weight < 0 && !executed(e.other) && unit_of_[e.other] != unit_of_[m]) {
-        return Refusal{"it is not enabled: " + network_.timepoints.name(e.other) + " must run first", {e.constraint}};
+        return Refusal{
+            "it is not enabled: " + network_.timepoints.name(e.other) + " must run first",
+            {e.constraint}};
       }
     }
     const auto because = [](const std::optional<BoundCause>& cause) {
@@ -93,13 +108,13 @@ std::optional<Refusal> Dispatcher::execute(TimepointId v, Ticks t) {
       return cause ? std::string() : std::string(" (its window relative to the origin)");
     };
     if (lower_[m] && t < *lower_[m]) {
-      return Refusal{"too early: " + network_.timepoints.name(m) + " may not run before " + network_.format(*lower_[m]) +
-                         source(lower_cause_[m]),
+      return Refusal{"too early: " + network_.timepoints.name(m) + " may not run before " +
+                         network_.format(*lower_[m]) + source(lower_cause_[m]),
                      because(lower_cause_[m])};
     }
     if (upper_[m] && t > *upper_[m]) {
-      return Refusal{"too late: " + network_.timepoints.name(m) + " had to run by " + network_.format(*upper_[m]) +
-                         source(upper_cause_[m]),
+      return Refusal{"too late: " + network_.timepoints.name(m) + " had to run by " +
+                         network_.format(*upper_[m]) + source(upper_cause_[m]),
                      because(upper_cause_[m])};
     }
   }
@@ -113,11 +128,13 @@ void Dispatcher::propagate(TimepointId v, Ticks t) {
   ++executed_count_;
   for (const auto& e : out_[v]) {  // t(other) <= t + weight
     const auto bound = add(t, e.weight);
-    if (!upper_[e.other] || bound < *upper_[e.other]) upper_[e.other] = bound, upper_cause_[e.other] = BoundCause{v, e.constraint};
+    if (!upper_[e.other] || bound < *upper_[e.other])
+      upper_[e.other] = bound, upper_cause_[e.other] = BoundCause{v, e.constraint};
   }
   for (const auto& e : in_[v]) {  // t - t(other) <= weight: t(other) >= t - weight
     const auto bound = add(t, negate(e.weight));
-    if (!lower_[e.other] || bound > *lower_[e.other]) lower_[e.other] = bound, lower_cause_[e.other] = BoundCause{v, e.constraint};
+    if (!lower_[e.other] || bound > *lower_[e.other])
+      lower_[e.other] = bound, lower_cause_[e.other] = BoundCause{v, e.constraint};
   }
 }
 

@@ -41,15 +41,21 @@ class Dispatcher {
   /// The earliest deadline among unexecuted events: time may not pass it.
   [[nodiscard]] std::optional<Ticks> deadline() const;
   /// The members of v's unit (v's simultaneous events, v included).
-  [[nodiscard]] const std::vector<TimepointId>& unit(TimepointId v) const { return units_[unit_of_[v]]; }
+  [[nodiscard]] const std::vector<TimepointId>& unit(TimepointId v) const {
+    return units_[unit_of_[v]];
+  }
 
   [[nodiscard]] bool executed(TimepointId v) const { return time_[v].has_value(); }
   [[nodiscard]] std::optional<Ticks> time(TimepointId v) const { return time_[v]; }
   [[nodiscard]] std::optional<Ticks> now() const { return now_; }
   [[nodiscard]] bool finished() const { return executed_count_ == time_.size(); }
   /// The bounds of v's window, with their causes, for explanations.
-  [[nodiscard]] const std::optional<BoundCause>& lower_cause(TimepointId v) const { return lower_cause_[v]; }
-  [[nodiscard]] const std::optional<BoundCause>& upper_cause(TimepointId v) const { return upper_cause_[v]; }
+  [[nodiscard]] const std::optional<BoundCause>& lower_cause(TimepointId v) const {
+    return lower_cause_[v];
+  }
+  [[nodiscard]] const std::optional<BoundCause>& upper_cause(TimepointId v) const {
+    return upper_cause_[v];
+  }
 
  private:
   struct Edge {

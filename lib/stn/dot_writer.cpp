@@ -10,16 +10,24 @@ namespace stn {
 namespace {
 
 // cgraph takes char* everywhere; it copies what it is given.
-char* text(const std::string& s) { return const_cast<char*>(s.c_str()); }
-char* text(const char* s) { return const_cast<char*>(s); }
+char* text(const std::string& s) {
+  return const_cast<char*>(s.c_str());
+}
+char* text(const char* s) {
+  return const_cast<char*>(s);
+}
 
-void set(void* object, const char* name, const std::string& value) { agsafeset(object, text(name), text(value), text("")); }
+void set(void* object, const char* name, const std::string& value) {
+  agsafeset(object, text(name), text(value), text(""));
+}
 
 int put_string(void* channel, const char* s) {
   static_cast<Output*>(channel)->write(s);
   return 0;
 }
-int flush_nothing(void*) { return 0; }
+int flush_nothing(void*) {
+  return 0;
+}
 
 struct GraphCloser {
   void operator()(Agraph_t* g) const { agclose(g); }
@@ -65,7 +73,8 @@ void write_dot(Output& out, const Drawing& drawing) {
     set(node, "label", drawing.nodes[v].label);
     // Circles for short names; long names would make huge circles, so they get ellipses.
     const bool short_name = drawing.nodes[v].label.size() <= 4;
-    set(node, "shape", short_name ? (drawing.nodes[v].origin ? "doublecircle" : "circle") : "ellipse");
+    set(node, "shape",
+        short_name ? (drawing.nodes[v].origin ? "doublecircle" : "circle") : "ellipse");
     if (!short_name && drawing.nodes[v].origin) set(node, "peripheries", "2");
     if (!drawing.nodes[v].tooltip.empty()) set(node, "tooltip", drawing.nodes[v].tooltip);
     nodes.push_back(node);
@@ -75,7 +84,8 @@ void write_dot(Output& out, const Drawing& drawing) {
     set(rank, "rank", "same");
     for (const auto v : drawing.ranks[r]) agsubnode(rank, nodes[v], 1);
     if (r == 0) continue;  // an invisible edge from the previous time keeps the order
-    auto* order = agedge(g, nodes[drawing.ranks[r - 1].front()], nodes[drawing.ranks[r].front()], text("order" + std::to_string(r)), 1);
+    auto* order = agedge(g, nodes[drawing.ranks[r - 1].front()], nodes[drawing.ranks[r].front()],
+                         text("order" + std::to_string(r)), 1);
     set(order, "style", "invis");
     set(order, "weight", "10");
   }

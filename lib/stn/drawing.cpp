@@ -14,11 +14,13 @@ std::string bound_text(const Network& network, std::optional<Ticks> bound, const
   return bound ? network.format(*bound) : unbounded;
 }
 
-std::string interval(const Network& network, std::optional<Ticks> lower, std::optional<Ticks> upper) {
+std::string interval(const Network& network, std::optional<Ticks> lower,
+                     std::optional<Ticks> upper) {
   return "[" + bound_text(network, lower, "-∞") + ", " + bound_text(network, upper, "∞") + "]";
 }
 
-std::string counts(const Network& network, const std::string& stage, std::size_t edges, const std::string& noun) {
+std::string counts(const Network& network, const std::string& stage, std::size_t edges,
+                   const std::string& noun) {
   const auto name = network.name.empty() ? std::string("stn") : network.name;
   return name + " (" + stage + "): " + std::to_string(network.timepoints.size()) + " timepoints, " +
          std::to_string(edges) + " " + noun;
@@ -51,13 +53,18 @@ std::set<std::uint32_t> cycle_sources(const std::optional<NegativeCycle>& cycle)
 
 }  // namespace
 
-Drawing input_drawing(const Network& network, const std::optional<NegativeCycle>& cycle, const std::string& stage) {
-  Drawing d{counts(network, stage, network.constraints.size(), "constraints"), nodes_of(network), {}, {}};
+Drawing input_drawing(const Network& network, const std::optional<NegativeCycle>& cycle,
+                      const std::string& stage) {
+  Drawing d{
+      counts(network, stage, network.constraints.size(), "constraints"), nodes_of(network), {}, {}};
   const auto in_cycle = cycle_sources(cycle);
   for (std::uint32_t i = 0; i < network.constraints.size(); ++i) {
     const auto& c = network.constraints[i];
-    const bool used = in_cycle.count(ArcSource::upper_of(i).packed) + in_cycle.count(ArcSource::lower_of(i).packed) > 0;
-    d.edges.push_back({c.from, c.to, interval(network, c.lower, c.upper), tooltip_of(network, i), EdgeKind::constraint, used});
+    const bool used = in_cycle.count(ArcSource::upper_of(i).packed) +
+                          in_cycle.count(ArcSource::lower_of(i).packed) >
+                      0;
+    d.edges.push_back({c.from, c.to, interval(network, c.lower, c.upper), tooltip_of(network, i),
+                       EdgeKind::constraint, used});
   }
   if (cycle) d.title += "; inconsistent: the red cycle sums to " + network.format(cycle->sum);
   return d;
@@ -72,7 +79,8 @@ Drawing distance_drawing(const Network& network, const std::optional<NegativeCyc
       const auto c = arc.source.constraint();
       const auto bound = arc.source.is_lower() ? " (lower bound)" : " (upper bound)";
       d.edges.push_back({u, arc.head, network.format(arc.weight), tooltip_of(network, c) + bound,
-                         arc.source.is_lower() ? EdgeKind::lower : EdgeKind::upper, in_cycle.count(arc.source.packed) > 0});
+                         arc.source.is_lower() ? EdgeKind::lower : EdgeKind::upper,
+                         in_cycle.count(arc.source.packed) > 0});
     }
   }
   if (cycle) d.title += "; inconsistent: the red cycle sums to " + network.format(cycle->sum);
@@ -81,21 +89,30 @@ Drawing distance_drawing(const Network& network, const std::optional<NegativeCyc
 
 Drawing minimal_drawing(const Network& minimal) {
   const auto graph = distance_graph(minimal);
-  Drawing d{counts(minimal, "minimal dispatchable", graph.arcs.size(), "arcs"), nodes_of(minimal), {}, {}};
+  Drawing d{counts(minimal, "minimal dispatchable", graph.arcs.size(), "arcs"),
+            nodes_of(minimal),
+            {},
+            {}};
   for (TimepointId u = 0; u < graph.size(); ++u) {
     for (const auto& arc : graph.out(u)) {
       const bool negative = arc.weight < 0;
-      const auto tip = negative ? minimal.timepoints.name(u) + " waits for " + minimal.timepoints.name(arc.head)
-                                : minimal.timepoints.name(arc.head) + " by " + minimal.format(arc.weight) + " after " +
-                                      minimal.timepoints.name(u) + " at the latest";
-      d.edges.push_back({u, arc.head, minimal.format(arc.weight), tip, negative ? EdgeKind::negative : EdgeKind::upper, false});
+      const auto tip =
+          negative ? minimal.timepoints.name(u) + " waits for " + minimal.timepoints.name(arc.head)
+                   : minimal.timepoints.name(arc.head) + " by " + minimal.format(arc.weight) +
+                         " after " + minimal.timepoints.name(u) + " at the latest";
+      d.edges.push_back({u, arc.head, minimal.format(arc.weight), tip,
+                         negative ? EdgeKind::negative : EdgeKind::upper, false});
     }
   }
   return d;
 }
 
-Drawing schedule_drawing(const Network& network, const std::vector<Ticks>& times, const std::vector<Window>& windows) {
-  Drawing d{counts(network, "schedule", network.constraints.size(), "constraints"), nodes_of(network), {}, {}};
+Drawing schedule_drawing(const Network& network, const std::vector<Ticks>& times,
+                         const std::vector<Window>& windows) {
+  Drawing d{counts(network, "schedule", network.constraints.size(), "constraints"),
+            nodes_of(network),
+            {},
+            {}};
   std::map<Ticks, std::vector<TimepointId>> by_time;
   for (TimepointId v = 0; v < times.size(); ++v) {
     by_time[times[v]].push_back(v);
@@ -106,7 +123,8 @@ Drawing schedule_drawing(const Network& network, const std::vector<Ticks>& times
   for (auto& [time, members] : by_time) d.ranks.push_back(std::move(members));
   for (std::uint32_t i = 0; i < network.constraints.size(); ++i) {
     const auto& c = network.constraints[i];
-    d.edges.push_back({c.from, c.to, interval(network, c.lower, c.upper), tooltip_of(network, i), EdgeKind::constraint, false});
+    d.edges.push_back({c.from, c.to, interval(network, c.lower, c.upper), tooltip_of(network, i),
+                       EdgeKind::constraint, false});
   }
   return d;
 }

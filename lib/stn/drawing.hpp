@@ -37,12 +37,14 @@ struct Drawing {
 };
 
 /// One edge per constraint, labelled [l, u]; the cycle's constraints highlighted.
-[[nodiscard]] Drawing input_drawing(const Network& network, const std::optional<NegativeCycle>& cycle,
+[[nodiscard]] Drawing input_drawing(const Network& network,
+                                    const std::optional<NegativeCycle>& cycle,
                                     const std::string& stage = "input");
 
 /// The distance graph: upper arcs solid, lower arcs dashed (no effect on the left-to-right
 /// order of time); the cycle's arcs highlighted.
-[[nodiscard]] Drawing distance_drawing(const Network& network, const std::optional<NegativeCycle>& cycle);
+[[nodiscard]] Drawing distance_drawing(const Network& network,
+                                       const std::optional<NegativeCycle>& cycle);
 
 /// A minimal dispatchable network as its arcs: non-negative ones solid, negative (ordering)
 /// ones distinguished.

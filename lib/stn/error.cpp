@@ -5,7 +5,10 @@
 namespace stn {
 
 Error::Error(std::string message, Place place, std::string file)
-    : std::runtime_error(message), message_(std::move(message)), place_(place), file_(std::move(file)) {}
+    : std::runtime_error(message),
+      message_(std::move(message)),
+      place_(place),
+      file_(std::move(file)) {}
 
 std::string Error::located() const {
   std::string where;

@@ -16,7 +16,8 @@ DispatchableForm dispatchable_form(const Network& input, unsigned threads) {
     std::string name = "(origin)";
     while (with_origin.timepoints.find(name)) name = "(" + name + ")";
     const auto origin = with_origin.timepoints.intern(name);
-    for (TimepointId v = 0; v < origin; ++v) with_origin.add(Constraint{origin, v, 0, std::nullopt});
+    for (TimepointId v = 0; v < origin; ++v)
+      with_origin.add(Constraint{origin, v, 0, std::nullopt});
     with_origin.origin = origin;
     form.virtual_origin = true;
     plan = &with_origin;
@@ -52,7 +53,8 @@ std::optional<Step> next_step(const Dispatcher& dispatcher, Pick pick, std::mt19
   if (!best || !best_bounded || pick == Pick::earliest) return best;
   if (pick == Pick::latest) best->time = best_end;
   if (pick == Pick::middle) best->time = add(best_start, add(best_end, negate(best_start)) / 2);
-  if (pick == Pick::random) best->time = std::uniform_int_distribution<Ticks>(best_start, best_end)(rng);
+  if (pick == Pick::random)
+    best->time = std::uniform_int_distribution<Ticks>(best_start, best_end)(rng);
   return best;
 }
 

@@ -34,6 +34,7 @@ struct Step {
 /// The next step: among enabled units that can run before every pending deadline, the one
 /// that can run first (ties by id), at a time in its window chosen by `pick`. Nothing when
 /// finished or stuck.
-[[nodiscard]] std::optional<Step> next_step(const Dispatcher& dispatcher, Pick pick, std::mt19937_64& rng);
+[[nodiscard]] std::optional<Step> next_step(const Dispatcher& dispatcher, Pick pick,
+                                            std::mt19937_64& rng);
 
 }  // namespace stn

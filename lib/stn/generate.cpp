@@ -42,13 +42,15 @@ class Builder {
 void Builder::plant_cycle() {
   const auto n = static_cast<TimepointId>(time_.size());
   std::vector<std::vector<std::uint32_t>> out(n);
-  for (std::uint32_t c = 0; c < network_.constraints.size(); ++c) out[network_.constraints[c].from].push_back(c);
+  for (std::uint32_t c = 0; c < network_.constraints.size(); ++c)
+    out[network_.constraints[c].from].push_back(c);
   for (int attempt = 0; attempt < 100; ++attempt) {
     const auto start = static_cast<TimepointId>(pick(0, n - 1));
     auto at = start;
     Ticks sum = 0;
     for (int step = 0; step < 64 && !out[at].empty(); ++step) {
-      const auto& c = network_.constraints[out[at][static_cast<std::size_t>(pick(0, static_cast<Ticks>(out[at].size()) - 1))]];
+      const auto& c = network_.constraints[out[at][static_cast<std::size_t>(
+          pick(0, static_cast<Ticks>(out[at].size()) - 1))]];
       sum += *c.upper;
       at = c.to;
     }
@@ -97,7 +99,8 @@ Network chains_family(const GenerateOptions& o, bool jobshop) {
   const auto n = o.width * per;
   const std::uint64_t cross = jobshop ? n : n / 4;
   for (std::uint64_t i = 0; i < cross && o.width > 1; ++i) {
-    const auto from = static_cast<TimepointId>(b.pick(0, n - 1)), to = static_cast<TimepointId>(b.pick(0, n - 1));
+    const auto from = static_cast<TimepointId>(b.pick(0, n - 1)),
+               to = static_cast<TimepointId>(b.pick(0, n - 1));
     if (from / per != to / per) b.loose(from, to);
   }
   return b.finish(o.inconsistent, o.permute);
@@ -109,13 +112,18 @@ Network grid_family(const GenerateOptions& o) {
   Builder b(o.width * o.length, o.seed);
   const auto id = [&](std::uint32_t row, std::uint32_t column) { return column * o.width + row; };
   for (std::uint32_t column = 0; column < o.length; ++column) {
-    for (std::uint32_t row = 0; row < o.width; ++row) b.time(id(row, column)) = Ticks{column} * 100 + b.pick(0, 50);
+    for (std::uint32_t row = 0; row < o.width; ++row)
+      b.time(id(row, column)) = Ticks{column} * 100 + b.pick(0, 50);
   }
   for (std::uint32_t column = 0; column < o.length; ++column) {
     for (std::uint32_t row = 0; row < o.width; ++row) {
-      if (column + 1 < o.length) b.interval(id(row, column), id(row, column + 1), b.pick(0, 10), b.pick(0, 1000));
-      if (row + 1 < o.width) b.interval(id(row, column), id(row + 1, column), b.pick(0, 200), b.pick(0, 200));
-      if (column + 1 < o.length && o.width > 1) b.loose(id(row, column), id(static_cast<std::uint32_t>(b.pick(0, o.width - 1)), column + 1));
+      if (column + 1 < o.length)
+        b.interval(id(row, column), id(row, column + 1), b.pick(0, 10), b.pick(0, 1000));
+      if (row + 1 < o.width)
+        b.interval(id(row, column), id(row + 1, column), b.pick(0, 200), b.pick(0, 200));
+      if (column + 1 < o.length && o.width > 1)
+        b.loose(id(row, column),
+                id(static_cast<std::uint32_t>(b.pick(0, o.width - 1)), column + 1));
     }
   }
   return b.finish(o.inconsistent, o.permute);
@@ -124,11 +132,15 @@ Network grid_family(const GenerateOptions& o) {
 /// Barabasi-Albert preferential attachment: each new timepoint links to k earlier ones.
 Network scalefree_family(const GenerateOptions& o) {
   Builder b(o.timepoints, o.seed);
-  const auto k = std::max<std::uint64_t>(1, o.constraints / std::max<std::uint32_t>(o.timepoints, 1));
+  const auto k =
+      std::max<std::uint64_t>(1, o.constraints / std::max<std::uint32_t>(o.timepoints, 1));
   std::vector<TimepointId> ends;  // every endpoint once per incident constraint
   for (TimepointId v = 1; v < o.timepoints; ++v) {
     for (std::uint64_t i = 0; i < k; ++i) {
-      const auto u = ends.empty() ? TimepointId{0} : ends[static_cast<std::size_t>(b.pick(0, static_cast<Ticks>(ends.size()) - 1))];
+      const auto u =
+          ends.empty()
+              ? TimepointId{0}
+              : ends[static_cast<std::size_t>(b.pick(0, static_cast<Ticks>(ends.size()) - 1))];
       if (u == v) continue;
       b.loose(u, v);
       ends.push_back(u);
@@ -142,11 +154,16 @@ Network scalefree_family(const GenerateOptions& o) {
 
 Network generate(const GenerateOptions& options) {
   switch (options.family) {
-    case Family::random: return random_family(options);
-    case Family::chains: return chains_family(options, false);
-    case Family::jobshop: return chains_family(options, true);
-    case Family::grid: return grid_family(options);
-    case Family::scalefree: return scalefree_family(options);
+    case Family::random:
+      return random_family(options);
+    case Family::chains:
+      return chains_family(options, false);
+    case Family::jobshop:
+      return chains_family(options, true);
+    case Family::grid:
+      return grid_family(options);
+    case Family::scalefree:
+      return scalefree_family(options);
   }
   return {};
 }

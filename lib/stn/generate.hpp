@@ -12,12 +12,13 @@ enum class Family { random, chains, jobshop, grid, scalefree };
 
 struct GenerateOptions {
   Family family = Family::random;
-  std::uint32_t timepoints = 1000;   ///< random, scalefree
-  std::uint64_t constraints = 5000;  ///< random: total; scalefree: per new timepoint = constraints / timepoints
-  std::uint32_t width = 0;           ///< chains, jobshop: chains (jobs); grid: rows
-  std::uint32_t length = 0;          ///< chains, jobshop: per chain (tasks); grid: columns
-  std::uint32_t inconsistent = 0;    ///< negative cycles to plant
-  bool permute = true;               ///< shuffle timepoint numbers, so that order gives nothing away
+  std::uint32_t timepoints = 1000;  ///< random, scalefree
+  std::uint64_t constraints =
+      5000;  ///< random: total; scalefree: per new timepoint = constraints / timepoints
+  std::uint32_t width = 0;         ///< chains, jobshop: chains (jobs); grid: rows
+  std::uint32_t length = 0;        ///< chains, jobshop: per chain (tasks); grid: columns
+  std::uint32_t inconsistent = 0;  ///< negative cycles to plant
+  bool permute = true;             ///< shuffle timepoint numbers, so that order gives nothing away
   std::uint64_t seed = 1;
 };
 

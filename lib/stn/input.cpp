@@ -49,7 +49,8 @@ Input Input::open(const std::string& path) {
   if (fd < 0) throw Error(std::string("cannot open: ") + std::strerror(errno), {}, path);
   FileCloser closer{fd};
   struct stat info {};
-  if (::fstat(fd, &info) != 0) throw Error(std::string("cannot stat: ") + std::strerror(errno), {}, path);
+  if (::fstat(fd, &info) != 0)
+    throw Error(std::string("cannot stat: ") + std::strerror(errno), {}, path);
   if (S_ISDIR(info.st_mode)) throw Error("is a directory", {}, path);
   if (!S_ISREG(info.st_mode) || info.st_size == 0) return from_text(path, read_all(fd, path));
   const auto size = static_cast<std::size_t>(info.st_size);
@@ -63,9 +64,8 @@ Input Input::open(const std::string& path) {
   Input input;
   input.name_ = path;
   input.text_ = std::string_view(static_cast<const char*>(mapped), size);
-  input.storage_ = std::shared_ptr<const void>(mapped, [size](const void* p) {
-    ::munmap(const_cast<void*>(p), size);
-  });
+  input.storage_ = std::shared_ptr<const void>(
+      mapped, [size](const void* p) { ::munmap(const_cast<void*>(p), size); });
   return input;
 }
 

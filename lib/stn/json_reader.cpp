@@ -1,10 +1,11 @@
 #include "stn/json_reader.hpp"
 
 #include <iterator>
-#include <utility>
 #include <nlohmann/json.hpp>
+#include <utility>
 
 #include "stn/json_cursor.hpp"
+#include "stn/json_network.hpp"
 
 #include "stn/distance_graph.hpp"
 
@@ -12,12 +13,35 @@ namespace stn {
 
 namespace {
 
-enum class State { start, top, top_value, timepoints, constraints, constraint, constraint_value, bounds, done };
+enum class State {
+  start,
+  top,
+  top_value,
+  timepoints,
+  constraints,
+  constraint,
+  constraint_value,
+  bounds,
+  done
+};
 
 enum class Key : std::uint16_t {
-  stn = 1 << 0, name = 1 << 1, units = 1 << 2, origin = 1 << 3, timepoints = 1 << 4,
-  constraints = 1 << 5, meta = 1 << 6, id = 1 << 7, from = 1 << 8, to = 1 << 9,
-  bounds = 1 << 10, label = 1 << 11, unknown = 1 << 12, plan = 1 << 13, activities = 1 << 14, relations = 1 << 15,
+  stn = 1 << 0,
+  name = 1 << 1,
+  units = 1 << 2,
+  origin = 1 << 3,
+  timepoints = 1 << 4,
+  constraints = 1 << 5,
+  meta = 1 << 6,
+  id = 1 << 7,
+  from = 1 << 8,
+  to = 1 << 9,
+  bounds = 1 << 10,
+  label = 1 << 11,
+  unknown = 1 << 12,
+  plan = 1 << 13,
+  activities = 1 << 14,
+  relations = 1 << 15,
 };
 
 Key top_key(std::string_view k) {
@@ -42,23 +66,10 @@ Key constraint_key(std::string_view k) {
   return Key::unknown;
 }
 
-/// A constraint being read: names and bounds until its object closes.
-struct PendingConstraint {
-  std::size_t offset = 0;
-  std::size_t bounds_offset = 0;
-  std::string from, to;
-  std::size_t from_offset = 0, to_offset = 0;
-  std::optional<Ticks> bound[2];
-  int bound_count = 0;
-  Annotation annotation;
-  std::uint16_t seen = 0;
-};
-
 class Handler : public nlohmann::json_sax<nlohmann::json> {
  public:
-  Handler(std::string_view text, bool plan) : text_(text), cursor_(text.data()) {
-    if (plan) plan_.emplace();
-  }
+  Handler(std::string_view text, bool plan)
+      : text_(text), cursor_(text.data()), builder_(text, plan) {}
 
   const char** cursor() { return &cursor_; }
   ParseResult finish();
@@ -91,14 +102,8 @@ class Handler : public nlohmann::json_sax<nlohmann::json> {
   void begin_skip(std::size_t start, bool capture);
   bool skipping_scalar(std::size_t start);
   void see_key(Key key, std::uint16_t& seen, const std::string& name);
-  void declare_timepoint(const std::string& name);
-  TimepointId use_timepoint(const std::string& name, std::size_t at);
-  void set_bound(Decimal value, const std::string& text, std::size_t at);
-  void finish_constraint();
-  void rescale(int places, std::size_t at);
   [[noreturn]] void unexpected(const char* got, std::size_t at) const;
   void store_meta(std::size_t start);
-  void renumber_in_declared_order();
 
   std::string_view text_;
   const char* cursor_;
@@ -108,33 +113,40 @@ class Handler : public nlohmann::json_sax<nlohmann::json> {
   std::size_t key_offset_ = 0;
   std::uint16_t top_seen_ = 0;
   PendingConstraint pending_;
+  std::uint16_t pending_seen_ = 0;  // keys seen in the constraint object
   // Skipping (unknown keys) and capturing (meta) nested values.
   int skip_depth_ = 0;
   bool capture_ = false;
   std::size_t capture_start_ = 0;
-  // The network under construction.
-  Network network_;
   std::vector<Error> warnings_;
-  bool has_timepoint_list_ = false;
-  std::vector<std::size_t> first_use_;      // per timepoint: offset of its first use
-  std::vector<char> declared_;              // per timepoint: listed in "timepoints"
-  std::vector<TimepointId> declared_order_; // ids in the order "timepoints" lists them
   std::string origin_name_;
   std::size_t origin_offset_ = 0;
-  std::optional<PlanParts> plan_;
+  JsonNetworkBuilder builder_;
 };
 
-std::size_t Handler::number_start() const { return json_number_start(text_, offset()); }
+std::size_t Handler::number_start() const {
+  return json_number_start(text_, offset());
+}
 
-std::size_t Handler::string_start() const { return json_string_start(text_, offset()); }
+std::size_t Handler::string_start() const {
+  return json_string_start(text_, offset());
+}
 
 void Handler::unexpected(const char* got, std::size_t at) const {
   const char* what = "a string";
   switch (state_) {
-    case State::start: what = "an STN JSON object"; break;
-    case State::timepoints: what = "a timepoint name (a string)"; break;
-    case State::constraints: what = "a constraint object"; break;
-    case State::bounds: what = "a number or null"; break;
+    case State::start:
+      what = "an STN JSON object";
+      break;
+    case State::timepoints:
+      what = "a timepoint name (a string)";
+      break;
+    case State::constraints:
+      what = "a constraint object";
+      break;
+    case State::bounds:
+      what = "a number or null";
+      break;
     case State::top_value:
       if (key_ == Key::stn) what = "the number 1";
       if (key_ == Key::activities) what = "an array of activities";
@@ -145,9 +157,12 @@ void Handler::unexpected(const char* got, std::size_t at) const {
     case State::constraint_value:
       if (key_ == Key::bounds) what = "an array [lower, upper]";
       break;
-    default: break;
+    default:
+      break;
   }
-  const auto context = state_ == State::top_value || state_ == State::constraint_value ? " for " + quote_name(key_name_) : "";
+  const auto context = state_ == State::top_value || state_ == State::constraint_value
+                           ? " for " + quote_name(key_name_)
+                           : "";
   fail(at, std::string("expected ") + what + context + ", got " + got);
 }
 
@@ -160,8 +175,10 @@ std::string compact_json(std::string_view text) {
     const char c = text[i];
     if (in_string) {
       out += c;
-      if (c == '\\' && i + 1 < text.size()) out += text[++i];
-      else if (c == '"') in_string = false;
+      if (c == '\\' && i + 1 < text.size())
+        out += text[++i];
+      else if (c == '"')
+        in_string = false;
     } else if (c == '"') {
       in_string = true;
       out += c;
@@ -176,16 +193,19 @@ std::string compact_json(std::string_view text) {
 /// or as a plan section.
 void Handler::store_meta(std::size_t start) {
   if (key_ == Key::activities || key_ == Key::relations) {
-    plan_->sections.push_back({key_name_, std::string(text_.substr(start, offset() - start)), start});
+    builder_.plan()->sections.push_back(
+        {key_name_, std::string(text_.substr(start, offset() - start)), start});
     return;
   }
   auto compact = compact_json(text_.substr(start, offset() - start));
-  (state_ == State::top_value ? network_.meta : pending_.annotation.meta) = std::move(compact);
+  (state_ == State::top_value ? builder_.network().meta : pending_.annotation.meta) =
+      std::move(compact);
 }
 
 void Handler::see_key(Key key, std::uint16_t& seen, const std::string& name) {
   const auto bit = static_cast<std::uint16_t>(key);
-  if (key != Key::unknown && (seen & bit) != 0) fail(key_offset_, "duplicate key " + quote_name(name));
+  if (key != Key::unknown && (seen & bit) != 0)
+    fail(key_offset_, "duplicate key " + quote_name(name));
   seen |= bit;
 }
 
@@ -228,7 +248,8 @@ bool Handler::number(const std::string& text) {
   const auto start = number_start();
   if (skipping_scalar(start)) return true;
   if (state_ == State::top_value && key_ == Key::stn) {
-    if (text != "1") fail(start, "unsupported \"stn\" version " + text + " (this stn reads version 1)");
+    if (text != "1")
+      fail(start, "unsupported \"stn\" version " + text + " (this stn reads version 1)");
     value_done();
     return true;
   }
@@ -236,54 +257,40 @@ bool Handler::number(const std::string& text) {
   if (pending_.bound_count >= 2) fail(start, "\"bounds\" has more than two entries");
   const auto parsed = parse_decimal(text);
   if (!parsed.value) fail(start, "bound " + text + " is " + parsed.error);
-  set_bound(*parsed.value, text, start);
+  builder_.add_bound(pending_, *parsed.value, text, start);
   return true;
-}
-
-void Handler::rescale(int places, std::size_t at) {
-  for (auto& bound : pending_.bound) {
-    if (bound && !(bound = checked_scale(*bound, places - network_.decimals))) {
-      fail(at, "with " + std::to_string(places) + " decimal places, the other bound no longer fits in int64 ticks");
-    }
-  }
-  if (const auto overflow = network_.rescale(places)) {
-    fail(at, "with " + std::to_string(places) + " decimal places, a bound of constraint " + network_.describe(*overflow) +
-                 " no longer fits in int64 ticks");
-  }
-}
-
-void Handler::set_bound(Decimal value, const std::string& text, std::size_t at) {
-  if (value.places > network_.decimals) rescale(value.places, at);
-  const auto scaled = checked_scale(value.mantissa, network_.decimals - value.places);
-  // Both bounds are negated to become arcs, so INT64_MIN is out of range too.
-  if (!scaled || *scaled == INT64_MIN) {
-    fail(at, "bound " + text + " does not fit in int64 ticks at " + std::to_string(network_.decimals) +
-                 " decimal places");
-  }
-  pending_.bound[pending_.bound_count++] = *scaled;
 }
 
 bool Handler::string(string_t& value) {
   const auto start = string_start();
   if (skipping_scalar(start)) return true;
   if (state_ == State::timepoints) {
-    declare_timepoint(value);
+    builder_.declare_timepoint(value, string_start());
     return true;
   }
   if (state_ == State::top_value) {
-    if (key_ == Key::name) network_.name = value;
-    else if (key_ == Key::units) network_.units = value;
-    else if (key_ == Key::origin) origin_name_ = value, origin_offset_ = start;
-    else unexpected("a string", start);
+    if (key_ == Key::name)
+      builder_.network().name = value;
+    else if (key_ == Key::units)
+      builder_.network().units = value;
+    else if (key_ == Key::origin)
+      origin_name_ = value, origin_offset_ = start;
+    else
+      unexpected("a string", start);
     value_done();
     return true;
   }
   if (state_ == State::constraint_value) {
-    if (key_ == Key::id) pending_.annotation.id = value;
-    else if (key_ == Key::label) pending_.annotation.label = value;
-    else if (key_ == Key::from) pending_.from = value, pending_.from_offset = start;
-    else if (key_ == Key::to) pending_.to = value, pending_.to_offset = start;
-    else unexpected("a string", start);
+    if (key_ == Key::id)
+      pending_.annotation.id = value;
+    else if (key_ == Key::label)
+      pending_.annotation.label = value;
+    else if (key_ == Key::from)
+      pending_.from = value, pending_.from_offset = start;
+    else if (key_ == Key::to)
+      pending_.to = value, pending_.to_offset = start;
+    else
+      unexpected("a string", start);
     value_done();
     return true;
   }
@@ -294,17 +301,22 @@ bool Handler::start_object(std::size_t) {
   const auto start = offset() - 1;
   if (skip_depth_ > 0) return ++skip_depth_, true;
   switch (state_) {
-    case State::start: state_ = State::top; return true;
+    case State::start:
+      state_ = State::top;
+      return true;
     case State::constraints:
       pending_ = PendingConstraint{};
+      pending_seen_ = 0;
       pending_.offset = start;
       state_ = State::constraint;
       return true;
     case State::top_value:
     case State::constraint_value:
-      if (key_ == Key::meta || key_ == Key::unknown) return begin_skip(start, key_ == Key::meta), true;
+      if (key_ == Key::meta || key_ == Key::unknown)
+        return begin_skip(start, key_ == Key::meta), true;
       break;
-    default: break;
+    default:
+      break;
   }
   unexpected("an object", start);
 }
@@ -313,17 +325,19 @@ bool Handler::start_array(std::size_t) {
   const auto start = offset() - 1;
   if (skip_depth_ > 0) return ++skip_depth_, true;
   if (state_ == State::top_value && key_ == Key::timepoints) {
-    has_timepoint_list_ = true;
+    builder_.expect_declarations();
     state_ = State::timepoints;
     return true;
   }
-  if (state_ == State::top_value && key_ == Key::constraints) return state_ = State::constraints, true;
+  if (state_ == State::top_value && key_ == Key::constraints)
+    return state_ = State::constraints, true;
   if (state_ == State::constraint_value && key_ == Key::bounds) {
     pending_.bounds_offset = start;
     return state_ = State::bounds, true;
   }
   if ((state_ == State::top_value || state_ == State::constraint_value) &&
-      (key_ == Key::meta || key_ == Key::unknown || key_ == Key::activities || key_ == Key::relations)) {
+      (key_ == Key::meta || key_ == Key::unknown || key_ == Key::activities ||
+       key_ == Key::relations)) {
     return begin_skip(start, key_ != Key::unknown), true;
   }
   unexpected("an array", start);
@@ -335,20 +349,22 @@ bool Handler::key(string_t& key) {
   key_name_ = key;
   if (state_ == State::top) {
     key_ = top_key(key);
-    if (key_ == Key::plan && !plan_) {
-      fail(key_offset_, "this is a plan (" + quote_name(key) + "): compile it first with `stn compile`");
+    if (key_ == Key::plan && !builder_.plan()) {
+      fail(key_offset_,
+           "this is a plan (" + quote_name(key) + "): compile it first with `stn compile`");
     }
     if (key_ == Key::plan) key_ = key == "activities" ? Key::activities : Key::relations;
     see_key(key_, top_seen_, key);
     state_ = State::top_value;
   } else {
     key_ = constraint_key(key);
-    see_key(key_, pending_.seen, key);
+    see_key(key_, pending_seen_, key);
     state_ = State::constraint_value;
   }
   if (key_ == Key::unknown) {
-    warnings_.emplace_back("unknown key " + quote_name(key) + " ignored (keep extra data under \"meta\")",
-                           place_at(text_, key_offset_));
+    warnings_.emplace_back(
+        "unknown key " + quote_name(key) + " ignored (keep extra data under \"meta\")",
+        place_at(text_, key_offset_));
   }
   return true;
 }
@@ -357,7 +373,14 @@ bool Handler::end_object() {
   if (skip_depth_ > 0 && --skip_depth_ > 0) return true;
   if (std::exchange(capture_, false)) store_meta(capture_start_);
   if (state_ == State::top_value || state_ == State::constraint_value) return value_done(), true;
-  if (state_ == State::constraint) return finish_constraint(), state_ = State::constraints, true;
+  if (state_ == State::constraint) {
+    pending_.has_from = (pending_seen_ & static_cast<std::uint16_t>(Key::from)) != 0;
+    pending_.has_to = (pending_seen_ & static_cast<std::uint16_t>(Key::to)) != 0;
+    pending_.has_bounds = (pending_seen_ & static_cast<std::uint16_t>(Key::bounds)) != 0;
+    builder_.add_constraint(pending_);
+    state_ = State::constraints;
+    return true;
+  }
   state_ = State::done;
   return true;
 }
@@ -366,7 +389,8 @@ bool Handler::end_array() {
   if (skip_depth_ > 0 && --skip_depth_ > 0) return true;
   if (std::exchange(capture_, false)) store_meta(capture_start_);
   if (state_ == State::bounds) {
-    if (pending_.bound_count != 2) fail(pending_.bounds_offset, "\"bounds\" needs two entries, [lower, upper]");
+    if (pending_.bound_count != 2)
+      fail(pending_.bounds_offset, "\"bounds\" needs two entries, [lower, upper]");
     state_ = State::constraint;
     return true;
   }
@@ -375,76 +399,27 @@ bool Handler::end_array() {
   return true;
 }
 
-void Handler::declare_timepoint(const std::string& name) {
-  const auto start = string_start();
-  const auto id = network_.timepoints.intern(name);
-  if (id == first_use_.size()) first_use_.push_back(start), declared_.push_back(0);
-  if (declared_[id] != 0) fail(start, "duplicate timepoint " + quote_name(name));
-  declared_[id] = 1;
-  declared_order_.push_back(id);
-}
-
-TimepointId Handler::use_timepoint(const std::string& name, std::size_t at) {
-  const auto id = network_.timepoints.intern(name);
-  if (id == first_use_.size()) first_use_.push_back(at), declared_.push_back(0);
-  return id;
-}
-
-void Handler::finish_constraint() {
-  auto& p = pending_;
-  const auto index = network_.constraints.size();
-  const auto which = p.annotation.id.empty() ? "constraint #" + std::to_string(index) : "constraint " + quote_name(p.annotation.id);
-  if (p.from.empty() && (p.seen & static_cast<std::uint16_t>(Key::from)) == 0) fail(p.offset, which + " has no \"from\"");
-  if (p.to.empty() && (p.seen & static_cast<std::uint16_t>(Key::to)) == 0) fail(p.offset, which + " has no \"to\"");
-  if ((p.seen & static_cast<std::uint16_t>(Key::bounds)) == 0) fail(p.offset, which + " has no \"bounds\"");
-  if (p.bound[0] && p.bound[1] && *p.bound[0] > *p.bound[1]) {
-    fail(p.bounds_offset, which + ": lower bound " + network_.format(*p.bound[0]) + " exceeds upper bound " +
-                              network_.format(*p.bound[1]));
-  }
-  if (index >= kMaxConstraints) fail(p.offset, "too many constraints (at most " + std::to_string(kMaxConstraints) + ")");
-  const Constraint c{use_timepoint(p.from, p.from_offset), use_timepoint(p.to, p.to_offset), p.bound[0], p.bound[1]};
-  network_.add(c, std::move(p.annotation));
-}
-
-bool Handler::parse_error(std::size_t position, const std::string& last_token, const nlohmann::detail::exception& ex) {
+bool Handler::parse_error(std::size_t position, const std::string& last_token,
+                          const nlohmann::detail::exception& ex) {
   if (ex.id == 406) {  // out_of_range.406: a number beyond double, such as 1e400
     const auto start = position >= last_token.size() ? position - last_token.size() : 0;
     fail(start, "number " + last_token + " is out of range");
   }
   std::string message = ex.what();
-  if (const auto colon = message.find(": "); colon != std::string::npos) message.erase(0, colon + 2);
+  if (const auto colon = message.find(": "); colon != std::string::npos)
+    message.erase(0, colon + 2);
   std::string printable;
-  for (const char c : message) printable += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? '?' : c;
+  for (const char c : message)
+    printable += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? '?' : c;
   fail(position > 0 ? position - 1 : 0, "JSON " + printable);
-}
-
-/// Gives timepoints the ids of their order in "timepoints", which may differ from first use.
-void Handler::renumber_in_declared_order() {
-  bool in_order = true;
-  for (TimepointId i = 0; i < declared_order_.size(); ++i) in_order = in_order && declared_order_[i] == i;
-  if (in_order) return;
-  Timepoints renumbered;
-  std::vector<TimepointId> new_id(declared_order_.size());
-  for (const auto old : declared_order_) new_id[old] = renumbered.intern(network_.timepoints.name(old));
-  for (auto& c : network_.constraints) c.from = new_id[c.from], c.to = new_id[c.to];
-  if (network_.origin) network_.origin = new_id[*network_.origin];
-  network_.timepoints = std::move(renumbered);
 }
 
 ParseResult Handler::finish() {
   if (state_ != State::done) fail(text_.size(), "unexpected end of input");
-  if (!origin_name_.empty() || (top_seen_ & static_cast<std::uint16_t>(Key::origin)) != 0) {
-    network_.origin = use_timepoint(origin_name_, origin_offset_);
-  }
-  if (has_timepoint_list_) {
-    for (TimepointId v = 0; v < declared_.size(); ++v) {
-      if (declared_[v] != 0) continue;
-      if (!plan_) fail(first_use_[v], "timepoint " + quote_name(network_.timepoints.name(v)) + " is not declared in \"timepoints\"");
-      plan_->undeclared.emplace_back(v, first_use_[v]);
-    }
-    if (!plan_ || plan_->undeclared.empty()) renumber_in_declared_order();
-  }
-  return {std::move(network_), std::move(warnings_), std::move(plan_)};
+  std::optional<std::pair<std::string, std::size_t>> origin;
+  if ((top_seen_ & static_cast<std::uint16_t>(Key::origin)) != 0)
+    origin.emplace(origin_name_, origin_offset_);
+  return builder_.finish(std::move(origin), std::move(warnings_));
 }
 
 }  // namespace

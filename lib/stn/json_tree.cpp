@@ -17,12 +17,18 @@ const JsonNode* JsonNode::member(std::string_view key) const {
 
 const char* JsonNode::what() const {
   switch (kind) {
-    case Kind::null: return "null";
-    case Kind::boolean: return "a boolean";
-    case Kind::number: return "a number";
-    case Kind::string: return "a string";
-    case Kind::array: return "an array";
-    case Kind::object: return "an object";
+    case Kind::null:
+      return "null";
+    case Kind::boolean:
+      return "a boolean";
+    case Kind::number:
+      return "a number";
+    case Kind::string:
+      return "a string";
+    case Kind::array:
+      return "an array";
+    case Kind::object:
+      return "an object";
   }
   return "a value";
 }
@@ -37,11 +43,15 @@ class TreeBuilder : public nlohmann::json_sax<nlohmann::json> {
   JsonNode take() { return std::move(root_); }
 
   bool null() override { return leaf(JsonNode::Kind::null, "null", read() - 4); }
-  bool boolean(bool b) override { return leaf(JsonNode::Kind::boolean, b ? "true" : "false", read() - (b ? 4 : 5)); }
+  bool boolean(bool b) override {
+    return leaf(JsonNode::Kind::boolean, b ? "true" : "false", read() - (b ? 4 : 5));
+  }
   bool number_integer(number_integer_t v) override { return number(std::to_string(v)); }
   bool number_unsigned(number_unsigned_t v) override { return number(std::to_string(v)); }
   bool number_float(number_float_t, const string_t& s) override { return number(s); }
-  bool string(string_t& s) override { return leaf(JsonNode::Kind::string, s, json_string_start(whole_, read())); }
+  bool string(string_t& s) override {
+    return leaf(JsonNode::Kind::string, s, json_string_start(whole_, read()));
+  }
   bool binary(binary_t&) override { return leaf(JsonNode::Kind::null, "", read()); }
   bool start_object(std::size_t) override { return open(JsonNode::Kind::object); }
   bool end_object() override { return close(); }
@@ -51,16 +61,20 @@ class TreeBuilder : public nlohmann::json_sax<nlohmann::json> {
     stack_.back()->keys.push_back(k);
     return true;
   }
-  bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& ex) override {
+  bool parse_error(std::size_t position, const std::string&,
+                   const nlohmann::detail::exception& ex) override {
     std::string message = ex.what();
-    if (const auto colon = message.find(": "); colon != std::string::npos) message.erase(0, colon + 2);
+    if (const auto colon = message.find(": "); colon != std::string::npos)
+      message.erase(0, colon + 2);
     throw Error("JSON " + message, place_at(whole_, base() + (position > 0 ? position - 1 : 0)));
   }
 
  private:
   std::size_t read() const { return static_cast<std::size_t>(cursor_ - whole_.data()); }
   std::size_t base() const { return base_; }
-  bool number(const std::string& text) { return leaf(JsonNode::Kind::number, text, json_number_start(whole_, read())); }
+  bool number(const std::string& text) {
+    return leaf(JsonNode::Kind::number, text, json_number_start(whole_, read()));
+  }
   JsonNode& place_new() {
     if (stack_.empty()) return root_;
     auto& parent = *stack_.back();
@@ -75,11 +89,14 @@ class TreeBuilder : public nlohmann::json_sax<nlohmann::json> {
     return true;
   }
   bool open(JsonNode::Kind kind) {
-    if (stack_.size() >= max_depth_) throw Error("nested deeper than " + std::to_string(max_depth_) + " levels", place_at(whole_, read() - 1));
+    if (stack_.size() >= max_depth_)
+      throw Error("nested deeper than " + std::to_string(max_depth_) + " levels",
+                  place_at(whole_, read() - 1));
     auto& node = place_new();
     node.kind = kind;
     node.offset = read() - 1;
-    stack_.push_back(&node);  // children vectors only grow at the top of the stack: pointers stay valid
+    stack_.push_back(
+        &node);  // children vectors only grow at the top of the stack: pointers stay valid
     return true;
   }
   bool close() {
@@ -97,7 +114,8 @@ class TreeBuilder : public nlohmann::json_sax<nlohmann::json> {
 
 }  // namespace
 
-JsonNode parse_json_tree(std::string_view whole, std::size_t offset, std::size_t length, std::size_t max_depth) {
+JsonNode parse_json_tree(std::string_view whole, std::size_t offset, std::size_t length,
+                         std::size_t max_depth) {
   TreeBuilder builder(whole, offset, max_depth);
   const TrackingIterator first(whole.data() + offset, builder.cursor());
   const TrackingIterator last(whole.data() + offset + length, builder.cursor());

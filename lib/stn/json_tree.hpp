@@ -11,10 +11,10 @@ namespace stn {
 struct JsonNode {
   enum class Kind { null, boolean, number, string, array, object };
   Kind kind = Kind::null;
-  std::string text;                 ///< a number's text, a string's value, "true"/"false"
-  std::vector<std::string> keys;    ///< an object's keys, parallel to children
-  std::vector<JsonNode> children;   ///< an array's items or an object's values
-  std::size_t offset = 0;           ///< where the value starts in the whole input
+  std::string text;                ///< a number's text, a string's value, "true"/"false"
+  std::vector<std::string> keys;   ///< an object's keys, parallel to children
+  std::vector<JsonNode> children;  ///< an array's items or an object's values
+  std::size_t offset = 0;          ///< where the value starts in the whole input
 
   /// The member named `key`, or nullptr.
   [[nodiscard]] const JsonNode* member(std::string_view key) const;
@@ -24,7 +24,7 @@ struct JsonNode {
 
 /// Parses `text`, which stands at `offset` in the whole input `whole`. Throws stn::Error with
 /// the place (in `whole`) on bad JSON or nesting deeper than `max_depth`.
-[[nodiscard]] JsonNode parse_json_tree(std::string_view whole, std::size_t offset, std::size_t length,
-                                       std::size_t max_depth = 64);
+[[nodiscard]] JsonNode parse_json_tree(std::string_view whole, std::size_t offset,
+                                       std::size_t length, std::size_t max_depth = 64);
 
 }  // namespace stn

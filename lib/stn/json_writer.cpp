@@ -11,11 +11,21 @@ std::string json_quote(std::string_view text) {
   for (const char ch : text) {
     const auto c = static_cast<unsigned char>(ch);
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
       default:
         if (c < 0x20) {
           char buf[8];
@@ -34,11 +44,13 @@ std::string json_bound(const Network& network, std::optional<Ticks> bound) {
   return bound ? network.format(*bound) : "null";
 }
 
-JsonNetworkWriter::JsonNetworkWriter(Output& out, const Network& header) : out_(out), header_(header) {
+JsonNetworkWriter::JsonNetworkWriter(Output& out, const Network& header)
+    : out_(out), header_(header) {
   out_ << "{\n  \"stn\": 1";
   if (!header.name.empty()) out_ << ",\n  \"name\": " << json_quote(header.name);
   if (!header.units.empty()) out_ << ",\n  \"units\": " << json_quote(header.units);
-  if (header.origin) out_ << ",\n  \"origin\": " << json_quote(header.timepoints.name(*header.origin));
+  if (header.origin)
+    out_ << ",\n  \"origin\": " << json_quote(header.timepoints.name(*header.origin));
   out_ << ",\n  \"timepoints\": [";
   for (TimepointId v = 0; v < header.timepoints.size(); ++v) {
     out_ << (v == 0 ? "" : ", ") << json_quote(header.timepoints.name(v));
@@ -49,12 +61,16 @@ JsonNetworkWriter::JsonNetworkWriter(Output& out, const Network& header) : out_(
 void JsonNetworkWriter::constraint(const Constraint& c, const Annotation* annotation) {
   line_ = first_ ? "\n    {" : ",\n    {";
   first_ = false;
-  if (annotation != nullptr && !annotation->id.empty()) line_ += "\"id\": " + json_quote(annotation->id) + ", ";
+  if (annotation != nullptr && !annotation->id.empty())
+    line_ += "\"id\": " + json_quote(annotation->id) + ", ";
   line_ += "\"from\": " + json_quote(header_.timepoints.name(c.from));
   line_ += ", \"to\": " + json_quote(header_.timepoints.name(c.to));
-  line_ += ", \"bounds\": [" + json_bound(header_, c.lower) + ", " + json_bound(header_, c.upper) + "]";
-  if (annotation != nullptr && !annotation->label.empty()) line_ += ", \"label\": " + json_quote(annotation->label);
-  if (annotation != nullptr && !annotation->meta.empty()) line_ += ", \"meta\": " + annotation->meta;
+  line_ +=
+      ", \"bounds\": [" + json_bound(header_, c.lower) + ", " + json_bound(header_, c.upper) + "]";
+  if (annotation != nullptr && !annotation->label.empty())
+    line_ += ", \"label\": " + json_quote(annotation->label);
+  if (annotation != nullptr && !annotation->meta.empty())
+    line_ += ", \"meta\": " + annotation->meta;
   line_ += '}';
   out_ << line_;
 }

@@ -35,7 +35,9 @@ DistanceGraph collapse(const DistanceGraph& graph, const RigidComponents& rc) {
     for (TimepointId x = 0; x < graph.size(); ++x) {
       for (const auto& arc : graph.out(x)) {
         const auto from = rc.representative[x], to = rc.representative[arc.head];
-        if (from != to) visit(from, Arc{to, arc.source, add(add(arc.weight, rc.offset[x]), negate(rc.offset[arc.head]))});
+        if (from != to)
+          visit(from, Arc{to, arc.source,
+                          add(add(arc.weight, rc.offset[x]), negate(rc.offset[arc.head]))});
       }
     }
   };
@@ -51,33 +53,39 @@ class SourceFilter {
       : dijkstra_(n), indegree_(n, 0), below_(n, 0), lowest_(n, 0), has_ancestor_(n, 0) {}
 
   /// Appends the undominated arcs that leave `a`.
-  void run(const DistanceGraph& g, const std::vector<Ticks>& reduced, const std::vector<Ticks>& potential,
-           TimepointId a, std::vector<KeptArc>& kept);
+  void run(const DistanceGraph& g, const std::vector<Ticks>& reduced,
+           const std::vector<Ticks>& potential, TimepointId a, std::vector<KeptArc>& kept);
 
  private:
   Dijkstra dijkstra_;
   std::vector<std::uint32_t> indegree_;
-  std::vector<char> below_;      // some ancestor B != A has d(A,B) < 0
-  std::vector<Ticks> lowest_;    // the least d(A,B) over ancestors B != A
+  std::vector<char> below_;    // some ancestor B != A has d(A,B) < 0
+  std::vector<Ticks> lowest_;  // the least d(A,B) over ancestors B != A
   std::vector<char> has_ancestor_;
   std::vector<TimepointId> order_;
 };
 
-void SourceFilter::run(const DistanceGraph& g, const std::vector<Ticks>& reduced, const std::vector<Ticks>& potential,
-                       TimepointId a, std::vector<KeptArc>& kept) {
+void SourceFilter::run(const DistanceGraph& g, const std::vector<Ticks>& reduced,
+                       const std::vector<Ticks>& potential, TimepointId a,
+                       std::vector<KeptArc>& kept) {
   dijkstra_.run(g, reduced, a);
   const auto& settled = dijkstra_.settled();
   const auto tight = [&](TimepointId u, std::uint32_t arc) {
     const auto v = g.arcs[arc].head;
-    return dijkstra_.reached(v) && add(dijkstra_.distance(u), reduced[arc]) == dijkstra_.distance(v);
+    return dijkstra_.reached(v) &&
+           add(dijkstra_.distance(u), reduced[arc]) == dijkstra_.distance(v);
   };
   const auto shift = negate(potential[a]);
-  const auto d = [&](TimepointId v) { return add(add(dijkstra_.distance(v), shift), potential[v]); };
+  const auto d = [&](TimepointId v) {
+    return add(add(dijkstra_.distance(v), shift), potential[v]);
+  };
   for (const auto v : settled) indegree_[v] = 0, below_[v] = 0, has_ancestor_[v] = 0;
   for (const auto u : settled) {
-    for (auto arc = g.begin[u]; arc < g.begin[u + 1]; ++arc) indegree_[g.arcs[arc].head] += tight(u, arc);
+    for (auto arc = g.begin[u]; arc < g.begin[u + 1]; ++arc)
+      indegree_[g.arcs[arc].head] += tight(u, arc);
   }
-  // Kahn's order over the shortest-path DAG (acyclic: no zero cycles once rigid parts are collapsed).
+  // Kahn's order over the shortest-path DAG (acyclic: no zero cycles once rigid parts are
+  // collapsed).
   order_.assign(1, a);
   for (std::size_t i = 0; i < order_.size(); ++i) {
     const auto u = order_[i];
@@ -105,7 +113,8 @@ void SourceFilter::run(const DistanceGraph& g, const std::vector<Ticks>& reduced
 
 }  // namespace
 
-MinimalNetwork minimize_fast(const DistanceGraph& graph, const std::vector<Ticks>& potential, unsigned threads) {
+MinimalNetwork minimize_fast(const DistanceGraph& graph, const std::vector<Ticks>& potential,
+                             unsigned threads) {
   const auto rc = rigid_components(graph, potential);
   const auto collapsed = collapse(graph, rc);
   const auto reduced = reduced_weights(collapsed, potential);
@@ -114,7 +123,8 @@ MinimalNetwork minimize_fast(const DistanceGraph& graph, const std::vector<Ticks
   std::vector<std::vector<KeptArc>> kept(threads);
   for (unsigned t = 0; t < threads; ++t) scratch.emplace_back(graph.size());
   parallel_for(graph.size(), threads, [&](unsigned worker, std::uint32_t source) {
-    if (rc.is_representative(source)) scratch[worker].run(collapsed, reduced, potential, source, kept[worker]);
+    if (rc.is_representative(source))
+      scratch[worker].run(collapsed, reduced, potential, source, kept[worker]);
   });
   std::vector<KeptArc> arcs;
   for (auto& part : kept) arcs.insert(arcs.end(), part.begin(), part.end());

@@ -28,7 +28,8 @@ struct MinimalNetwork {
 /// Tsamardinos, Muscettola & Morris (AAAI 1998): one Dijkstra per representative on the
 /// reweighted collapsed graph, dominance decided on its shortest-path DAG; O(n + m) memory per
 /// thread beyond the result. REQUIRES: `potential` from check_consistency(graph).
-[[nodiscard]] MinimalNetwork minimize_fast(const DistanceGraph& graph, const std::vector<Ticks>& potential,
+[[nodiscard]] MinimalNetwork minimize_fast(const DistanceGraph& graph,
+                                           const std::vector<Ticks>& potential,
                                            unsigned threads = 0);
 
 /// The reference: the triangle rules of MMT 1998 on the full matrix, O(n^3).

@@ -13,7 +13,8 @@ void Timepoints::index() const {
   if (indexed_ == names_.size()) return;
   // Reserve only for a large batch (bulk-loaded names): per name, it would rehash again and again.
   if (names_.size() - indexed_ > ids_.size()) ids_.reserve(names_.size());
-  for (; indexed_ < names_.size(); ++indexed_) ids_.emplace(names_[indexed_], static_cast<TimepointId>(indexed_));
+  for (; indexed_ < names_.size(); ++indexed_)
+    ids_.emplace(names_[indexed_], static_cast<TimepointId>(indexed_));
 }
 
 TimepointId Timepoints::intern(std::string_view name) {
@@ -34,7 +35,8 @@ std::optional<TimepointId> Timepoints::find(std::string_view name) const {
 }
 
 std::string Network::describe(std::size_t constraint) const {
-  if (const auto* a = annotation(constraint); a != nullptr && !a->id.empty()) return quote_name(a->id);
+  if (const auto* a = annotation(constraint); a != nullptr && !a->id.empty())
+    return quote_name(a->id);
   const auto& c = constraints[constraint];
   return "#" + std::to_string(constraint) + " (" + timepoints.name(c.from) + " -> " +
          timepoints.name(c.to) + ")";
@@ -57,7 +59,8 @@ std::optional<std::size_t> Network::rescale(int new_decimals) {
 }
 
 void Network::add(const Constraint& constraint, Annotation annotation) {
-  const bool annotated = !annotation.id.empty() || !annotation.label.empty() || !annotation.meta.empty();
+  const bool annotated =
+      !annotation.id.empty() || !annotation.label.empty() || !annotation.meta.empty();
   if (annotated || !annotations.empty()) {
     annotations.resize(constraints.size());
     annotations.push_back(std::move(annotation));

@@ -56,7 +56,8 @@ void Output::commit() {
   if (path_.empty()) return;
   if (temporary_.empty()) {
     committed_ = true;
-    if (::close(fd_) != 0) throw Error(std::string("cannot write output: ") + std::strerror(errno), {}, path_);
+    if (::close(fd_) != 0)
+      throw Error(std::string("cannot write output: ") + std::strerror(errno), {}, path_);
     return;
   }
   if (::fsync(fd_) != 0 || ::close(fd_) != 0) {

@@ -23,8 +23,10 @@ const std::map<std::string_view, std::vector<Link>>& relation_links() {
       {"after", {{3, 0, Link::gap}}},
       {"meets", {{1, 2, Link::equal}}},
       {"met-by", {{3, 0, Link::equal}}},
-      {"overlaps", {{0, 2, Link::strictly_after}, {2, 1, Link::strictly_after}, {1, 3, Link::strictly_after}}},
-      {"overlapped-by", {{2, 0, Link::strictly_after}, {0, 3, Link::strictly_after}, {3, 1, Link::strictly_after}}},
+      {"overlaps",
+       {{0, 2, Link::strictly_after}, {2, 1, Link::strictly_after}, {1, 3, Link::strictly_after}}},
+      {"overlapped-by",
+       {{2, 0, Link::strictly_after}, {0, 3, Link::strictly_after}, {3, 1, Link::strictly_after}}},
       {"during", {{2, 0, Link::strictly_after}, {1, 3, Link::strictly_after}}},
       {"contains", {{0, 2, Link::strictly_after}, {3, 1, Link::strictly_after}}},
       {"starts", {{0, 2, Link::equal}, {1, 3, Link::strictly_after}}},
@@ -44,18 +46,21 @@ class PlanReader {
   [[noreturn]] void fail(const JsonNode& node, const std::string& message) const {
     throw Error(message, place_at(input_.text(), node.offset));
   }
-  const JsonNode& require(const JsonNode& object, std::string_view key, JsonNode::Kind kind, const std::string& what) const {
+  const JsonNode& require(const JsonNode& object, std::string_view key, JsonNode::Kind kind,
+                          const std::string& what) const {
     const auto* node = object.member(key);
     if (node == nullptr) fail(object, what + " has no " + quote_name(key));
     if (node->kind != kind) {
       const JsonNode expected{kind, {}, {}, {}, 0};
-      fail(*node, std::string("expected ") + expected.what() + " for " + quote_name(key) + ", got " + node->what());
+      fail(*node, std::string("expected ") + expected.what() + " for " + quote_name(key) +
+                      ", got " + node->what());
     }
     return *node;
   }
   std::optional<Ticks> bound(const JsonNode& node) {
     if (node.kind == JsonNode::Kind::null) return std::nullopt;
-    if (node.kind != JsonNode::Kind::number) fail(node, std::string("expected a number or null, got ") + node.what());
+    if (node.kind != JsonNode::Kind::number)
+      fail(node, std::string("expected a number or null, got ") + node.what());
     return ticks(node.text, node);
   }
   /// `text` in ticks, rescaling the network when it has more decimal places.
@@ -64,20 +69,24 @@ class PlanReader {
     if (!parsed.value) fail(at, "bound " + text + " is " + parsed.error);
     if (parsed.value->places > network_.decimals) {
       if (const auto overflow = network_.rescale(parsed.value->places)) {
-        fail(at, "with " + std::to_string(parsed.value->places) + " decimal places, a bound of constraint " +
-                     network_.describe(*overflow) + " no longer fits in int64 ticks");
+        fail(at, "with " + std::to_string(parsed.value->places) +
+                     " decimal places, a bound of constraint " + network_.describe(*overflow) +
+                     " no longer fits in int64 ticks");
       }
     }
     const auto value = parse_ticks(text, network_.decimals);
     if (!value.value) fail(at, "bound " + text + " is " + value.error);
     return *value.value;
   }
-  std::pair<std::optional<Ticks>, std::optional<Ticks>> interval(const JsonNode& node, const std::string& what) {
-    if (node.kind != JsonNode::Kind::array || node.children.size() != 2) fail(node, what + " needs two entries, [lower, upper]");
+  std::pair<std::optional<Ticks>, std::optional<Ticks>> interval(const JsonNode& node,
+                                                                 const std::string& what) {
+    if (node.kind != JsonNode::Kind::array || node.children.size() != 2)
+      fail(node, what + " needs two entries, [lower, upper]");
     auto lower = bound(node.children[0]);
     auto upper = bound(node.children[1]);
     if (lower && upper && *lower > *upper) {
-      fail(node, what + ": lower bound " + network_.format(*lower) + " exceeds upper bound " + network_.format(*upper));
+      fail(node, what + ": lower bound " + network_.format(*lower) + " exceeds upper bound " +
+                     network_.format(*upper));
     }
     return {lower, upper};
   }
@@ -91,36 +100,47 @@ struct Activity {
   TimepointId start, end;
 };
 
-std::map<std::string, Activity> add_activities(PlanReader& reader, Network& network, const JsonNode& list) {
+std::map<std::string, Activity> add_activities(PlanReader& reader, Network& network,
+                                               const JsonNode& list) {
   std::map<std::string, Activity> activities;
   for (const auto& item : list.children) {
-    if (item.kind != JsonNode::Kind::object) reader.fail(item, std::string("expected an activity object, got ") + item.what());
+    if (item.kind != JsonNode::Kind::object)
+      reader.fail(item, std::string("expected an activity object, got ") + item.what());
     const auto& id = reader.require(item, "id", JsonNode::Kind::string, "an activity").text;
     const auto* duration = item.member("duration");
-    const auto bounds = duration ? reader.interval(*duration, "activity " + quote_name(id)) : std::pair<std::optional<Ticks>, std::optional<Ticks>>{0, std::nullopt};
+    const auto bounds =
+        duration ? reader.interval(*duration, "activity " + quote_name(id))
+                 : std::pair<std::optional<Ticks>, std::optional<Ticks>>{0, std::nullopt};
     const auto* label = item.member("label");
     if (activities.count(id) > 0) reader.fail(item, "duplicate activity " + quote_name(id));
-    const Activity a{network.timepoints.intern(id + ".start"), network.timepoints.intern(id + ".end")};
+    const Activity a{network.timepoints.intern(id + ".start"),
+                     network.timepoints.intern(id + ".end")};
     activities.emplace(id, a);
-    network.add({a.start, a.end, bounds.first, bounds.second}, {id, label && label->kind == JsonNode::Kind::string ? label->text : id, ""});
+    network.add({a.start, a.end, bounds.first, bounds.second},
+                {id, label && label->kind == JsonNode::Kind::string ? label->text : id, ""});
   }
   return activities;
 }
 
 /// Adds the constraints of every relation; with no epsilon, only checks them and reads their
 /// numbers (which may rescale the network), so that epsilon is known at the final scale.
-void add_relations(PlanReader& reader, Network& network, const JsonNode& list, const std::map<std::string, Activity>& activities,
+void add_relations(PlanReader& reader, Network& network, const JsonNode& list,
+                   const std::map<std::string, Activity>& activities,
                    std::optional<Ticks> epsilon) {
   for (const auto& item : list.children) {
-    if (item.kind != JsonNode::Kind::object) reader.fail(item, std::string("expected a relation object, got ") + item.what());
+    if (item.kind != JsonNode::Kind::object)
+      reader.fail(item, std::string("expected a relation object, got ") + item.what());
     const auto& rel = reader.require(item, "rel", JsonNode::Kind::string, "a relation");
     if (rel.text == "disjoint") {
-      reader.fail(rel, "\"disjoint\" (before or after) is a disjunction, which an STN cannot express; choose \"before\" or \"after\"");
+      reader.fail(rel,
+                  "\"disjoint\" (before or after) is a disjunction, which an STN cannot express; "
+                  "choose \"before\" or \"after\"");
     }
     const auto it = relation_links().find(rel.text);
     if (it == relation_links().end()) {
       reader.fail(rel, "unknown relation " + quote_name(rel.text) +
-                           " (Allen's relations: before, meets, overlaps, during, starts, finishes, equals, and their inverses "
+                           " (Allen's relations: before, meets, overlaps, during, starts, "
+                           "finishes, equals, and their inverses "
                            "after, met-by, overlapped-by, contains, started-by, finished-by)");
     }
     const auto& a_name = reader.require(item, "a", JsonNode::Kind::string, "a relation");
@@ -132,14 +152,21 @@ void add_relations(PlanReader& reader, Network& network, const JsonNode& list, c
     };
     const auto a = endpoints(a_name), b = endpoints(b_name);
     const auto* gap = item.member("gap");
-    if (gap && rel.text != "before" && rel.text != "after") reader.fail(*gap, "\"gap\" applies to before and after only");
-    const auto gap_bounds = gap ? reader.interval(*gap, "the gap") : std::pair<std::optional<Ticks>, std::optional<Ticks>>{epsilon, std::nullopt};
+    if (gap && rel.text != "before" && rel.text != "after")
+      reader.fail(*gap, "\"gap\" applies to before and after only");
+    const auto gap_bounds =
+        gap ? reader.interval(*gap, "the gap")
+            : std::pair<std::optional<Ticks>, std::optional<Ticks>>{epsilon, std::nullopt};
     if (!epsilon) continue;
     const TimepointId ends[] = {a.start, a.end, b.start, b.end};
     const auto label = a_name.text + " " + rel.text + " " + b_name.text;
     for (const auto& link : it->second) {
-      const auto lower = link.kind == Link::gap ? gap_bounds.first : link.kind == Link::equal ? std::optional<Ticks>(0) : epsilon;
-      const auto upper = link.kind == Link::gap ? gap_bounds.second : link.kind == Link::equal ? std::optional<Ticks>(0) : std::nullopt;
+      const auto lower = link.kind == Link::gap     ? gap_bounds.first
+                         : link.kind == Link::equal ? std::optional<Ticks>(0)
+                                                    : epsilon;
+      const auto upper = link.kind == Link::gap     ? gap_bounds.second
+                         : link.kind == Link::equal ? std::optional<Ticks>(0)
+                                                    : std::nullopt;
       network.add({ends[link.from], ends[link.to], lower, upper}, {"", label, ""});
     }
   }
@@ -148,16 +175,20 @@ void add_relations(PlanReader& reader, Network& network, const JsonNode& list, c
 Ticks epsilon_ticks(const CompileOptions& options, Network& network) {
   if (!options.epsilon) return 1;
   const auto parsed = parse_decimal(*options.epsilon);
-  if (!parsed.value || parsed.value->mantissa <= 0) throw Error("--epsilon: expected a positive time, got " + quote_name(*options.epsilon));
+  if (!parsed.value || parsed.value->mantissa <= 0)
+    throw Error("--epsilon: expected a positive time, got " + quote_name(*options.epsilon));
   if (parsed.value->places > network.decimals && network.rescale(parsed.value->places)) {
-    throw Error("--epsilon " + *options.epsilon + ": the plan's bounds no longer fit in int64 ticks at that precision");
+    throw Error("--epsilon " + *options.epsilon +
+                ": the plan's bounds no longer fit in int64 ticks at that precision");
   }
   return *parse_ticks(*options.epsilon, network.decimals).value;
 }
 
 }  // namespace
 
-bool is_allen_relation(std::string_view name) { return relation_links().count(name) > 0; }
+bool is_allen_relation(std::string_view name) {
+  return relation_links().count(name) > 0;
+}
 
 ParseResult compile_json_plan(const Input& input, const CompileOptions& options) {
   try {
@@ -168,20 +199,29 @@ ParseResult compile_json_plan(const Input& input, const CompileOptions& options)
     std::vector<JsonNode> relations;
     for (const auto& section : result.plan->sections) {
       auto node = parse_json_tree(input.text(), section.offset, section.text.size());
-      if (section.key == "activities") activities = add_activities(reader, network, node);
-      else relations.push_back(std::move(node));
+      if (section.key == "activities")
+        activities = add_activities(reader, network, node);
+      else
+        relations.push_back(std::move(node));
     }
-    for (const auto& list : relations) add_relations(reader, network, list, activities, std::nullopt);
+    for (const auto& list : relations)
+      add_relations(reader, network, list, activities, std::nullopt);
     const auto epsilon = epsilon_ticks(options, network);
     for (const auto& list : relations) add_relations(reader, network, list, activities, epsilon);
     for (const auto& [id, at] : result.plan->undeclared) {
       const auto& name = network.timepoints.name(id);
-      const bool defined = name.ends_with(".start") ? activities.count(name.substr(0, name.size() - 6)) > 0
-                                                    : name.ends_with(".end") && activities.count(name.substr(0, name.size() - 4)) > 0;
-      if (!defined) throw Error("timepoint " + quote_name(name) + " is not declared in \"timepoints\" nor by an activity", place_at(input.text(), at));
+      const bool defined =
+          name.ends_with(".start")
+              ? activities.count(name.substr(0, name.size() - 6)) > 0
+              : name.ends_with(".end") && activities.count(name.substr(0, name.size() - 4)) > 0;
+      if (!defined)
+        throw Error("timepoint " + quote_name(name) +
+                        " is not declared in \"timepoints\" nor by an activity",
+                    place_at(input.text(), at));
     }
     result.plan.reset();
-    for (auto& warning : result.warnings) warning = Error(warning.message(), warning.place(), input.name());
+    for (auto& warning : result.warnings)
+      warning = Error(warning.message(), warning.place(), input.name());
     return result;
   } catch (const Error& e) {
     throw Error(e.message(), e.place(), e.file().empty() ? input.name() : e.file());

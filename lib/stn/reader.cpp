@@ -8,14 +8,18 @@ namespace stn {
 Format detect_format(std::string_view text) {
   if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
   const auto first = text.find_first_not_of(" \t\r\n");
-  if (first == std::string_view::npos) throw Error("empty input: expected an STN (JSON or DIMACS)", Place{1, 1});
+  if (first == std::string_view::npos)
+    throw Error("empty input: expected an STN (JSON or DIMACS)", Place{1, 1});
   switch (text[first]) {
-    case '{': return Format::json;
+    case '{':
+      return Format::json;
     case 'c':
     case 'p':
     case 'a':
-    case 'n': return Format::dimacs;
-    default: break;
+    case 'n':
+      return Format::dimacs;
+    default:
+      break;
   }
   throw Error("unrecognized input: expected STN JSON ('{') or DIMACS ('c', 'p' lines)",
               place_at(text, first));
@@ -25,7 +29,8 @@ ParseResult read_network(const Input& input, Format format) {
   try {
     if (format == Format::automatic) format = detect_format(input.text());
     auto result = format == Format::json ? read_json(input.text()) : read_dimacs(input.text());
-    for (auto& warning : result.warnings) warning = Error(warning.message(), warning.place(), input.name());
+    for (auto& warning : result.warnings)
+      warning = Error(warning.message(), warning.place(), input.name());
     return result;
   } catch (const Error& e) {
     throw Error(e.message(), e.place(), input.name());

@@ -16,9 +16,9 @@ enum class Format { automatic, json, dimacs };
 /// The parts of a JSON plan that `stn compile` turns into constraints, kept as read.
 struct PlanParts {
   struct Section {
-    std::string key;      ///< "activities" or "relations"
-    std::string text;     ///< the JSON array, verbatim
-    std::size_t offset;   ///< where it starts in the input
+    std::string key;     ///< "activities" or "relations"
+    std::string text;    ///< the JSON array, verbatim
+    std::size_t offset;  ///< where it starts in the input
   };
   std::vector<Section> sections;
   /// Timepoints used but not in "timepoints" (when the file has that list), with their place:

@@ -15,7 +15,8 @@ std::optional<Ticks> negated(std::optional<Ticks> bound) {
 
 }  // namespace
 
-PairNaming::PairNaming(const Network& input) : input_(input), begin_(input.timepoints.size() + 1, 0) {
+PairNaming::PairNaming(const Network& input)
+    : input_(input), begin_(input.timepoints.size() + 1, 0) {
   for (const auto& c : input.constraints) ++begin_[c.from + 1], ++begin_[c.to + 1];
   for (std::size_t v = 1; v < begin_.size(); ++v) begin_[v] += begin_[v - 1];
   neighbours_.resize(begin_.back());
@@ -32,14 +33,16 @@ PairNaming::PairNaming(const Network& input) : input_(input), begin_(input.timep
 
 std::optional<std::uint32_t> PairNaming::first(TimepointId a, TimepointId b) const {
   const auto end = neighbours_.begin() + begin_[a + 1];
-  const auto it = std::lower_bound(neighbours_.begin() + begin_[a], end, std::pair<TimepointId, std::uint32_t>{b, 0});
+  const auto it = std::lower_bound(neighbours_.begin() + begin_[a], end,
+                                   std::pair<TimepointId, std::uint32_t>{b, 0});
   return it != end && it->first == b ? std::optional<std::uint32_t>(it->second) : std::nullopt;
 }
 
 Constraint PairNaming::constraint(TimepointId a, TimepointId b, std::optional<Ticks> forward,
                                   std::optional<Ticks> backward) const {
   const auto index = first(a, b);
-  if (index && input_.constraints[*index].from == b && a != b) return {b, a, negated(forward), backward};
+  if (index && input_.constraints[*index].from == b && a != b)
+    return {b, a, negated(forward), backward};
   return {a, b, negated(backward), forward};
 }
 
@@ -59,7 +62,8 @@ Network minimal_network(const Network& input, const MinimalNetwork& minimal) {
   const PairNaming naming(input);
   // Pair each arc with its reverse, if kept; the first of the two to appear places the pair.
   std::unordered_map<std::uint64_t, Ticks> weight;
-  for (const auto& arc : minimal.arcs) weight.emplace((std::uint64_t{arc.from} << 32) | arc.to, arc.weight);
+  for (const auto& arc : minimal.arcs)
+    weight.emplace((std::uint64_t{arc.from} << 32) | arc.to, arc.weight);
   const auto kept = [&](TimepointId a, TimepointId b) -> std::optional<Ticks> {
     const auto it = weight.find((std::uint64_t{a} << 32) | b);
     return it == weight.end() ? std::nullopt : std::optional<Ticks>(it->second);
@@ -68,7 +72,8 @@ Network minimal_network(const Network& input, const MinimalNetwork& minimal) {
     const auto reverse = kept(arc.to, arc.from);
     if (reverse && (arc.to < arc.from)) continue;  // placed with its reverse already
     const auto* annotation = naming.annotation(arc.from, arc.to);
-    result.add(naming.constraint(arc.from, arc.to, arc.weight, reverse), annotation ? *annotation : Annotation{});
+    result.add(naming.constraint(arc.from, arc.to, arc.weight, reverse),
+               annotation ? *annotation : Annotation{});
   }
   return result;
 }
@@ -79,7 +84,8 @@ void write_apsp_json(Output& out, const Network& input, const DistanceMatrix& d)
   for (TimepointId i = 0; i < d.size(); ++i) {
     for (TimepointId j = i + 1; j < d.size(); ++j) {
       const auto forward = d.at(i, j), backward = d.at(j, i);
-      if (forward || backward) writer.constraint(naming.constraint(i, j, forward, backward), naming.annotation(i, j));
+      if (forward || backward)
+        writer.constraint(naming.constraint(i, j, forward, backward), naming.annotation(i, j));
     }
   }
   writer.finish();
@@ -106,7 +112,8 @@ void write_apsp_table(Output& out, const Network& input, const DistanceMatrix& d
     out << line << "\n";
   };
   row("", [&](TimepointId j) { return input.timepoints.name(j); });
-  for (TimepointId i = 0; i < n; ++i) row(input.timepoints.name(i), [&](TimepointId j) { return cell(i, j); });
+  for (TimepointId i = 0; i < n; ++i)
+    row(input.timepoints.name(i), [&](TimepointId j) { return cell(i, j); });
 }
 
 }  // namespace stn

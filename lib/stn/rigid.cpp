@@ -80,7 +80,8 @@ std::vector<std::vector<TimepointId>> RigidComponents::groups() const {
   std::vector<std::vector<TimepointId>> result;
   for (auto& members : by_rep) {
     if (members.size() < 2) continue;
-    std::stable_sort(members.begin(), members.end(), [&](auto a, auto b) { return offset[a] < offset[b]; });
+    std::stable_sort(members.begin(), members.end(),
+                     [&](auto a, auto b) { return offset[a] < offset[b]; });
     result.push_back(std::move(members));
   }
   return result;

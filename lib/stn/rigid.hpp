@@ -23,7 +23,8 @@ struct RigidComponents {
 
 /// From feasible potentials, in O(n + m): the strongly connected components of the arcs of
 /// zero reduced weight.
-[[nodiscard]] RigidComponents rigid_components(const DistanceGraph& graph, const std::vector<Ticks>& potential);
+[[nodiscard]] RigidComponents rigid_components(const DistanceGraph& graph,
+                                               const std::vector<Ticks>& potential);
 
 /// From the distance matrix, in O(n^2): i and j are rigid when d(i,j) + d(j,i) = 0.
 [[nodiscard]] RigidComponents rigid_components(const DistanceMatrix& distances);

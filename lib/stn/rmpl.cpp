@@ -46,7 +46,9 @@ class Lexer {
 
 void Lexer::skip_blanks_and_comments() {
   for (;;) {
-    while (pos_ < text_.size() && (text_[pos_] == ' ' || text_[pos_] == '\t' || text_[pos_] == '\n' || text_[pos_] == '\r')) ++pos_;
+    while (pos_ < text_.size() && (text_[pos_] == ' ' || text_[pos_] == '\t' ||
+                                   text_[pos_] == '\n' || text_[pos_] == '\r'))
+      ++pos_;
     if (text_.substr(pos_, 2) == "//") {
       while (pos_ < text_.size() && text_[pos_] != '\n') ++pos_;
     } else if (text_.substr(pos_, 2) == "/*") {
@@ -66,11 +68,13 @@ Token Lexer::next() {
   token.offset = pos_;
   if (pos_ >= text_.size()) return token;
   const char c = text_[pos_];
-  const bool signed_number = (c == '-' || c == '+') && pos_ + 1 < text_.size() && text_[pos_ + 1] >= '0' && text_[pos_ + 1] <= '9';
+  const bool signed_number = (c == '-' || c == '+') && pos_ + 1 < text_.size() &&
+                             text_[pos_ + 1] >= '0' && text_[pos_ + 1] <= '9';
   if ((c >= '0' && c <= '9') || signed_number) {
     token.kind = Token::Kind::number;
     std::size_t end = pos_ + 1;
-    while (end < text_.size() && ((text_[end] >= '0' && text_[end] <= '9') || text_[end] == '.')) ++end;
+    while (end < text_.size() && ((text_[end] >= '0' && text_[end] <= '9') || text_[end] == '.'))
+      ++end;
     token.text = std::string(text_.substr(pos_, end - pos_));
     pos_ = end;
   } else if (is_name_char(c)) {
@@ -105,7 +109,9 @@ class Compiler {
   };
 
   void advance() { token_ = lexer_.next(); }
-  bool at(const char* symbol) const { return token_.kind == Token::Kind::symbol && token_.text == symbol; }
+  bool at(const char* symbol) const {
+    return token_.kind == Token::Kind::symbol && token_.text == symbol;
+  }
   [[noreturn]] void expected(const std::string& what) const {
     lexer_.fail(token_.offset, "expected " + what + ", got " + token_.describe());
   }
@@ -122,7 +128,8 @@ class Compiler {
   Ticks number(bool allow_infinity, bool& infinite);
   Bound bound();
   Span events(const std::string& base);
-  void constrain(TimepointId from, TimepointId to, std::optional<Ticks> lower, std::optional<Ticks> upper, Annotation a);
+  void constrain(TimepointId from, TimepointId to, std::optional<Ticks> lower,
+                 std::optional<Ticks> upper, Annotation a);
   void header();
   Span block(std::optional<Bound> given, std::size_t depth);
   Span activity(std::optional<Bound> given);
@@ -137,7 +144,8 @@ class Compiler {
 
 Ticks Compiler::number(bool allow_infinity, bool& infinite) {
   infinite = false;
-  if (allow_infinity && token_.kind == Token::Kind::name && (token_.text == "inf" || token_.text == "INF")) {
+  if (allow_infinity && token_.kind == Token::Kind::name &&
+      (token_.text == "inf" || token_.text == "INF")) {
     infinite = true;
     advance();
     return 0;
@@ -146,7 +154,8 @@ Ticks Compiler::number(bool allow_infinity, bool& infinite) {
   const auto parsed = parse_decimal(token_.text);
   if (!parsed.value) lexer_.fail(token_.offset, "the bound " + token_.text + " is " + parsed.error);
   if (parsed.value->places > network_.decimals && network_.rescale(parsed.value->places)) {
-    lexer_.fail(token_.offset, "with " + std::to_string(parsed.value->places) + " decimal places, earlier bounds no longer fit in int64 ticks");
+    lexer_.fail(token_.offset, "with " + std::to_string(parsed.value->places) +
+                                   " decimal places, earlier bounds no longer fit in int64 ticks");
   }
   const auto ticks = parse_ticks(token_.text, network_.decimals);
   if (!ticks.value) lexer_.fail(token_.offset, "the bound " + token_.text + " is " + ticks.error);
@@ -165,7 +174,8 @@ Compiler::Bound Compiler::bound() {
   if (!infinite) b.upper = upper;
   expect("]", "to close the bound");
   if (b.upper && *b.lower > *b.upper) {
-    lexer_.fail(b.offset, "lower bound " + network_.format(*b.lower) + " exceeds upper bound " + network_.format(*b.upper));
+    lexer_.fail(b.offset, "lower bound " + network_.format(*b.lower) + " exceeds upper bound " +
+                              network_.format(*b.upper));
   }
   return b;
 }
@@ -176,12 +186,14 @@ Compiler::Span Compiler::events(const std::string& base) {
   return {start, end};
 }
 
-void Compiler::constrain(TimepointId from, TimepointId to, std::optional<Ticks> lower, std::optional<Ticks> upper, Annotation a) {
+void Compiler::constrain(TimepointId from, TimepointId to, std::optional<Ticks> lower,
+                         std::optional<Ticks> upper, Annotation a) {
   network_.add({from, to, lower, upper}, std::move(a));
 }
 
 void Compiler::header() {
-  if (token_.kind != Token::Kind::name || token_.text == "Sequence" || token_.text == "Parallel") return;
+  if (token_.kind != Token::Kind::name || token_.text == "Sequence" || token_.text == "Parallel")
+    return;
   program_ = name("a program name");
   expect("(", "after the program name");
   while (!at(")")) {
@@ -192,7 +204,8 @@ void Compiler::header() {
 }
 
 Compiler::Span Compiler::block(std::optional<Bound> given, std::size_t depth) {
-  if (depth > kMaxDepth) lexer_.fail(token_.offset, "blocks nested deeper than " + std::to_string(kMaxDepth));
+  if (depth > kMaxDepth)
+    lexer_.fail(token_.offset, "blocks nested deeper than " + std::to_string(kMaxDepth));
   expect("{", "to open a block");
   const auto kind = token_.kind == Token::Kind::name ? token_.text : std::string();
   if (kind != "Sequence" && kind != "Parallel") expected("Sequence or Parallel after '{'");
@@ -214,9 +227,12 @@ Compiler::Span Compiler::block(std::optional<Bound> given, std::size_t depth) {
     }
   }
   advance();
-  if (kind == "Sequence") constrain(previous.value_or(span.start), span.end, 0, 0, {"", base + " in order", ""});
-  if (kind == "Parallel" && children == 0) constrain(span.start, span.end, 0, std::nullopt, {"", base + " (empty)", ""});
-  if (given) constrain(span.start, span.end, given->lower, given->upper, {base, "the bound of " + base, ""});
+  if (kind == "Sequence")
+    constrain(previous.value_or(span.start), span.end, 0, 0, {"", base + " in order", ""});
+  if (kind == "Parallel" && children == 0)
+    constrain(span.start, span.end, 0, std::nullopt, {"", base + " (empty)", ""});
+  if (given)
+    constrain(span.start, span.end, given->lower, given->upper, {base, "the bound of " + base, ""});
   return span;
 }
 
@@ -229,7 +245,8 @@ Compiler::Span Compiler::activity(std::optional<Bound> given) {
   expect("(", "after the activity name");
   text += "(";
   while (!at(")")) {
-    if (token_.kind != Token::Kind::name && token_.kind != Token::Kind::number) expected("an argument or ')'");
+    if (token_.kind != Token::Kind::name && token_.kind != Token::Kind::number)
+      expected("an argument or ')'");
     text += token_.text;
     advance();
     if (!at(")")) {
@@ -267,6 +284,8 @@ Network Compiler::run() {
 
 }  // namespace
 
-Network compile_rmpl(const Input& input) { return Compiler(input).run(); }
+Network compile_rmpl(const Input& input) {
+  return Compiler(input).run();
+}
 
 }  // namespace stn

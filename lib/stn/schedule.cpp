@@ -12,11 +12,13 @@ namespace {
 
 /// Shortest distances from the nearest of `sources` (each a timepoint at distance 0), by
 /// Dijkstra on weights reduced by `potential`: min over sources s of d(s, v).
-std::vector<std::optional<Ticks>> distances_from(const DistanceGraph& graph, const std::vector<Ticks>& potential,
+std::vector<std::optional<Ticks>> distances_from(const DistanceGraph& graph,
+                                                 const std::vector<Ticks>& potential,
                                                  const std::vector<TimepointId>& sources) {
   const auto reduced = reduced_weights(graph, potential);
   std::vector<std::pair<TimepointId, Ticks>> starts;
-  for (const auto s : sources) starts.emplace_back(s, negate(potential[s]));  // reduced key of d(s, s) = 0
+  for (const auto s : sources)
+    starts.emplace_back(s, negate(potential[s]));  // reduced key of d(s, s) = 0
   Dijkstra dijkstra(graph.size());
   dijkstra.run(graph, reduced, starts);
   std::vector<std::optional<Ticks>> d(graph.size());
@@ -31,7 +33,9 @@ std::vector<Ticks> negated(const std::vector<Ticks>& values) {
 }
 
 /// min over u of d(v, u), for every v: the potentials of the reversed graph.
-std::vector<Ticks> shortest_from_each(const DistanceGraph& graph) { return check_consistency(reversed(graph)).potential; }
+std::vector<Ticks> shortest_from_each(const DistanceGraph& graph) {
+  return check_consistency(reversed(graph)).potential;
+}
 
 /// How far past the origin a virtual bound must sit so that it moves no bounded timepoint:
 /// at least `bound(v)` for every bounded v, and at least bound(v) - d(U, v) where d(U, v) is
@@ -40,12 +44,15 @@ Ticks horizon_for(const DistanceGraph& graph, const std::vector<Ticks>& potentia
                   const std::vector<std::optional<Ticks>>& bound, Ticks at_least) {
   std::vector<TimepointId> unbounded;
   for (TimepointId v = 0; v < graph.size(); ++v) {
-    if (bound[v]) at_least = std::max(at_least, *bound[v]);
-    else unbounded.push_back(v);
+    if (bound[v])
+      at_least = std::max(at_least, *bound[v]);
+    else
+      unbounded.push_back(v);
   }
   const auto from_unbounded = distances_from(graph, potential, unbounded);
   for (TimepointId v = 0; v < graph.size(); ++v) {
-    if (bound[v] && from_unbounded[v]) at_least = std::max(at_least, add(*bound[v], negate(*from_unbounded[v])));
+    if (bound[v] && from_unbounded[v])
+      at_least = std::max(at_least, add(*bound[v], negate(*from_unbounded[v])));
   }
   return at_least;
 }
@@ -60,7 +67,8 @@ std::vector<Window> execution_windows(const ScheduleInput& input) {
     for (TimepointId v = 0; v < n; ++v) windows[v].earliest = negate(before[v]);
     return windows;
   }
-  const auto to_origin = distances_from(reversed(input.graph), negated(input.potential), {*input.origin});
+  const auto to_origin =
+      distances_from(reversed(input.graph), negated(input.potential), {*input.origin});
   const auto from_origin = distances_from(input.graph, input.potential, {*input.origin});
   for (TimepointId v = 0; v < n; ++v) {
     if (to_origin[v]) windows[v].earliest = negate(*to_origin[v]);
@@ -69,10 +77,12 @@ std::vector<Window> execution_windows(const ScheduleInput& input) {
   return windows;
 }
 
-std::vector<Ticks> earliest_schedule(const ScheduleInput& input, const std::vector<Window>& windows) {
+std::vector<Ticks> earliest_schedule(const ScheduleInput& input,
+                                     const std::vector<Window>& windows) {
   const auto n = input.graph.size();
   std::vector<Ticks> times(n);
-  const bool all_bounded = std::all_of(windows.begin(), windows.end(), [](const Window& w) { return w.earliest.has_value(); });
+  const bool all_bounded = std::all_of(windows.begin(), windows.end(),
+                                       [](const Window& w) { return w.earliest.has_value(); });
   for (TimepointId v = 0; v < n && all_bounded; ++v) times[v] = *windows[v].earliest;
   if (all_bounded) return times;
   // A virtual start S before every timepoint and at most H before the origin O, so that
@@ -85,9 +95,11 @@ std::vector<Ticks> earliest_schedule(const ScheduleInput& input, const std::vect
     if (windows[v].earliest) before_origin[v] = negate(*windows[v].earliest);
     fits = std::max(fits, add(input.potential[origin], negate(input.potential[v])));
   }
-  const auto horizon = horizon_for(reversed(input.graph), negated(input.potential), before_origin, fits);
+  const auto horizon =
+      horizon_for(reversed(input.graph), negated(input.potential), before_origin, fits);
   const auto before = shortest_from_each(input.graph);
-  for (TimepointId v = 0; v < n; ++v) times[v] = windows[v].earliest ? *windows[v].earliest : negate(add(horizon, before[v]));
+  for (TimepointId v = 0; v < n; ++v)
+    times[v] = windows[v].earliest ? *windows[v].earliest : negate(add(horizon, before[v]));
   return times;
 }
 
@@ -99,7 +111,8 @@ std::vector<Ticks> latest_schedule(const ScheduleInput& input, const std::vector
   const auto n = input.graph.size();
   std::vector<std::optional<Ticks>> after_origin(n);
   Ticks fits = 0;
-  for (TimepointId v = 0; v < n; ++v) after_origin[v] = windows[v].latest, fits = std::max(fits, earliest[v]);
+  for (TimepointId v = 0; v < n; ++v)
+    after_origin[v] = windows[v].latest, fits = std::max(fits, earliest[v]);
   const auto horizon = horizon_for(input.graph, input.potential, after_origin, fits);
   std::vector<Ticks> times(n);
   for (TimepointId v = 0; v < n; ++v) {

@@ -30,11 +30,13 @@ struct ScheduleInput {
 /// Every timepoint at its earliest time. Timepoints that the network lets be arbitrarily early
 /// relative to the origin are placed no earlier than the plan's horizon before it: the earliest
 /// that any bounded timepoint (or some schedule) reaches.
-[[nodiscard]] std::vector<Ticks> earliest_schedule(const ScheduleInput& input, const std::vector<Window>& windows);
+[[nodiscard]] std::vector<Ticks> earliest_schedule(const ScheduleInput& input,
+                                                   const std::vector<Window>& windows);
 
 /// Every timepoint at its latest time; those without one no later than the plan's horizon:
 /// the largest finite latest time or earliest-schedule time.
-[[nodiscard]] std::vector<Ticks> latest_schedule(const ScheduleInput& input, const std::vector<Window>& windows,
+[[nodiscard]] std::vector<Ticks> latest_schedule(const ScheduleInput& input,
+                                                 const std::vector<Window>& windows,
                                                  const std::vector<Ticks>& earliest);
 
 }  // namespace stn

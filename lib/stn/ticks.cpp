@@ -10,7 +10,9 @@ namespace {
 
 constexpr int kMaxExponentDigits = 6;
 
-bool is_digit(char c) { return c >= '0' && c <= '9'; }
+bool is_digit(char c) {
+  return c >= '0' && c <= '9';
+}
 
 /// The digits of a number in scientific form: value = digits * 10^-places.
 struct DigitForm {
@@ -129,7 +131,8 @@ TicksParse parse_ticks(std::string_view text, int decimals) {
 
 std::string format_ticks(Ticks ticks, int decimals) {
   const bool negative = ticks < 0;
-  auto magnitude = negative ? ~static_cast<std::uint64_t>(ticks) + 1 : static_cast<std::uint64_t>(ticks);
+  auto magnitude =
+      negative ? ~static_cast<std::uint64_t>(ticks) + 1 : static_cast<std::uint64_t>(ticks);
   std::string digits = std::to_string(magnitude);
   if (decimals > 0) {
     if (digits.size() <= static_cast<std::size_t>(decimals)) {

@@ -14,7 +14,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const auto first = text.find_first_not_of(" \t\r\n");
     const bool json = first != std::string::npos && text[first] == '{';
-    const auto network = json ? stn::compile_json_plan(input, {}).network : stn::compile_rmpl(input);
+    const auto network =
+        json ? stn::compile_json_plan(input, {}).network : stn::compile_rmpl(input);
     (void)stn::check_consistency(stn::distance_graph(network));
   } catch (const stn::Error&) {
   }

@@ -9,7 +9,8 @@
 #include "stn/reader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const auto input = stn::Input::from_text("fuzz", std::string(reinterpret_cast<const char*>(data), size));
+  const auto input =
+      stn::Input::from_text("fuzz", std::string(reinterpret_cast<const char*>(data), size));
   try {
     const auto parsed = stn::read_network(input, stn::Format::STN_FUZZ_FORMAT);
     (void)stn::check_consistency(stn::distance_graph(parsed.network));

@@ -1,0 +1,105 @@
+#include "stn/json_network.hpp"
+
+#include "stn/distance_graph.hpp"
+#include "stn/input.hpp"
+
+namespace stn {
+
+JsonNetworkBuilder::JsonNetworkBuilder(std::string_view text, bool plan) : text_(text) {
+  if (plan) plan_.emplace();
+}
+
+void JsonNetworkBuilder::fail(std::size_t offset, const std::string& message) const {
+  throw Error(message, place_at(text_, offset));
+}
+
+void JsonNetworkBuilder::rescale(PendingConstraint& pending, int places, std::size_t at) {
+  for (auto& bound : pending.bound) {
+    if (bound && !(bound = checked_scale(*bound, places - network_.decimals))) {
+      fail(at, "with " + std::to_string(places) +
+                   " decimal places, the other bound no longer fits in int64 ticks");
+    }
+  }
+  if (const auto overflow = network_.rescale(places)) {
+    fail(at, "with " + std::to_string(places) + " decimal places, a bound of constraint " +
+                 network_.describe(*overflow) + " no longer fits in int64 ticks");
+  }
+}
+
+void JsonNetworkBuilder::add_bound(PendingConstraint& pending, Decimal value,
+                                   const std::string& text, std::size_t at) {
+  if (value.places > network_.decimals) rescale(pending, value.places, at);
+  const auto scaled = checked_scale(value.mantissa, network_.decimals - value.places);
+  // Both bounds are negated to become arcs, so INT64_MIN is out of range too.
+  if (!scaled || *scaled == INT64_MIN) {
+    fail(at, "bound " + text + " does not fit in int64 ticks at " +
+                 std::to_string(network_.decimals) + " decimal places");
+  }
+  pending.bound[pending.bound_count++] = *scaled;
+}
+
+void JsonNetworkBuilder::declare_timepoint(const std::string& name, std::size_t start) {
+  const auto id = network_.timepoints.intern(name);
+  if (id == first_use_.size()) first_use_.push_back(start), declared_.push_back(0);
+  if (declared_[id] != 0) fail(start, "duplicate timepoint " + quote_name(name));
+  declared_[id] = 1;
+  declared_order_.push_back(id);
+}
+
+TimepointId JsonNetworkBuilder::use_timepoint(const std::string& name, std::size_t at) {
+  const auto id = network_.timepoints.intern(name);
+  if (id == first_use_.size()) first_use_.push_back(at), declared_.push_back(0);
+  return id;
+}
+
+void JsonNetworkBuilder::add_constraint(PendingConstraint& p) {
+  const auto index = network_.constraints.size();
+  const auto which = p.annotation.id.empty() ? "constraint #" + std::to_string(index)
+                                             : "constraint " + quote_name(p.annotation.id);
+  if (!p.has_from) fail(p.offset, which + " has no \"from\"");
+  if (!p.has_to) fail(p.offset, which + " has no \"to\"");
+  if (!p.has_bounds) fail(p.offset, which + " has no \"bounds\"");
+  if (p.bound[0] && p.bound[1] && *p.bound[0] > *p.bound[1]) {
+    fail(p.bounds_offset, which + ": lower bound " + network_.format(*p.bound[0]) +
+                              " exceeds upper bound " + network_.format(*p.bound[1]));
+  }
+  if (index >= kMaxConstraints)
+    fail(p.offset, "too many constraints (at most " + std::to_string(kMaxConstraints) + ")");
+  const Constraint c{use_timepoint(p.from, p.from_offset), use_timepoint(p.to, p.to_offset),
+                     p.bound[0], p.bound[1]};
+  network_.add(c, std::move(p.annotation));
+}
+
+/// Gives timepoints the ids of their order in "timepoints", which may differ from first use.
+void JsonNetworkBuilder::renumber_in_declared_order() {
+  bool in_order = true;
+  for (TimepointId i = 0; i < declared_order_.size(); ++i)
+    in_order = in_order && declared_order_[i] == i;
+  if (in_order) return;
+  Timepoints renumbered;
+  std::vector<TimepointId> new_id(declared_order_.size());
+  for (const auto old : declared_order_)
+    new_id[old] = renumbered.intern(network_.timepoints.name(old));
+  for (auto& c : network_.constraints) c.from = new_id[c.from], c.to = new_id[c.to];
+  if (network_.origin) network_.origin = new_id[*network_.origin];
+  network_.timepoints = std::move(renumbered);
+}
+
+ParseResult JsonNetworkBuilder::finish(std::optional<std::pair<std::string, std::size_t>> origin,
+                                       std::vector<Error> warnings) {
+  if (origin) network_.origin = use_timepoint(origin->first, origin->second);
+  if (has_timepoint_list_) {
+    for (TimepointId v = 0; v < declared_.size(); ++v) {
+      if (declared_[v] != 0) continue;
+      if (!plan_) {
+        fail(first_use_[v], "timepoint " + quote_name(network_.timepoints.name(v)) +
+                                " is not declared in \"timepoints\"");
+      }
+      plan_->undeclared.emplace_back(v, first_use_[v]);
+    }
+    if (!plan_ || plan_->undeclared.empty()) renumber_in_declared_order();
+  }
+  return {std::move(network_), std::move(warnings), std::move(plan_)};
+}
+
+}  // namespace stn

@@ -1,0 +1,62 @@
+#pragma once
+/// The network that the JSON reader builds: timepoints declared and used, constraints with
+/// their bounds in one tick scale, and the checks that need the whole file. Internal to the
+/// JSON readers; every error carries its place in the text.
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "stn/reader.hpp"
+
+namespace stn {
+
+/// A constraint being read: names and bounds until its object closes.
+struct PendingConstraint {
+  std::size_t offset = 0;
+  std::size_t bounds_offset = 0;
+  std::string from, to;
+  std::size_t from_offset = 0, to_offset = 0;
+  bool has_from = false, has_to = false, has_bounds = false;
+  std::optional<Ticks> bound[2];
+  int bound_count = 0;
+  Annotation annotation;
+};
+
+class JsonNetworkBuilder {
+ public:
+  JsonNetworkBuilder(std::string_view text, bool plan);
+
+  /// The file lists its timepoints: every name used must be among them.
+  void expect_declarations() { has_timepoint_list_ = true; }
+  /// A name in "timepoints" at `at`: an error when listed twice.
+  void declare_timepoint(const std::string& name, std::size_t at);
+  /// Adds `value` (its text `text`, at `at`) as the next bound, rescaling to its places.
+  void add_bound(PendingConstraint& pending, Decimal value, const std::string& text,
+                 std::size_t at);
+  /// Checks the constraint (names, bounds present, lower <= upper) and adds it.
+  void add_constraint(PendingConstraint& pending);
+  /// The network's header fields, for the reader to fill in.
+  [[nodiscard]] Network& network() { return network_; }
+  [[nodiscard]] std::optional<PlanParts>& plan() { return plan_; }
+  /// The checks that need the whole file (undeclared names), and the result.
+  [[nodiscard]] ParseResult finish(std::optional<std::pair<std::string, std::size_t>> origin,
+                                   std::vector<Error> warnings);
+
+ private:
+  [[noreturn]] void fail(std::size_t offset, const std::string& message) const;
+  TimepointId use_timepoint(const std::string& name, std::size_t at);
+  void rescale(PendingConstraint& pending, int places, std::size_t at);
+  void renumber_in_declared_order();
+
+  std::string_view text_;
+  Network network_;
+  bool has_timepoint_list_ = false;
+  std::vector<std::size_t> first_use_;       // per timepoint: offset of its first use
+  std::vector<char> declared_;               // per timepoint: listed in "timepoints"
+  std::vector<TimepointId> declared_order_;  // ids in the order "timepoints" lists them
+  std::optional<PlanParts> plan_;
+};
+
+}  // namespace stn
