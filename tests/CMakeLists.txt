@@ -18,6 +18,7 @@ add_executable(stn_tests
   test_dot_writer.cpp
   test_plan.cpp
   test_rmpl.cpp
+  test_generate.cpp
 )
 target_compile_definitions(stn_tests PRIVATE STN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(stn_tests PRIVATE stn_core stn_options doctest::doctest PkgConfig::CGRAPH)

@@ -21,11 +21,13 @@ stn::Family family_named(const std::string& name) {
   if (name == "jobshop") return stn::Family::jobshop;
   if (name == "grid") return stn::Family::grid;
   if (name == "scalefree") return stn::Family::scalefree;
+  if (name == "chordal") return stn::Family::chordal;
   return stn::Family::random;
 }
 
 void validate(const stn::GenerateOptions& o) {
-  const bool sized = o.family == stn::Family::random || o.family == stn::Family::scalefree;
+  const bool sized = o.family == stn::Family::random || o.family == stn::Family::scalefree ||
+                     o.family == stn::Family::chordal;
   if (sized && o.timepoints < 2) throw stn::Error("--timepoints must be at least 2");
   if (!sized && (o.width == 0 || o.length == 0))
     throw stn::Error("this family needs --width and --length");
@@ -57,11 +59,12 @@ void setup_gen(CLI::App& stn, int& status) {
       "  jobshop    --width J jobs of --length L tasks (start, end), plus cross constraints\n"
       "  grid       --width R rows by --length C columns, the DIMACS Long/Square grids\n"
       "  scalefree  --timepoints N, each linked to M/N earlier ones (Barabasi-Albert)\n"
+      "  chordal    --timepoints N, a random k-tree of treewidth --width k (default 1)\n"
       "--inconsistent K plants K negative cycles. Timepoint numbers are shuffled unless\n"
       "--keep-order, so that the order of the file gives nothing away.\n\n"
       "Exit status: 0 success, 2 bad usage, 3 internal error.");
   command->add_option("family", options->family, "the family")
-      ->check(CLI::IsMember({"random", "chains", "jobshop", "grid", "scalefree"}))
+      ->check(CLI::IsMember({"random", "chains", "jobshop", "grid", "scalefree", "chordal"}))
       ->capture_default_str();
   auto& g = options->generate;
   command->add_option("-n,--timepoints", g.timepoints, "timepoints (random, scalefree)")

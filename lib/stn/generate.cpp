@@ -150,6 +150,36 @@ Network scalefree_family(const GenerateOptions& o) {
   return b.finish(o.inconsistent, o.permute);
 }
 
+/// A random k-tree: a (k+1)-clique, then each new timepoint joined to every member of a random
+/// k-clique so far. Chordal, with treewidth k: the sparse structure that plans often have.
+Network chordal_family(const GenerateOptions& o) {
+  const auto k = std::max<std::uint32_t>(1, std::min(o.width, o.timepoints - 1));
+  Builder b(o.timepoints, o.seed);
+  std::vector<std::vector<TimepointId>> cliques(1);
+  for (TimepointId v = 0; v <= k; ++v) {
+    for (const auto u : cliques[0]) b.loose(u, v);
+    cliques[0].push_back(v);
+  }
+  cliques[0].pop_back();  // the first k-clique; the (k+1)-th node made it a (k+1)-clique
+  for (TimepointId v = 0; v < k; ++v) {
+    auto other = cliques[0];
+    other[v] = k;
+    cliques.push_back(std::move(other));
+  }
+  for (TimepointId v = k + 1; v < o.timepoints; ++v) {
+    const auto& base =
+        cliques[static_cast<std::size_t>(b.pick(0, static_cast<Ticks>(cliques.size()) - 1))];
+    for (const auto u : base) b.loose(u, v);
+    const auto members = base;
+    for (std::size_t i = 0; i < members.size(); ++i) {
+      auto other = members;
+      other[i] = v;
+      cliques.push_back(std::move(other));
+    }
+  }
+  return b.finish(o.inconsistent, o.permute);
+}
+
 }  // namespace
 
 Network generate(const GenerateOptions& options) {
@@ -164,6 +194,8 @@ Network generate(const GenerateOptions& options) {
       return grid_family(options);
     case Family::scalefree:
       return scalefree_family(options);
+    case Family::chordal:
+      return chordal_family(options);
   }
   return {};
 }

@@ -8,14 +8,15 @@
 
 namespace stn {
 
-enum class Family { random, chains, jobshop, grid, scalefree };
+enum class Family { random, chains, jobshop, grid, scalefree, chordal };
 
 struct GenerateOptions {
   Family family = Family::random;
-  std::uint32_t timepoints = 1000;  ///< random, scalefree
-  std::uint64_t constraints =
-      5000;  ///< random: total; scalefree: per new timepoint = constraints / timepoints
-  std::uint32_t width = 0;         ///< chains, jobshop: chains (jobs); grid: rows
+  std::uint32_t timepoints = 1000;  ///< random, scalefree, chordal
+  /// random: in total; scalefree: constraints / timepoints per new timepoint
+  std::uint64_t constraints = 5000;
+  /// chains, jobshop: chains (jobs); grid: rows; chordal: the treewidth
+  std::uint32_t width = 0;
   std::uint32_t length = 0;        ///< chains, jobshop: per chain (tasks); grid: columns
   std::uint32_t inconsistent = 0;  ///< negative cycles to plant
   bool permute = true;             ///< shuffle timepoint numbers, so that order gives nothing away

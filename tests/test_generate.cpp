@@ -1,0 +1,52 @@
+#include <doctest/doctest.h>
+
+#include "stn/consistency.hpp"
+#include "stn/generate.hpp"
+
+using namespace stn;
+
+namespace {
+
+GenerateOptions family(Family f) {
+  GenerateOptions o;
+  o.family = f;
+  o.timepoints = 500;
+  o.constraints = 1500;
+  o.width = f == Family::chordal ? 3 : 8;
+  o.length = 40;
+  return o;
+}
+
+bool same(const Network& a, const Network& b) {
+  if (a.constraints.size() != b.constraints.size()) return false;
+  for (std::size_t i = 0; i < a.constraints.size(); ++i) {
+    const auto &x = a.constraints[i], &y = b.constraints[i];
+    if (x.from != y.from || x.to != y.to || x.lower != y.lower || x.upper != y.upper) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("generate::every family is consistent, reproducible, and planted cycles are found") {
+  for (const auto f : {Family::random, Family::chains, Family::jobshop, Family::grid,
+                       Family::scalefree, Family::chordal}) {
+    CAPTURE(static_cast<int>(f));
+    auto o = family(f);
+    const auto network = generate(o);
+    CHECK(network.constraints.size() > 100);
+    CHECK(check_consistency(distance_graph(network)).consistent());
+    CHECK(same(network, generate(o)));
+    o.seed = 2;
+    CHECK_FALSE(same(network, generate(o)));
+    o.inconsistent = 3;
+    CHECK_FALSE(check_consistency(distance_graph(generate(o))).consistent());
+  }
+}
+
+TEST_CASE("generate::chordal is a k-tree") {
+  auto o = family(Family::chordal);
+  const auto network = generate(o);
+  // A k-tree on n vertices has k*n - k*(k+1)/2 edges.
+  CHECK(network.constraints.size() == 3 * 500 - 6);
+}
