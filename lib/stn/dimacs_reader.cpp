@@ -1,7 +1,9 @@
 #include "stn/dimacs_reader.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdint>
+#include <unordered_map>
 
 #include "stn/distance_graph.hpp"
 
@@ -11,6 +13,9 @@ namespace {
 
 /// The most timepoints a DIMACS `p` line may declare; each costs a name in memory.
 constexpr std::uint64_t kMaxNodes = 100'000'000;
+/// Beyond this many nodes, a p line must also declare at least a quarter as many arcs: every
+/// node costs memory, so a few bytes of `p sp 99999999 0` must not cost gigabytes.
+constexpr std::uint64_t kMaxIsolatedNodes = std::uint64_t{1} << 20;
 
 /// Reads the whitespace-separated fields of one line, knowing where each starts.
 class LineReader {
@@ -79,7 +84,7 @@ struct DimacsState {
   std::uint64_t arcs_declared = 0;
   std::uint64_t problem_line = 0;
   std::size_t text_size = 0;
-  std::vector<std::string> names;  // empty, or one per node
+  std::vector<std::pair<TimepointId, std::string>> names;  // from `n` lines; the last one wins
   std::string origin_name;
   Network network;
 };
@@ -104,6 +109,12 @@ void read_problem(LineReader& line, DimacsState& state, std::uint64_t line_numbe
     line.fail("too many nodes: " + std::to_string(state.nodes) + " (at most " +
               std::to_string(kMaxNodes) + ")");
   state.arcs_declared = line.unsigned_field("the number of arcs");
+  if (state.nodes > kMaxIsolatedNodes && state.arcs_declared < state.nodes / 4) {
+    line.fail("the p line declares " + std::to_string(state.nodes) + " nodes for " +
+              std::to_string(state.arcs_declared) + " arcs: past " +
+              std::to_string(kMaxIsolatedNodes) +
+              " nodes, stn wants at least one arc per four nodes");
+  }
   line.end_of_line();
   // An arc line takes at least 8 bytes: a p line that overstates the count cannot make us reserve
   // more.
@@ -141,8 +152,7 @@ void read_line(LineReader& line, DimacsState& state, std::uint64_t line_number) 
     const auto node = node_field(line, state);
     const auto name = line.rest();
     if (name.empty()) line.fail("expected a name after the node number");
-    if (state.names.empty()) state.names.resize(state.nodes);
-    state.names[node] = name;
+    state.names.emplace_back(node, name);
     return;
   }
   const auto from = node_field(line, state);
@@ -153,18 +163,42 @@ void read_line(LineReader& line, DimacsState& state, std::uint64_t line_number) 
   state.network.constraints.push_back(Constraint{from, to, std::nullopt, weight});
 }
 
-/// Names nodes in node order, so that node k has id k - 1; numbers need no duplicate check.
+/// The number a default name stands for, or 0 when `name` is not a node number.
+std::uint64_t node_number(std::string_view name) {
+  std::uint64_t k = 0;
+  const auto [end, ec] = std::from_chars(name.data(), name.data() + name.size(), k);
+  return ec == std::errc{} && end == name.data() + name.size() && name[0] != '0' ? k : 0;
+}
+
+/// Names nodes in node order, so that node k has id k - 1: its `n` name or its number. Only the
+/// given names need a duplicate check: against each other and against the numbers of others.
 void name_nodes(DimacsState& state) {
-  auto& timepoints = state.network.timepoints;
-  if (state.names.empty()) {
-    for (std::uint64_t v = 0; v < state.nodes; ++v) timepoints.append_new(std::to_string(v + 1));
+  std::stable_sort(state.names.begin(), state.names.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<std::pair<TimepointId, std::string>> last;  // one per named node, the last given
+  for (auto& entry : state.names) {
+    if (!last.empty() && last.back().first == entry.first) last.pop_back();
+    last.push_back(std::move(entry));
   }
-  for (std::uint64_t v = 0; v < state.nodes && !state.names.empty(); ++v) {
-    const auto name = state.names[v].empty() ? std::to_string(v + 1) : state.names[v];
-    if (timepoints.intern(name) != v) {
-      throw Error("two nodes are named " + quote_name(name) + " (node " + std::to_string(v + 1) +
-                  " and an earlier one)");
+  std::unordered_map<std::string_view, TimepointId> named;
+  for (const auto& [node, name] : last) {
+    const auto k = node_number(name);
+    const bool number_of_other =
+        k >= 1 && k <= state.nodes && k - 1 != node &&
+        !std::binary_search(
+            last.begin(), last.end(),
+            std::pair<TimepointId, std::string>{static_cast<TimepointId>(k - 1), ""},
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+    if (!named.emplace(name, node).second || number_of_other) {
+      throw Error("two nodes are named " + quote_name(name) + " (node " + std::to_string(node + 1) +
+                  " and another)");
     }
+  }
+  auto next = last.begin();
+  for (std::uint64_t v = 0; v < state.nodes; ++v) {
+    const bool has_name = next != last.end() && next->first == v;
+    state.network.timepoints.append_new(has_name ? std::move((next++)->second)
+                                                 : std::to_string(v + 1));
   }
   if (!state.origin_name.empty()) {
     state.network.origin = state.network.timepoints.find(state.origin_name);

@@ -66,3 +66,12 @@ A reader that goes away ends the writer quietly (SIGPIPE, as any Unix filter):
   $ stn gen random -n 100000 -m 1000000 | head -c 10; echo " ${PIPESTATUS[0]}"
   {
     "stn": 141
+
+Inputs that the fuzzers found slow (p lines declaring tens of millions of nodes in a few
+bytes) answer at once:
+
+  $ for f in tests/fuzz/regressions/*; do timeout 10 stn check -q "$f" 2>/dev/null; rc=$?; echo "$(basename "$f") $rc"; done
+  dimacs-huge-p-line-1.dimacs 2
+  dimacs-huge-p-line-2.dimacs 2
+  dimacs-huge-p-line-3.dimacs 2
+  dimacs-huge-p-line-4.dimacs 2
