@@ -8,6 +8,7 @@ whole processes. --quick uses small instances and one run; --write updates BENCH
 """
 import argparse
 import os
+import signal
 import statistics
 import subprocess
 import sys
@@ -81,11 +82,16 @@ def instance(gen):
 
 def measure(argv, path, timeout):
     """(seconds, peak MB, exit status) of one whole-process run."""
+    # A session of its own, so that a timeout kills the tool too, not only /usr/bin/time.
+    process = subprocess.Popen(["/usr/bin/time", "-f", "%e %M", *argv, str(path)], stdout=subprocess.DEVNULL,
+                               stderr=subprocess.PIPE, text=True, start_new_session=True)
     try:
-        result = subprocess.run(["/usr/bin/time", "-f", "%e %M", *argv, str(path)], stdout=subprocess.DEVNULL,
-                                stderr=subprocess.PIPE, text=True, timeout=timeout)
+        _, stderr = process.communicate(timeout=timeout)
     except subprocess.TimeoutExpired:
+        os.killpg(process.pid, signal.SIGKILL)
+        process.communicate()
         return None, None, "timeout"
+    result = subprocess.CompletedProcess(process.args, process.returncode, None, stderr)
     seconds, kb = result.stderr.strip().splitlines()[-1].split()[-2:]
     status = result.returncode
     return float(seconds), int(kb) / 1024, status
@@ -95,8 +101,9 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--quick", action="store_true", help="small instances, one run: a few minutes")
     parser.add_argument("--runs", type=int, default=3, help="runs per tool and instance (median reported)")
-    parser.add_argument("--only", help="run the cases whose name contains this")
+    parser.add_argument("--only", help="run the cases whose name contains one of these (comma-separated)")
     parser.add_argument("--timeout", type=float, help="seconds before a run counts as a timeout (600; --quick: 30)")
+    parser.add_argument("--peer-timeout", type=float, help="a shorter timeout for the peers (default: --timeout)")
     parser.add_argument("--write", action="store_true", help="write the table into BENCHMARKS.md")
     options = parser.parse_args()
     runs = 1 if options.quick else options.runs
@@ -106,7 +113,7 @@ def main():
              "|---|---|---|---|---:|---:|---:|---|"]
     print("\n".join(lines), flush=True)
     for c in CASES:
-        if options.only and options.only not in c["name"]:
+        if options.only and not any(part in c["name"] for part in options.only.split(",")):
             continue
         gen = c["quick_gen"] if options.quick else c["gen"]
         path = instance(gen)
@@ -117,7 +124,8 @@ def main():
                 seconds = samples[tool][0][0] if samples[tool] else 0
                 if run > 0 and (seconds is None or seconds > 60):
                     continue  # a timeout, or a run over a minute: once is enough
-                samples[tool].append(measure(argv, path, options.timeout))
+                limit = options.timeout if tool.startswith("stn") else (options.peer_timeout or options.timeout)
+                samples[tool].append(measure(argv, path, limit))
         first = next(iter(c["tools"]))
         medians = {}
         for tool, runs_of in samples.items():
@@ -129,8 +137,9 @@ def main():
             answer = {0: "consistent", 1: "inconsistent"}.get(status, str(status))
             ratio = f"{medians[first] / median:.2f}" if median and medians[first] and tool != first else ""
             head = f"| {c['name']} | {described} | {c['target']} | {tool} |"
+            limit = options.timeout if tool.startswith("stn") else (options.peer_timeout or options.timeout)
             row = f"{head} {median:.2f} | {peak:.0f} | {ratio} | {answer} |" if median is not None else \
-                  f"{head} > {options.timeout:.0f} | | | timeout |"
+                  f"{head} > {limit:.0f} | | | timeout |"
             lines.append(row)
             print(row, flush=True)
     if options.write:

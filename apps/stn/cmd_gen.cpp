@@ -55,7 +55,7 @@ void setup_gen(CLI::App& stn, int& status) {
   command->footer(
       "Families (consistent by construction, around a hidden schedule):\n"
       "  random     --timepoints N --constraints M between random pairs\n"
-      "  chains     --width W chains of --length L timepoints, plus W*L/4 cross links (deep)\n"
+      "  chains     --width W chains of --length L timepoints (deep: the hard case for BF)\n"
       "  jobshop    --width J jobs of --length L tasks (start, end), plus cross constraints\n"
       "  grid       --width R rows by --length C columns, the DIMACS Long/Square grids\n"
       "  scalefree  --timepoints N, each linked to M/N earlier ones (Barabasi-Albert)\n"

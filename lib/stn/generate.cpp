@@ -83,7 +83,8 @@ Network random_family(const GenerateOptions& o) {
   return b.finish(o.inconsistent, o.permute);
 }
 
-/// `width` chains of `length` timepoints, each link a tight order; a few cross links.
+/// `width` chains of `length` timepoints, each link a tight order: shortest paths as long as
+/// the chains, the deep case for pass-based Bellman-Ford. Job shops add cross constraints.
 Network chains_family(const GenerateOptions& o, bool jobshop) {
   const auto per = jobshop ? 2 * o.length : o.length;
   Builder b(o.width * per, o.seed);
@@ -97,7 +98,7 @@ Network chains_family(const GenerateOptions& o, bool jobshop) {
     }
   }
   const auto n = o.width * per;
-  const std::uint64_t cross = jobshop ? n : n / 4;
+  const std::uint64_t cross = jobshop ? n : 0;
   for (std::uint64_t i = 0; i < cross && o.width > 1; ++i) {
     const auto from = static_cast<TimepointId>(b.pick(0, n - 1)),
                to = static_cast<TimepointId>(b.pick(0, n - 1));
