@@ -32,6 +32,16 @@ Oracle floyd_warshall(const Network& network) {
   return oracle;
 }
 
+RandomOptions consistent_options(int round, int rigid_every, int decimals_every,
+                                 int max_timepoints) {
+  RandomOptions options;
+  options.consistent = true;
+  options.rigid = round % rigid_every == 0;
+  options.decimals = round % decimals_every == 0;
+  options.max_timepoints = max_timepoints;
+  return options;
+}
+
 Network random_network(std::mt19937_64& rng, const RandomOptions& options) {
   const auto pick = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
   Network network;

@@ -29,6 +29,11 @@ struct RandomOptions {
   bool rigid = false;       ///< many equality constraints
 };
 
+/// Options for the `round`-th consistent network of a property test: rigid components every
+/// `rigid_every` rounds, one decimal place every `decimals_every` rounds.
+[[nodiscard]] RandomOptions consistent_options(int round, int rigid_every, int decimals_every,
+                                               int max_timepoints);
+
 /// A small random network; the same seed gives the same network.
 [[nodiscard]] Network random_network(std::mt19937_64& rng, const RandomOptions& options);
 

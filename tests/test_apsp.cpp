@@ -24,11 +24,7 @@ bool equals_oracle(const DistanceMatrix& matrix, const test::Oracle& oracle) {
 TEST_CASE("apsp::johnson and floyd_warshall against the oracle") {
   std::mt19937_64 rng(42);
   for (int round = 0; round < 1500; ++round) {
-    test::RandomOptions options;
-    options.consistent = true;
-    options.rigid = round % 2 == 0;
-    options.decimals = round % 3 == 0;
-    options.max_timepoints = round % 10 == 0 ? 150 : 12;
+    const auto options = test::consistent_options(round, 2, 3, round % 10 == 0 ? 150 : 12);
     const auto network = test::random_network(rng, options);
     const auto graph = distance_graph(network);
     const auto consistency = check_consistency(graph);

@@ -33,12 +33,7 @@ std::vector<std::string> snapshot(const Dispatcher& d, std::size_t n) {
 TEST_CASE("dispatch::every run satisfies every constraint, whatever the choices") {
   std::mt19937_64 rng(16412);
   for (int round = 0; round < 1500; ++round) {
-    test::RandomOptions options;
-    options.consistent = true;
-    options.rigid = round % 2 == 0;
-    options.decimals = round % 3 == 0;
-    options.max_timepoints = 8;
-    const auto input = test::random_network(rng, options);
+    const auto input = test::random_network(rng, test::consistent_options(round, 2, 3, 8));
     const auto form = dispatchable_form(input, 1);
     CAPTURE(round);
     for (const auto pick :

@@ -48,12 +48,7 @@ TEST_CASE("minimize::fast equals filter, equivalent, dispatchable, minimal") {
   std::mt19937_64 rng(1998);
   std::size_t arcs_seen = 0;
   for (int round = 0; round < 1500; ++round) {
-    test::RandomOptions options;
-    options.consistent = true;
-    options.rigid = round % 2 == 0;
-    options.decimals = round % 4 == 0;
-    options.max_timepoints = 9;
-    const auto input = test::random_network(rng, options);
+    const auto input = test::random_network(rng, test::consistent_options(round, 2, 4, 9));
     const auto m = minimize_both(input, 1 + round % 2);
     CAPTURE(round);
     CHECK(m.fast.arcs == m.filter.arcs);

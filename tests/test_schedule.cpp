@@ -44,11 +44,7 @@ TEST_CASE("schedule::windows and schedules against the oracle") {
   std::mt19937_64 rng(8);
   int unbounded = 0;
   for (int round = 0; round < 3000; ++round) {
-    test::RandomOptions options;
-    options.consistent = true;
-    options.rigid = round % 3 == 0;
-    options.decimals = round % 2 == 0;
-    options.max_timepoints = round % 10 == 0 ? 40 : 9;
+    const auto options = test::consistent_options(round, 3, 2, round % 10 == 0 ? 40 : 9);
     const auto network = test::random_network(rng, options);
     const auto graph = distance_graph(network);
     const auto consistency = check_consistency(graph);
