@@ -37,9 +37,9 @@ void check_cycle_evidence(const Network& network, const NegativeCycle& cycle) {
   CHECK(cycle.sum < 0);
 }
 
-void check_against_oracle(const Network& network) {
+void check_against_oracle(const Network& network, std::uint32_t relabel_round) {
   const auto oracle = test::floyd_warshall(network);
-  const auto result = check_consistency(distance_graph(network));
+  const auto result = check_consistency(distance_graph(network), relabel_round);
   REQUIRE(result.consistent() == !oracle.negative_cycle);
   if (!result.consistent()) return check_cycle_evidence(network, *result.cycle);
   const auto schedule = schedule_from_potentials(result.potential, network.origin);
@@ -59,8 +59,11 @@ TEST_CASE("consistency::check_consistency against Floyd-Warshall") {
     options.decimals = round % 2 == 0;
     options.max_timepoints = round % 5 == 0 ? 30 : 8;
     const auto network = test::random_network(rng, options);
+    // Renumbering breadth-first from the first, second or third pass, or at the default.
+    const auto relabel_round = static_cast<std::uint32_t>(round % 4 == 3 ? 16 : round % 4 + 1);
     CAPTURE(round);
-    check_against_oracle(network);
+    CAPTURE(relabel_round);
+    check_against_oracle(network, relabel_round);
     inconsistent += test::floyd_warshall(network).negative_cycle ? 1 : 0;
   }
   // The generator must exercise both answers, or the test proves little.

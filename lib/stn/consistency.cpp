@@ -8,15 +8,38 @@ namespace {
 
 constexpr std::uint32_t kNone = UINT32_MAX;
 
+/// Timepoints in breadth-first order over the arcs, from each unseen one in id order.
+std::vector<TimepointId> breadth_first_order(const DistanceGraph& graph) {
+  const auto n = graph.size();
+  std::vector<TimepointId> order;
+  order.reserve(n);
+  std::vector<char> seen(n, 0);
+  for (TimepointId root = 0; root < n; ++root) {
+    if (seen[root] != 0) continue;
+    seen[root] = 1;
+    order.push_back(root);
+    for (auto next = order.size() - 1; next < order.size(); ++next) {
+      for (const auto& arc : graph.out(order[next])) {
+        if (seen[arc.head] == 0) seen[arc.head] = 1, order.push_back(arc.head);
+      }
+    }
+  }
+  return order;
+}
+
 /// Bellman-Ford-Tarjan over a FIFO queue. The shortest-path tree is threaded in preorder
 /// with depths, so the subtree of v is v and the nodes after it of greater depth. Distances
 /// live apart from the tree records: scanning an arc reads 8 bytes, only a relaxation more.
+/// A search still busy at pass `relabel_round` moves to a breadth-first renumbered copy of the
+/// graph and starts again from the distances reached (real path lengths, so still correct).
 class Bfct {
  public:
-  explicit Bfct(const DistanceGraph& graph);
+  Bfct(const DistanceGraph& graph, std::uint32_t relabel_round);
   /// Runs to the end; returns the closing arc's index when a negative cycle closes, else kNone.
   std::uint32_t run();
+  /// The distances, in the caller's ids.
   std::vector<Ticks> distances() const;
+  /// The cycle closed by arc `closing` of the current graph, in the caller's ids.
   NegativeCycle cycle_closed_by(std::uint32_t closing) const;
 
  private:
@@ -36,13 +59,23 @@ class Bfct {
   void attach(TimepointId v, TimepointId u, std::uint32_t arc);
   void push(TimepointId v);
   TimepointId pop();
+  /// Every timepoint a child of the source, and queued in id order.
+  void restart();
+  void relabel();
 
   [[nodiscard]] TimepointId tail_of(std::uint32_t arc) const {
-    return static_cast<TimepointId>(
-        std::upper_bound(graph_.begin.begin(), graph_.begin.end(), arc) - graph_.begin.begin() - 1);
+    const auto& begin = graph_->begin;
+    return static_cast<TimepointId>(std::upper_bound(begin.begin(), begin.end(), arc) -
+                                    begin.begin() - 1);
+  }
+  [[nodiscard]] TimepointId caller_id(TimepointId v) const {
+    return original_.empty() ? v : original_[v];
   }
 
-  const DistanceGraph& graph_;
+  const DistanceGraph* graph_;
+  std::uint32_t relabel_round_;
+  DistanceGraph renumbered_;           // after relabel(): the graph in breadth-first ids
+  std::vector<TimepointId> original_;  // after relabel(): the caller's id of each timepoint
   std::vector<Ticks> distance_;
   std::vector<Node> nodes_;  // n timepoints, then the virtual source
   std::vector<char> queued_flag_;
@@ -50,18 +83,37 @@ class Bfct {
   std::size_t head_ = 0, tail_ = 0, queued_ = 0;
 };
 
-Bfct::Bfct(const DistanceGraph& graph)
-    : graph_(graph),
+Bfct::Bfct(const DistanceGraph& graph, std::uint32_t relabel_round)
+    : graph_(&graph),
+      relabel_round_(relabel_round),
       distance_(graph.size(), 0),
-      nodes_(graph.size() + 1),
       queued_flag_(graph.size(), 0),
       ring_(std::max(graph.size(), 1U)) {
-  // The thread starts as source, 0, 1, ..., n-1: every timepoint a child of the source.
-  const auto n = graph.size();
+  restart();
+}
+
+void Bfct::restart() {
+  // The thread is source, 0, 1, ..., n-1.
+  const auto n = graph_->size();
+  nodes_.assign(std::size_t{n} + 1, Node{});
   for (std::uint32_t v = 0; v < n; ++v) link(v == 0 ? n : v - 1, v);
   link(n == 0 ? n : n - 1, n);
   nodes_[n].depth = 0;
+  std::fill(queued_flag_.begin(), queued_flag_.end(), 0);
+  head_ = tail_ = queued_ = 0;
   for (TimepointId v = 0; v < n; ++v) push(v);
+}
+
+/// Deep networks take many passes, each touching few timepoints scattered over memory: in
+/// breadth-first ids, those of a pass sit close together.
+void Bfct::relabel() {
+  original_ = breadth_first_order(*graph_);
+  renumbered_ = renumbered(*graph_, original_);
+  graph_ = &renumbered_;
+  std::vector<Ticks> distance(distance_.size());
+  for (TimepointId v = 0; v < distance.size(); ++v) distance[v] = distance_[original_[v]];
+  distance_ = std::move(distance);
+  restart();
 }
 
 void Bfct::push(TimepointId v) {
@@ -107,12 +159,19 @@ void Bfct::attach(TimepointId v, TimepointId u, std::uint32_t arc) {
 }
 
 std::uint32_t Bfct::run() {
+  std::uint32_t round = 0;
+  auto round_end = head_;  // the queue position where the current pass ends
   while (queued_ > 0) {
+    if (head_ == round_end) {
+      if (++round == relabel_round_ && queued_ >= graph_->size() / 64) relabel();
+      round_end = tail_;
+    }
     const auto u = pop();
     if (!nodes_[u].in_tree) continue;  // its distance is stale: an ancestor improved since
     const auto du = distance_[u];
-    for (auto a = graph_.begin[u]; a < graph_.begin[u + 1]; ++a) {
-      const auto& arc = graph_.arcs[a];
+    const auto& graph = *graph_;
+    for (auto a = graph.begin[u]; a < graph.begin[u + 1]; ++a) {
+      const auto& arc = graph.arcs[a];
       const auto candidate = add(du, arc.weight);
       if (candidate >= distance_[arc.head]) continue;
       distance_[arc.head] = candidate;
@@ -125,16 +184,19 @@ std::uint32_t Bfct::run() {
 }
 
 std::vector<Ticks> Bfct::distances() const {
-  return distance_;
+  if (original_.empty()) return distance_;
+  std::vector<Ticks> distance(distance_.size());
+  for (TimepointId v = 0; v < distance.size(); ++v) distance[original_[v]] = distance_[v];
+  return distance;
 }
 
 /// The cycle closed by arc `closing` (u -> v): the tree path from v down to u, then the arc.
 NegativeCycle Bfct::cycle_closed_by(std::uint32_t closing) const {
   const auto arc_of = [&](TimepointId tail, std::uint32_t index) {
-    const auto& arc = graph_.arcs[index];
-    return CycleArc{tail, arc.head, arc.weight, arc.source};
+    const auto& arc = graph_->arcs[index];
+    return CycleArc{caller_id(tail), caller_id(arc.head), arc.weight, arc.source};
   };
-  const auto v = graph_.arcs[closing].head;
+  const auto v = graph_->arcs[closing].head;
   const auto u = tail_of(closing);
   NegativeCycle cycle;
   for (auto x = u; x != v; x = tail_of(nodes_[x].parent_arc)) {
@@ -148,8 +210,8 @@ NegativeCycle Bfct::cycle_closed_by(std::uint32_t closing) const {
 
 }  // namespace
 
-Consistency check_consistency(const DistanceGraph& graph) {
-  Bfct bfct(graph);
+Consistency check_consistency(const DistanceGraph& graph, std::uint32_t relabel_round) {
+  Bfct bfct(graph, relabel_round);
   const auto closing = bfct.run();
   if (closing != kNone) return {{}, bfct.cycle_closed_by(closing)};
   return {bfct.distances(), std::nullopt};

@@ -34,8 +34,12 @@ struct Consistency {
   [[nodiscard]] bool consistent() const { return !cycle.has_value(); }
 };
 
-/// Decides consistency of `graph`. Throws stn::Error when a path length leaves int64.
-[[nodiscard]] Consistency check_consistency(const DistanceGraph& graph);
+/// Decides consistency of `graph`. Throws stn::Error when a path length leaves int64. A search
+/// that still has 1/64 of the timepoints queued at pass `relabel_round` (a deep network) goes
+/// on in a copy of the graph renumbered breadth-first, for memory locality; 0: never. The
+/// answer is in `graph`'s ids either way.
+[[nodiscard]] Consistency check_consistency(const DistanceGraph& graph,
+                                            std::uint32_t relabel_round = 16);
 
 /// A schedule from potentials: the potentials shifted so that `origin` (or the earliest
 /// timepoint, without one) is at 0. It satisfies every arc of the graph they came from.

@@ -23,4 +23,19 @@ DistanceGraph reversed(const DistanceGraph& graph) {
   });
 }
 
+DistanceGraph renumbered(const DistanceGraph& graph, const std::vector<TimepointId>& order) {
+  std::vector<TimepointId> new_id(order.size());
+  for (TimepointId k = 0; k < order.size(); ++k) new_id[order[k]] = k;
+  DistanceGraph result;
+  result.begin.reserve(order.size() + 1);
+  result.begin.push_back(0);
+  result.arcs.reserve(graph.arcs.size());
+  for (const auto old : order) {
+    for (const auto& arc : graph.out(old))
+      result.arcs.push_back(Arc{new_id[arc.head], arc.source, arc.weight});
+    result.begin.push_back(static_cast<std::uint32_t>(result.arcs.size()));
+  }
+  return result;
+}
+
 }  // namespace stn

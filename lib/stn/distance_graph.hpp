@@ -59,4 +59,8 @@ template <typename Emit>
 /// The same arcs grouped by head: arcs[begin[v] .. begin[v+1]) enter v, `head` holds the tail.
 [[nodiscard]] DistanceGraph reversed(const DistanceGraph& graph);
 
+/// The graph with timepoint order[k] renamed k. REQUIRES: `order` a permutation of the ids.
+[[nodiscard]] DistanceGraph renumbered(const DistanceGraph& graph,
+                                       const std::vector<TimepointId>& order);
+
 }  // namespace stn
