@@ -1,5 +1,8 @@
 #include <doctest/doctest.h>
 
+#include <map>
+#include <random>
+
 #include "stn/network.hpp"
 
 using namespace stn;
@@ -21,6 +24,43 @@ TEST_CASE("network::Timepoints") {
     for (int i = 0; i < 10000; ++i) timepoints.intern("p" + std::to_string(i));
     CHECK(timepoints.name(0) == "start");
     CHECK(timepoints.name(10001) == "p9999");
+  }
+}
+
+TEST_CASE("network::Timepoints against a map") {
+  // Interning, bulk appends (indexed later, in one batch) and lookups, mixed at random, over
+  // names from a small alphabet so that many are near-equal; std::map is the oracle.
+  std::mt19937_64 rng(7);
+  for (int round = 0; round < 200; ++round) {
+    Timepoints timepoints;
+    std::map<std::string, TimepointId> oracle;
+    const auto random_name = [&] {
+      std::string name(rng() % 4, 'a');
+      for (auto& c : name) c = static_cast<char>('a' + rng() % 3);
+      return name;
+    };
+    for (int step = 0; step < 300; ++step) {
+      const auto name = random_name();
+      const auto known = oracle.find(name);
+      switch (rng() % 3) {
+        case 0:
+          CHECK(timepoints.intern(name) ==
+                (known != oracle.end() ? known->second : oracle[name] = oracle.size()));
+          break;
+        case 1:
+          if (known == oracle.end()) {
+            const auto id = timepoints.append_new(name);
+            CHECK(id == oracle.size());
+            oracle[name] = id;
+          }
+          break;
+        default:
+          CHECK(timepoints.find(name) ==
+                (known != oracle.end() ? std::optional(known->second) : std::nullopt));
+      }
+    }
+    REQUIRE(timepoints.size() == oracle.size());
+    for (const auto& [name, id] : oracle) CHECK(timepoints.name(id) == name);
   }
 }
 

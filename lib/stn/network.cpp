@@ -9,18 +9,64 @@ Timepoints& Timepoints::operator=(const Timepoints& other) {
   return *this;
 }
 
+namespace {
+
+std::uint32_t hash_name(std::string_view name) {
+  const auto h = std::hash<std::string_view>{}(name);
+  return static_cast<std::uint32_t>(h ^ (h >> 32));
+}
+
+}  // namespace
+
+std::optional<TimepointId> Timepoints::lookup(std::string_view name, std::uint32_t hash) const {
+  if (slots_.empty()) return std::nullopt;
+  const auto mask = slots_.size() - 1;
+  for (auto pos = hash & mask;; pos = (pos + 1) & mask) {
+    const auto slot = slots_[pos];
+    if (slot == 0) return std::nullopt;
+    const auto id = static_cast<TimepointId>(slot) - 1;
+    if (slot >> 32 == hash && names_[id] == name) return id;
+  }
+}
+
+void Timepoints::insert(std::uint32_t hash, TimepointId id) const {
+  const auto mask = slots_.size() - 1;
+  auto pos = hash & mask;
+  while (slots_[pos] != 0) pos = (pos + 1) & mask;
+  slots_[pos] = std::uint64_t{hash} << 32 | (std::uint64_t{id} + 1);
+}
+
+void Timepoints::grow() const {
+  if (names_.size() * 2 <= slots_.size()) return;  // at most half full, so probes stay short
+  std::size_t size = 16;
+  while (size < names_.size() * 2) size *= 2;
+  std::vector<std::uint64_t> old(size, 0);
+  old.swap(slots_);
+  for (const auto slot : old) {
+    if (slot != 0)
+      insert(static_cast<std::uint32_t>(slot >> 32), static_cast<TimepointId>(slot) - 1);
+  }
+}
+
 void Timepoints::index() const {
   if (indexed_ == names_.size()) return;
-  // Reserve only for a large batch (bulk-loaded names): per name, it would rehash again and again.
-  if (names_.size() - indexed_ > ids_.size()) ids_.reserve(names_.size());
-  for (; indexed_ < names_.size(); ++indexed_)
-    ids_.emplace(names_[indexed_], static_cast<TimepointId>(indexed_));
+  grow();
+  for (; indexed_ < names_.size(); ++indexed_) {
+    const auto hash = hash_name(names_[indexed_]);
+    // Keeps the first of equal names, as interning would have.
+    if (!lookup(names_[indexed_], hash)) insert(hash, static_cast<TimepointId>(indexed_));
+  }
 }
 
 TimepointId Timepoints::intern(std::string_view name) {
   index();
-  if (const auto it = ids_.find(name); it != ids_.end()) return it->second;
-  return append_new(std::string(name));
+  const auto hash = hash_name(name);
+  if (const auto id = lookup(name, hash)) return *id;
+  const auto id = append_new(std::string(name));
+  grow();
+  insert(hash, id);
+  indexed_ = names_.size();
+  return id;
 }
 
 TimepointId Timepoints::append_new(std::string name) {
@@ -30,8 +76,7 @@ TimepointId Timepoints::append_new(std::string name) {
 
 std::optional<TimepointId> Timepoints::find(std::string_view name) const {
   index();
-  if (const auto it = ids_.find(name); it != ids_.end()) return it->second;
-  return std::nullopt;
+  return lookup(name, hash_name(name));
 }
 
 std::string Network::describe(std::size_t constraint) const {

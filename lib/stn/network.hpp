@@ -6,7 +6,6 @@
 #include <optional>
 #include <string>
 #include <string_view>
-#include <unordered_map>
 #include <vector>
 
 #include "stn/ticks.hpp"
@@ -17,6 +16,8 @@ using TimepointId = std::uint32_t;
 
 /// Timepoint names interned to dense ids 0..size()-1, in first-seen order. The name index is
 /// built lazily, so bulk loading numbered nodes costs no hashing. Not safe for concurrent use.
+/// The index is a flat open-addressing table: a lookup costs about two cache misses, where a
+/// node-based map costs four (reading millions of named constraints is mostly lookups).
 class Timepoints {
  public:
   Timepoints() = default;
@@ -36,10 +37,15 @@ class Timepoints {
 
  private:
   void index() const;
+  void grow() const;
+  [[nodiscard]] std::optional<TimepointId> lookup(std::string_view name, std::uint32_t hash) const;
+  void insert(std::uint32_t hash, TimepointId id) const;
 
-  std::deque<std::string> names_;  // a deque never moves its elements: views into them stay valid
-  mutable std::unordered_map<std::string_view, TimepointId> ids_;
-  mutable std::size_t indexed_ = 0;  // names_[0, indexed_) are in ids_
+  std::deque<std::string> names_;
+  /// Per slot: a name's 32-bit hash in the high half, its id + 1 in the low half; 0 is empty.
+  /// Slots are found from the hash alone, so growing needs no name.
+  mutable std::vector<std::uint64_t> slots_;
+  mutable std::size_t indexed_ = 0;  // names_[0, indexed_) are in slots_
 };
 
 /// `lower <= t(to) - t(from) <= upper`; an absent bound is unbounded.
