@@ -76,6 +76,27 @@ TEST_CASE("json_reader::read_json") {
           "2:61: unknown key \"x\" ignored (keep extra data under \"meta\")");
     CHECK(parsed.network.constraints.size() == 1);
   }
+  SUBCASE("an unknown key is warned about once per name, with a count") {
+    std::string text = "{\"stn\": 1, \"constraints\": [";
+    for (int i = 0; i < 1000; ++i) {
+      text += std::string(i > 0 ? ",\n" : "") + R"({"from": "a", "to": "b", "bounds": [0, 1], )" +
+              "\"x\": 1, \"y" + std::to_string(i % 20) + "\": 2}";
+    }
+    const auto parsed = read_json(text + "]}");
+    REQUIRE(parsed.warnings.size() == 17);
+    CHECK(parsed.warnings[0].located() ==
+          "1:71: unknown key \"x\" ignored (keep extra data under \"meta\"), here and 999 more "
+          "times");
+    CHECK(parsed.warnings[1].located() ==
+          "1:79: unknown key \"y0\" ignored (keep extra data under \"meta\"), here and 49 more "
+          "times");
+    CHECK(parsed.warnings[15].located() ==
+          "15:52: unknown key \"y14\" ignored (keep extra data under \"meta\"), here and 49 "
+          "more times");
+    // 16 names are listed; the other five (y15 .. y19, 50 uses each) are counted together.
+    CHECK(parsed.warnings[16].located() ==
+          "16:52: more unknown keys ignored, here and 249 more times");
+  }
   SUBCASE("an empty network") {
     const auto n = read_json(R"({"stn": 1})").network;
     CHECK(n.timepoints.size() == 0);

@@ -70,12 +70,19 @@ Input Input::open(const std::string& path) {
 }
 
 Place place_at(std::string_view text, std::size_t offset) {
-  offset = std::min(offset, text.size());
-  const auto before = text.substr(0, offset);
-  const auto line = static_cast<std::uint64_t>(std::count(before.begin(), before.end(), '\n')) + 1;
-  const auto line_start = before.rfind('\n');
-  const auto column = line_start == std::string_view::npos ? offset + 1 : offset - line_start;
-  return {line, column};
+  return PlaceCounter(text).at(offset);
+}
+
+Place PlaceCounter::at(std::size_t offset) {
+  offset = std::min(offset, text_.size());
+  if (offset < counted_) *this = PlaceCounter(text_);
+  for (auto newline = text_.find('\n', counted_); newline < offset;
+       newline = text_.find('\n', newline + 1)) {
+    ++line_;
+    line_start_ = newline + 1;
+  }
+  counted_ = offset;
+  return {line_, offset - line_start_ + 1};
 }
 
 }  // namespace stn

@@ -29,4 +29,17 @@ class Input {
 /// Line and column (from 1, in bytes) of `offset` in `text`.
 [[nodiscard]] Place place_at(std::string_view text, std::size_t offset);
 
+/// Places of many offsets in one text: asked in increasing order, each byte is counted once.
+class PlaceCounter {
+ public:
+  explicit PlaceCounter(std::string_view text) : text_(text) {}
+  [[nodiscard]] Place at(std::size_t offset);
+
+ private:
+  std::string_view text_;
+  std::size_t counted_ = 0;     // text_[0, counted_) is counted
+  std::uint64_t line_ = 1;      // the line at counted_
+  std::size_t line_start_ = 0;  // where that line starts
+};
+
 }  // namespace stn

@@ -85,8 +85,36 @@ void JsonNetworkBuilder::renumber_in_declared_order() {
   network_.timepoints = std::move(renumbered);
 }
 
-ParseResult JsonNetworkBuilder::finish(std::optional<std::pair<std::string, std::size_t>> origin,
-                                       std::vector<Error> warnings) {
+/// Unknown keys are warned about by name: a file that repeats one in each of a million
+/// constraints gets one warning, not a million.
+constexpr std::size_t kMaxUnknownKeys = 16;
+
+void JsonNetworkBuilder::ignore_unknown_key(const std::string& name, std::size_t at) {
+  for (auto& key : unknown_keys_) {
+    if (key.name == name) return void(++key.count);
+  }
+  if (unknown_keys_.size() < kMaxUnknownKeys) return unknown_keys_.push_back({name, at, 1});
+  if (other_unknown_keys_++ == 0) other_unknown_first_ = at;
+}
+
+std::vector<Error> JsonNetworkBuilder::unknown_key_warnings() const {
+  std::vector<Error> warnings;
+  PlaceCounter places(text_);  // first uses are in text order
+  for (const auto& key : unknown_keys_) {
+    auto message =
+        "unknown key " + quote_name(key.name) + " ignored (keep extra data under \"meta\")";
+    if (key.count > 1) message += ", here and " + std::to_string(key.count - 1) + " more times";
+    warnings.emplace_back(message, places.at(key.first));
+  }
+  if (other_unknown_keys_ > 0) {
+    warnings.emplace_back("more unknown keys ignored, here and " +
+                              std::to_string(other_unknown_keys_ - 1) + " more times",
+                          places.at(other_unknown_first_));
+  }
+  return warnings;
+}
+
+ParseResult JsonNetworkBuilder::finish(std::optional<std::pair<std::string, std::size_t>> origin) {
   if (origin) network_.origin = use_timepoint(origin->first, origin->second);
   if (has_timepoint_list_) {
     for (TimepointId v = 0; v < declared_.size(); ++v) {
@@ -99,7 +127,7 @@ ParseResult JsonNetworkBuilder::finish(std::optional<std::pair<std::string, std:
     }
     if (!plan_ || plan_->undeclared.empty()) renumber_in_declared_order();
   }
-  return {std::move(network_), std::move(warnings), std::move(plan_)};
+  return {std::move(network_), unknown_key_warnings(), std::move(plan_)};
 }
 
 }  // namespace stn

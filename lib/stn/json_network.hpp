@@ -37,12 +37,13 @@ class JsonNetworkBuilder {
                  std::size_t at);
   /// Checks the constraint (names, bounds present, lower <= upper) and adds it.
   void add_constraint(PendingConstraint& pending);
+  /// An unknown key at `at`: a warning, once per name (with a count), for the first few names.
+  void ignore_unknown_key(const std::string& name, std::size_t at);
   /// The network's header fields, for the reader to fill in.
   [[nodiscard]] Network& network() { return network_; }
   [[nodiscard]] std::optional<PlanParts>& plan() { return plan_; }
   /// The checks that need the whole file (undeclared names), and the result.
-  [[nodiscard]] ParseResult finish(std::optional<std::pair<std::string, std::size_t>> origin,
-                                   std::vector<Error> warnings);
+  [[nodiscard]] ParseResult finish(std::optional<std::pair<std::string, std::size_t>> origin);
 
  private:
   [[noreturn]] void fail(std::size_t offset, const std::string& message) const;
@@ -57,6 +58,15 @@ class JsonNetworkBuilder {
   std::vector<char> declared_;               // per timepoint: listed in "timepoints"
   std::vector<TimepointId> declared_order_;  // ids in the order "timepoints" lists them
   std::optional<PlanParts> plan_;
+  struct UnknownKey {
+    std::string name;
+    std::size_t first = 0;  // offset of its first use
+    std::size_t count = 0;
+  };
+  std::vector<UnknownKey> unknown_keys_;  // the first kMaxUnknownKeys names, in order
+  std::size_t other_unknown_keys_ = 0;    // uses of further names
+  std::size_t other_unknown_first_ = 0;
+  std::vector<Error> unknown_key_warnings() const;
 };
 
 }  // namespace stn

@@ -118,7 +118,6 @@ class Handler : public nlohmann::json_sax<nlohmann::json> {
   int skip_depth_ = 0;
   bool capture_ = false;
   std::size_t capture_start_ = 0;
-  std::vector<Error> warnings_;
   std::string origin_name_;
   std::size_t origin_offset_ = 0;
   JsonNetworkBuilder builder_;
@@ -361,11 +360,7 @@ bool Handler::key(string_t& key) {
     see_key(key_, pending_seen_, key);
     state_ = State::constraint_value;
   }
-  if (key_ == Key::unknown) {
-    warnings_.emplace_back(
-        "unknown key " + quote_name(key) + " ignored (keep extra data under \"meta\")",
-        place_at(text_, key_offset_));
-  }
+  if (key_ == Key::unknown) builder_.ignore_unknown_key(key, key_offset_);
   return true;
 }
 
@@ -419,7 +414,7 @@ ParseResult Handler::finish() {
   std::optional<std::pair<std::string, std::size_t>> origin;
   if ((top_seen_ & static_cast<std::uint16_t>(Key::origin)) != 0)
     origin.emplace(origin_name_, origin_offset_);
-  return builder_.finish(std::move(origin), std::move(warnings_));
+  return builder_.finish(std::move(origin));
 }
 
 }  // namespace

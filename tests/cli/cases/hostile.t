@@ -15,6 +15,13 @@ Nesting 100,000 levels deep, under meta and under an unknown key (read iterative
   consistent: 0 timepoints, 0 constraints, 0 arcs
   stn: warning: <stdin>:1:12: unknown key "deep" ignored (keep extra data under "meta")
 
+An unknown key in each of 300,000 constraints: one warning, counted (not one per use, and
+not a quadratic search for each one's line):
+
+  $ python3 -c 'print("{\"stn\": 1, \"constraints\": [" + ",\n".join("{\"from\": \"a%d\", \"to\": \"a%d\", \"bounds\": [0, 1], \"x\": 1}" % (i, i + 1) for i in range(300000)) + "]}")' | stn check
+  consistent: 300001 timepoints, 300000 constraints, 600000 arcs
+  stn: warning: <stdin>:1:73: unknown key "x" ignored (keep extra data under "meta"), here and 299999 more times
+
 A truncated file:
 
   $ head -c 200 data/lecture-abcd.json | stn check
