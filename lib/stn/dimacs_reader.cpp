@@ -209,7 +209,7 @@ void name_nodes(DimacsState& state) {
 
 }  // namespace
 
-ParseResult read_dimacs(std::string_view text) {
+ParseResult read_dimacs(std::string_view text, const PageRelease& release) {
   DimacsState state;
   state.text_size = text.size();
   std::size_t start = text.starts_with("\xEF\xBB\xBF") ? 3 : 0;
@@ -218,6 +218,7 @@ ParseResult read_dimacs(std::string_view text) {
     auto end = text.find('\n', start);
     if (end == std::string_view::npos) end = text.size();
     ++line_number;
+    release.passed(start);
     LineReader line(text.substr(start, end - start), line_number);
     read_line(line, state, line_number);
     start = end + 1;

@@ -14,8 +14,10 @@ namespace stn {
 namespace {
 
 struct FileCloser {
-  int fd;
-  ~FileCloser() { ::close(fd); }
+  int fd;  // -1: nothing to close
+  ~FileCloser() {
+    if (fd >= 0) ::close(fd);
+  }
 };
 
 std::string read_all(int fd, const std::string& name) {
@@ -43,29 +45,46 @@ Input Input::from_text(std::string name, std::string text) {
   return input;
 }
 
+void PageRelease::release(std::size_t offset) const {
+  const auto page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+  const auto end = offset / page * page;  // base_ is page-aligned
+  ::madvise(const_cast<char*>(base_) + released_, end - released_, MADV_DONTNEED);
+  released_ = end;
+}
+
 Input Input::open(const std::string& path) {
-  if (path.empty() || path == "-") return from_text("<stdin>", read_all(STDIN_FILENO, "<stdin>"));
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  const bool standard_input = path.empty() || path == "-";
+  const auto name = standard_input ? std::string("<stdin>") : path;
+  const int fd = standard_input ? STDIN_FILENO : ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) throw Error(std::string("cannot open: ") + std::strerror(errno), {}, path);
-  FileCloser closer{fd};
+  FileCloser closer{standard_input ? -1 : fd};
   struct stat info {};
   if (::fstat(fd, &info) != 0)
-    throw Error(std::string("cannot stat: ") + std::strerror(errno), {}, path);
-  if (S_ISDIR(info.st_mode)) throw Error("is a directory", {}, path);
-  if (!S_ISREG(info.st_mode) || info.st_size == 0) return from_text(path, read_all(fd, path));
-  const auto size = static_cast<std::size_t>(info.st_size);
+    throw Error(std::string("cannot stat: ") + std::strerror(errno), {}, name);
+  if (S_ISDIR(info.st_mode)) throw Error("is a directory", {}, name);
+  // Only a whole regular file maps; a pipe, or standard input already partly read, is read.
+  const bool whole_file =
+      S_ISREG(info.st_mode) && info.st_size > 0 && ::lseek(fd, 0, SEEK_CUR) == 0;
+  if (!whole_file) return from_text(name, read_all(fd, name));
+  auto input = map(name, fd, static_cast<std::size_t>(info.st_size));
+  return input.storage_ ? std::move(input) : from_text(name, read_all(fd, name));
+}
+
+/// The mapped file, or an Input without storage when it cannot be mapped.
+Input Input::map(std::string name, int fd, std::size_t size) {
   // Small files are faulted in at once (faster); large ones page in on demand as clean,
-  // file-backed pages that the kernel can drop again: reading costs page cache, not heap.
+  // file-backed pages, and readers give them back as they pass.
   constexpr std::size_t kPopulateLimit = std::size_t{1} << 30;
-  const int flags = MAP_PRIVATE | (size <= kPopulateLimit ? MAP_POPULATE : 0);
-  void* mapped = ::mmap(nullptr, size, PROT_READ, flags, fd, 0);
-  if (mapped == MAP_FAILED) return from_text(path, read_all(fd, path));
-  ::madvise(mapped, size, MADV_SEQUENTIAL);
+  const bool large = size > kPopulateLimit;
+  void* mapped = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | (large ? 0 : MAP_POPULATE), fd, 0);
   Input input;
-  input.name_ = path;
+  if (mapped == MAP_FAILED) return input;
+  ::madvise(mapped, size, MADV_SEQUENTIAL);
+  input.name_ = std::move(name);
   input.text_ = std::string_view(static_cast<const char*>(mapped), size);
   input.storage_ = std::shared_ptr<const void>(
       mapped, [size](const void* p) { ::munmap(const_cast<void*>(p), size); });
+  if (large) input.release_.base_ = input.text_.data();
   return input;
 }
 

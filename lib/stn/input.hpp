@@ -1,5 +1,7 @@
 #pragma once
 /// An input text, read from a file (memory-mapped) or standard input, with places in it.
+/// Files (and standard input redirected from one) are mapped: up to 1 GB faulted in at once,
+/// larger ones paged in on demand and released behind the reader. A pipe is read into memory.
 
 #include <memory>
 #include <string>
@@ -8,6 +10,24 @@
 #include "stn/error.hpp"
 
 namespace stn {
+
+/// Hands the pages of a large memory-mapped input back to the kernel as a reader moves past
+/// them, so that reading a file costs memory for the network, not for the text. Looking back
+/// stays correct: a released page is read in again. The default one releases nothing.
+class PageRelease {
+ public:
+  /// The reader is at `offset`; cheap enough to call for every line or value.
+  void passed(std::size_t offset) const {
+    if (base_ != nullptr && offset >= released_ + kStep) release(offset);
+  }
+
+ private:
+  friend class Input;
+  static constexpr std::size_t kStep = std::size_t{64} << 20;
+  void release(std::size_t offset) const;
+  const char* base_ = nullptr;
+  mutable std::size_t released_ = 0;
+};
 
 /// The bytes of one input; `name` is the path, or `<stdin>`.
 class Input {
@@ -19,10 +39,15 @@ class Input {
 
   [[nodiscard]] const std::string& name() const { return name_; }
   [[nodiscard]] std::string_view text() const { return text_; }
+  /// For readers: releases what they have read when the input is mapped and large.
+  [[nodiscard]] const PageRelease& page_release() const { return release_; }
 
  private:
+  static Input map(std::string name, int fd, std::size_t size);
+
   std::string name_;
   std::string_view text_;
+  PageRelease release_;
   std::shared_ptr<const void> storage_;  // owns the bytes behind text_
 };
 

@@ -68,8 +68,8 @@ Key constraint_key(std::string_view k) {
 
 class Handler : public nlohmann::json_sax<nlohmann::json> {
  public:
-  Handler(std::string_view text, bool plan)
-      : text_(text), cursor_(text.data()), builder_(text, plan) {}
+  Handler(std::string_view text, bool plan, const PageRelease& release)
+      : text_(text), cursor_(text.data()), release_(release), builder_(text, plan) {}
 
   const char** cursor() { return &cursor_; }
   ParseResult finish();
@@ -107,6 +107,7 @@ class Handler : public nlohmann::json_sax<nlohmann::json> {
 
   std::string_view text_;
   const char* cursor_;
+  const PageRelease& release_;
   State state_ = State::start;
   Key key_ = Key::unknown;
   std::string key_name_;
@@ -365,6 +366,7 @@ bool Handler::key(string_t& key) {
 }
 
 bool Handler::end_object() {
+  release_.passed(offset());
   if (skip_depth_ > 0 && --skip_depth_ > 0) return true;
   if (std::exchange(capture_, false)) store_meta(capture_start_);
   if (state_ == State::top_value || state_ == State::constraint_value) return value_done(), true;
@@ -419,8 +421,8 @@ ParseResult Handler::finish() {
 
 }  // namespace
 
-ParseResult read_json(std::string_view text, bool plan) {
-  Handler handler(text, plan);
+ParseResult read_json(std::string_view text, bool plan, const PageRelease& release) {
+  Handler handler(text, plan, release);
   const TrackingIterator first(text.data(), handler.cursor());
   const TrackingIterator last(text.data() + text.size(), handler.cursor());
   nlohmann::json::sax_parse(first, last, &handler);

@@ -9,6 +9,8 @@ namespace stn {
 
 /// Parses STN JSON v1. Throws stn::Error with the place of the offending value (no file name).
 /// With `plan`, "activities" and "relations" are kept for the plan compiler, not refused.
-[[nodiscard]] ParseResult read_json(std::string_view text, bool plan = false);
+/// `release` is told how far reading has got.
+[[nodiscard]] ParseResult read_json(std::string_view text, bool plan = false,
+                                    const PageRelease& release = {});
 
 }  // namespace stn

@@ -192,7 +192,7 @@ bool is_allen_relation(std::string_view name) {
 
 ParseResult compile_json_plan(const Input& input, const CompileOptions& options) {
   try {
-    auto result = read_json(input.text(), true);
+    auto result = read_json(input.text(), true, input.page_release());
     auto& network = result.network;
     PlanReader reader(input, network);
     std::map<std::string, Activity> activities;

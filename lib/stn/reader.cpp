@@ -28,7 +28,9 @@ Format detect_format(std::string_view text) {
 ParseResult read_network(const Input& input, Format format) {
   try {
     if (format == Format::automatic) format = detect_format(input.text());
-    auto result = format == Format::json ? read_json(input.text()) : read_dimacs(input.text());
+    const auto& release = input.page_release();
+    auto result = format == Format::json ? read_json(input.text(), false, release)
+                                         : read_dimacs(input.text(), release);
     for (auto& warning : result.warnings)
       warning = Error(warning.message(), warning.place(), input.name());
     return result;

@@ -49,13 +49,32 @@ Names that DIMACS lines cannot hold are refused, not written half-right:
   stn: error: timepoint "a\x0ab" cannot be written to DIMACS: line breaks or edge blanks
   [2]
 
-A million timepoints and no constraints, in both formats:
+Ten million timepoints and no constraints (JSON); in DIMACS, a million, and past 2^20 nodes
+a p line must declare at least one arc per four nodes (so that a few bytes cannot ask for
+gigabytes):
+
+  $ python3 -c 'print("{\"stn\": 1, \"timepoints\": [" + ", ".join("\"t%d\"" % i for i in range(10000000)) + "]}")' | stn check
+  consistent: 10000000 timepoints, 0 constraints, 0 arcs
 
   $ printf 'p sp 1000000 0\n' | stn check
   consistent: 1000000 timepoints, 0 constraints, 0 arcs
 
-  $ python3 -c 'print("{\"stn\": 1, \"timepoints\": [" + ", ".join("\"t%d\"" % i for i in range(1000000)) + "]}")' | stn check
-  consistent: 1000000 timepoints, 0 constraints, 0 arcs
+  $ (printf 'p sp 10000000 2500000\n'; yes 'a 1 2 5' | head -n 2500000) | stn check
+  consistent: 10000000 timepoints, 2500000 constraints, 2500000 arcs
+
+  $ printf 'p sp 10000000 0\n' | stn check
+  stn: error: <stdin>:1:15: the p line declares 10000000 nodes for 0 arcs: past 1048576 nodes, stn wants at least one arc per four nodes
+  [2]
+
+Files over 1 GB are read in memory for the network, not for the text: the reader gives the
+pages it has passed back to the kernel (here 1.05 GB of 1 KB lines around a tiny network):
+
+  $ tests/cli/big_file.py dimacs $SCRATCH/big.dimacs 1.05; tests/cli/peak_memory.py 300 stn check $SCRATCH/big.dimacs; rm $SCRATCH/big.dimacs
+  consistent: 2 timepoints, 1 constraint, 1 arc
+  peak memory under 300 MB
+
+  $ tests/cli/big_file.py json $SCRATCH/big.json 1.05; tests/cli/peak_memory.py 300 stn check -q $SCRATCH/big.json 2>/dev/null; rm $SCRATCH/big.json
+  peak memory under 300 MB
 
 A network too big for the n x n answer is refused up front, not after minutes of swapping:
 
