@@ -50,14 +50,27 @@ DistanceGraph collapse(const DistanceGraph& graph, const RigidComponents& rc) {
 class SourceFilter {
  public:
   explicit SourceFilter(std::uint32_t n)
-      : dijkstra_(n), indegree_(n, 0), below_(n, 0), lowest_(n, 0), has_ancestor_(n, 0) {}
+      : dijkstra_(n),
+        distance_(n, 0),
+        tight_range_(n),
+        indegree_(n, 0),
+        below_(n, 0),
+        lowest_(n, 0),
+        has_ancestor_(n, 0) {}
 
   /// Appends the undominated arcs that leave `a`.
   void run(const DistanceGraph& g, const std::vector<Ticks>& reduced,
            const std::vector<Ticks>& potential, TimepointId a, std::vector<KeptArc>& kept);
 
  private:
+  void find_tight_arcs(const DistanceGraph& g, const std::vector<Ticks>& reduced);
+  void propagate_ancestors(TimepointId a);
+
   Dijkstra dijkstra_;
+  std::vector<Ticks> distance_;  // d(A, v), for the settled v
+  // The shortest-path DAG: the heads of the tight arcs leaving u are tight_[first .. last).
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> tight_range_;
+  std::vector<TimepointId> tight_;
   std::vector<std::uint32_t> indegree_;
   std::vector<char> below_;    // some ancestor B != A has d(A,B) < 0
   std::vector<Ticks> lowest_;  // the least d(A,B) over ancestors B != A
@@ -65,46 +78,59 @@ class SourceFilter {
   std::vector<TimepointId> order_;
 };
 
-void SourceFilter::run(const DistanceGraph& g, const std::vector<Ticks>& reduced,
-                       const std::vector<Ticks>& potential, TimepointId a,
-                       std::vector<KeptArc>& kept) {
-  dijkstra_.run(g, reduced, a);
-  const auto& settled = dijkstra_.settled();
-  const auto tight = [&](TimepointId u, std::uint32_t arc) {
-    const auto v = g.arcs[arc].head;
-    return dijkstra_.reached(v) &&
-           add(dijkstra_.distance(u), reduced[arc]) == dijkstra_.distance(v);
-  };
-  const auto shift = negate(potential[a]);
-  const auto d = [&](TimepointId v) {
-    return add(add(dijkstra_.distance(v), shift), potential[v]);
-  };
-  for (const auto v : settled) indegree_[v] = 0, below_[v] = 0, has_ancestor_[v] = 0;
-  for (const auto u : settled) {
-    for (auto arc = g.begin[u]; arc < g.begin[u + 1]; ++arc)
-      indegree_[g.arcs[arc].head] += tight(u, arc);
+/// Lists the arcs on shortest paths (reduced distance + reduced weight = reduced distance)
+/// once, for the DAG pass.
+void SourceFilter::find_tight_arcs(const DistanceGraph& g, const std::vector<Ticks>& reduced) {
+  tight_.clear();
+  for (const auto v : dijkstra_.settled()) indegree_[v] = 0, below_[v] = 0, has_ancestor_[v] = 0;
+  for (const auto u : dijkstra_.settled()) {
+    const auto first = static_cast<std::uint32_t>(tight_.size());
+    const auto du = dijkstra_.distance(u);
+    for (auto arc = g.begin[u]; arc < g.begin[u + 1]; ++arc) {
+      const auto v = g.arcs[arc].head;
+      if (dijkstra_.reached(v) && add(du, reduced[arc]) == dijkstra_.distance(v)) {
+        tight_.push_back(v);
+        ++indegree_[v];
+      }
+    }
+    tight_range_[u] = {first, static_cast<std::uint32_t>(tight_.size())};
   }
-  // Kahn's order over the shortest-path DAG (acyclic: no zero cycles once rigid parts are
-  // collapsed).
+}
+
+/// Kahn's order over the shortest-path DAG (acyclic: no zero cycles once rigid parts are
+/// collapsed), carrying to each node what its ancestors other than A imply.
+void SourceFilter::propagate_ancestors(TimepointId a) {
   order_.assign(1, a);
   for (std::size_t i = 0; i < order_.size(); ++i) {
     const auto u = order_[i];
-    const auto du = d(u);
-    for (auto arc = g.begin[u]; arc < g.begin[u + 1]; ++arc) {
-      if (!tight(u, arc)) continue;
-      const auto v = g.arcs[arc].head;
+    const auto du = distance_[u];
+    const auto through = has_ancestor_[u] ? std::min(du, lowest_[u]) : du;
+    const bool below = below_[u] != 0 || du < 0;
+    const auto [first, last] = tight_range_[u];
+    for (auto k = first; k < last; ++k) {
+      const auto v = tight_[k];
       if (u != a) {
-        const auto through = has_ancestor_[u] ? std::min(du, lowest_[u]) : du;
         lowest_[v] = has_ancestor_[v] ? std::min(lowest_[v], through) : through;
         has_ancestor_[v] = 1;
-        below_[v] = below_[v] || below_[u] || du < 0;
+        below_[v] = below_[v] != 0 || below;
       }
       if (--indegree_[v] == 0) order_.push_back(v);
     }
   }
-  for (const auto c : settled) {
+}
+
+void SourceFilter::run(const DistanceGraph& g, const std::vector<Ticks>& reduced,
+                       const std::vector<Ticks>& potential, TimepointId a,
+                       std::vector<KeptArc>& kept) {
+  dijkstra_.run(g, reduced, a);
+  const auto shift = negate(potential[a]);
+  for (const auto v : dijkstra_.settled())
+    distance_[v] = add(add(dijkstra_.distance(v), shift), potential[v]);
+  find_tight_arcs(g, reduced);
+  propagate_ancestors(a);
+  for (const auto c : dijkstra_.settled()) {
     if (c == a) continue;
-    const auto dc = d(c);
+    const auto dc = distance_[c];
     // Lower-dominated: a negative d(A,B) on the way. Upper-dominated: some B with d(B,C) >= 0.
     const bool dominated = dc < 0 ? below_[c] != 0 : has_ancestor_[c] != 0 && lowest_[c] <= dc;
     if (!dominated) kept.push_back({a, c, dc});

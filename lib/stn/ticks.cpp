@@ -54,24 +54,12 @@ bool split_number(std::string_view text, bool& negative, DigitForm& form) {
 
 }  // namespace
 
-std::optional<Ticks> checked_add(Ticks a, Ticks b) {
-  Ticks sum = 0;
-  if (__builtin_add_overflow(a, b, &sum)) return std::nullopt;
-  return sum;
+void throw_sum_overflow() {
+  throw Error("arithmetic overflow: a sum of bounds leaves the int64 range of ticks");
 }
 
-Ticks add(Ticks a, Ticks b) {
-  const auto sum = checked_add(a, b);
-  if (!sum) throw Error("arithmetic overflow: a sum of bounds leaves the int64 range of ticks");
-  return *sum;
-}
-
-Ticks negate(Ticks a) {
-  Ticks result = 0;
-  if (__builtin_sub_overflow(Ticks{0}, a, &result)) {
-    throw Error("arithmetic overflow: a negated bound leaves the int64 range of ticks");
-  }
-  return result;
+void throw_negation_overflow() {
+  throw Error("arithmetic overflow: a negated bound leaves the int64 range of ticks");
 }
 
 std::optional<Ticks> checked_scale(Ticks a, int k) {

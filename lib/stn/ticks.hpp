@@ -13,12 +13,30 @@ using Ticks = std::int64_t;
 /// The most decimal places a file may use: 10^18 ticks per unit still fit in int64.
 inline constexpr int kMaxDecimals = 18;
 
-/// a + b, or an stn::Error naming what overflowed.
-[[nodiscard]] Ticks add(Ticks a, Ticks b);
+/// Throw the stn::Error of an overflowing sum, or negation. Out of line: the checks inline.
+[[noreturn]] void throw_sum_overflow();
+[[noreturn]] void throw_negation_overflow();
+
+/// a + b, or an stn::Error naming what overflowed. Inline: it is in every inner loop.
+[[nodiscard]] inline Ticks add(Ticks a, Ticks b) {
+  Ticks sum = 0;
+  if (__builtin_add_overflow(a, b, &sum)) [[unlikely]]
+    throw_sum_overflow();
+  return sum;
+}
 /// -a, or an stn::Error (only INT64_MIN has no negation).
-[[nodiscard]] Ticks negate(Ticks a);
+[[nodiscard]] inline Ticks negate(Ticks a) {
+  Ticks result = 0;
+  if (__builtin_sub_overflow(Ticks{0}, a, &result)) [[unlikely]]
+    throw_negation_overflow();
+  return result;
+}
 /// a + b, or nothing when the sum leaves int64.
-[[nodiscard]] std::optional<Ticks> checked_add(Ticks a, Ticks b);
+[[nodiscard]] inline std::optional<Ticks> checked_add(Ticks a, Ticks b) {
+  Ticks sum = 0;
+  if (__builtin_add_overflow(a, b, &sum)) return std::nullopt;
+  return sum;
+}
 /// a * 10^k for 0 <= k <= kMaxDecimals, or nothing on overflow.
 [[nodiscard]] std::optional<Ticks> checked_scale(Ticks a, int k);
 
