@@ -50,59 +50,47 @@ void Dijkstra::push_or_decrease(TimepointId v, Ticks d) {
   auto& node = nodes_[v];
   if (node.stamp != run_) {
     node = {d, run_, static_cast<std::uint32_t>(heap_.size())};
-    heap_.push_back(v);
-    sift_up(node.position);
+    heap_.push_back({d, v});
+    sift_up(node.position, {d, v});
   } else if (d < node.distance) {
     node.distance = d;
-    sift_up(node.position);
+    sift_up(node.position, {d, v});
   }
 }
 
 TimepointId Dijkstra::pop() {
-  const auto top = heap_.front();
+  const auto top = heap_.front().node;
   nodes_[top].position = kSettled;
   const auto last = heap_.back();
   heap_.pop_back();
-  if (!heap_.empty()) {
-    heap_[0] = last;
-    nodes_[last].position = 0;
-    sift_down(0);
-  }
+  if (!heap_.empty()) sift_down(0, last);
   return top;
 }
 
-void Dijkstra::sift_up(std::uint32_t i) {
-  const auto v = heap_[i];
-  const auto d = nodes_[v].distance;
+void Dijkstra::sift_up(std::uint32_t i, Entry entry) {
   while (i > 0) {
     const auto parent = (i - 1) / kArity;
-    if (key(parent) <= d) break;
-    heap_[i] = heap_[parent];
-    nodes_[heap_[i]].position = i;
+    if (heap_[parent].key <= entry.key) break;
+    place(i, heap_[parent]);
     i = parent;
   }
-  heap_[i] = v;
-  nodes_[v].position = i;
+  place(i, entry);
 }
 
-void Dijkstra::sift_down(std::uint32_t i) {
-  const auto v = heap_[i];
-  const auto d = nodes_[v].distance;
+void Dijkstra::sift_down(std::uint32_t i, Entry entry) {
   const auto size = static_cast<std::uint32_t>(heap_.size());
   for (;;) {
     const auto first = kArity * i + 1;
     if (first >= size) break;
     auto best = first;
     for (auto c = first + 1; c < std::min(first + kArity, size); ++c) {
-      if (key(c) < key(best)) best = c;
+      if (heap_[c].key < heap_[best].key) best = c;
     }
-    if (key(best) >= d) break;
-    heap_[i] = heap_[best];
-    nodes_[heap_[i]].position = i;
+    if (heap_[best].key >= entry.key) break;
+    place(i, heap_[best]);
     i = best;
   }
-  heap_[i] = v;
-  nodes_[v].position = i;
+  place(i, entry);
 }
 
 }  // namespace stn

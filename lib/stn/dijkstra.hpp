@@ -36,14 +36,22 @@ class Dijkstra {
     std::uint32_t stamp = 0;     // run_ when distance is from this run
     std::uint32_t position = 0;  // index in heap_, or kSettled
   };
+  /// A heap entry carries its key, so that sifting compares adjacent memory.
+  struct Entry {
+    Ticks key;
+    TimepointId node;
+  };
   void push_or_decrease(TimepointId v, Ticks d);
   TimepointId pop();
-  void sift_up(std::uint32_t i);
-  void sift_down(std::uint32_t i);
-  [[nodiscard]] Ticks key(std::uint32_t i) const { return nodes_[heap_[i]].distance; }
+  void sift_up(std::uint32_t i, Entry entry);
+  void sift_down(std::uint32_t i, Entry entry);
+  void place(std::uint32_t i, Entry entry) {
+    heap_[i] = entry;
+    nodes_[entry.node].position = i;
+  }
 
   std::vector<Node> nodes_;
-  std::vector<TimepointId> heap_;  // a 4-ary heap: shallower than binary, children adjacent
+  std::vector<Entry> heap_;  // a 4-ary heap: shallower than binary, children adjacent
   std::vector<TimepointId> settled_;
   std::uint32_t run_ = 0;
 };
