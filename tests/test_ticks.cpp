@@ -1,5 +1,7 @@
 #include <doctest/doctest.h>
 
+#include <random>
+
 #include "stn/error.hpp"
 #include "stn/ticks.hpp"
 
@@ -57,6 +59,27 @@ TEST_CASE("ticks::format_ticks") {
   CHECK(format_ticks(7, 3) == "0.007");
   CHECK(format_ticks(INT64_MIN, 0) == "-9223372036854775808");
   CHECK(format_ticks(INT64_MIN, 18) == "-9.223372036854775808");
+}
+
+TEST_CASE("ticks::format_ticks reads back") {
+  // Every tick count, at every scale, prints as text that parses back to it; appended, it
+  // leaves what came before alone (trailing zeros are stripped only from the number).
+  std::mt19937_64 rng(11);
+  for (int round = 0; round < 20000; ++round) {
+    const int decimals = static_cast<int>(rng() % (kMaxDecimals + 1));
+    auto ticks = static_cast<Ticks>(rng() >> (1 + rng() % 63));  // all magnitudes
+    if (rng() % 2 == 0) ticks = -ticks;
+    if (rng() % 3 == 0) ticks = ticks / 100000 * 100000;  // trailing zeros to strip
+    // INT64_MIN prints too, but no bound may be INT64_MIN: its arc could not be negated.
+    if (rng() % 10 == 0) ticks = rng() % 2 == 0 ? INT64_MIN + 1 : INT64_MAX;
+    const auto text = format_ticks(ticks, decimals);
+    CAPTURE(ticks);
+    CAPTURE(decimals);
+    CHECK(parse_ticks(text, decimals).value == ticks);
+    std::string appended = "100";
+    append_ticks(appended, ticks, decimals);
+    CHECK(appended == "100" + text);
+  }
 }
 
 TEST_CASE("ticks::checked arithmetic") {

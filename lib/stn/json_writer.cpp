@@ -4,9 +4,7 @@
 
 namespace stn {
 
-std::string json_quote(std::string_view text) {
-  std::string out;
-  out.reserve(text.size() + 2);
+void append_quoted(std::string& out, std::string_view text) {
   out += '"';
   for (const char ch : text) {
     const auto c = static_cast<unsigned char>(ch);
@@ -37,6 +35,12 @@ std::string json_quote(std::string_view text) {
     }
   }
   out += '"';
+}
+
+std::string json_quote(std::string_view text) {
+  std::string out;
+  out.reserve(text.size() + 2);
+  append_quoted(out, text);
   return out;
 }
 
@@ -61,18 +65,35 @@ JsonNetworkWriter::JsonNetworkWriter(Output& out, const Network& header)
 void JsonNetworkWriter::constraint(const Constraint& c, const Annotation* annotation) {
   line_ = first_ ? "\n    {" : ",\n    {";
   first_ = false;
-  if (annotation != nullptr && !annotation->id.empty())
-    line_ += "\"id\": " + json_quote(annotation->id) + ", ";
-  line_ += "\"from\": " + json_quote(header_.timepoints.name(c.from));
-  line_ += ", \"to\": " + json_quote(header_.timepoints.name(c.to));
-  line_ +=
-      ", \"bounds\": [" + json_bound(header_, c.lower) + ", " + json_bound(header_, c.upper) + "]";
-  if (annotation != nullptr && !annotation->label.empty())
-    line_ += ", \"label\": " + json_quote(annotation->label);
+  if (annotation != nullptr && !annotation->id.empty()) {
+    line_ += "\"id\": ";
+    append_quoted(line_, annotation->id);
+    line_ += ", ";
+  }
+  line_ += "\"from\": ";
+  append_quoted(line_, header_.timepoints.name(c.from));
+  line_ += ", \"to\": ";
+  append_quoted(line_, header_.timepoints.name(c.to));
+  line_ += ", \"bounds\": [";
+  append_bound(c.lower);
+  line_ += ", ";
+  append_bound(c.upper);
+  line_ += ']';
+  if (annotation != nullptr && !annotation->label.empty()) {
+    line_ += ", \"label\": ";
+    append_quoted(line_, annotation->label);
+  }
   if (annotation != nullptr && !annotation->meta.empty())
     line_ += ", \"meta\": " + annotation->meta;
   line_ += '}';
   out_ << line_;
+}
+
+void JsonNetworkWriter::append_bound(std::optional<Ticks> bound) {
+  if (bound)
+    append_ticks(line_, *bound, header_.decimals);
+  else
+    line_ += "null";
 }
 
 void JsonNetworkWriter::finish() {

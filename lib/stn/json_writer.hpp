@@ -12,6 +12,8 @@ namespace stn {
 
 /// `text` as a JSON string literal, quotes included.
 [[nodiscard]] std::string json_quote(std::string_view text);
+/// The same, appended to `out`.
+void append_quoted(std::string& out, std::string_view text);
 
 /// A bound in file units as JSON: the number, or `null` when absent.
 [[nodiscard]] std::string json_bound(const Network& network, std::optional<Ticks> bound);
@@ -29,6 +31,8 @@ class JsonNetworkWriter {
   void finish();
 
  private:
+  void append_bound(std::optional<Ticks> bound);
+
   Output& out_;
   const Network& header_;
   bool first_ = true;

@@ -1,5 +1,6 @@
 #include "stn/ticks.hpp"
 
+#include <charconv>
 #include <string>
 
 #include "stn/error.hpp"
@@ -118,19 +119,29 @@ TicksParse parse_ticks(std::string_view text, int decimals) {
 }
 
 std::string format_ticks(Ticks ticks, int decimals) {
+  std::string text;
+  append_ticks(text, ticks, decimals);
+  return text;
+}
+
+void append_ticks(std::string& out, Ticks ticks, int decimals) {
+  char buffer[24];
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, ticks).ptr;
+  if (decimals == 0) return void(out.append(buffer, end));
   const bool negative = ticks < 0;
-  auto magnitude =
-      negative ? ~static_cast<std::uint64_t>(ticks) + 1 : static_cast<std::uint64_t>(ticks);
-  std::string digits = std::to_string(magnitude);
-  if (decimals > 0) {
-    if (digits.size() <= static_cast<std::size_t>(decimals)) {
-      digits.insert(0, static_cast<std::size_t>(decimals) + 1 - digits.size(), '0');
-    }
-    digits.insert(digits.size() - static_cast<std::size_t>(decimals), 1, '.');
-    while (digits.back() == '0') digits.pop_back();
-    if (digits.back() == '.') digits.pop_back();
+  std::string_view digits(buffer + (negative ? 1 : 0), end);
+  if (negative) out += '-';
+  const auto places = static_cast<std::size_t>(decimals);
+  if (digits.size() <= places) {
+    out += "0.";
+    out.append(places - digits.size(), '0');
+  } else {
+    out.append(digits.substr(0, digits.size() - places));
+    out += '.';
   }
-  return negative ? "-" + digits : digits;
+  out.append(digits.substr(digits.size() > places ? digits.size() - places : 0));
+  while (out.back() == '0') out.pop_back();
+  if (out.back() == '.') out.pop_back();
 }
 
 }  // namespace stn

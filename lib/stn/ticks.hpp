@@ -64,5 +64,7 @@ struct TicksParse {
 
 /// Ticks back to file units: 1250 with 3 decimals is "1.25"; no trailing zeros.
 [[nodiscard]] std::string format_ticks(Ticks ticks, int decimals);
+/// The same, appended to `out` (writers of millions of bounds: no string per number).
+void append_ticks(std::string& out, Ticks ticks, int decimals);
 
 }  // namespace stn
