@@ -1,10 +1,14 @@
 #include "stn/dijkstra.hpp"
 
+#include <algorithm>
+
 namespace stn {
 
 namespace {
-constexpr std::uint32_t kSettled = UINT32_MAX;
-constexpr std::uint32_t kArity = 4;
+/// Signed distances as unsigned keys of the same order.
+std::uint64_t as_key(Ticks d) {
+  return static_cast<std::uint64_t>(d) ^ (std::uint64_t{1} << 63);
+}
 }  // namespace
 
 std::vector<Ticks> reduced_weights(const DistanceGraph& graph,
@@ -20,7 +24,6 @@ std::vector<Ticks> reduced_weights(const DistanceGraph& graph,
 }
 
 Dijkstra::Dijkstra(std::uint32_t n) : nodes_(n) {
-  heap_.reserve(n);
   settled_.reserve(n);
 }
 
@@ -33,64 +36,59 @@ void Dijkstra::run(const DistanceGraph& graph, const std::vector<Ticks>& reduced
                    const std::vector<std::pair<TimepointId, Ticks>>& sources) {
   ++run_;
   settled_.clear();
-  for (const auto& [source, distance] : sources) push_or_decrease(source, distance);
-  while (!heap_.empty()) {
-    const auto u = pop();
+  if (queued_ > 0) {  // a run left by an exception (an overflow)
+    for (auto& bucket : buckets_) bucket.clear();
+    queued_ = 0;
+  }
+  last_ = UINT64_MAX;
+  for (const auto& [source, distance] : sources) last_ = std::min(last_, as_key(distance));
+  for (const auto& [source, distance] : sources) improve(source, distance);
+  while (queued_ > 0) {
+    const auto entry = pop();
+    const auto u = entry.node;
+    auto& node = nodes_[u];
+    if (node.settled == run_ || as_key(node.distance) != entry.key) continue;  // stale
+    node.settled = run_;
     settled_.push_back(u);
-    const auto du = nodes_[u].distance;
-    for (auto a = graph.begin[u]; a < graph.begin[u + 1]; ++a) {
-      const auto v = graph.arcs[a].head;
-      if (nodes_[v].stamp == run_ && nodes_[v].position == kSettled) continue;
-      push_or_decrease(v, add(du, reduced[a]));
-    }
+    const auto du = node.distance;
+    for (auto a = graph.begin[u]; a < graph.begin[u + 1]; ++a)
+      improve(graph.arcs[a].head, add(du, reduced[a]));
   }
 }
 
-void Dijkstra::push_or_decrease(TimepointId v, Ticks d) {
+void Dijkstra::improve(TimepointId v, Ticks d) {
   auto& node = nodes_[v];
   if (node.stamp != run_) {
-    node = {d, run_, static_cast<std::uint32_t>(heap_.size())};
-    heap_.push_back({d, v});
-    sift_up(node.position, {d, v});
-  } else if (d < node.distance) {
+    node = {d, run_, 0};
+  } else if (node.settled == run_ || d >= node.distance) {
+    return;
+  } else {
     node.distance = d;
-    sift_up(node.position, {d, v});
   }
+  push({as_key(d), v});
 }
 
-TimepointId Dijkstra::pop() {
-  const auto top = heap_.front().node;
-  nodes_[top].position = kSettled;
-  const auto last = heap_.back();
-  heap_.pop_back();
-  if (!heap_.empty()) sift_down(0, last);
-  return top;
+void Dijkstra::push(Entry entry) {
+  buckets_[bucket_of(entry.key)].push_back(entry);
+  ++queued_;
 }
 
-void Dijkstra::sift_up(std::uint32_t i, Entry entry) {
-  while (i > 0) {
-    const auto parent = (i - 1) / kArity;
-    if (heap_[parent].key <= entry.key) break;
-    place(i, heap_[parent]);
-    i = parent;
+Dijkstra::Entry Dijkstra::pop() {
+  if (buckets_[0].empty()) {
+    // Take the least key of the first non-empty bucket as the new reference, and spread that
+    // bucket out below it: every entry moves to a lower bucket.
+    std::size_t i = 1;
+    while (buckets_[i].empty()) ++i;
+    auto& spread = buckets_[i];
+    last_ = UINT64_MAX;
+    for (const auto& entry : spread) last_ = std::min(last_, entry.key);
+    for (const auto& entry : spread) buckets_[bucket_of(entry.key)].push_back(entry);
+    spread.clear();
   }
-  place(i, entry);
-}
-
-void Dijkstra::sift_down(std::uint32_t i, Entry entry) {
-  const auto size = static_cast<std::uint32_t>(heap_.size());
-  for (;;) {
-    const auto first = kArity * i + 1;
-    if (first >= size) break;
-    auto best = first;
-    for (auto c = first + 1; c < std::min(first + kArity, size); ++c) {
-      if (heap_[c].key < heap_[best].key) best = c;
-    }
-    if (heap_[best].key >= entry.key) break;
-    place(i, heap_[best]);
-    i = best;
-  }
-  place(i, entry);
+  const auto entry = buckets_[0].back();
+  buckets_[0].pop_back();
+  --queued_;
+  return entry;
 }
 
 }  // namespace stn

@@ -33,25 +33,28 @@ class Dijkstra {
   /// All that a relaxation touches, in one 16-byte record.
   struct Node {
     Ticks distance = 0;
-    std::uint32_t stamp = 0;     // run_ when distance is from this run
-    std::uint32_t position = 0;  // index in heap_, or kSettled
+    std::uint32_t stamp = 0;  // run_ when distance is from this run
+    std::uint32_t settled = 0;
   };
-  /// A heap entry carries its key, so that sifting compares adjacent memory.
+  /// A radix heap (Ahuja, Mehlhorn, Orlin & Tarjan 1990): Dijkstra's keys never go below the
+  /// last one taken, so an entry sits in the bucket of the highest bit where it differs from
+  /// that key. Pushing is appending; an improved node is pushed again and its stale entry
+  /// skipped when it comes out.
   struct Entry {
-    Ticks key;
+    std::uint64_t key;  // the distance with its sign bit flipped: unsigned order = signed order
     TimepointId node;
   };
-  void push_or_decrease(TimepointId v, Ticks d);
-  TimepointId pop();
-  void sift_up(std::uint32_t i, Entry entry);
-  void sift_down(std::uint32_t i, Entry entry);
-  void place(std::uint32_t i, Entry entry) {
-    heap_[i] = entry;
-    nodes_[entry.node].position = i;
+  void improve(TimepointId v, Ticks d);
+  void push(Entry entry);
+  Entry pop();
+  [[nodiscard]] std::size_t bucket_of(std::uint64_t key) const {
+    return key == last_ ? 0 : 64 - static_cast<std::size_t>(__builtin_clzll(key ^ last_));
   }
 
   std::vector<Node> nodes_;
-  std::vector<Entry> heap_;  // a 4-ary heap: shallower than binary, children adjacent
+  std::vector<Entry> buckets_[65];
+  std::size_t queued_ = 0;
+  std::uint64_t last_ = 0;  // the key taken last
   std::vector<TimepointId> settled_;
   std::uint32_t run_ = 0;
 };
