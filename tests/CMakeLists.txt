@@ -11,6 +11,7 @@ add_executable(stn_tests
   test_consistency.cpp
   test_writers.cpp
   test_apsp.cpp
+  test_dijkstra.cpp
   test_rigid.cpp
   test_minimize.cpp
   test_schedule.cpp
