@@ -4,6 +4,7 @@ add_library(stn_core STATIC
   stn/network.cpp
   stn/distance_graph.cpp
   stn/input.cpp
+  stn/huge_pages.cpp
   stn/json_cursor.cpp
   stn/json_network.cpp
   stn/json_reader.cpp

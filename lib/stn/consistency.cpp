@@ -37,8 +37,8 @@ class Bfct {
   Bfct(const DistanceGraph& graph, std::uint32_t relabel_round);
   /// Runs to the end; returns the closing arc's index when a negative cycle closes, else kNone.
   std::uint32_t run();
-  /// The distances, in the caller's ids.
-  std::vector<Ticks> distances() const;
+  /// The distances, in the caller's ids; the search is spent.
+  std::vector<Ticks> take_distances();
   /// The cycle closed by arc `closing` of the current graph, in the caller's ids.
   NegativeCycle cycle_closed_by(std::uint32_t closing) const;
 
@@ -86,16 +86,16 @@ class Bfct {
 Bfct::Bfct(const DistanceGraph& graph, std::uint32_t relabel_round)
     : graph_(&graph),
       relabel_round_(relabel_round),
-      distance_(graph.size(), 0),
       queued_flag_(graph.size(), 0),
       ring_(std::max(graph.size(), 1U)) {
+  assign_huge(distance_, graph.size(), Ticks{0});
   restart();
 }
 
 void Bfct::restart() {
   // The thread is source, 0, 1, ..., n-1.
   const auto n = graph_->size();
-  nodes_.assign(std::size_t{n} + 1, Node{});
+  assign_huge(nodes_, std::size_t{n} + 1, Node{});
   for (std::uint32_t v = 0; v < n; ++v) link(v == 0 ? n : v - 1, v);
   link(n == 0 ? n : n - 1, n);
   nodes_[n].depth = 0;
@@ -183,8 +183,8 @@ std::uint32_t Bfct::run() {
   return kNone;
 }
 
-std::vector<Ticks> Bfct::distances() const {
-  if (original_.empty()) return distance_;
+std::vector<Ticks> Bfct::take_distances() {
+  if (original_.empty()) return std::move(distance_);
   std::vector<Ticks> distance(distance_.size());
   for (TimepointId v = 0; v < distance.size(); ++v) distance[original_[v]] = distance_[v];
   return distance;
@@ -214,7 +214,7 @@ Consistency check_consistency(const DistanceGraph& graph, std::uint32_t relabel_
   Bfct bfct(graph, relabel_round);
   const auto closing = bfct.run();
   if (closing != kNone) return {{}, bfct.cycle_closed_by(closing)};
-  return {bfct.distances(), std::nullopt};
+  return {bfct.take_distances(), std::nullopt};
 }
 
 std::vector<Ticks> schedule_from_potentials(const std::vector<Ticks>& potential,

@@ -13,7 +13,9 @@ std::uint64_t as_key(Ticks d) {
 
 std::vector<Ticks> reduced_weights(const DistanceGraph& graph,
                                    const std::vector<Ticks>& potential) {
-  std::vector<Ticks> reduced(graph.arcs.size());
+  std::vector<Ticks> reduced;
+  reserve_huge(reduced, graph.arcs.size());
+  reduced.resize(graph.arcs.size());
   for (TimepointId u = 0; u < graph.size(); ++u) {
     for (auto a = graph.begin[u]; a < graph.begin[u + 1]; ++a) {
       const auto& arc = graph.arcs[a];

@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "stn/distance_graph.hpp"
+#include "stn/huge_pages.hpp"
 
 namespace stn {
 
@@ -118,8 +119,8 @@ void read_problem(LineReader& line, DimacsState& state, std::uint64_t line_numbe
   line.end_of_line();
   // An arc line takes at least 8 bytes: a p line that overstates the count cannot make us reserve
   // more.
-  state.network.constraints.reserve(
-      std::min<std::uint64_t>(state.arcs_declared, state.text_size / 8));
+  reserve_huge(state.network.constraints,
+               std::min<std::uint64_t>(state.arcs_declared, state.text_size / 8));
   state.has_problem = true;
   state.problem_line = line_number;
 }

@@ -27,9 +27,9 @@ DistanceGraph renumbered(const DistanceGraph& graph, const std::vector<Timepoint
   std::vector<TimepointId> new_id(order.size());
   for (TimepointId k = 0; k < order.size(); ++k) new_id[order[k]] = k;
   DistanceGraph result;
-  result.begin.reserve(order.size() + 1);
+  reserve_huge(result.begin, order.size() + 1);
   result.begin.push_back(0);
-  result.arcs.reserve(graph.arcs.size());
+  reserve_huge(result.arcs, graph.arcs.size());
   for (const auto old : order) {
     for (const auto& arc : graph.out(old))
       result.arcs.push_back(Arc{new_id[arc.head], arc.source, arc.weight});

@@ -5,6 +5,7 @@
 #include <span>
 #include <vector>
 
+#include "stn/huge_pages.hpp"
 #include "stn/network.hpp"
 
 namespace stn {
@@ -44,11 +45,14 @@ inline constexpr std::size_t kMaxConstraints = (std::size_t{1} << 31) - 1;
 template <typename Emit>
 [[nodiscard]] DistanceGraph group_by_tail(std::uint32_t n, std::size_t arc_count, Emit emit) {
   DistanceGraph graph;
-  graph.begin.assign(std::size_t{n} + 1, 0);
+  assign_huge(graph.begin, std::size_t{n} + 1, 0U);
   emit([&](TimepointId tail, const Arc&) { ++graph.begin[tail + 1]; });
   for (std::uint32_t v = 0; v < n; ++v) graph.begin[v + 1] += graph.begin[v];
+  reserve_huge(graph.arcs, arc_count);
   graph.arcs.resize(arc_count);
-  std::vector<std::uint32_t> next(graph.begin.begin(), graph.begin.end() - 1);
+  std::vector<std::uint32_t> next;
+  reserve_huge(next, n);
+  next.assign(graph.begin.begin(), graph.begin.end() - 1);
   emit([&](TimepointId tail, const Arc& arc) { graph.arcs[next[tail]++] = arc; });
   return graph;
 }
