@@ -37,27 +37,54 @@ DistanceMatrix apsp_johnson(const DistanceGraph& graph, const std::vector<Ticks>
 
 namespace {
 
-constexpr std::uint32_t kBlock = 64;
+constexpr std::uint32_t kBlock = 256;
 
 /// A plain "unbounded" that no sum reaches when every |distance| stays below 2^60: then the
 /// kernel may add without checks, and vectorizes.
 constexpr Ticks kFastUnbounded = Ticks{1} << 62;
 
-/// row_i[j] = min(row_i[j], dik + row_k[j]), with no overflow possible (see kFastUnbounded).
-__attribute__((target_clones("avx512f", "avx2", "default"))) void relax_row_fast(
-    Ticks* __restrict row_i, const Ticks* __restrict row_k, Ticks dik, std::uint32_t count) {
-  for (std::uint32_t j = 0; j < count; ++j) row_i[j] = std::min(row_i[j], dik + row_k[j]);
+/// One block of cells, rows [i0, i1) and columns [j0, j0 + width) of the n x n matrix `d`,
+/// relaxed through the intermediates [k0, k1): d[i][j] = min(d[i][j], d[i][k] + d[k][j]).
+struct BlockRelax {
+  Ticks* d;
+  std::size_t n;
+  std::uint32_t i0, i1, j0, width, k0, k1;
+};
+
+/// The block with no overflow possible (see kFastUnbounded): one call per block, so that the
+/// clone chosen for the processor is dispatched once, not once per row.
+__attribute__((target_clones("avx512f", "avx2", "default"))) void relax_block_fast(
+    const BlockRelax& b) {
+  for (auto k = b.k0; k < b.k1; ++k) {
+    const Ticks* __restrict row_k = b.d + k * b.n + b.j0;
+    for (auto i = b.i0; i < b.i1; ++i) {
+      const auto dik = b.d[i * b.n + k];
+      // Row k through k changes nothing (no negative cycle); unbounded d(i,k) offers no path.
+      if (i == k || dik >= kFastUnbounded / 2) continue;
+      Ticks* __restrict row_i = b.d + i * b.n + b.j0;
+      for (std::uint32_t j = 0; j < b.width; ++j) row_i[j] = std::min(row_i[j], dik + row_k[j]);
+    }
+  }
 }
 
 /// The same with every sum checked, for networks whose bounds are too large for the fast kernel.
-void relax_row_checked(Ticks* row_i, const Ticks* row_k, Ticks dik, std::uint32_t count) {
-  for (std::uint32_t j = 0; j < count; ++j) {
-    if (row_k[j] == DistanceMatrix::kUnbounded) continue;
-    Ticks through = 0;
-    if (__builtin_add_overflow(dik, row_k[j], &through) || through == DistanceMatrix::kUnbounded) {
-      throw Error("arithmetic overflow: a path length leaves the int64 range of ticks");
+void relax_block_checked(const BlockRelax& b) {
+  for (auto k = b.k0; k < b.k1; ++k) {
+    const Ticks* row_k = b.d + k * b.n + b.j0;
+    for (auto i = b.i0; i < b.i1; ++i) {
+      const auto dik = b.d[i * b.n + k];
+      if (i == k || dik == DistanceMatrix::kUnbounded) continue;
+      Ticks* row_i = b.d + i * b.n + b.j0;
+      for (std::uint32_t j = 0; j < b.width; ++j) {
+        if (row_k[j] == DistanceMatrix::kUnbounded) continue;
+        Ticks through = 0;
+        if (__builtin_add_overflow(dik, row_k[j], &through) ||
+            through == DistanceMatrix::kUnbounded) {
+          throw Error("arithmetic overflow: a path length leaves the int64 range of ticks");
+        }
+        row_i[j] = std::min(row_i[j], through);
+      }
     }
-    row_i[j] = std::min(row_i[j], through);
   }
 }
 
@@ -65,11 +92,7 @@ void relax_row_checked(Ticks* row_i, const Ticks* row_k, Ticks dik, std::uint32_
 class BlockedFloydWarshall {
  public:
   BlockedFloydWarshall(std::vector<Ticks>& d, std::uint32_t n, bool fast, unsigned threads)
-      : d_(d),
-        n_(n),
-        fast_(fast),
-        unbounded_(fast ? kFastUnbounded : DistanceMatrix::kUnbounded),
-        threads_(threads) {}
+      : d_(d), n_(n), fast_(fast), threads_(threads) {}
 
   void run() {
     const auto blocks = (n_ + kBlock - 1) / kBlock;
@@ -90,24 +113,15 @@ class BlockedFloydWarshall {
   /// Relaxes block (bi, bj) through the intermediates of block bk.
   void relax(std::uint32_t bi, std::uint32_t bj, std::uint32_t bk) {
     const auto end = [this](std::uint32_t b) { return std::min(n_, (b + 1) * kBlock); };
-    const auto j0 = bj * kBlock, width = end(bj) - j0;
-    for (auto k = bk * kBlock; k < end(bk); ++k) {
-      const Ticks* row_k = &d_[std::size_t{k} * n_ + j0];
-      for (auto i = bi * kBlock; i < end(bi); ++i) {
-        Ticks* row_i = &d_[std::size_t{i} * n_ + j0];
-        const auto dik = d_[std::size_t{i} * n_ + k];
-        // Row k through k changes nothing (no negative cycle); unbounded d(i,k) offers no path.
-        if (i == k || (fast_ ? dik >= unbounded_ / 2 : dik == unbounded_)) continue;
-        fast_ ? relax_row_fast(row_i, row_k, dik, width)
-              : relax_row_checked(row_i, row_k, dik, width);
-      }
-    }
+    const BlockRelax block{d_.data(),   n_,          bi * kBlock,
+                           end(bi),     bj * kBlock, end(bj) - bj * kBlock,
+                           bk * kBlock, end(bk)};
+    fast_ ? relax_block_fast(block) : relax_block_checked(block);
   }
 
   std::vector<Ticks>& d_;
   std::uint32_t n_;
   bool fast_;
-  Ticks unbounded_;
   unsigned threads_;
 };
 
