@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-#include "stn/consistency.hpp"
 #include "stn/dijkstra.hpp"
 #include "stn/error.hpp"
 
@@ -32,9 +31,16 @@ std::vector<Ticks> negated(const std::vector<Ticks>& values) {
   return out;
 }
 
-/// min over u of d(v, u), for every v: the potentials of the reversed graph.
-std::vector<Ticks> shortest_from_each(const DistanceGraph& graph) {
-  return check_consistency(reversed(graph)).potential;
+/// min over u of d(v, u), for every v: the shortest distance to v from any timepoint in the
+/// reversed graph, where the negated potentials are feasible: one Dijkstra from all at once.
+std::vector<Ticks> shortest_from_each(const DistanceGraph& graph,
+                                      const std::vector<Ticks>& potential) {
+  std::vector<TimepointId> everyone(graph.size());
+  for (TimepointId v = 0; v < graph.size(); ++v) everyone[v] = v;
+  const auto d = distances_from(reversed(graph), negated(potential), everyone);
+  std::vector<Ticks> shortest(graph.size());
+  for (TimepointId v = 0; v < graph.size(); ++v) shortest[v] = *d[v];  // v reaches itself
+  return shortest;
 }
 
 /// How far past the origin a virtual bound must sit so that it moves no bounded timepoint:
@@ -63,7 +69,7 @@ std::vector<Window> execution_windows(const ScheduleInput& input) {
   const auto n = input.graph.size();
   std::vector<Window> windows(n);
   if (!input.origin) {
-    const auto before = shortest_from_each(input.graph);
+    const auto before = shortest_from_each(input.graph, input.potential);
     for (TimepointId v = 0; v < n; ++v) windows[v].earliest = negate(before[v]);
     return windows;
   }
@@ -97,7 +103,7 @@ std::vector<Ticks> earliest_schedule(const ScheduleInput& input,
   }
   const auto horizon =
       horizon_for(reversed(input.graph), negated(input.potential), before_origin, fits);
-  const auto before = shortest_from_each(input.graph);
+  const auto before = shortest_from_each(input.graph, input.potential);
   for (TimepointId v = 0; v < n; ++v)
     times[v] = windows[v].earliest ? *windows[v].earliest : negate(add(horizon, before[v]));
   return times;
