@@ -1,12 +1,18 @@
 #include "stn/json_network.hpp"
 
+#include <algorithm>
+
 #include "stn/distance_graph.hpp"
+#include "stn/huge_pages.hpp"
 #include "stn/input.hpp"
 
 namespace stn {
 
 JsonNetworkBuilder::JsonNetworkBuilder(std::string_view text, bool plan) : text_(text) {
   if (plan) plan_.emplace();
+  // The shortest constraint, {"from":"a","to":"b","bounds":[0,0]}, takes 36 bytes. Reserving
+  // touches nothing: untouched room costs address space (capped at 640 MB), not memory.
+  reserve_huge(network_.constraints, std::min<std::size_t>(text.size() / 36, 1 << 24));
 }
 
 void JsonNetworkBuilder::fail(std::size_t offset, const std::string& message) const {
