@@ -59,7 +59,7 @@ TEST_CASE("consistency::check_consistency against Floyd-Warshall") {
     options.decimals = round % 2 == 0;
     options.max_timepoints = round % 5 == 0 ? 30 : 8;
     const auto network = test::random_network(rng, options);
-    // Renumbering breadth-first from the first, second or third pass, or at the default.
+    // Renumbering breadth-first from the first (the default), second, third or 16th pass.
     const auto relabel_round = static_cast<std::uint32_t>(round % 4 == 3 ? 16 : round % 4 + 1);
     CAPTURE(round);
     CAPTURE(relabel_round);

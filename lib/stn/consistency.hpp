@@ -35,11 +35,13 @@ struct Consistency {
 };
 
 /// Decides consistency of `graph`. Throws stn::Error when a path length leaves int64. A search
-/// that still has 1/64 of the timepoints queued at pass `relabel_round` (a deep network) goes
-/// on in a copy of the graph renumbered breadth-first, for memory locality; 0: never. The
-/// answer is in `graph`'s ids either way.
+/// that still has 1/64 of the timepoints queued at pass `relabel_round` goes on in a copy of
+/// the graph renumbered breadth-first, for memory locality; 0: never. By default that is from
+/// the start: it costs one pass over the arcs, and saves far more on deep networks (long
+/// chains, grids) whose many passes each touch timepoints scattered over memory. The answer
+/// is in `graph`'s ids either way.
 [[nodiscard]] Consistency check_consistency(const DistanceGraph& graph,
-                                            std::uint32_t relabel_round = 16);
+                                            std::uint32_t relabel_round = 1);
 
 /// A schedule from potentials: the potentials shifted so that `origin` (or the earliest
 /// timepoint, without one) is at 0. It satisfies every arc of the graph they came from.
