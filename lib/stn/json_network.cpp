@@ -53,7 +53,12 @@ void JsonNetworkBuilder::declare_timepoint(const std::string& name, std::size_t 
 }
 
 TimepointId JsonNetworkBuilder::use_timepoint(const std::string& name, std::size_t at) {
-  const auto id = network_.timepoints.intern(name);
+  return use_timepoint(name, network_.timepoints.prefetch(name), at);
+}
+
+TimepointId JsonNetworkBuilder::use_timepoint(const std::string& name, std::uint32_t hash,
+                                              std::size_t at) {
+  const auto id = network_.timepoints.intern(name, hash);
   if (id == first_use_.size()) first_use_.push_back(at), declared_.push_back(0);
   return id;
 }
@@ -71,8 +76,8 @@ void JsonNetworkBuilder::add_constraint(PendingConstraint& p) {
   }
   if (index >= kMaxConstraints)
     fail(p.offset, "too many constraints (at most " + std::to_string(kMaxConstraints) + ")");
-  const Constraint c{use_timepoint(p.from, p.from_offset), use_timepoint(p.to, p.to_offset),
-                     p.bound[0], p.bound[1]};
+  const Constraint c{use_timepoint(p.from, p.from_hash, p.from_offset),
+                     use_timepoint(p.to, p.to_hash, p.to_offset), p.bound[0], p.bound[1]};
   network_.add(c, std::move(p.annotation));
 }
 

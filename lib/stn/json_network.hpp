@@ -17,6 +17,7 @@ struct PendingConstraint {
   std::size_t offset = 0;
   std::size_t bounds_offset = 0;
   std::string from, to;
+  std::uint32_t from_hash = 0, to_hash = 0;  // from Timepoints::prefetch
   std::size_t from_offset = 0, to_offset = 0;
   bool has_from = false, has_to = false, has_bounds = false;
   std::optional<Ticks> bound[2];
@@ -32,6 +33,10 @@ class JsonNetworkBuilder {
   void expect_declarations() { has_timepoint_list_ = true; }
   /// A name in "timepoints" at `at`: an error when listed twice.
   void declare_timepoint(const std::string& name, std::size_t at);
+  /// The hash of a timepoint name just read, its lookup started (see Timepoints::prefetch).
+  [[nodiscard]] std::uint32_t prefetch_timepoint(const std::string& name) const {
+    return network_.timepoints.prefetch(name);
+  }
   /// Adds `value` (its text `text`, at `at`) as the next bound, rescaling to its places.
   void add_bound(PendingConstraint& pending, Decimal value, const std::string& text,
                  std::size_t at);
@@ -48,6 +53,7 @@ class JsonNetworkBuilder {
  private:
   [[noreturn]] void fail(std::size_t offset, const std::string& message) const;
   TimepointId use_timepoint(const std::string& name, std::size_t at);
+  TimepointId use_timepoint(const std::string& name, std::uint32_t hash, std::size_t at);
   void rescale(PendingConstraint& pending, int places, std::size_t at);
   void renumber_in_declared_order();
 

@@ -286,9 +286,11 @@ bool Handler::string(string_t& value) {
     else if (key_ == Key::label)
       pending_.annotation.label = value;
     else if (key_ == Key::from)
-      pending_.from = value, pending_.from_offset = start;
+      pending_.from_hash = builder_.prefetch_timepoint(value), pending_.from = value,
+      pending_.from_offset = start;
     else if (key_ == Key::to)
-      pending_.to = value, pending_.to_offset = start;
+      pending_.to_hash = builder_.prefetch_timepoint(value), pending_.to = value,
+      pending_.to_offset = start;
     else
       unexpected("a string", start);
     value_done();

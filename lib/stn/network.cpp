@@ -58,9 +58,19 @@ void Timepoints::index() const {
   }
 }
 
-TimepointId Timepoints::intern(std::string_view name) {
+std::uint32_t Timepoints::prefetch(std::string_view name) const {
   index();
   const auto hash = hash_name(name);
+  if (!slots_.empty()) __builtin_prefetch(&slots_[hash & (slots_.size() - 1)]);
+  return hash;
+}
+
+TimepointId Timepoints::intern(std::string_view name) {
+  return intern(name, hash_name(name));
+}
+
+TimepointId Timepoints::intern(std::string_view name, std::uint32_t hash) {
+  index();
   if (const auto id = lookup(name, hash)) return *id;
   const auto id = append_new(std::string(name));
   grow();

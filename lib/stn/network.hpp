@@ -29,6 +29,11 @@ class Timepoints {
 
   /// The id of `name`, adding it when new.
   TimepointId intern(std::string_view name);
+  /// The same, with `hash` from prefetch(name).
+  TimepointId intern(std::string_view name, std::uint32_t hash);
+  /// The hash of `name` for intern, and the index's slot for it fetched into the cache
+  /// meanwhile: a reader that sees a name before it needs the id hides a cache miss.
+  [[nodiscard]] std::uint32_t prefetch(std::string_view name) const;
   /// Adds `name`. REQUIRES: no timepoint has that name yet (the caller knows it is new).
   TimepointId append_new(std::string name);
   [[nodiscard]] std::optional<TimepointId> find(std::string_view name) const;
