@@ -4,7 +4,8 @@
 Each tests/cli/cases/*.t file holds commands (`  $ ...`, continued by `  > ...`), each followed
 by its expected standard output and standard error, merged (lines indented by two spaces),
 and `  [N]` when the exit status N is not 0. Other lines are comments. Commands run with bash
-in the repository root, with `stn` on PATH. `--update` rewrites the expected output.
+in the repository root, with `stn` on PATH. `--update` rewrites the expected output. The
+README's examples (`    $ ...`, indented four spaces) are checked the same way.
 """
 import difflib
 import os
@@ -44,6 +45,35 @@ def run(command, env, cwd):
     return lines
 
 
+def readme_examples(path):
+    """The README's `    $ command` lines with the output shown under them. Commands that draw
+    with Graphviz or run scripts are shown, not checked."""
+    examples, lines = [], path.read_text().splitlines()
+    for i, line in enumerate(lines):
+        if not line.startswith("    $ ") or "dot -T" in line or line[6:].startswith("scripts/"):
+            continue
+        shown = []
+        for after in lines[i + 1:]:
+            if not after.startswith("    ") or after.startswith("    $ "):
+                break
+            shown.append(after[4:])
+        examples.append((line[6:], shown))
+    return examples
+
+
+def check_readme(root, env):
+    """Every example in the README prints what the README shows (exit statuses aside)."""
+    failures = 0
+    for command, shown in readme_examples(root / "README.md"):
+        actual = [line for line in run(command, env, root) if not (line.startswith("[") and line.endswith("]"))]
+        if actual != shown:
+            failures += 1
+            print(f"FAIL README.md: $ {command}")
+            sys.stdout.writelines(line + "\n" for line in difflib.unified_diff(shown, actual, "README", "actual", lineterm=""))
+    print("ok README.md" if not failures else "checked README.md")
+    return failures
+
+
 def main():
     stn = Path(sys.argv[1]).resolve()
     update = "--update" in sys.argv
@@ -69,6 +99,7 @@ def main():
             if update:
                 case.write_text("\n".join(out + trailing) + "\n")
             print(f"{'updated' if update else 'ok'} {case.name}" if not failures or update else f"checked {case.name}")
+        failures += check_readme(root, env)
     return 1 if failures else 0
 
 
