@@ -73,7 +73,8 @@ pages it has passed back to the kernel (here 1.05 GB of 1 KB lines around a tiny
   consistent: 2 timepoints, 1 constraint, 1 arc
   peak memory under 300 MB
 
-  $ tests/cli/big_file.py json $SCRATCH/big.json 1.05; tests/cli/peak_memory.py 300 stn check -q $SCRATCH/big.json 2>/dev/null; rm $SCRATCH/big.json
+  $ tests/cli/big_file.py json $SCRATCH/big.json 1.05; tests/cli/peak_memory.py 300 stn check $SCRATCH/big.json 2>/dev/null; rm $SCRATCH/big.json
+  consistent: 2 timepoints, 1 constraint, 2 arcs
   peak memory under 300 MB
 
 A network too big for the n x n answer is refused up front, not after minutes of swapping:
