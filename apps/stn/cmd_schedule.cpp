@@ -61,13 +61,25 @@ std::string schedule_text(const stn::Network& network, const std::vector<stn::Ti
 
 std::string schedule_json(const stn::Network& network, const std::vector<stn::Ticks>& times,
                           const std::vector<stn::Window>& windows) {
-  std::string schedule, window;
+  // Appended in place: a million timepoints make tens of megabytes of text.
+  std::string out = "{\"schedule\": {";
   for (stn::TimepointId v = 0; v < times.size(); ++v) {
-    const auto name = stn::json_quote(network.timepoints.name(v));
-    schedule += (v == 0 ? "" : ", ") + name + ": " + network.format(times[v]);
-    window += (v == 0 ? "" : ", ") + name + ": " + window_json(network, windows[v]);
+    if (v > 0) out += ", ";
+    stn::append_quoted(out, network.timepoints.name(v));
+    out += ": ";
+    stn::append_ticks(out, times[v], network.decimals);
   }
-  return "{\"schedule\": {" + schedule + "}, \"windows\": {" + window + "}}\n";
+  out += "}, \"windows\": {";
+  for (stn::TimepointId v = 0; v < times.size(); ++v) {
+    if (v > 0) out += ", ";
+    stn::append_quoted(out, network.timepoints.name(v));
+    out += ": [";
+    stn::append_json_bound(out, network, windows[v].earliest);
+    out += ", ";
+    stn::append_json_bound(out, network, windows[v].latest);
+    out += ']';
+  }
+  return out + "}}\n";
 }
 
 int run_schedule(const ScheduleOptions& options) {

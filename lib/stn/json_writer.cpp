@@ -45,7 +45,16 @@ std::string json_quote(std::string_view text) {
 }
 
 std::string json_bound(const Network& network, std::optional<Ticks> bound) {
-  return bound ? network.format(*bound) : "null";
+  std::string out;
+  append_json_bound(out, network, bound);
+  return out;
+}
+
+void append_json_bound(std::string& out, const Network& network, std::optional<Ticks> bound) {
+  if (bound)
+    append_ticks(out, *bound, network.decimals);
+  else
+    out += "null";
 }
 
 JsonNetworkWriter::JsonNetworkWriter(Output& out, const Network& header)
@@ -75,9 +84,9 @@ void JsonNetworkWriter::constraint(const Constraint& c, const Annotation* annota
   line_ += ", \"to\": ";
   append_quoted(line_, header_.timepoints.name(c.to));
   line_ += ", \"bounds\": [";
-  append_bound(c.lower);
+  append_json_bound(line_, header_, c.lower);
   line_ += ", ";
-  append_bound(c.upper);
+  append_json_bound(line_, header_, c.upper);
   line_ += ']';
   if (annotation != nullptr && !annotation->label.empty()) {
     line_ += ", \"label\": ";
@@ -87,13 +96,6 @@ void JsonNetworkWriter::constraint(const Constraint& c, const Annotation* annota
     line_ += ", \"meta\": " + annotation->meta;
   line_ += '}';
   out_ << line_;
-}
-
-void JsonNetworkWriter::append_bound(std::optional<Ticks> bound) {
-  if (bound)
-    append_ticks(line_, *bound, header_.decimals);
-  else
-    line_ += "null";
 }
 
 void JsonNetworkWriter::finish() {

@@ -17,6 +17,8 @@ void append_quoted(std::string& out, std::string_view text);
 
 /// A bound in file units as JSON: the number, or `null` when absent.
 [[nodiscard]] std::string json_bound(const Network& network, std::optional<Ticks> bound);
+/// The same, appended to `out`.
+void append_json_bound(std::string& out, const Network& network, std::optional<Ticks> bound);
 
 /// Streams an STN JSON document whose header (name, units, origin, timepoints, meta) is that
 /// of `header`; constraints are added one at a time. The output is complete after finish().
@@ -31,8 +33,6 @@ class JsonNetworkWriter {
   void finish();
 
  private:
-  void append_bound(std::optional<Ticks> bound);
-
   Output& out_;
   const Network& header_;
   bool first_ = true;
