@@ -66,6 +66,15 @@ gigabytes):
   stn: error: <stdin>:1:15: the p line declares 10000000 nodes for 0 arcs: past 1048576 nodes, stn wants at least one arc per four nodes
   [2]
 
+Standard input redirected from a file is mapped like a file, from where the shell left it:
+
+  $ stn check < data/lecture-abcd.json
+  consistent: 4 timepoints, 4 constraints, 7 arcs
+
+  $ { read -r first; stn check; } < data/lecture-abcd.json
+  stn: error: <stdin>:1:3: unrecognized input: expected STN JSON ('{') or DIMACS ('c', 'p' lines)
+  [2]
+
 Files over 1 GB are read in memory for the network, not for the text: the reader gives the
 pages it has passed back to the kernel (here 1.05 GB of 1 KB lines around a tiny network):
 
