@@ -1,5 +1,8 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <random>
+
 #include "stn/dimacs_reader.hpp"
 
 using namespace stn;
@@ -67,4 +70,54 @@ TEST_CASE("dimacs_reader::errors") {
         "per four nodes");
   CHECK(error_of("p sp 999999999999 0\n") ==
         "1:6: too many nodes: 999999999999 (at most 100000000)");
+}
+
+TEST_CASE("dimacs_reader::a file large enough for two threads reads as it is written") {
+  // About 6 MB of arc lines, with one other line somewhere: it must land in order, or stop the
+  // second thread and still be read (or reported) exactly where it is.
+  constexpr std::uint32_t kNodes = 5000, kArcs = 400'000;
+  const std::vector<std::string> others{"c a comment", "",           "n 7 seven", "c decimals 2",
+                                        "a 1 x 3",     "a 1 9999 3", "a 1 2"};
+  std::mt19937_64 rng(20261215);
+  for (std::size_t round = 0; round < 2 * others.size(); ++round) {
+    const auto& other = others[round % others.size()];
+    // Near the middle (where the second thread starts), else anywhere.
+    const auto at = round % 2 == 0 ? std::uniform_int_distribution<std::uint32_t>(
+                                         kArcs / 2 - 3000, kArcs / 2 + 3000)(rng)
+                                   : std::uniform_int_distribution<std::uint32_t>(0, kArcs)(rng);
+    std::vector<Constraint> arcs;
+    std::string text = "p sp " + std::to_string(kNodes) + " " + std::to_string(kArcs) + "\n";
+    for (std::uint32_t k = 0; k <= kArcs; ++k) {
+      if (k == at) text += other + "\n";
+      if (k == kArcs) break;
+      const auto from = static_cast<TimepointId>(rng() % kNodes),
+                 to = static_cast<TimepointId>(rng() % kNodes);
+      const auto weight = static_cast<Ticks>(rng() % 2'000'001) - 1'000'000;
+      arcs.push_back(Constraint{from, to, std::nullopt, weight});
+      text += "a " + std::to_string(from + 1) + " " + std::to_string(to + 1) + " " +
+              std::to_string(weight) + "\n";
+    }
+    REQUIRE(text.size() > (std::size_t{5} << 20));
+    CAPTURE(round);
+    CAPTURE(at);
+    const auto line = std::to_string(at + 2);
+    if (other.starts_with("a ")) {
+      const auto expected = other == "a 1 x 3" ? line + ":5: expected a node number, got \"x\""
+                            : other == "a 1 9999 3"
+                                ? line +
+                                      ":5: node 9999 is out of range 1..5000 (the p line "
+                                      "declares 5000 nodes)"
+                                : line + ":6: expected weight, got end of line";
+      CHECK(error_of(text) == expected);
+      continue;
+    }
+    const auto network = read_dimacs(text).network;
+    const auto same = [](const Constraint& a, const Constraint& b) {
+      return a.from == b.from && a.to == b.to && a.lower == b.lower && a.upper == b.upper;
+    };
+    CHECK(std::equal(network.constraints.begin(), network.constraints.end(), arcs.begin(),
+                     arcs.end(), same));
+    CHECK(network.timepoints.name(6) == (other == "n 7 seven" ? "seven" : "7"));
+    CHECK(network.decimals == (other == "c decimals 2" ? 2 : 0));
+  }
 }

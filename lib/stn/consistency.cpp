@@ -27,6 +27,34 @@ std::vector<TimepointId> breadth_first_order(const DistanceGraph& graph) {
   return order;
 }
 
+/// Whether shortest paths are likely long in hops, so that BFCT takes many passes: a
+/// breadth-first search from timepoint 0 (then from the next unseen ones) reaches depth 64
+/// before it has seen 2^14 timepoints. Random networks reach 2^14 within a few levels.
+bool looks_deep(const DistanceGraph& graph) {
+  constexpr std::uint32_t kDeep = 64, kBudget = 1U << 14;
+  const auto n = graph.size();
+  std::vector<char> seen(n, 0);
+  std::vector<TimepointId> level, next;
+  std::uint32_t visited = 0;
+  for (TimepointId root = 0; root < n && visited < kBudget; ++root) {
+    if (seen[root] != 0) continue;
+    seen[root] = 1, ++visited;
+    level.assign(1, root);
+    for (std::uint32_t depth = 0; !level.empty(); ++depth) {
+      if (depth == kDeep) return true;
+      next.clear();
+      for (const auto v : level) {
+        for (const auto& arc : graph.out(v)) {
+          if (seen[arc.head] == 0) seen[arc.head] = 1, ++visited, next.push_back(arc.head);
+        }
+      }
+      if (visited >= kBudget) return false;
+      level.swap(next);
+    }
+  }
+  return false;
+}
+
 /// Bellman-Ford-Tarjan over a FIFO queue. The shortest-path tree is threaded in preorder
 /// with depths, so the subtree of v is v and the nodes after it of greater depth. Distances
 /// live apart from the tree records: scanning an arc reads 8 bytes, only a relaxation more.
@@ -62,6 +90,25 @@ class Bfct {
   /// Every timepoint a child of the source, and queued in id order.
   void restart();
   void relabel();
+
+  /// The queue says which timepoints come next: fetching their records and then their arcs
+  /// into the cache ahead of time overlaps the misses that a scattered pass waits on one by one.
+  void prefetch_ahead(const DistanceGraph& graph) const {
+    constexpr std::size_t kRecords = 16, kArcs = 8;
+    if (queued_ <= kRecords) return;
+    const auto queued_at = [&](std::size_t k) {
+      const auto i = head_ + k;
+      return ring_[i >= ring_.size() ? i - ring_.size() : i];
+    };
+    const auto later = queued_at(kRecords);
+    __builtin_prefetch(&graph.begin[later]);
+    __builtin_prefetch(&nodes_[later]);
+    __builtin_prefetch(&distance_[later]);
+    const auto sooner = queued_at(kArcs);
+    const auto* arcs = graph.arcs.data();
+    __builtin_prefetch(arcs + graph.begin[sooner]);
+    __builtin_prefetch(arcs + graph.begin[sooner + 1] - 1);
+  }
 
   [[nodiscard]] TimepointId tail_of(std::uint32_t arc) const {
     const auto& begin = graph_->begin;
@@ -166,10 +213,11 @@ std::uint32_t Bfct::run() {
       if (++round == relabel_round_ && queued_ >= graph_->size() / 64) relabel();
       round_end = tail_;
     }
+    const auto& graph = *graph_;
+    prefetch_ahead(graph);
     const auto u = pop();
     if (!nodes_[u].in_tree) continue;  // its distance is stale: an ancestor improved since
     const auto du = distance_[u];
-    const auto& graph = *graph_;
     for (auto a = graph.begin[u]; a < graph.begin[u + 1]; ++a) {
       const auto& arc = graph.arcs[a];
       const auto candidate = add(du, arc.weight);
@@ -211,6 +259,7 @@ NegativeCycle Bfct::cycle_closed_by(std::uint32_t closing) const {
 }  // namespace
 
 Consistency check_consistency(const DistanceGraph& graph, std::uint32_t relabel_round) {
+  if (relabel_round == kRelabelWhenDeep) relabel_round = looks_deep(graph) ? 1 : 0;
   Bfct bfct(graph, relabel_round);
   const auto closing = bfct.run();
   if (closing != kNone) return {{}, bfct.cycle_closed_by(closing)};

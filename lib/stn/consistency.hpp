@@ -34,14 +34,18 @@ struct Consistency {
   [[nodiscard]] bool consistent() const { return !cycle.has_value(); }
 };
 
+/// check_consistency's default: renumber from the start when the network looks deep.
+inline constexpr std::uint32_t kRelabelWhenDeep = UINT32_MAX;
+
 /// Decides consistency of `graph`. Throws stn::Error when a path length leaves int64. A search
 /// that still has 1/64 of the timepoints queued at pass `relabel_round` goes on in a copy of
 /// the graph renumbered breadth-first, for memory locality; 0: never. By default that is from
-/// the start: it costs one pass over the arcs, and saves far more on deep networks (long
-/// chains, grids) whose many passes each touch timepoints scattered over memory. The answer
-/// is in `graph`'s ids either way.
+/// the start when a short breadth-first probe finds hop distances of 64 or more (long chains,
+/// grids): their many passes each touch timepoints scattered over memory, and the copy costs
+/// one pass over the arcs. Random networks settle in a few dozen passes that touch most
+/// timepoints, where the copy buys no locality. The answer is in `graph`'s ids either way.
 [[nodiscard]] Consistency check_consistency(const DistanceGraph& graph,
-                                            std::uint32_t relabel_round = 1);
+                                            std::uint32_t relabel_round = kRelabelWhenDeep);
 
 /// A schedule from potentials: the potentials shifted so that `origin` (or the earliest
 /// timepoint, without one) is at 0. It satisfies every arc of the graph they came from.

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cstdint>
+#include <optional>
+#include <thread>
 #include <unordered_map>
 
 #include "stn/distance_graph.hpp"
@@ -90,14 +92,22 @@ struct DimacsState {
   Network network;
 };
 
-TimepointId node_field(LineReader& line, const DimacsState& state) {
+TimepointId node_field(LineReader& line, std::uint64_t nodes) {
   const auto node = line.unsigned_field("a node number");
-  if (node < 1 || node > state.nodes) {
-    line.fail("node " + std::to_string(node) + " is out of range 1.." +
-              std::to_string(state.nodes) + " (the p line declares " + std::to_string(state.nodes) +
-              " nodes)");
+  if (node < 1 || node > nodes) {
+    line.fail("node " + std::to_string(node) + " is out of range 1.." + std::to_string(nodes) +
+              " (the p line declares " + std::to_string(nodes) + " nodes)");
   }
   return static_cast<TimepointId>(node - 1);
+}
+
+/// The constraint of the arc line after its `a`.
+Constraint arc_constraint(LineReader& line, std::uint64_t nodes) {
+  const auto from = node_field(line, nodes);
+  const auto to = node_field(line, nodes);
+  const auto weight = line.ticks_field("weight");
+  line.end_of_line();
+  return Constraint{from, to, std::nullopt, weight};
 }
 
 void read_problem(LineReader& line, DimacsState& state, std::uint64_t line_number) {
@@ -150,18 +160,77 @@ void read_line(LineReader& line, DimacsState& state, std::uint64_t line_number) 
   if (!state.has_problem)
     line.fail("a line " + quote_name(kind) + " before the \"p sp NODES ARCS\" line");
   if (kind == "n") {
-    const auto node = node_field(line, state);
+    const auto node = node_field(line, state.nodes);
     const auto name = line.rest();
     if (name.empty()) line.fail("expected a name after the node number");
     state.names.emplace_back(node, name);
     return;
   }
-  const auto from = node_field(line, state);
-  const auto to = node_field(line, state);
-  const auto weight = line.ticks_field("weight");
-  line.end_of_line();
+  const auto constraint = arc_constraint(line, state.nodes);
   if (state.network.constraints.size() >= kMaxConstraints) line.fail("too many arcs");
-  state.network.constraints.push_back(Constraint{from, to, std::nullopt, weight});
+  state.network.constraints.push_back(constraint);
+}
+
+/// Reads the lines of text[start, end) in order, the first being line `line_number` + 1;
+/// with `until_problem`, only up to the p line. Returns where it stopped.
+std::size_t read_lines(std::string_view text, std::size_t start, std::size_t end,
+                       DimacsState& state, std::uint64_t& line_number, const PageRelease& release,
+                       bool until_problem) {
+  while (start < end && !(until_problem && state.has_problem)) {
+    auto stop = text.find('\n', start);
+    if (stop == std::string_view::npos || stop > end) stop = end;
+    ++line_number;
+    release.passed(start);
+    LineReader line(text.substr(start, stop - start), line_number);
+    read_line(line, state, line_number);
+    start = stop + 1;
+  }
+  return start;
+}
+
+/// The `a` lines at the start of text[start, end), read by a second thread: their
+/// constraints, and the line where they end (anything else, an error included, is left to the
+/// sequential reader, which knows the line's number and the state before it).
+struct ArcRun {
+  std::vector<Constraint> constraints;
+  std::size_t stop = 0;
+  std::uint64_t lines = 0;
+};
+
+ArcRun read_arc_lines(std::string_view text, std::size_t start, std::size_t end,
+                      std::uint64_t nodes, std::uint64_t arcs_expected, std::stop_token cancel) {
+  ArcRun run;
+  reserve_huge(run.constraints, arcs_expected);
+  for (; start < end; ++run.lines) {
+    if (run.lines % 4096 == 0 && cancel.stop_requested()) break;
+    auto stop = text.find('\n', start);
+    if (stop == std::string_view::npos || stop > end) stop = end;
+    LineReader line(text.substr(start, stop - start), 0);
+    if (line.field() != "a") break;
+    try {
+      run.constraints.push_back(arc_constraint(line, nodes));
+    } catch (const Error&) {
+      break;
+    }
+    start = stop + 1;
+  }
+  run.stop = std::min(start, end);
+  return run;
+}
+
+/// Where a second thread may take over arc lines: the line start nearest the middle of
+/// text[start, ..), or nothing when the rest is small, one core is all there is, or the input
+/// is released as it is read (the second thread would keep its half in memory).
+std::optional<std::size_t> second_half(std::string_view text, std::size_t start,
+                                       const PageRelease& release) {
+  constexpr std::size_t kWorthIt = std::size_t{4} << 20;
+  if (text.size() - start < kWorthIt || release.active() ||
+      std::thread::hardware_concurrency() < 2) {
+    return std::nullopt;
+  }
+  const auto middle = text.find('\n', start + (text.size() - start) / 2);
+  if (middle == std::string_view::npos) return std::nullopt;
+  return middle + 1;
 }
 
 /// The number a default name stands for, or 0 when `name` is not a node number.
@@ -215,15 +284,27 @@ ParseResult read_dimacs(std::string_view text, const PageRelease& release) {
   state.text_size = text.size();
   std::size_t start = text.starts_with("\xEF\xBB\xBF") ? 3 : 0;
   std::uint64_t line_number = 0;
-  while (start < text.size()) {
-    auto end = text.find('\n', start);
-    if (end == std::string_view::npos) end = text.size();
-    ++line_number;
-    release.passed(start);
-    LineReader line(text.substr(start, end - start), line_number);
-    read_line(line, state, line_number);
-    start = end + 1;
+  start = read_lines(text, start, text.size(), state, line_number, release, true);
+  // Past the p line, two threads read the two halves; the first half's lines come first, so
+  // the constraints keep the file's order and the first error found is the file's first.
+  if (const auto middle = second_half(text, start, release)) {
+    const auto share = static_cast<double>(text.size() - *middle) / (text.size() - start);
+    const auto expected = static_cast<std::uint64_t>(state.arcs_declared * share * 1.05) + 1024;
+    ArcRun run;
+    {
+      std::jthread second([&](std::stop_token cancel) {
+        run =
+            read_arc_lines(text, *middle, text.size(), state.nodes,
+                           std::min<std::uint64_t>(expected, (text.size() - *middle) / 8), cancel);
+      });
+      start = read_lines(text, start, *middle, state, line_number, release, false);
+    }
+    auto& constraints = state.network.constraints;
+    constraints.insert(constraints.end(), run.constraints.begin(), run.constraints.end());
+    line_number += run.lines;
+    start = run.stop;
   }
+  read_lines(text, start, text.size(), state, line_number, release, false);
   if (!state.has_problem) throw Error("no \"p sp NODES ARCS\" line", place_at(text, text.size()));
   if (state.network.constraints.size() != state.arcs_declared) {
     throw Error("the p line declares " + std::to_string(state.arcs_declared) +

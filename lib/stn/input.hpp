@@ -16,6 +16,8 @@ namespace stn {
 /// stays correct: a released page is read in again. The default one releases nothing.
 class PageRelease {
  public:
+  /// Whether pages are released: then one reader must go through the text in order.
+  [[nodiscard]] bool active() const { return base_ != nullptr; }
   /// The reader is at `offset`; cheap enough to call for every line or value.
   void passed(std::size_t offset) const {
     if (base_ != nullptr && offset >= released_ + kStep) release(offset);
