@@ -37,9 +37,9 @@ void check_cycle_evidence(const Network& network, const NegativeCycle& cycle) {
   CHECK(cycle.sum < 0);
 }
 
-void check_against_oracle(const Network& network, std::uint32_t relabel_round) {
+void check_against_oracle(const Network& network, const SearchOptions& options) {
   const auto oracle = test::floyd_warshall(network);
-  const auto result = check_consistency(distance_graph(network), relabel_round);
+  const auto result = check_consistency(distance_graph(network), options);
   REQUIRE(result.consistent() == !oracle.negative_cycle);
   if (!result.consistent()) return check_cycle_evidence(network, *result.cycle);
   const auto schedule = schedule_from_potentials(result.potential, network.origin);
@@ -59,11 +59,17 @@ TEST_CASE("consistency::check_consistency against Floyd-Warshall") {
     options.decimals = round % 2 == 0;
     options.max_timepoints = round % 5 == 0 ? 30 : 8;
     const auto network = test::random_network(rng, options);
-    // Renumbering breadth-first from the first (the default), second, third or 16th pass.
-    const auto relabel_round = static_cast<std::uint32_t>(round % 4 == 3 ? 16 : round % 4 + 1);
+    // Renumbering breadth-first never, from the first, second, third or 16th pass, or as
+    // the default decides; sweeping never, always, or from 1/4, 1/16 or all queued.
+    SearchOptions search;
+    const std::uint32_t relabel[] = {0, 1, 2, 3, 16, kRelabelWhenDeep};
+    const std::uint32_t sweep[] = {0, UINT32_MAX, 4, 16, 1};
+    search.relabel_round = relabel[round / 7 % 6];
+    search.sweep_share = sweep[round / 11 % 5];
     CAPTURE(round);
-    CAPTURE(relabel_round);
-    check_against_oracle(network, relabel_round);
+    CAPTURE(search.relabel_round);
+    CAPTURE(search.sweep_share);
+    check_against_oracle(network, search);
     inconsistent += test::floyd_warshall(network).negative_cycle ? 1 : 0;
   }
   // The generator must exercise both answers, or the test proves little.

@@ -55,14 +55,17 @@ bool looks_deep(const DistanceGraph& graph) {
   return false;
 }
 
-/// Bellman-Ford-Tarjan over a FIFO queue. The shortest-path tree is threaded in preorder
-/// with depths, so the subtree of v is v and the nodes after it of greater depth. Distances
-/// live apart from the tree records: scanning an arc reads 8 bytes, only a relaxation more.
-/// A search still busy at pass `relabel_round` moves to a breadth-first renumbered copy of the
-/// graph and starts again from the distances reached (real path lengths, so still correct).
+/// Bellman-Ford-Tarjan over a FIFO queue, in passes. The shortest-path tree is threaded in
+/// preorder with depths, so the subtree of v is v and the nodes after it of greater depth.
+/// Distances live apart from the tree records: scanning an arc reads 8 bytes, only a
+/// relaxation more. A search still busy at pass `relabel_round` moves to a breadth-first
+/// renumbered copy of the graph and starts again from the distances reached (real path
+/// lengths, so still correct). Any order of scans within a pass is correct: every timepoint
+/// whose distance improved is scanned after the improvement, unless its subtree is dropped
+/// (then an ancestor's improvement will reach it again).
 class Bfct {
  public:
-  Bfct(const DistanceGraph& graph, std::uint32_t relabel_round);
+  Bfct(const DistanceGraph& graph, const SearchOptions& options);
   /// Runs to the end; returns the closing arc's index when a negative cycle closes, else kNone.
   std::uint32_t run();
   /// The distances, in the caller's ids; the search is spent.
@@ -83,6 +86,13 @@ class Bfct {
     nodes_[a].next = b;
     nodes_[b].prev = a;
   }
+  /// One pass over the queue in its order, or over the queued timepoints in id order (a
+  /// sweep, for passes that hold a good share of the network: memory in address order, and
+  /// what improves ahead of the sweep is scanned in the same pass). Return the closing arc.
+  std::uint32_t fifo_pass();
+  std::uint32_t sweep();
+  /// Scans u's arcs; relaxed heads are queued. Returns the arc that closes a cycle, or kNone.
+  std::uint32_t scan(TimepointId u, bool sweeping);
   bool disassemble(TimepointId v, TimepointId u);
   void attach(TimepointId v, TimepointId u, std::uint32_t arc);
   void push(TimepointId v);
@@ -120,7 +130,7 @@ class Bfct {
   }
 
   const DistanceGraph* graph_;
-  std::uint32_t relabel_round_;
+  SearchOptions options_;
   DistanceGraph renumbered_;           // after relabel(): the graph in breadth-first ids
   std::vector<TimepointId> original_;  // after relabel(): the caller's id of each timepoint
   std::vector<Ticks> distance_;
@@ -130,9 +140,9 @@ class Bfct {
   std::size_t head_ = 0, tail_ = 0, queued_ = 0;
 };
 
-Bfct::Bfct(const DistanceGraph& graph, std::uint32_t relabel_round)
+Bfct::Bfct(const DistanceGraph& graph, const SearchOptions& options)
     : graph_(&graph),
-      relabel_round_(relabel_round),
+      options_(options),
       queued_flag_(graph.size(), 0),
       ring_(std::max(graph.size(), 1U)) {
   assign_huge(distance_, graph.size(), Ticks{0});
@@ -206,25 +216,52 @@ void Bfct::attach(TimepointId v, TimepointId u, std::uint32_t arc) {
 }
 
 std::uint32_t Bfct::run() {
-  std::uint32_t round = 0;
-  auto round_end = head_;  // the queue position where the current pass ends
-  while (queued_ > 0) {
-    if (head_ == round_end) {
-      if (++round == relabel_round_ && queued_ >= graph_->size() / 64) relabel();
-      round_end = tail_;
-    }
-    const auto& graph = *graph_;
-    prefetch_ahead(graph);
-    const auto u = pop();
-    if (!nodes_[u].in_tree) continue;  // its distance is stale: an ancestor improved since
-    const auto du = distance_[u];
-    for (auto a = graph.begin[u]; a < graph.begin[u + 1]; ++a) {
-      const auto& arc = graph.arcs[a];
-      const auto candidate = add(du, arc.weight);
-      if (candidate >= distance_[arc.head]) continue;
-      distance_[arc.head] = candidate;
-      if (disassemble(arc.head, u)) return a;
-      attach(arc.head, u, a);
+  const auto n = graph_->size();
+  for (std::uint32_t round = 1; queued_ > 0; ++round) {
+    if (round == options_.relabel_round && queued_ >= n / 64) relabel();
+    const bool sweeping = options_.sweep_share > 0 && queued_ >= n / options_.sweep_share;
+    const auto closing = sweeping ? sweep() : fifo_pass();
+    if (closing != kNone) return closing;
+  }
+  return kNone;
+}
+
+std::uint32_t Bfct::fifo_pass() {
+  for (auto left = queued_; left > 0; --left) {
+    prefetch_ahead(*graph_);
+    if (const auto closing = scan(pop(), false); closing != kNone) return closing;
+  }
+  return kNone;
+}
+
+/// Every queued timepoint was pushed onto the ring, so the flags alone say which they are.
+std::uint32_t Bfct::sweep() {
+  head_ = tail_ = 0;
+  const auto n = graph_->size();
+  for (TimepointId v = 0; v < n; ++v) {
+    if (queued_flag_[v] == 0) continue;
+    queued_flag_[v] = 0;
+    --queued_;
+    if (const auto closing = scan(v, true); closing != kNone) return closing;
+  }
+  return kNone;
+}
+
+std::uint32_t Bfct::scan(TimepointId u, bool sweeping) {
+  if (!nodes_[u].in_tree) return kNone;  // its distance is stale: an ancestor improved since
+  const auto& graph = *graph_;
+  const auto du = distance_[u];
+  for (auto a = graph.begin[u]; a < graph.begin[u + 1]; ++a) {
+    const auto& arc = graph.arcs[a];
+    const auto candidate = add(du, arc.weight);
+    if (candidate >= distance_[arc.head]) continue;
+    distance_[arc.head] = candidate;
+    if (disassemble(arc.head, u)) return a;
+    attach(arc.head, u, a);
+    if (sweeping && arc.head > u) {
+      // Ahead of the sweep: scanned in this pass, from its flag alone.
+      if (queued_flag_[arc.head] == 0) queued_flag_[arc.head] = 1, ++queued_;
+    } else {
       push(arc.head);
     }
   }
@@ -258,9 +295,9 @@ NegativeCycle Bfct::cycle_closed_by(std::uint32_t closing) const {
 
 }  // namespace
 
-Consistency check_consistency(const DistanceGraph& graph, std::uint32_t relabel_round) {
-  if (relabel_round == kRelabelWhenDeep) relabel_round = looks_deep(graph) ? 1 : 0;
-  Bfct bfct(graph, relabel_round);
+Consistency check_consistency(const DistanceGraph& graph, SearchOptions options) {
+  if (options.relabel_round == kRelabelWhenDeep) options.relabel_round = looks_deep(graph) ? 1 : 0;
+  Bfct bfct(graph, options);
   const auto closing = bfct.run();
   if (closing != kNone) return {{}, bfct.cycle_closed_by(closing)};
   return {bfct.take_distances(), std::nullopt};

@@ -34,18 +34,26 @@ struct Consistency {
   [[nodiscard]] bool consistent() const { return !cycle.has_value(); }
 };
 
-/// check_consistency's default: renumber from the start when the network looks deep.
+/// SearchOptions' default: renumber from the start when the network looks deep.
 inline constexpr std::uint32_t kRelabelWhenDeep = UINT32_MAX;
 
-/// Decides consistency of `graph`. Throws stn::Error when a path length leaves int64. A search
-/// that still has 1/64 of the timepoints queued at pass `relabel_round` goes on in a copy of
-/// the graph renumbered breadth-first, for memory locality; 0: never. By default that is from
-/// the start when a short breadth-first probe finds hop distances of 64 or more (long chains,
-/// grids): their many passes each touch timepoints scattered over memory, and the copy costs
-/// one pass over the arcs. Random networks settle in a few dozen passes that touch most
-/// timepoints, where the copy buys no locality. The answer is in `graph`'s ids either way.
-[[nodiscard]] Consistency check_consistency(const DistanceGraph& graph,
-                                            std::uint32_t relabel_round = kRelabelWhenDeep);
+/// How check_consistency goes about it; the answer is the same whatever they are.
+struct SearchOptions {
+  /// A search that still has 1/64 of the timepoints queued at pass `relabel_round` goes on in
+  /// a copy of the graph renumbered breadth-first, for memory locality; 0: never. By default
+  /// that is from the start when a short breadth-first probe finds hop distances of 64 or
+  /// more (long chains, grids): their many passes each touch timepoints scattered over memory,
+  /// and the copy costs one pass over the arcs. Random networks settle in a few dozen passes
+  /// that touch most timepoints, where the copy buys no locality.
+  std::uint32_t relabel_round = kRelabelWhenDeep;
+  /// A pass that starts with at least n / sweep_share timepoints queued visits them in id
+  /// order (memory in address order) rather than queue order; 0: never.
+  std::uint32_t sweep_share = 16;
+};
+
+/// Decides consistency of `graph` by Bellman-Ford-Tarjan (subtree disassembly). Throws
+/// stn::Error when a path length leaves int64. The answer is in `graph`'s ids.
+[[nodiscard]] Consistency check_consistency(const DistanceGraph& graph, SearchOptions options = {});
 
 /// A schedule from potentials: the potentials shifted so that `origin` (or the earliest
 /// timepoint, without one) is at 0. It satisfies every arc of the graph they came from.

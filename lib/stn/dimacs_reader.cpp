@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cstdint>
+#include <deque>
 #include <optional>
 #include <thread>
 #include <unordered_map>
@@ -19,6 +20,8 @@ constexpr std::uint64_t kMaxNodes = 100'000'000;
 /// Beyond this many nodes, a p line must also declare at least a quarter as many arcs: every
 /// node costs memory, so a few bytes of `p sp 99999999 0` must not cost gigabytes.
 constexpr std::uint64_t kMaxIsolatedNodes = std::uint64_t{1} << 20;
+/// From this many nodes on, their names are made by a second thread while the arcs are read.
+constexpr std::uint64_t kManyNodes = std::uint64_t{1} << 16;
 
 /// Reads the whitespace-separated fields of one line, knowing where each starts.
 class LineReader {
@@ -240,9 +243,17 @@ std::uint64_t node_number(std::string_view name) {
   return ec == std::errc{} && end == name.data() + name.size() && name[0] != '0' ? k : 0;
 }
 
-/// Names nodes in node order, so that node k has id k - 1: its `n` name or its number. Only the
-/// given names need a duplicate check: against each other and against the numbers of others.
-void name_nodes(DimacsState& state) {
+/// "1", "2", ...: the name of each node that has no `n` line.
+std::deque<std::string> numbered_names(std::uint64_t nodes) {
+  std::deque<std::string> names;
+  for (std::uint64_t v = 1; v <= nodes; ++v) names.push_back(std::to_string(v));
+  return names;
+}
+
+/// Names nodes in node order, so that node k has id k - 1: its `n` name or its number
+/// (`numbers` holds them all). Only the given names need a duplicate check: against each other
+/// and against the numbers of others.
+void name_nodes(DimacsState& state, std::deque<std::string> numbers) {
   std::stable_sort(state.names.begin(), state.names.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<std::pair<TimepointId, std::string>> last;  // one per named node, the last given
@@ -264,12 +275,8 @@ void name_nodes(DimacsState& state) {
                   " and another)");
     }
   }
-  auto next = last.begin();
-  for (std::uint64_t v = 0; v < state.nodes; ++v) {
-    const bool has_name = next != last.end() && next->first == v;
-    state.network.timepoints.append_new(has_name ? std::move((next++)->second)
-                                                 : std::to_string(v + 1));
-  }
+  for (auto& [node, name] : last) numbers[node] = std::move(name);
+  state.network.timepoints = Timepoints(std::move(numbers));
   if (!state.origin_name.empty()) {
     state.network.origin = state.network.timepoints.find(state.origin_name);
     if (!state.network.origin)
@@ -285,6 +292,14 @@ ParseResult read_dimacs(std::string_view text, const PageRelease& release) {
   std::size_t start = text.starts_with("\xEF\xBB\xBF") ? 3 : 0;
   std::uint64_t line_number = 0;
   start = read_lines(text, start, text.size(), state, line_number, release, true);
+  // The names of many nodes are made by another thread meanwhile (declared first: it must
+  // outlive the thread).
+  std::deque<std::string> numbers;
+  std::jthread numbering;
+  if (state.nodes >= kManyNodes && std::thread::hardware_concurrency() >= 2)
+    numbering = std::jthread([&] { numbers = numbered_names(state.nodes); });
+  else
+    numbers = numbered_names(state.nodes);
   // Past the p line, two threads read the two halves; the first half's lines come first, so
   // the constraints keep the file's order and the first error found is the file's first.
   if (const auto middle = second_half(text, start, release)) {
@@ -311,7 +326,8 @@ ParseResult read_dimacs(std::string_view text, const PageRelease& release) {
                     " arcs, the file has " + std::to_string(state.network.constraints.size()),
                 Place{state.problem_line, 1});
   }
-  name_nodes(state);
+  if (numbering.joinable()) numbering.join();
+  name_nodes(state, std::move(numbers));
   return {std::move(state.network), {}, std::nullopt};
 }
 

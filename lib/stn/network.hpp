@@ -21,6 +21,8 @@ using TimepointId = std::uint32_t;
 class Timepoints {
  public:
   Timepoints() = default;
+  /// Timepoints with these names, in order. REQUIRES: no two equal.
+  explicit Timepoints(std::deque<std::string> names) : names_(std::move(names)) {}
   Timepoints(const Timepoints& other) : names_(other.names_) {}
   Timepoints& operator=(const Timepoints& other);
   Timepoints(Timepoints&&) noexcept = default;
