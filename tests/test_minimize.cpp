@@ -32,7 +32,7 @@ bool every_arc_needed(const Network& minimal, const test::Oracle& input_distance
       auto smaller = minimal;
       auto& bound = lower ? smaller.constraints[c].lower : smaller.constraints[c].upper;
       if (!bound) continue;
-      bound.reset();
+      bound = std::nullopt;
       if (test::same_distances(test::floyd_warshall(smaller), input_distances) &&
           test::vee_dispatchable(smaller)) {
         return false;

@@ -4,6 +4,10 @@
 
 namespace stn {
 
+void Bound::throw_unnegatable() {
+  throw Error("the bound " + std::to_string(kAbsent) + " cannot be negated");
+}
+
 Timepoints& Timepoints::operator=(const Timepoints& other) {
   if (this != &other) *this = Timepoints(other);
   return *this;

@@ -55,12 +55,44 @@ class Timepoints {
   mutable std::size_t indexed_ = 0;  // names_[0, indexed_) are in slots_
 };
 
+/// A bound that may be absent, in 8 bytes where std::optional<Ticks> takes 16: INT64_MIN,
+/// which no bound can be (every bound must be negatable), stands for "absent". Reads and
+/// converts like std::optional<Ticks>.
+class Bound {
+ public:
+  constexpr Bound() = default;
+  constexpr Bound(std::nullopt_t) {}  // NOLINT(google-explicit-constructor): as optional
+  /// Throws stn::Error for INT64_MIN, which cannot be negated.
+  constexpr Bound(Ticks value) : value_(value) {  // NOLINT(google-explicit-constructor)
+    if (value == kAbsent) throw_unnegatable();
+  }
+  constexpr Bound(std::optional<Ticks> value)  // NOLINT(google-explicit-constructor)
+      : Bound(value ? Bound(*value) : Bound()) {}
+  constexpr operator std::optional<Ticks>() const {  // NOLINT(google-explicit-constructor)
+    return has_value() ? std::optional<Ticks>(value_) : std::nullopt;
+  }
+
+  [[nodiscard]] constexpr bool has_value() const { return value_ != kAbsent; }
+  constexpr explicit operator bool() const { return has_value(); }
+  /// REQUIRES: has_value().
+  [[nodiscard]] constexpr Ticks operator*() const { return value_; }
+  [[nodiscard]] constexpr Ticks value_or(Ticks otherwise) const {
+    return has_value() ? value_ : otherwise;
+  }
+  friend constexpr bool operator==(Bound a, Bound b) { return a.value_ == b.value_; }
+
+ private:
+  static constexpr Ticks kAbsent = INT64_MIN;
+  [[noreturn]] static void throw_unnegatable();
+  Ticks value_ = kAbsent;
+};
+
 /// `lower <= t(to) - t(from) <= upper`; an absent bound is unbounded.
 struct Constraint {
   TimepointId from = 0;
   TimepointId to = 0;
-  std::optional<Ticks> lower;
-  std::optional<Ticks> upper;
+  Bound lower;
+  Bound upper;
 };
 
 /// What a constraint carries besides its bounds, preserved through every stage.
