@@ -3,6 +3,7 @@
 #include <map>
 #include <random>
 
+#include "stn/error.hpp"
 #include "stn/network.hpp"
 
 using namespace stn;
@@ -80,4 +81,25 @@ TEST_CASE("network::Network::describe") {
   REQUIRE(network.annotations.size() == 2);
   CHECK(network.describe(0) == "#0 (A -> B)");
   CHECK(network.describe(1) == "\"back\"");
+}
+
+TEST_CASE("network::Bound reads like std::optional<Ticks>") {
+  std::mt19937_64 rng(20261215);
+  for (int round = 0; round < 10000; ++round) {
+    const auto ticks = static_cast<Ticks>(rng());
+    const std::optional<Ticks> optional =
+        round % 3 == 0 ? std::nullopt : std::optional<Ticks>(ticks == INT64_MIN ? 0 : ticks);
+    const Bound bound = optional;
+    CHECK(bound.has_value() == optional.has_value());
+    CHECK(static_cast<bool>(bound) == optional.has_value());
+    CHECK(std::optional<Ticks>(bound) == optional);
+    CHECK(bound.value_or(7) == optional.value_or(7));
+    if (optional) CHECK(*bound == *optional);
+    CHECK((bound == Bound(std::nullopt)) == !optional.has_value());
+  }
+  CHECK_FALSE(Bound().has_value());
+  CHECK(Bound(INT64_MAX).has_value());
+  CHECK(Bound(INT64_MIN + 1) == INT64_MIN + 1);
+  CHECK_THROWS_AS(Bound(INT64_MIN), Error);
+  CHECK(sizeof(Constraint) == 24);
 }
