@@ -20,11 +20,15 @@ std::string consistent_text(const stn::Network& network, const stn::DistanceGrap
                      counted(network.constraints.size(), "constraint") + ", " +
                      counted(graph.arcs.size(), "arc") + "\n";
   if (schedule.empty()) return text;
-  std::vector<Row> rows{{"timepoint", "time"}};
+  Table table(2, schedule.size() + 1);
+  table.add_row({"timepoint", "time"});
+  std::string time;
   for (stn::TimepointId v = 0; v < schedule.size(); ++v) {
-    rows.push_back({network.timepoints.name(v), network.format(schedule[v])});
+    time.clear();
+    stn::append_ticks(time, schedule[v], network.decimals);
+    table.add_row({network.timepoints.name(v), time});
   }
-  return text + "a schedule that satisfies every constraint:\n" + format_table(rows, 2);
+  return text + "a schedule that satisfies every constraint:\n" + table.format(2);
 }
 
 std::string consistent_json(const stn::Network& network, const stn::DistanceGraph& graph,

@@ -1,6 +1,7 @@
 #include "stn/schedule.hpp"
 
 #include <algorithm>
+#include <future>
 #include <numeric>
 
 #include "stn/commands.hpp"
@@ -52,11 +53,25 @@ std::string schedule_text(const stn::Network& network, const std::vector<stn::Ti
   std::vector<stn::TimepointId> order(times.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return times[a] < times[b]; });
-  std::vector<Row> rows{{"timepoint", "time", "window"}};
-  for (const auto v : order)
-    rows.push_back(
-        {network.timepoints.name(v), network.format(times[v]), window_text(network, windows[v])});
-  return format_table(rows);
+  Table table(3, order.size() + 1);
+  table.add_row({"timepoint", "time", "window"});
+  std::string time, window;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    // In time order the rows are scattered over memory: fetch those a few rows ahead.
+    if (constexpr std::size_t kAhead = 16; k + kAhead < order.size()) {
+      const auto later = order[k + kAhead];
+      __builtin_prefetch(&network.timepoints.name(later));
+      __builtin_prefetch(&times[later]);
+      __builtin_prefetch(&windows[later]);
+    }
+    const auto v = order[k];
+    time.clear();
+    stn::append_ticks(time, times[v], network.decimals);
+    window.clear();
+    append_window_text(window, network, windows[v]);
+    table.add_row({network.timepoints.name(v), time, window});
+  }
+  return table.format();
 }
 
 std::string schedule_json(const stn::Network& network, const std::vector<stn::Ticks>& times,
@@ -85,10 +100,14 @@ std::string schedule_json(const stn::Network& network, const std::vector<stn::Ti
 int run_schedule(const ScheduleOptions& options) {
   const auto network = load_network(options.input);
   const auto graph = stn::distance_graph(network);
+  // Without an origin the windows need no potentials: a second thread finds them meanwhile.
+  std::future<std::vector<stn::Window>> ahead;
+  if (!network.origin)
+    ahead = std::async(std::launch::async, [&] { return stn::windows_without_origin(graph); });
   const auto consistency = require_consistent(network, graph);
   if (!consistency) return kExitNo;
   const stn::ScheduleInput input{graph, consistency->potential, network.origin};
-  const auto windows = stn::execution_windows(input);
+  const auto windows = ahead.valid() ? ahead.get() : stn::execution_windows(input);
   std::vector<stn::Ticks> times;
   if (options.policy == "greedy") {
     times = greedy_schedule(network, options);

@@ -129,18 +129,19 @@ std::string constraint_column(const stn::Network& network, std::uint32_t constra
 }  // namespace
 
 std::string conflict_text(const stn::Network& network, const stn::NegativeCycle& cycle) {
-  std::vector<Row> rows{{"constraint", "bound", "requires", "arc", "weight"}};
+  Table table(5);
+  table.add_row({"constraint", "bound", "requires", "arc", "weight"});
   for (const auto& arc : cycle.arcs) {
-    rows.push_back({constraint_column(network, arc.source.constraint()),
-                    arc.source.is_lower() ? "lower" : "upper", arc_meaning(network, arc),
-                    network.timepoints.name(arc.from) + " -> " + network.timepoints.name(arc.to),
-                    network.format(arc.weight)});
+    table.add_row({constraint_column(network, arc.source.constraint()),
+                   arc.source.is_lower() ? "lower" : "upper", arc_meaning(network, arc),
+                   network.timepoints.name(arc.from) + " -> " + network.timepoints.name(arc.to),
+                   network.format(arc.weight)});
   }
   const auto count = cycle.arcs.size();
   return "inconsistent: " + std::to_string(count) +
          (count == 1 ? " bound conflicts" : " bounds conflict") +
          ": their arcs form a cycle of weight " + network.format(cycle.sum) + " < 0\n" +
-         format_table(rows, 2);
+         table.format(2);
 }
 
 std::string conflict_json(const stn::Network& network, const stn::NegativeCycle& cycle) {
@@ -160,9 +161,24 @@ std::string conflict_json(const stn::Network& network, const stn::NegativeCycle&
   return out + "]}";
 }
 
+void append_window_text(std::string& out, const stn::Network& network, const stn::Window& window) {
+  out += '[';
+  if (window.earliest)
+    stn::append_ticks(out, *window.earliest, network.decimals);
+  else
+    out += "-inf";
+  out += ", ";
+  if (window.latest)
+    stn::append_ticks(out, *window.latest, network.decimals);
+  else
+    out += "inf";
+  out += ']';
+}
+
 std::string window_text(const stn::Network& network, const stn::Window& window) {
-  return "[" + (window.earliest ? network.format(*window.earliest) : "-inf") + ", " +
-         (window.latest ? network.format(*window.latest) : "inf") + "]";
+  std::string out;
+  append_window_text(out, network, window);
+  return out;
 }
 
 std::string window_json(const stn::Network& network, const stn::Window& window) {

@@ -62,6 +62,8 @@ void add_to_option(CLI::App& command, std::string& format);
 
 /// A window as `[lo, hi]`, with `-inf`/`inf` for unbounded sides, or as a JSON pair with nulls.
 [[nodiscard]] std::string window_text(const stn::Network& network, const stn::Window& window);
+/// The same, appended to `out`.
+void append_window_text(std::string& out, const stn::Network& network, const stn::Window& window);
 [[nodiscard]] std::string window_json(const stn::Network& network, const stn::Window& window);
 
 /// Adds `--pick` and `--seed`, shared by schedule and dispatch.

@@ -2,43 +2,76 @@
 
 #include <algorithm>
 
+#include "stn/huge_pages.hpp"
+
 namespace stn_cli {
 
-std::string printable(std::string_view text) {
-  std::string out;
-  for (const char ch : text) {
+namespace {
+
+/// Appends `text` with control characters as \xNN.
+void append_printable(std::string& out, std::string_view text) {
+  const auto is_control = [](char ch) {
     const auto c = static_cast<unsigned char>(ch);
-    if (c >= 0x20 && c != 0x7f) {
-      out += ch;
-      continue;
-    }
+    return c < 0x20 || c == 0x7f;
+  };
+  while (true) {
+    const auto plain =
+        static_cast<std::size_t>(std::find_if(text.begin(), text.end(), is_control) - text.begin());
+    out.append(text.data(), plain);
+    if (plain == text.size()) return;
     constexpr char kHex[] = "0123456789abcdef";
+    const auto c = static_cast<unsigned char>(text[plain]);
     out += "\\x";
     out += kHex[c >> 4];
     out += kHex[c & 15];
+    text.remove_prefix(plain + 1);
   }
+}
+
+}  // namespace
+
+std::string printable(std::string_view text) {
+  std::string out;
+  append_printable(out, text);
   return out;
 }
 
-std::string format_table(const std::vector<Row>& given, std::size_t indent) {
-  std::vector<Row> rows = given;
-  for (auto& row : rows) {
-    for (auto& cell : row) cell = printable(cell);
-  }
-  std::vector<std::size_t> width;
-  for (const auto& row : rows) {
-    width.resize(std::max(width.size(), row.size()), 0);
-    for (std::size_t i = 0; i < row.size(); ++i) width[i] = std::max(width[i], row[i].size());
-  }
+Table::Table(std::size_t columns, std::size_t rows) : width_(columns, 0) {
+  constexpr std::size_t kTypicalCell = 8;
+  stn::reserve_huge(ends_, rows * columns);
+  stn::reserve_huge(cells_, rows * columns * kTypicalCell);
+}
+
+void Table::add(std::string_view cell) {
+  const auto start = cells_.size();
+  append_printable(cells_, cell);
+  auto& width = width_[ends_.size() % width_.size()];
+  width = std::max(width, cells_.size() - start);
+  ends_.push_back(cells_.size());
+}
+
+void Table::add_row(std::initializer_list<std::string_view> cells) {
+  for (const auto cell : cells) add(cell);
+}
+
+std::string Table::format(std::size_t indent) const {
+  const auto columns = width_.size();
+  std::size_t line_width = indent;
+  for (const auto w : width_) line_width += w + 2;
   std::string out;
-  for (const auto& row : rows) {
-    std::string line(indent, ' ');
-    for (std::size_t i = 0; i < row.size(); ++i) {
-      line += row[i];
-      if (i + 1 < row.size()) line.append(width[i] - row[i].size() + 2, ' ');
+  stn::reserve_huge(out, (ends_.size() + columns - 1) / columns * line_width);
+  std::size_t start = 0;
+  for (std::size_t i = 0; i < ends_.size(); ++i) {
+    const auto column = i % columns;
+    if (column == 0) out.append(indent, ' ');
+    out.append(cells_, start, ends_[i] - start);
+    const bool last = column + 1 == columns || i + 1 == ends_.size();
+    if (!last) out.append(width_[column] - (ends_[i] - start) + 2, ' ');
+    start = ends_[i];
+    if (last) {
+      while (!out.empty() && out.back() == ' ') out.pop_back();
+      out += '\n';
     }
-    while (!line.empty() && line.back() == ' ') line.pop_back();
-    out += line + "\n";
   }
   return out;
 }

@@ -1,16 +1,32 @@
 #pragma once
 /// Plain-text tables with aligned columns, for the text output of every command.
 
+#include <initializer_list>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace stn_cli {
 
-using Row = std::vector<std::string>;
+/// A plain-text table filled cell by cell, row by row, into one buffer: a million rows cost
+/// no string each. Cells are shown printable (see below).
+class Table {
+ public:
+  /// `rows`: how many are expected (room is made for them up front).
+  explicit Table(std::size_t columns, std::size_t rows = 0);
+  /// The next cell; a row ends after `columns` of them.
+  void add(std::string_view cell);
+  /// A whole row. REQUIRES: `columns` cells, at the start of a row.
+  void add_row(std::initializer_list<std::string_view> cells);
+  /// The rows padded to aligned columns, each line indented by `indent` spaces; no trailing
+  /// blanks.
+  [[nodiscard]] std::string format(std::size_t indent = 0) const;
 
-/// Rows padded to aligned columns, each line indented by `indent` spaces; no trailing blanks.
-[[nodiscard]] std::string format_table(const std::vector<Row>& rows, std::size_t indent = 0);
+ private:
+  std::vector<std::size_t> width_;
+  std::string cells_;              // the cells' printable text, one after another
+  std::vector<std::size_t> ends_;  // where each cell ends in cells_
+};
 
 /// `text` with control characters shown as \xNN, so that names cannot drive the terminal.
 [[nodiscard]] std::string printable(std::string_view text);

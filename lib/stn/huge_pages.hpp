@@ -12,11 +12,12 @@ namespace stn {
 /// (and only done) for regions of several megabytes that nothing has touched yet.
 void advise_huge_pages(const void* data, std::size_t bytes);
 
-/// `v` with room for `n` elements, its storage advised before anything touches it.
-template <typename T>
-void reserve_huge(std::vector<T>& v, std::size_t n) {
+/// `v` (a vector or a string) with room for `n` elements, its storage advised before anything
+/// touches it.
+template <typename Contiguous>
+void reserve_huge(Contiguous& v, std::size_t n) {
   v.reserve(n);
-  advise_huge_pages(v.data(), v.capacity() * sizeof(T));
+  advise_huge_pages(v.data(), v.capacity() * sizeof(*v.data()));
 }
 
 /// `v` as `n` copies of `value`, in storage advised before it is filled.

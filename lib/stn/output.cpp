@@ -37,18 +37,26 @@ Output::~Output() {
 }
 
 void Output::flush() {
-  std::string_view rest = buffer_;
+  const std::string_view rest = buffer_;
+  try {
+    write_through(rest);
+  } catch (const Error&) {
+    buffer_.clear();
+    throw;
+  }
+  buffer_.clear();
+}
+
+void Output::write_through(std::string_view rest) {
   while (!rest.empty()) {
     const auto written = ::write(fd_, rest.data(), rest.size());
     if (written < 0 && errno == EINTR) continue;
     if (written < 0) {
-      const std::string reason = std::strerror(errno);
-      buffer_.clear();
-      throw Error("cannot write output: " + reason, {}, path_.empty() ? "<stdout>" : path_);
+      throw Error("cannot write output: " + std::string(std::strerror(errno)), {},
+                  path_.empty() ? "<stdout>" : path_);
     }
     rest.remove_prefix(static_cast<std::size_t>(written));
   }
-  buffer_.clear();
 }
 
 void Output::commit() {

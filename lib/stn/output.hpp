@@ -17,6 +17,7 @@ class Output {
   ~Output();
 
   void write(std::string_view text) {
+    if (text.size() >= kFlushSize) return flush(), write_through(text);  // no copy of big text
     buffer_.append(text);
     if (buffer_.size() >= kFlushSize) flush();
   }
@@ -31,6 +32,7 @@ class Output {
 
  private:
   static constexpr std::size_t kFlushSize = 1 << 20;
+  void write_through(std::string_view text);
 
   std::string path_;
   std::string temporary_;

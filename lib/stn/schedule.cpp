@@ -1,7 +1,9 @@
 #include "stn/schedule.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
+#include "stn/consistency.hpp"
 #include "stn/dijkstra.hpp"
 #include "stn/error.hpp"
 
@@ -32,15 +34,13 @@ std::vector<Ticks> negated(const std::vector<Ticks>& values) {
 }
 
 /// min over u of d(v, u), for every v: the shortest distance to v from any timepoint in the
-/// reversed graph, where the negated potentials are feasible: one Dijkstra from all at once.
-std::vector<Ticks> shortest_from_each(const DistanceGraph& graph,
-                                      const std::vector<Ticks>& potential) {
-  std::vector<TimepointId> everyone(graph.size());
-  for (TimepointId v = 0; v < graph.size(); ++v) everyone[v] = v;
-  const auto d = distances_from(reversed(graph), negated(potential), everyone);
-  std::vector<Ticks> shortest(graph.size());
-  for (TimepointId v = 0; v < graph.size(); ++v) shortest[v] = *d[v];  // v reaches itself
-  return shortest;
+/// reversed graph, which is what the consistency check computes there (its potentials, from a
+/// virtual source joined to every timepoint). Faster than Dijkstra from every timepoint at
+/// once: no heap, and passes in address order.
+std::vector<Ticks> shortest_from_each(const DistanceGraph& graph) {
+  auto result = check_consistency(reversed(graph));
+  if (!result.consistent()) throw std::logic_error("the reversed graph has a negative cycle");
+  return std::move(result.potential);
 }
 
 /// How far past the origin a virtual bound must sit so that it moves no bounded timepoint:
@@ -65,14 +65,17 @@ Ticks horizon_for(const DistanceGraph& graph, const std::vector<Ticks>& potentia
 
 }  // namespace
 
+std::vector<Window> windows_without_origin(const DistanceGraph& graph) {
+  const auto before = shortest_from_each(graph);
+  std::vector<Window> windows(graph.size());
+  for (TimepointId v = 0; v < graph.size(); ++v) windows[v].earliest = negate(before[v]);
+  return windows;
+}
+
 std::vector<Window> execution_windows(const ScheduleInput& input) {
   const auto n = input.graph.size();
   std::vector<Window> windows(n);
-  if (!input.origin) {
-    const auto before = shortest_from_each(input.graph, input.potential);
-    for (TimepointId v = 0; v < n; ++v) windows[v].earliest = negate(before[v]);
-    return windows;
-  }
+  if (!input.origin) return windows_without_origin(input.graph);
   const auto to_origin =
       distances_from(reversed(input.graph), negated(input.potential), {*input.origin});
   const auto from_origin = distances_from(input.graph, input.potential, {*input.origin});
@@ -103,7 +106,7 @@ std::vector<Ticks> earliest_schedule(const ScheduleInput& input,
   }
   const auto horizon =
       horizon_for(reversed(input.graph), negated(input.potential), before_origin, fits);
-  const auto before = shortest_from_each(input.graph, input.potential);
+  const auto before = shortest_from_each(input.graph);
   for (TimepointId v = 0; v < n; ++v)
     times[v] = windows[v].earliest ? *windows[v].earliest : negate(add(horizon, before[v]));
   return times;

@@ -27,6 +27,10 @@ struct ScheduleInput {
 /// longest chain of lower bounds that must come before v (>= 0) and latest is unbounded.
 [[nodiscard]] std::vector<Window> execution_windows(const ScheduleInput& input);
 
+/// execution_windows without an origin. They need no potentials: a caller may compute them
+/// beside the consistency check. Throws std::logic_error when the graph is inconsistent.
+[[nodiscard]] std::vector<Window> windows_without_origin(const DistanceGraph& graph);
+
 /// Every timepoint at its earliest time. Timepoints that the network lets be arbitrarily early
 /// relative to the origin are placed no earlier than the plan's horizon before it: the earliest
 /// that any bounded timepoint (or some schedule) reaches.
