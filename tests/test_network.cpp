@@ -30,14 +30,16 @@ TEST_CASE("network::Timepoints") {
 
 TEST_CASE("network::Timepoints against a map") {
   // Interning, bulk appends (indexed later, in one batch) and lookups, mixed at random, over
-  // names from a small alphabet so that many are near-equal; std::map is the oracle.
+  // names from a small alphabet (NUL and 0xff included) so that many are near-equal, short
+  // enough to sit in the index or not (7 bytes do); std::map is the oracle.
   std::mt19937_64 rng(7);
   for (int round = 0; round < 200; ++round) {
     Timepoints timepoints;
     std::map<std::string, TimepointId> oracle;
     const auto random_name = [&] {
-      std::string name(rng() % 4, 'a');
-      for (auto& c : name) c = static_cast<char>('a' + rng() % 3);
+      const char alphabet[] = {'a', 'b', '\0', '\xff'};
+      std::string name(rng() % 2 == 0 ? rng() % 4 : 6 + rng() % 4, 'a');
+      for (auto& c : name) c = alphabet[rng() % (name.size() > 3 ? 2 : 4)];
       return name;
     };
     for (int step = 0; step < 300; ++step) {

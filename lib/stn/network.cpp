@@ -1,6 +1,7 @@
 #include "stn/network.hpp"
 
 #include "stn/error.hpp"
+#include "stn/huge_pages.hpp"
 
 namespace stn {
 
@@ -22,33 +23,44 @@ std::uint32_t hash_name(std::string_view name) {
 
 }  // namespace
 
+std::uint64_t Timepoints::key_of(std::string_view name) {
+  constexpr std::size_t kInline = 7;
+  if (name.size() > kInline) return kLongName;
+  std::uint64_t key = std::uint64_t{name.size()} << 56;
+  for (std::size_t i = 0; i < name.size(); ++i)
+    key |= std::uint64_t{static_cast<unsigned char>(name[i])} << (8 * i);
+  return key;
+}
+
 std::optional<TimepointId> Timepoints::lookup(std::string_view name, std::uint32_t hash) const {
   if (slots_.empty()) return std::nullopt;
+  const auto key = key_of(name);
   const auto mask = slots_.size() - 1;
   for (auto pos = hash & mask;; pos = (pos + 1) & mask) {
-    const auto slot = slots_[pos];
-    if (slot == 0) return std::nullopt;
-    const auto id = static_cast<TimepointId>(slot) - 1;
-    if (slot >> 32 == hash && names_[id] == name) return id;
+    const auto& slot = slots_[pos];
+    if (slot.id == kEmpty) return std::nullopt;
+    if (slot.hash == hash && slot.key == key && (key != kLongName || names_[slot.id] == name))
+      return slot.id;
   }
 }
 
-void Timepoints::insert(std::uint32_t hash, TimepointId id) const {
+void Timepoints::insert(const Slot& slot) const {
   const auto mask = slots_.size() - 1;
-  auto pos = hash & mask;
-  while (slots_[pos] != 0) pos = (pos + 1) & mask;
-  slots_[pos] = std::uint64_t{hash} << 32 | (std::uint64_t{id} + 1);
+  auto pos = slot.hash & mask;
+  while (slots_[pos].id != kEmpty) pos = (pos + 1) & mask;
+  slots_[pos] = slot;
 }
 
 void Timepoints::grow() const {
   if (names_.size() * 2 <= slots_.size()) return;  // at most half full, so probes stay short
   std::size_t size = 16;
   while (size < names_.size() * 2) size *= 2;
-  std::vector<std::uint64_t> old(size, 0);
+  std::vector<Slot> old;
+  reserve_huge(old, size);
+  old.resize(size);
   old.swap(slots_);
-  for (const auto slot : old) {
-    if (slot != 0)
-      insert(static_cast<std::uint32_t>(slot >> 32), static_cast<TimepointId>(slot) - 1);
+  for (const auto& slot : old) {
+    if (slot.id != kEmpty) insert(slot);
   }
 }
 
@@ -56,9 +68,10 @@ void Timepoints::index() const {
   if (indexed_ == names_.size()) return;
   grow();
   for (; indexed_ < names_.size(); ++indexed_) {
-    const auto hash = hash_name(names_[indexed_]);
+    const auto& name = names_[indexed_];
+    const auto hash = hash_name(name);
     // Keeps the first of equal names, as interning would have.
-    if (!lookup(names_[indexed_], hash)) insert(hash, static_cast<TimepointId>(indexed_));
+    if (!lookup(name, hash)) insert(Slot{key_of(name), hash, static_cast<TimepointId>(indexed_)});
   }
 }
 
@@ -78,7 +91,7 @@ TimepointId Timepoints::intern(std::string_view name, std::uint32_t hash) {
   if (const auto id = lookup(name, hash)) return *id;
   const auto id = append_new(std::string(name));
   grow();
-  insert(hash, id);
+  insert(Slot{key_of(name), hash, id});
   indexed_ = names_.size();
   return id;
 }

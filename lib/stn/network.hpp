@@ -45,13 +45,23 @@ class Timepoints {
  private:
   void index() const;
   void grow() const;
+  /// A slot of the index: names of up to 7 bytes are held in it whole (their bytes and length
+  /// in `key`), so that finding one reads only the slot; longer ones are compared in names_.
+  struct Slot {
+    std::uint64_t key = 0;
+    std::uint32_t hash = 0;
+    TimepointId id = kEmpty;
+  };
+  static constexpr TimepointId kEmpty = UINT32_MAX;
+  static constexpr std::uint64_t kLongName = UINT64_MAX;
+  [[nodiscard]] static std::uint64_t key_of(std::string_view name);
   [[nodiscard]] std::optional<TimepointId> lookup(std::string_view name, std::uint32_t hash) const;
-  void insert(std::uint32_t hash, TimepointId id) const;
+  void insert(const Slot& slot) const;
 
   std::deque<std::string> names_;
-  /// Per slot: a name's 32-bit hash in the high half, its id + 1 in the low half; 0 is empty.
-  /// Slots are found from the hash alone, so growing needs no name.
-  mutable std::vector<std::uint64_t> slots_;
+  /// Open addressing, at most half full. Slots are found from the hash alone, so growing
+  /// needs no name.
+  mutable std::vector<Slot> slots_;
   mutable std::size_t indexed_ = 0;  // names_[0, indexed_) are in slots_
 };
 
