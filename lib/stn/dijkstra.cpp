@@ -4,13 +4,6 @@
 
 namespace stn {
 
-namespace {
-/// Signed distances as unsigned keys of the same order.
-std::uint64_t as_key(Ticks d) {
-  return static_cast<std::uint64_t>(d) ^ (std::uint64_t{1} << 63);
-}
-}  // namespace
-
 std::vector<Ticks> reduced_weights(const DistanceGraph& graph,
                                    const std::vector<Ticks>& potential) {
   std::vector<Ticks> reduced;
@@ -25,7 +18,7 @@ std::vector<Ticks> reduced_weights(const DistanceGraph& graph,
   return reduced;
 }
 
-Dijkstra::Dijkstra(std::uint32_t n) : nodes_(n) {
+Dijkstra::Dijkstra(std::uint32_t n) : distance_(n, kUnreached) {
   settled_.reserve(n);
 }
 
@@ -36,11 +29,13 @@ void Dijkstra::run(const DistanceGraph& graph, const std::vector<Ticks>& reduced
 
 void Dijkstra::run(const DistanceGraph& graph, const std::vector<Ticks>& reduced,
                    const std::vector<std::pair<TimepointId, Ticks>>& sources) {
-  ++run_;
+  // What the last run reached was settled, unless an overflow cut it short.
+  for (const auto v : settled_) distance_[v] = kUnreached;
   settled_.clear();
-  if (queued_ > 0) {  // a run left by an exception (an overflow)
+  if (queued_ > 0) {
     for (auto& bucket : buckets_) bucket.clear();
     queued_ = 0;
+    std::fill(distance_.begin(), distance_.end(), kUnreached);
   }
   last_ = UINT64_MAX;
   for (const auto& [source, distance] : sources) last_ = std::min(last_, as_key(distance));
@@ -48,31 +43,12 @@ void Dijkstra::run(const DistanceGraph& graph, const std::vector<Ticks>& reduced
   while (queued_ > 0) {
     const auto entry = pop();
     const auto u = entry.node;
-    auto& node = nodes_[u];
-    if (node.settled == run_ || as_key(node.distance) != entry.key) continue;  // stale
-    node.settled = run_;
+    if (as_key(distance_[u]) != entry.key) continue;  // stale: improved since
     settled_.push_back(u);
-    const auto du = node.distance;
+    const auto du = distance_[u];
     for (auto a = graph.begin[u]; a < graph.begin[u + 1]; ++a)
       improve(graph.arcs[a].head, add(du, reduced[a]));
   }
-}
-
-void Dijkstra::improve(TimepointId v, Ticks d) {
-  auto& node = nodes_[v];
-  if (node.stamp != run_) {
-    node = {d, run_, 0};
-  } else if (node.settled == run_ || d >= node.distance) {
-    return;
-  } else {
-    node.distance = d;
-  }
-  push({as_key(d), v});
-}
-
-void Dijkstra::push(Entry entry) {
-  buckets_[bucket_of(entry.key)].push_back(entry);
-  ++queued_;
 }
 
 Dijkstra::Entry Dijkstra::pop() {

@@ -25,38 +25,45 @@ class Dijkstra {
 
   /// The reached timepoints in the order they were settled (non-decreasing distance).
   [[nodiscard]] const std::vector<TimepointId>& settled() const { return settled_; }
-  [[nodiscard]] bool reached(TimepointId v) const { return nodes_[v].stamp == run_; }
+  [[nodiscard]] bool reached(TimepointId v) const { return distance_[v] != kUnreached; }
   /// REQUIRES: reached(v).
-  [[nodiscard]] Ticks distance(TimepointId v) const { return nodes_[v].distance; }
+  [[nodiscard]] Ticks distance(TimepointId v) const { return distance_[v]; }
 
  private:
-  /// All that a relaxation touches, in one 16-byte record.
-  struct Node {
-    Ticks distance = 0;
-    std::uint32_t stamp = 0;  // run_ when distance is from this run
-    std::uint32_t settled = 0;
-  };
+  /// No distance reaches INT64_MAX (improve() calls that an overflow), so it marks "unreached".
+  static constexpr Ticks kUnreached = INT64_MAX;
   /// A radix heap (Ahuja, Mehlhorn, Orlin & Tarjan 1990): Dijkstra's keys never go below the
   /// last one taken, so an entry sits in the bucket of the highest bit where it differs from
   /// that key. Pushing is appending; an improved node is pushed again and its stale entry
-  /// skipped when it comes out.
+  /// skipped when it comes out. Improvements are strict, so one entry of a node has its
+  /// final distance as key, and it is the first of them out.
   struct Entry {
     std::uint64_t key;  // the distance with its sign bit flipped: unsigned order = signed order
     TimepointId node;
   };
-  void improve(TimepointId v, Ticks d);
-  void push(Entry entry);
+  static std::uint64_t as_key(Ticks d) {
+    return static_cast<std::uint64_t>(d) ^ (std::uint64_t{1} << 63);
+  }
+  /// A settled node is never improved: its distance is at most every key still queued, and
+  /// the weights are non-negative.
+  void improve(TimepointId v, Ticks d) {
+    if (d >= distance_[v]) return;
+    if (d == kUnreached) [[unlikely]]
+      throw_sum_overflow();
+    distance_[v] = d;
+    buckets_[bucket_of(as_key(d))].push_back({as_key(d), v});
+    ++queued_;
+  }
   Entry pop();
   [[nodiscard]] std::size_t bucket_of(std::uint64_t key) const {
     return key == last_ ? 0 : 64 - static_cast<std::size_t>(__builtin_clzll(key ^ last_));
   }
 
-  std::vector<Node> nodes_;
+  std::vector<Ticks> distance_;  // kUnreached but for the nodes the last run reached
   std::vector<Entry> buckets_[65];
   std::size_t queued_ = 0;
   std::uint64_t last_ = 0;  // the key taken last
   std::vector<TimepointId> settled_;
-  std::uint32_t run_ = 0;
 };
 
 }  // namespace stn
