@@ -1,14 +1,23 @@
 #include "stn/json_writer.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace stn {
 
 void append_quoted(std::string& out, std::string_view text) {
-  out += '"';
-  for (const char ch : text) {
+  const auto needs_escape = [](char ch) {
     const auto c = static_cast<unsigned char>(ch);
-    switch (c) {
+    return c < 0x20 || c == '"' || c == '\\';
+  };
+  out += '"';
+  while (true) {
+    // Names rarely need escapes: the plain run up to the next one goes in at once.
+    const auto plain = static_cast<std::size_t>(
+        std::find_if(text.begin(), text.end(), needs_escape) - text.begin());
+    out.append(text.data(), plain);
+    if (plain == text.size()) break;
+    switch (const auto c = static_cast<unsigned char>(text[plain])) {
       case '"':
         out += "\\\"";
         break;
@@ -24,15 +33,13 @@ void append_quoted(std::string& out, std::string_view text) {
       case '\r':
         out += "\\r";
         break;
-      default:
-        if (c < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          out += buf;
-        } else {
-          out += ch;
-        }
+      default: {
+        char buf[8];
+        std::snprintf(buf, sizeof buf, "\\u%04x", c);
+        out += buf;
+      }
     }
+    text.remove_prefix(plain + 1);
   }
   out += '"';
 }

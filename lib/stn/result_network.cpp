@@ -38,17 +38,14 @@ std::optional<std::uint32_t> PairNaming::first(TimepointId a, TimepointId b) con
   return it != end && it->first == b ? std::optional<std::uint32_t>(it->second) : std::nullopt;
 }
 
-Constraint PairNaming::constraint(TimepointId a, TimepointId b, std::optional<Ticks> forward,
-                                  std::optional<Ticks> backward) const {
+std::pair<Constraint, const Annotation*> PairNaming::named(TimepointId a, TimepointId b,
+                                                           std::optional<Ticks> forward,
+                                                           std::optional<Ticks> backward) const {
   const auto index = first(a, b);
+  const auto* annotation = index ? input_.annotation(*index) : nullptr;
   if (index && input_.constraints[*index].from == b && a != b)
-    return {b, a, negated(forward), backward};
-  return {a, b, negated(backward), forward};
-}
-
-const Annotation* PairNaming::annotation(TimepointId a, TimepointId b) const {
-  const auto index = first(a, b);
-  return index ? input_.annotation(*index) : nullptr;
+    return {{b, a, negated(forward), backward}, annotation};
+  return {{a, b, negated(backward), forward}, annotation};
 }
 
 Network minimal_network(const Network& input, const MinimalNetwork& minimal) {
@@ -71,9 +68,8 @@ Network minimal_network(const Network& input, const MinimalNetwork& minimal) {
   for (const auto& arc : minimal.arcs) {
     const auto reverse = kept(arc.to, arc.from);
     if (reverse && (arc.to < arc.from)) continue;  // placed with its reverse already
-    const auto* annotation = naming.annotation(arc.from, arc.to);
-    result.add(naming.constraint(arc.from, arc.to, arc.weight, reverse),
-               annotation ? *annotation : Annotation{});
+    const auto [constraint, annotation] = naming.named(arc.from, arc.to, arc.weight, reverse);
+    result.add(constraint, annotation ? *annotation : Annotation{});
   }
   return result;
 }
@@ -84,8 +80,10 @@ void write_apsp_json(Output& out, const Network& input, const DistanceMatrix& d)
   for (TimepointId i = 0; i < d.size(); ++i) {
     for (TimepointId j = i + 1; j < d.size(); ++j) {
       const auto forward = d.at(i, j), backward = d.at(j, i);
-      if (forward || backward)
-        writer.constraint(naming.constraint(i, j, forward, backward), naming.annotation(i, j));
+      if (forward || backward) {
+        const auto [constraint, annotation] = naming.named(i, j, forward, backward);
+        writer.constraint(constraint, annotation);
+      }
     }
   }
   writer.finish();

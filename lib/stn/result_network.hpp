@@ -20,11 +20,11 @@ class PairNaming {
   ~PairNaming() = default;
 
   /// `t(b) - t(a) <= forward` and `t(a) - t(b) <= backward` as one constraint: a -> b with
-  /// bounds [-backward, forward], or b -> a when the input orients the pair that way.
-  [[nodiscard]] Constraint constraint(TimepointId a, TimepointId b, std::optional<Ticks> forward,
-                                      std::optional<Ticks> backward) const;
-  /// The annotation of the input's first constraint on {a, b}, if any.
-  [[nodiscard]] const Annotation* annotation(TimepointId a, TimepointId b) const;
+  /// bounds [-backward, forward], or b -> a when the input orients the pair that way; with the
+  /// annotation of the input's first constraint on {a, b}, if any.
+  [[nodiscard]] std::pair<Constraint, const Annotation*> named(TimepointId a, TimepointId b,
+                                                               std::optional<Ticks> forward,
+                                                               std::optional<Ticks> backward) const;
 
  private:
   [[nodiscard]] std::optional<std::uint32_t> first(TimepointId a, TimepointId b) const;
