@@ -115,9 +115,10 @@ class Bfct {
     __builtin_prefetch(&nodes_[later]);
     __builtin_prefetch(&distance_[later]);
     const auto sooner = queued_at(kArcs);
-    const auto* arcs = graph.arcs.data();
-    __builtin_prefetch(arcs + graph.begin[sooner]);
-    __builtin_prefetch(arcs + graph.begin[sooner + 1] - 1);
+    const auto first = graph.begin[sooner], end = graph.begin[sooner + 1];
+    if (first == end) return;
+    __builtin_prefetch(&graph.arcs[first]);
+    __builtin_prefetch(&graph.arcs[end - 1]);
   }
 
   [[nodiscard]] TimepointId tail_of(std::uint32_t arc) const {

@@ -222,12 +222,14 @@ ArcRun read_arc_lines(std::string_view text, std::size_t start, std::size_t end,
 }
 
 /// Where a second thread may take over arc lines: the line start nearest the middle of
-/// text[start, ..), or nothing when the rest is small, one core is all there is, or the input
-/// is released as it is read (the second thread would keep its half in memory).
+/// text[start, ..), or nothing when the rest is small, one core is all there is, the input is
+/// released as it is read (the second thread would keep its half in memory), or it could hold
+/// more arcs than stn takes (the one reader counts them line by line).
 std::optional<std::size_t> second_half(std::string_view text, std::size_t start,
                                        const PageRelease& release) {
-  constexpr std::size_t kWorthIt = std::size_t{4} << 20;
-  if (text.size() - start < kWorthIt || release.active() ||
+  constexpr std::size_t kWorthIt = std::size_t{4} << 20, kShortestArcLine = 8;
+  const auto rest = text.size() - start;
+  if (rest < kWorthIt || rest / kShortestArcLine >= kMaxConstraints || release.active() ||
       std::thread::hardware_concurrency() < 2) {
     return std::nullopt;
   }
