@@ -35,8 +35,8 @@ std::vector<Ticks> negated(const std::vector<Ticks>& values) {
 
 /// min over u of d(v, u), for every v: the shortest distance to v from any timepoint in the
 /// reversed graph, which is what the consistency check computes there (its potentials, from a
-/// virtual source joined to every timepoint). Faster than Dijkstra from every timepoint at
-/// once: no heap, and passes in address order.
+/// virtual source joined to every timepoint). As fast as a Dijkstra from every timepoint at
+/// once (measured on 1M/5M), in a quarter less memory: no reduced weights, no heap.
 std::vector<Ticks> shortest_from_each(const DistanceGraph& graph) {
   auto result = check_consistency(reversed(graph));
   if (!result.consistent()) throw std::logic_error("the reversed graph has a negative cycle");
