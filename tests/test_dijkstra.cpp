@@ -3,6 +3,7 @@
 #include "oracle.hpp"
 #include "stn/consistency.hpp"
 #include "stn/dijkstra.hpp"
+#include "stn/error.hpp"
 
 using namespace stn;
 
@@ -44,4 +45,19 @@ TEST_CASE("dijkstra::Dijkstra against the oracle") {
         CHECK(dijkstra.distance(settled[k - 1]) <= dijkstra.distance(settled[k]));
     }
   }
+}
+
+TEST_CASE("dijkstra::a path of length INT64_MAX is an overflow") {
+  // INT64_MAX marks "unreached": a distance that reaches it must not pass for one.
+  Network network;
+  network.timepoints.intern("a");
+  network.timepoints.intern("b");
+  network.add(Constraint{0, 1, std::nullopt, INT64_MAX});
+  const auto graph = distance_graph(network);
+  const auto reduced = reduced_weights(graph, std::vector<Ticks>(2, 0));
+  Dijkstra dijkstra(2);
+  CHECK_THROWS_AS(dijkstra.run(graph, reduced, 0), Error);
+  dijkstra.run(graph, reduced, 1);  // scratch left by the overflow is reset
+  CHECK(dijkstra.reached(1));
+  CHECK_FALSE(dijkstra.reached(0));
 }

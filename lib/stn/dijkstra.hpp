@@ -47,9 +47,11 @@ class Dijkstra {
   /// A settled node is never improved: its distance is at most every key still queued, and
   /// the weights are non-negative.
   void improve(TimepointId v, Ticks d) {
-    if (d >= distance_[v]) return;
-    if (d == kUnreached) [[unlikely]]
-      throw_sum_overflow();
+    if (d >= distance_[v]) {
+      if (d == kUnreached) [[unlikely]]
+        throw_sum_overflow();
+      return;
+    }
     distance_[v] = d;
     buckets_[bucket_of(as_key(d))].push_back({as_key(d), v});
     ++queued_;
