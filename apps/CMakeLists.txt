@@ -1,16 +1,15 @@
 add_executable(stn
-  stn/main.cpp
-  stn/common.cpp
-  stn/table.cpp
-  stn/cmd_check.cpp
-  stn/cmd_apsp.cpp
-  stn/cmd_minimize.cpp
-  stn/cmd_schedule.cpp
-  stn/cmd_dispatch.cpp
-  stn/cmd_dot.cpp
-  stn/cmd_compile.cpp
-  stn/cmd_convert.cpp
-  stn/cmd_gen.cpp
+  cli/main.cpp
+  cli/common.cpp
+  cli/cmd_check.cpp
+  cli/cmd_apsp.cpp
+  cli/cmd_minimize.cpp
+  cli/cmd_schedule.cpp
+  cli/cmd_dispatch.cpp
+  cli/cmd_dot.cpp
+  cli/cmd_compile.cpp
+  cli/cmd_convert.cpp
+  cli/cmd_gen.cpp
 )
 target_include_directories(stn PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(stn PRIVATE STN_VERSION="${PROJECT_VERSION}")

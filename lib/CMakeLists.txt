@@ -1,33 +1,42 @@
-add_library(stn_core STATIC
-  stn/error.cpp
-  stn/ticks.cpp
-  stn/network.cpp
-  stn/distance_graph.cpp
-  stn/input.cpp
-  stn/huge_pages.cpp
-  stn/json_cursor.cpp
-  stn/json_network.cpp
-  stn/json_reader.cpp
-  stn/dimacs_reader.cpp
-  stn/reader.cpp
-  stn/consistency.cpp
-  stn/dijkstra.cpp
-  stn/apsp.cpp
-  stn/rigid.cpp
-  stn/minimize.cpp
-  stn/result_network.cpp
-  stn/generate.cpp
-  stn/schedule.cpp
-  stn/dispatch.cpp
-  stn/executive.cpp
-  stn/drawing.cpp
-  stn/dot_writer.cpp
-  stn/json_tree.cpp
-  stn/plan.cpp
-  stn/rmpl.cpp
-  stn/json_writer.cpp
-  stn/dimacs_writer.cpp
-  stn/output.cpp
-)
-target_include_directories(stn_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(stn_core PUBLIC stn_options Threads::Threads PRIVATE nlohmann_json::nlohmann_json PkgConfig::CGRAPH)
+# The core library, one target per layer. Each layer sees its own headers and those of the
+# layers it links, nothing else: an include that goes the wrong way does not compile.
+#
+#   base  <-  model  <-  io  <-  plan
+#                    <-  algorithms  <-  draw
+function(stn_layer name)
+  cmake_parse_arguments(LAYER "" "" "SOURCES;LINKS;PRIVATE_LINKS" ${ARGN})
+  add_library(stn_${name} STATIC ${LAYER_SOURCES})
+  target_include_directories(stn_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${name})
+  target_link_libraries(stn_${name} PUBLIC stn_options ${LAYER_LINKS} PRIVATE ${LAYER_PRIVATE_LINKS})
+endfunction()
+
+stn_layer(base
+  SOURCES base/stn/error.cpp base/stn/ticks.cpp base/stn/input.cpp base/stn/output.cpp
+          base/stn/huge_pages.cpp base/stn/text_table.cpp
+  LINKS Threads::Threads)
+stn_layer(model
+  SOURCES model/stn/network.cpp model/stn/distance_graph.cpp model/stn/distance_matrix.cpp
+          model/stn/pair_naming.cpp
+  LINKS stn_base)
+stn_layer(io
+  SOURCES io/stn/json_cursor.cpp io/stn/json_network.cpp io/stn/json_reader.cpp
+          io/stn/json_tree.cpp io/stn/dimacs_reader.cpp io/stn/reader.cpp io/stn/json_writer.cpp
+          io/stn/dimacs_writer.cpp io/stn/apsp_writer.cpp
+  LINKS stn_model
+  PRIVATE_LINKS nlohmann_json::nlohmann_json)
+stn_layer(algorithms
+  SOURCES algorithms/stn/consistency.cpp algorithms/stn/dijkstra.cpp algorithms/stn/apsp.cpp
+          algorithms/stn/rigid.cpp algorithms/stn/minimize.cpp algorithms/stn/schedule.cpp
+          algorithms/stn/dispatch.cpp algorithms/stn/executive.cpp algorithms/stn/generate.cpp
+  LINKS stn_model)
+stn_layer(plan
+  SOURCES plan/stn/plan.cpp plan/stn/rmpl.cpp
+  LINKS stn_io)
+stn_layer(draw
+  SOURCES draw/stn/drawing.cpp draw/stn/dot_writer.cpp
+  LINKS stn_algorithms
+  PRIVATE_LINKS PkgConfig::CGRAPH)
+
+# Everything, for the binary, the tests and the fuzz targets.
+add_library(stn_core INTERFACE)
+target_link_libraries(stn_core INTERFACE stn_plan stn_draw)

@@ -12,7 +12,6 @@
 #include "stn/consistency.hpp"
 #include "stn/dot_writer.hpp"
 #include "stn/minimize.hpp"
-#include "stn/result_network.hpp"
 
 using namespace stn;
 
@@ -89,7 +88,7 @@ TEST_CASE("drawing::minimal_drawing distinguishes ordering arcs") {
       {{"A", "B", "1", "10"}, {"C", "B", "1", "1"}, {"B", "D", "1", "1"}, {"A", "C", "0", "-"}});
   const auto graph = distance_graph(input);
   const auto minimal =
-      minimal_network(input, minimize_fast(graph, check_consistency(graph).potential, 1));
+      dispatchable_network(input, minimize_fast(graph, check_consistency(graph).potential, 1));
   const auto drawing = minimal_drawing(minimal);
   int negative = 0;
   for (const auto& e : drawing.edges) negative += e.kind == EdgeKind::negative;

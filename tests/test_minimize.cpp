@@ -3,14 +3,13 @@
 #include "oracle.hpp"
 #include "stn/consistency.hpp"
 #include "stn/minimize.hpp"
-#include "stn/result_network.hpp"
 
 using namespace stn;
 
 namespace {
 
 struct Minimized {
-  MinimalNetwork fast, filter;
+  DispatchableArcs fast, filter;
   Network network;  // the fast result as a network
 };
 
@@ -21,7 +20,7 @@ Minimized minimize_both(const Network& input, unsigned threads) {
   Minimized m;
   m.fast = minimize_fast(graph, consistency.potential, threads);
   m.filter = minimize_filter(apsp_floyd_warshall(graph));
-  m.network = minimal_network(input, m.fast);
+  m.network = dispatchable_network(input, m.fast);
   return m;
 }
 

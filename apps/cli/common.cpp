@@ -1,4 +1,4 @@
-#include "stn/common.hpp"
+#include "cli/common.hpp"
 
 #include <iostream>
 
@@ -6,7 +6,7 @@
 #include "stn/dimacs_writer.hpp"
 #include "stn/json_writer.hpp"
 #include "stn/reader.hpp"
-#include "stn/table.hpp"
+#include "stn/text_table.hpp"
 
 namespace stn_cli {
 
@@ -129,7 +129,7 @@ std::string constraint_column(const stn::Network& network, std::uint32_t constra
 }  // namespace
 
 std::string conflict_text(const stn::Network& network, const stn::NegativeCycle& cycle) {
-  Table table(5);
+  stn::Table table(5);
   table.add_row({"constraint", "bound", "requires", "arc", "weight"});
   for (const auto& arc : cycle.arcs) {
     table.add_row({constraint_column(network, arc.source.constraint()),

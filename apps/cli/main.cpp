@@ -5,7 +5,7 @@
 #include <iostream>
 #include <new>
 
-#include "stn/commands.hpp"
+#include "cli/commands.hpp"
 #include "stn/error.hpp"
 
 namespace {

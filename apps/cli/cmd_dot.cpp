@@ -2,12 +2,12 @@
 
 #include <iostream>
 
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
 #include "stn/apsp.hpp"
-#include "stn/commands.hpp"
-#include "stn/common.hpp"
 #include "stn/error.hpp"
 #include "stn/minimize.hpp"
-#include "stn/result_network.hpp"
+#include "stn/pair_naming.hpp"
 
 namespace stn_cli {
 
@@ -21,19 +21,6 @@ struct DotOptions {
   unsigned threads = 0;
 };
 
-/// The all-pairs network as a Network, for drawing.
-stn::Network apsp_network(const stn::Network& network, const stn::DistanceGraph& graph,
-                          const std::vector<stn::Ticks>& potential, unsigned threads) {
-  const auto distances = stn::apsp(graph, potential, stn::ApspAlgorithm::automatic, threads);
-  stn::MinimalNetwork all;
-  for (stn::TimepointId i = 0; i < distances.size(); ++i) {
-    for (stn::TimepointId j = 0; j < distances.size(); ++j) {
-      if (const auto d = distances.at(i, j); d && i != j) all.arcs.push_back({i, j, *d});
-    }
-  }
-  return stn::minimal_network(network, all);
-}
-
 /// The drawing of a stage that needs a consistent network; nothing when it is not (after
 /// printing the conflict, as check does).
 std::optional<stn::Drawing> consistent_stage(const stn::Network& network,
@@ -42,7 +29,7 @@ std::optional<stn::Drawing> consistent_stage(const stn::Network& network,
   const auto consistency = require_consistent(network, graph);
   if (!consistency) return std::nullopt;
   if (options.stage == "minimal") {
-    const auto minimal = stn::minimal_network(
+    const auto minimal = stn::dispatchable_network(
         network, stn::minimize_fast(graph, consistency->potential, options.threads));
     return stn::minimal_drawing(minimal);
   }
@@ -52,8 +39,9 @@ std::optional<stn::Drawing> consistent_stage(const stn::Network& network,
                        " timepoints would be unreadable (more than --max-nodes " +
                        std::to_string(options.max_nodes) + ")");
     }
-    return stn::input_drawing(apsp_network(network, graph, consistency->potential, options.threads),
-                              std::nullopt, "apsp");
+    const auto distances =
+        stn::apsp(graph, consistency->potential, stn::ApspAlgorithm::automatic, options.threads);
+    return stn::input_drawing(stn::pair_network(network, distances), std::nullopt, "apsp");
   }
   const stn::ScheduleInput input{graph, consistency->potential, network.origin};
   const auto windows = stn::execution_windows(input);

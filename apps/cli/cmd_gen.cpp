@@ -1,7 +1,7 @@
 #include "stn/generate.hpp"
 
-#include "stn/commands.hpp"
-#include "stn/common.hpp"
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
 #include "stn/error.hpp"
 
 namespace stn_cli {

@@ -2,8 +2,8 @@
 
 #include <iostream>
 
-#include "stn/commands.hpp"
-#include "stn/common.hpp"
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
 #include "stn/json_writer.hpp"
 #include "stn/rmpl.hpp"
 

@@ -2,12 +2,13 @@
 /// Results as networks over the input's timepoints: each pair's constraint oriented like the
 /// input's constraint on that pair, carrying its id, label and meta.
 
+#include <cstdint>
+#include <optional>
+#include <utility>
 #include <vector>
 
-#include "stn/apsp.hpp"
-#include "stn/minimize.hpp"
+#include "stn/distance_matrix.hpp"
 #include "stn/network.hpp"
-#include "stn/output.hpp"
 
 namespace stn {
 
@@ -35,15 +36,25 @@ class PairNaming {
   std::vector<std::pair<TimepointId, std::uint32_t>> neighbours_;
 };
 
-/// The minimal dispatchable network as STN JSON: the input's header, one constraint per pair
-/// with a kept arc (an unkept direction is null), in the order of `minimal.arcs`.
-[[nodiscard]] Network minimal_network(const Network& input, const MinimalNetwork& minimal);
+/// Calls visit(constraint, annotation) for the minimal network's constraint on every pair
+/// i < j with a finite bound either way, named by `naming`, in order of (i, j).
+template <typename Visit>
+void for_each_pair_constraint(const PairNaming& naming, const DistanceMatrix& d, Visit visit) {
+  for (TimepointId i = 0; i < d.size(); ++i) {
+    for (TimepointId j = i + 1; j < d.size(); ++j) {
+      const auto forward = d.at(i, j), backward = d.at(j, i);
+      if (!forward && !backward) continue;
+      const auto [constraint, annotation] = naming.named(i, j, forward, backward);
+      visit(constraint, annotation);
+    }
+  }
+}
 
-/// Streams the minimal network (APSP) as STN JSON: one constraint per pair i < j with a finite
-/// bound either way.
-void write_apsp_json(Output& out, const Network& input, const DistanceMatrix& distances);
+/// The minimal network (all pairs) as a Network with the input's header, for drawing.
+[[nodiscard]] Network pair_network(const Network& input, const DistanceMatrix& distances);
 
-/// The matrix as the textbooks print it: rows from, columns to, `inf` where unbounded.
-void write_apsp_table(Output& out, const Network& input, const DistanceMatrix& distances);
+/// A network with the input's header (name, units, origin, scale, timepoints, meta) and no
+/// constraints.
+[[nodiscard]] Network with_header_of(const Network& input);
 
 }  // namespace stn

@@ -2,7 +2,6 @@
 
 #include "stn/consistency.hpp"
 #include "stn/minimize.hpp"
-#include "stn/result_network.hpp"
 #include "stn/schedule.hpp"
 
 namespace stn {
@@ -24,7 +23,7 @@ DispatchableForm dispatchable_form(const Network& input, unsigned threads) {
   }
   const auto graph = distance_graph(*plan);
   const auto consistency = check_consistency(graph);
-  form.network = minimal_network(*plan, minimize_fast(graph, consistency.potential, threads));
+  form.network = dispatchable_network(*plan, minimize_fast(graph, consistency.potential, threads));
   form.origin = *plan->origin;
   form.windows = execution_windows({graph, consistency.potential, form.origin});
   return form;

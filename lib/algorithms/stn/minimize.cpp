@@ -1,8 +1,10 @@
 #include "stn/minimize.hpp"
 
 #include <algorithm>
+#include <unordered_map>
 
 #include "stn/dijkstra.hpp"
+#include "stn/pair_naming.hpp"
 #include "stn/parallel.hpp"
 
 namespace stn {
@@ -21,7 +23,7 @@ void add_rigid_chains(const RigidComponents& rc, std::vector<KeptArc>& arcs) {
   }
 }
 
-MinimalNetwork sorted(std::vector<KeptArc> arcs) {
+DispatchableArcs sorted(std::vector<KeptArc> arcs) {
   std::sort(arcs.begin(), arcs.end(), [](const KeptArc& a, const KeptArc& b) {
     return a.from != b.from ? a.from < b.from : a.to < b.to;
   });
@@ -139,8 +141,8 @@ void SourceFilter::run(const DistanceGraph& g, const std::vector<Ticks>& reduced
 
 }  // namespace
 
-MinimalNetwork minimize_fast(const DistanceGraph& graph, const std::vector<Ticks>& potential,
-                             unsigned threads) {
+DispatchableArcs minimize_fast(const DistanceGraph& graph, const std::vector<Ticks>& potential,
+                               unsigned threads) {
   const auto rc = rigid_components(graph, potential);
   const auto collapsed = collapse(graph, rc);
   const auto reduced = reduced_weights(collapsed, potential);
@@ -158,7 +160,7 @@ MinimalNetwork minimize_fast(const DistanceGraph& graph, const std::vector<Ticks
   return sorted(std::move(arcs));
 }
 
-MinimalNetwork minimize_filter(const DistanceMatrix& d) {
+DispatchableArcs minimize_filter(const DistanceMatrix& d) {
   const auto rc = rigid_components(d);
   std::vector<TimepointId> reps;
   for (TimepointId v = 0; v < d.size(); ++v) {
@@ -180,6 +182,26 @@ MinimalNetwork minimize_filter(const DistanceMatrix& d) {
   }
   add_rigid_chains(rc, arcs);
   return sorted(std::move(arcs));
+}
+
+Network dispatchable_network(const Network& input, const DispatchableArcs& minimal) {
+  auto result = with_header_of(input);
+  const PairNaming naming(input);
+  // Pair each arc with its reverse, if kept; the first of the two to appear places the pair.
+  std::unordered_map<std::uint64_t, Ticks> weight;
+  for (const auto& arc : minimal.arcs)
+    weight.emplace((std::uint64_t{arc.from} << 32) | arc.to, arc.weight);
+  const auto kept = [&](TimepointId a, TimepointId b) -> std::optional<Ticks> {
+    const auto it = weight.find((std::uint64_t{a} << 32) | b);
+    return it == weight.end() ? std::nullopt : std::optional<Ticks>(it->second);
+  };
+  for (const auto& arc : minimal.arcs) {
+    const auto reverse = kept(arc.to, arc.from);
+    if (reverse && (arc.to < arc.from)) continue;  // placed with its reverse already
+    const auto [constraint, annotation] = naming.named(arc.from, arc.to, arc.weight, reverse);
+    result.add(constraint, annotation ? *annotation : Annotation{});
+  }
+  return result;
 }
 
 }  // namespace stn

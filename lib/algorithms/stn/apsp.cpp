@@ -8,14 +8,6 @@
 
 namespace stn {
 
-DistanceMatrix::DistanceMatrix(std::uint32_t n) : n_(n), cells_(std::size_t{n} * n, kUnbounded) {}
-
-void DistanceMatrix::set(TimepointId i, TimepointId j, Ticks d) {
-  if (d == kUnbounded)
-    throw Error("arithmetic overflow: a distance reaches the int64 limit of ticks");
-  cells_[index(i, j)] = d;
-}
-
 DistanceMatrix apsp_johnson(const DistanceGraph& graph, const std::vector<Ticks>& potential,
                             unsigned threads) {
   const auto n = graph.size();
@@ -130,7 +122,7 @@ class BlockedFloydWarshall {
 DistanceMatrix apsp_floyd_warshall(const DistanceGraph& graph, unsigned threads) {
   const auto n = graph.size();
   DistanceMatrix matrix(n);
-  auto& d = matrix.cells_;
+  auto& d = matrix.cells();
   // No path is longer than n times the largest |weight|: below 2^60, the fast kernel is exact.
   std::uint64_t largest = 0;
   for (const auto& arc : graph.arcs)

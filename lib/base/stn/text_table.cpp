@@ -1,10 +1,10 @@
-#include "stn/table.hpp"
+#include "stn/text_table.hpp"
 
 #include <algorithm>
 
 #include "stn/huge_pages.hpp"
 
-namespace stn_cli {
+namespace stn {
 
 namespace {
 
@@ -38,8 +38,8 @@ std::string printable(std::string_view text) {
 
 Table::Table(std::size_t columns, std::size_t rows) : width_(columns, 0) {
   constexpr std::size_t kTypicalCell = 8;
-  stn::reserve_huge(ends_, rows * columns);
-  stn::reserve_huge(cells_, rows * columns * kTypicalCell);
+  reserve_huge(ends_, rows * columns);
+  reserve_huge(cells_, rows * columns * kTypicalCell);
 }
 
 void Table::add(std::string_view cell) {
@@ -54,19 +54,22 @@ void Table::add_row(std::initializer_list<std::string_view> cells) {
   for (const auto cell : cells) add(cell);
 }
 
-std::string Table::format(std::size_t indent) const {
+std::string Table::format(std::size_t indent, Widths widths) const {
   const auto columns = width_.size();
+  auto width = width_;
+  if (widths == Widths::uniform)
+    width.assign(columns, *std::max_element(width_.begin(), width_.end()));
   std::size_t line_width = indent;
-  for (const auto w : width_) line_width += w + 2;
+  for (const auto w : width) line_width += w + 2;
   std::string out;
-  stn::reserve_huge(out, (ends_.size() + columns - 1) / columns * line_width);
+  reserve_huge(out, (ends_.size() + columns - 1) / columns * line_width);
   std::size_t start = 0;
   for (std::size_t i = 0; i < ends_.size(); ++i) {
     const auto column = i % columns;
     if (column == 0) out.append(indent, ' ');
     out.append(cells_, start, ends_[i] - start);
     const bool last = column + 1 == columns || i + 1 == ends_.size();
-    if (!last) out.append(width_[column] - (ends_[i] - start) + 2, ' ');
+    if (!last) out.append(width[column] - (ends_[i] - start) + 2, ' ');
     start = ends_[i];
     if (last) {
       while (!out.empty() && out.back() == ' ') out.pop_back();
@@ -80,4 +83,4 @@ std::string counted(std::size_t count, const std::string& noun) {
   return std::to_string(count) + " " + noun + (count == 1 ? "" : "s");
 }
 
-}  // namespace stn_cli
+}  // namespace stn

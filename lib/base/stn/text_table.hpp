@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-namespace stn_cli {
+namespace stn {
 
 /// A plain-text table filled cell by cell, row by row, into one buffer: a million rows cost
 /// no string each. Cells are shown printable (see below).
@@ -18,9 +18,12 @@ class Table {
   void add(std::string_view cell);
   /// A whole row. REQUIRES: `columns` cells, at the start of a row.
   void add_row(std::initializer_list<std::string_view> cells);
-  /// The rows padded to aligned columns, each line indented by `indent` spaces; no trailing
-  /// blanks.
-  [[nodiscard]] std::string format(std::size_t indent = 0) const;
+  enum class Widths { per_column, uniform };
+  /// The rows padded to aligned columns (each as wide as its widest cell, or all as wide as
+  /// the widest cell of the table), two spaces apart, each line indented by `indent` spaces;
+  /// no trailing blanks.
+  [[nodiscard]] std::string format(std::size_t indent = 0,
+                                   Widths widths = Widths::per_column) const;
 
  private:
   std::vector<std::size_t> width_;
@@ -34,4 +37,4 @@ class Table {
 /// "1 arc", "3 arcs".
 [[nodiscard]] std::string counted(std::size_t count, const std::string& noun);
 
-}  // namespace stn_cli
+}  // namespace stn

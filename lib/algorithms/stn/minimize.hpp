@@ -7,6 +7,7 @@
 
 #include "stn/apsp.hpp"
 #include "stn/distance_graph.hpp"
+#include "stn/network.hpp"
 #include "stn/rigid.hpp"
 
 namespace stn {
@@ -19,20 +20,25 @@ struct KeptArc {
   friend bool operator==(const KeptArc&, const KeptArc&) = default;
 };
 
-/// The kept arcs, sorted by (from, to): both arcs of each rigid chain link, and the
-/// undominated arcs between representatives.
-struct MinimalNetwork {
+/// The arcs of the minimal dispatchable network, sorted by (from, to): both arcs of each rigid
+/// chain link, and the undominated arcs between representatives.
+struct DispatchableArcs {
   std::vector<KeptArc> arcs;
 };
 
 /// Tsamardinos, Muscettola & Morris (AAAI 1998): one Dijkstra per representative on the
 /// reweighted collapsed graph, dominance decided on its shortest-path DAG; O(n + m) memory per
 /// thread beyond the result. REQUIRES: `potential` from check_consistency(graph).
-[[nodiscard]] MinimalNetwork minimize_fast(const DistanceGraph& graph,
-                                           const std::vector<Ticks>& potential,
-                                           unsigned threads = 0);
+[[nodiscard]] DispatchableArcs minimize_fast(const DistanceGraph& graph,
+                                             const std::vector<Ticks>& potential,
+                                             unsigned threads = 0);
 
 /// The reference: the triangle rules of MMT 1998 on the full matrix, O(n^3).
-[[nodiscard]] MinimalNetwork minimize_filter(const DistanceMatrix& distances);
+[[nodiscard]] DispatchableArcs minimize_filter(const DistanceMatrix& distances);
+
+/// The minimal dispatchable network as a network: the input's header, one constraint per pair
+/// with a kept arc (an unkept direction unbounded), named after the input's constraint on that
+/// pair, in the order of `arcs`.
+[[nodiscard]] Network dispatchable_network(const Network& input, const DispatchableArcs& arcs);
 
 }  // namespace stn

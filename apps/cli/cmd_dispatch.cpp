@@ -6,12 +6,12 @@
 #include <map>
 #include <thread>
 
-#include "stn/commands.hpp"
-#include "stn/common.hpp"
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
 #include "stn/error.hpp"
 #include "stn/input.hpp"
 #include "stn/json_writer.hpp"
-#include "stn/table.hpp"
+#include "stn/text_table.hpp"
 
 namespace stn_cli {
 
@@ -49,7 +49,7 @@ class Trace {
   void refused(const std::string& event, const std::string& time, const stn::Refusal& refusal);
   [[nodiscard]] std::string enabled_list() const;
   void line(const std::string& text) {
-    out_ << (json_ ? text : printable(text)) << "\n";
+    out_ << (json_ ? text : stn::printable(text)) << "\n";
     out_.flush();
   }
 

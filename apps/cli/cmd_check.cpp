@@ -1,7 +1,7 @@
-#include "stn/commands.hpp"
-#include "stn/common.hpp"
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
 #include "stn/json_writer.hpp"
-#include "stn/table.hpp"
+#include "stn/text_table.hpp"
 
 namespace stn_cli {
 
@@ -16,11 +16,11 @@ struct CheckOptions {
 
 std::string consistent_text(const stn::Network& network, const stn::DistanceGraph& graph,
                             const std::vector<stn::Ticks>& schedule) {
-  std::string text = "consistent: " + counted(network.timepoints.size(), "timepoint") + ", " +
-                     counted(network.constraints.size(), "constraint") + ", " +
-                     counted(graph.arcs.size(), "arc") + "\n";
+  std::string text = "consistent: " + stn::counted(network.timepoints.size(), "timepoint") + ", " +
+                     stn::counted(network.constraints.size(), "constraint") + ", " +
+                     stn::counted(graph.arcs.size(), "arc") + "\n";
   if (schedule.empty()) return text;
-  Table table(2, schedule.size() + 1);
+  stn::Table table(2, schedule.size() + 1);
   table.add_row({"timepoint", "time"});
   std::string time;
   for (stn::TimepointId v = 0; v < schedule.size(); ++v) {

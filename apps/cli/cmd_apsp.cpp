@@ -1,8 +1,8 @@
 #include "stn/apsp.hpp"
 
-#include "stn/commands.hpp"
-#include "stn/common.hpp"
-#include "stn/result_network.hpp"
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
+#include "stn/apsp_writer.hpp"
 
 namespace stn_cli {
 

@@ -4,11 +4,11 @@
 #include <future>
 #include <numeric>
 
-#include "stn/commands.hpp"
-#include "stn/common.hpp"
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
 #include "stn/error.hpp"
 #include "stn/json_writer.hpp"
-#include "stn/table.hpp"
+#include "stn/text_table.hpp"
 
 namespace stn_cli {
 
@@ -53,7 +53,7 @@ std::string schedule_text(const stn::Network& network, const std::vector<stn::Ti
   std::vector<stn::TimepointId> order(times.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return times[a] < times[b]; });
-  Table table(3, order.size() + 1);
+  stn::Table table(3, order.size() + 1);
   table.add_row({"timepoint", "time", "window"});
   std::string time, window;
   for (std::size_t k = 0; k < order.size(); ++k) {

@@ -1,9 +1,8 @@
 #include "stn/minimize.hpp"
 
-#include "stn/commands.hpp"
-#include "stn/common.hpp"
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
 #include "stn/json_writer.hpp"
-#include "stn/result_network.hpp"
 
 namespace stn_cli {
 
@@ -28,7 +27,7 @@ int run_minimize(const MinimizeOptions& options) {
                                                             stn::ApspAlgorithm::automatic, threads))
                            : stn::minimize_fast(graph, consistency->potential, threads);
   stn::Output out(options.output);
-  stn::write_json(out, stn::minimal_network(network, minimal));
+  stn::write_json(out, stn::dispatchable_network(network, minimal));
   out.commit();
   return kExitOk;
 }

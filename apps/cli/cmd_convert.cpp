@@ -1,5 +1,5 @@
-#include "stn/commands.hpp"
-#include "stn/common.hpp"
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
 
 namespace stn_cli {
 

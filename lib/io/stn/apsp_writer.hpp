@@ -1,0 +1,17 @@
+#pragma once
+/// The minimal network (all pairs) written out: as STN JSON, or as the textbooks' matrix.
+
+#include "stn/distance_matrix.hpp"
+#include "stn/network.hpp"
+#include "stn/output.hpp"
+
+namespace stn {
+
+/// Streams the minimal network as STN JSON: one constraint per pair i < j with a finite bound
+/// either way, named after the input's constraint on that pair.
+void write_apsp_json(Output& out, const Network& input, const DistanceMatrix& distances);
+
+/// The matrix as the textbooks print it: rows from, columns to, `inf` where unbounded.
+void write_apsp_table(Output& out, const Network& input, const DistanceMatrix& distances);
+
+}  // namespace stn

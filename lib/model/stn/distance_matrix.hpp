@@ -1,0 +1,40 @@
+#pragma once
+/// All-pairs distances of a distance graph: the minimal network, the tightest bound that the
+/// plan implies between every two timepoints.
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "stn/network.hpp"
+
+namespace stn {
+
+/// d(i, j): the tightest `t(j) - t(i) <= d`, or nothing when unbounded. n x n in memory.
+class DistanceMatrix {
+ public:
+  explicit DistanceMatrix(std::uint32_t n);
+
+  [[nodiscard]] std::uint32_t size() const { return n_; }
+  [[nodiscard]] std::optional<Ticks> at(TimepointId i, TimepointId j) const {
+    const auto d = cells_[index(i, j)];
+    return d == kUnbounded ? std::nullopt : std::optional<Ticks>(d);
+  }
+  /// Stores a finite distance; throws stn::Error when it is too large to tell from "unbounded".
+  void set(TimepointId i, TimepointId j, Ticks d);
+  /// The cells row by row, kUnbounded where unbounded, for algorithms that fill them whole.
+  [[nodiscard]] std::vector<Ticks>& cells() { return cells_; }
+  [[nodiscard]] std::size_t index(TimepointId i, TimepointId j) const {
+    return std::size_t{i} * n_ + j;
+  }
+  /// Bytes an n x n matrix takes.
+  [[nodiscard]] static std::uint64_t bytes_for(std::uint64_t n) { return n * n * sizeof(Ticks); }
+  /// How a cell stores "unbounded"; at() turns it into nothing. Finite distances never reach it.
+  static constexpr Ticks kUnbounded = INT64_MAX;
+
+ private:
+  std::uint32_t n_;
+  std::vector<Ticks> cells_;
+};
+
+}  // namespace stn
