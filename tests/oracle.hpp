@@ -7,10 +7,20 @@
 #include <string>
 #include <vector>
 
+#include "stn/dimacs_reader.hpp"
+#include "stn/json_reader.hpp"
 #include "stn/network.hpp"
 #include "stn/output.hpp"
 
 namespace stn::test {
+
+/// The readers take an Input; tests hand them text.
+inline ParseResult read_json_text(std::string text) {
+  return read_json(Input::from_text("test", std::move(text)));
+}
+inline ParseResult read_dimacs_text(std::string text) {
+  return read_dimacs(Input::from_text("test", std::move(text)));
+}
 
 __extension__ using Wide = __int128;  ///< wide enough that no test sum overflows
 

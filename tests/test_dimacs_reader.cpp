@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <random>
 
+#include "oracle.hpp"
 #include "stn/dimacs_reader.hpp"
 
 using namespace stn;
@@ -11,7 +12,7 @@ namespace {
 
 std::string error_of(const std::string& text) {
   try {
-    (void)read_dimacs(text);
+    (void)test::read_dimacs_text(text);
   } catch (const Error& e) {
     return e.located();
   }
@@ -23,7 +24,7 @@ std::string error_of(const std::string& text) {
 TEST_CASE("dimacs_reader::read_dimacs") {
   SUBCASE("arcs become upper bounds; names and header travel in comments") {
     const auto n =
-        read_dimacs(
+        test::read_dimacs_text(
             "c a comment\nc name tiny\nc decimals 1\nc origin start\np sp 3 2\nn 1 start\n"
             "a 1 2 15\n\na 2 3\t-5\r\n")
             .network;
@@ -40,7 +41,7 @@ TEST_CASE("dimacs_reader::read_dimacs") {
     CHECK_FALSE(n.constraints[1].lower.has_value());
   }
   SUBCASE("isolated nodes exist") {
-    CHECK(read_dimacs("p sp 5 0\n").network.timepoints.size() == 5);
+    CHECK(test::read_dimacs_text("p sp 5 0\n").network.timepoints.size() == 5);
   }
 }
 
@@ -111,7 +112,7 @@ TEST_CASE("dimacs_reader::a file large enough for two threads reads as it is wri
       CHECK(error_of(text) == expected);
       continue;
     }
-    const auto network = read_dimacs(text).network;
+    const auto network = test::read_dimacs_text(text).network;
     const auto same = [](const Constraint& a, const Constraint& b) {
       return a.from == b.from && a.to == b.to && a.lower == b.lower && a.upper == b.upper;
     };

@@ -1,5 +1,6 @@
 #include <doctest/doctest.h>
 
+#include "oracle.hpp"
 #include "stn/json_reader.hpp"
 
 using namespace stn;
@@ -9,7 +10,7 @@ namespace {
 /// The error that reading `text` raises, as main would print it after the file name.
 std::string error_of(const std::string& text) {
   try {
-    (void)read_json(text);
+    (void)test::read_json_text(text);
   } catch (const Error& e) {
     return e.located();
   }
@@ -20,7 +21,7 @@ std::string error_of(const std::string& text) {
 
 TEST_CASE("json_reader::read_json") {
   SUBCASE("the design's example") {
-    const auto parsed = read_json(R"({
+    const auto parsed = test::read_json_text(R"({
   "stn": 1, "name": "store", "units": "min", "origin": "start",
   "timepoints": ["start", "leave", "arrive"],
   "constraints": [
@@ -47,8 +48,15 @@ TEST_CASE("json_reader::read_json") {
     CHECK(n.annotations[2].meta == R"({"why":[1,"x"]})");
     CHECK(n.meta == R"({"author":"me"})");
   }
+  SUBCASE("meta that is a literal keeps the whole literal") {
+    const auto n = test::read_json_text(R"({"stn": 1, "meta": true, "constraints": [
+      {"from": "a", "to": "b", "bounds": [1, 2], "meta": false}]})")
+                       .network;
+    CHECK(n.meta == "true");
+    CHECK(n.annotations[0].meta == "false");
+  }
   SUBCASE("decimals scale every bound to the finest") {
-    const auto n = read_json(R"({"stn": 1, "constraints": [
+    const auto n = test::read_json_text(R"({"stn": 1, "constraints": [
       {"from": "a", "to": "b", "bounds": [1, 2.5]}, {"from": "b", "to": "c", "bounds": [0.125, 3e1]}]})")
                        .network;
     CHECK(n.decimals == 3);
@@ -58,7 +66,7 @@ TEST_CASE("json_reader::read_json") {
     CHECK(n.constraints[1].upper == 30000);
   }
   SUBCASE("timepoints take the order of their list, wherever it stands") {
-    const auto n = read_json(R"({"constraints": [{"from": "b", "to": "a", "bounds": [0, 1]}],
+    const auto n = test::read_json_text(R"({"constraints": [{"from": "b", "to": "a", "bounds": [0, 1]}],
       "timepoints": ["a", "b"], "stn": 1})")
                        .network;
     CHECK(n.timepoints.name(0) == "a");
@@ -66,7 +74,7 @@ TEST_CASE("json_reader::read_json") {
     CHECK(n.constraints[0].to == 0);
   }
   SUBCASE("unknown keys are warnings with their place") {
-    const auto parsed = read_json(
+    const auto parsed = test::read_json_text(
         "{\"stn\": 1, \"extra\": {\"deep\": [1, {}]},\n \"constraints\": [{\"from\": \"a\", "
         "\"to\": \"b\", \"bounds\": [0, 1], \"x\": null}]}");
     REQUIRE(parsed.warnings.size() == 2);
@@ -82,7 +90,7 @@ TEST_CASE("json_reader::read_json") {
       text += std::string(i > 0 ? ",\n" : "") + R"({"from": "a", "to": "b", "bounds": [0, 1], )" +
               "\"x\": 1, \"y" + std::to_string(i % 20) + "\": 2}";
     }
-    const auto parsed = read_json(text + "]}");
+    const auto parsed = test::read_json_text(text + "]}");
     REQUIRE(parsed.warnings.size() == 17);
     CHECK(parsed.warnings[0].located() ==
           "1:71: unknown key \"x\" ignored (keep extra data under \"meta\"), here and 999 more "
@@ -98,7 +106,7 @@ TEST_CASE("json_reader::read_json") {
           "16:52: more unknown keys ignored, here and 249 more times");
   }
   SUBCASE("an empty network") {
-    const auto n = read_json(R"({"stn": 1})").network;
+    const auto n = test::read_json_text(R"({"stn": 1})").network;
     CHECK(n.timepoints.size() == 0);
     CHECK(n.constraints.empty());
   }
@@ -167,24 +175,24 @@ TEST_CASE("json_reader::hostile") {
   SUBCASE("deep nesting does not overflow the stack") {
     const std::string deep =
         "{\"stn\": 1, \"meta\": " + std::string(100000, '[') + std::string(100000, ']') + "}";
-    CHECK(read_json(deep).network.meta.size() == 200000);
+    CHECK(test::read_json_text(deep).network.meta.size() == 200000);
     const std::string unknown =
         "{\"stn\": 1, \"x\": " + std::string(100000, '[') + std::string(100000, ']') + "}";
-    CHECK(read_json(unknown).warnings.size() == 1);
+    CHECK(test::read_json_text(unknown).warnings.size() == 1);
   }
   SUBCASE("a byte order mark is skipped") {
-    CHECK(read_json("\xEF\xBB\xBF{\"stn\": 1}").network.constraints.empty());
+    CHECK(test::read_json_text("\xEF\xBB\xBF{\"stn\": 1}").network.constraints.empty());
   }
   SUBCASE("long names") {
     const std::string name(1 << 20, 'x');
-    const auto n = read_json("{\"stn\": 1, \"constraints\": [{\"from\": \"" + name +
+    const auto n = test::read_json_text("{\"stn\": 1, \"constraints\": [{\"from\": \"" + name +
                              "\", \"to\": \"b\", \"bounds\": [0, 1]}]}")
                        .network;
     CHECK(n.timepoints.name(0).size() == name.size());
   }
   SUBCASE("negative zero") {
     const auto n =
-        read_json(R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [-0, -0.0]}]})")
+        test::read_json_text(R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [-0, -0.0]}]})")
             .network;
     CHECK(n.constraints[0].lower == 0);
     CHECK(n.constraints[0].upper == 0);

@@ -43,7 +43,7 @@ TEST_CASE("json_writer::write_json round trip") {
     network.annotations.assign(network.constraints.size(),
                                Annotation{"id\\", "label\t", "{\"k\":[1]}"});
     const auto text = test::written([&](Output& out) { write_json(out, network); });
-    const auto back = read_json(text).network;
+    const auto back = test::read_json_text(text).network;
     CHECK(back.name == network.name);
     CHECK(back.origin == network.origin);
     CHECK(back.annotations[0].id == "id\\");
@@ -60,7 +60,7 @@ TEST_CASE("dimacs_writer::write_dimacs keeps the distance graph") {
   const auto network = test::make_network({{"A", "B", "5", "15"}, {"B", "C", "-", "25"}}, 1);
   const auto text = test::written([&](Output& out) { write_dimacs(out, network); });
   CHECK(text == "c decimals 1\np sp 3 3\nn 1 A\nn 2 B\nn 3 C\na 1 2 15\na 2 1 -5\na 2 3 25\n");
-  const auto back = read_dimacs(text).network;
+  const auto back = test::read_dimacs_text(text).network;
   CHECK(back.decimals == 1);
   CHECK(back.timepoints.name(2) == "C");
   CHECK(back.constraints.size() == 3);

@@ -88,6 +88,10 @@ Input Input::map(std::string name, int fd, std::size_t size) {
   return input;
 }
 
+std::size_t byte_order_mark(std::string_view text) {
+  return text.starts_with("\xEF\xBB\xBF") ? 3 : 0;
+}
+
 Place place_at(std::string_view text, std::size_t offset) {
   return PlaceCounter(text).at(offset);
 }

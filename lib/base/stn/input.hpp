@@ -53,6 +53,9 @@ class Input {
   std::shared_ptr<const void> storage_;  // owns the bytes behind text_
 };
 
+/// The length of the UTF-8 byte-order mark that `text` starts with: 3, or 0 without one.
+[[nodiscard]] std::size_t byte_order_mark(std::string_view text);
+
 /// Line and column (from 1, in bytes) of `offset` in `text`.
 [[nodiscard]] Place place_at(std::string_view text, std::size_t offset);
 

@@ -288,10 +288,12 @@ void name_nodes(DimacsState& state, std::deque<std::string> numbers) {
 
 }  // namespace
 
-ParseResult read_dimacs(std::string_view text, const PageRelease& release) {
+ParseResult read_dimacs(const Input& input) {
+  const auto text = input.text();
+  const auto& release = input.page_release();
   DimacsState state;
   state.text_size = text.size();
-  std::size_t start = text.starts_with("\xEF\xBB\xBF") ? 3 : 0;
+  std::size_t start = byte_order_mark(text);
   std::uint64_t line_number = 0;
   start = read_lines(text, start, text.size(), state, line_number, release, true);
   // The names of many nodes are made by another thread meanwhile (declared first: it must
@@ -330,7 +332,7 @@ ParseResult read_dimacs(std::string_view text, const PageRelease& release) {
   }
   if (numbering.joinable()) numbering.join();
   name_nodes(state, std::move(numbers));
-  return {std::move(state.network), {}, std::nullopt};
+  return {std::move(state.network), {}};
 }
 
 }  // namespace stn

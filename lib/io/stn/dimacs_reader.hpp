@@ -9,8 +9,7 @@ namespace stn {
 
 /// Parses DIMACS text; each `a U V W` becomes the constraint `t(V) - t(U) <= W`.
 /// A `c decimals K` comment (written by stn) reads the weights as ticks of 10^-K units.
-/// Throws stn::Error with the place of the offending field (no file name). `release` is told
-/// how far reading has got.
-[[nodiscard]] ParseResult read_dimacs(std::string_view text, const PageRelease& release = {});
+/// Throws stn::Error with the place of the offending field (no file name).
+[[nodiscard]] ParseResult read_dimacs(const Input& input);
 
 }  // namespace stn

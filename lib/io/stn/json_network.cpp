@@ -8,8 +8,8 @@
 
 namespace stn {
 
-JsonNetworkBuilder::JsonNetworkBuilder(std::string_view text, bool plan) : text_(text) {
-  if (plan) plan_.emplace();
+JsonNetworkBuilder::JsonNetworkBuilder(std::string_view text, bool undeclared_allowed)
+    : text_(text), undeclared_allowed_(undeclared_allowed) {
   // The shortest constraint, {"from":"a","to":"b","bounds":[0,0]}, takes 36 bytes. Reserving
   // touches nothing: untouched room costs address space (capped at 640 MB), not memory.
   reserve_huge(network_.constraints, std::min<std::size_t>(text.size() / 36, 1 << 24));
@@ -130,15 +130,15 @@ ParseResult JsonNetworkBuilder::finish(std::optional<std::pair<std::string, std:
   if (has_timepoint_list_) {
     for (TimepointId v = 0; v < declared_.size(); ++v) {
       if (declared_[v] != 0) continue;
-      if (!plan_) {
+      if (!undeclared_allowed_) {
         fail(first_use_[v], "timepoint " + quote_name(network_.timepoints.name(v)) +
                                 " is not declared in \"timepoints\"");
       }
-      plan_->undeclared.emplace_back(v, first_use_[v]);
+      undeclared_.emplace_back(v, first_use_[v]);
     }
-    if (!plan_ || plan_->undeclared.empty()) renumber_in_declared_order();
+    if (undeclared_.empty()) renumber_in_declared_order();
   }
-  return {std::move(network_), unknown_key_warnings(), std::move(plan_)};
+  return {std::move(network_), unknown_key_warnings()};
 }
 
 }  // namespace stn

@@ -27,7 +27,9 @@ struct PendingConstraint {
 
 class JsonNetworkBuilder {
  public:
-  JsonNetworkBuilder(std::string_view text, bool plan);
+  /// With `undeclared_allowed`, names missing from "timepoints" are kept for take_undeclared()
+  /// rather than refused.
+  JsonNetworkBuilder(std::string_view text, bool undeclared_allowed);
 
   /// The file lists its timepoints: every name used must be among them.
   void expect_declarations() { has_timepoint_list_ = true; }
@@ -46,9 +48,12 @@ class JsonNetworkBuilder {
   void ignore_unknown_key(const std::string& name, std::size_t at);
   /// The network's header fields, for the reader to fill in.
   [[nodiscard]] Network& network() { return network_; }
-  [[nodiscard]] std::optional<PlanParts>& plan() { return plan_; }
   /// The checks that need the whole file (undeclared names), and the result.
   [[nodiscard]] ParseResult finish(std::optional<std::pair<std::string, std::size_t>> origin);
+  /// After finish(): the timepoints used but not declared, with their first use.
+  [[nodiscard]] std::vector<std::pair<TimepointId, std::size_t>> take_undeclared() {
+    return std::move(undeclared_);
+  }
 
  private:
   [[noreturn]] void fail(std::size_t offset, const std::string& message) const;
@@ -63,7 +68,8 @@ class JsonNetworkBuilder {
   std::vector<std::size_t> first_use_;       // per timepoint: offset of its first use
   std::vector<char> declared_;               // per timepoint: listed in "timepoints"
   std::vector<TimepointId> declared_order_;  // ids in the order "timepoints" lists them
-  std::optional<PlanParts> plan_;
+  bool undeclared_allowed_;
+  std::vector<std::pair<TimepointId, std::size_t>> undeclared_;
   struct UnknownKey {
     std::string name;
     std::size_t first = 0;  // offset of its first use

@@ -1,5 +1,6 @@
 #include "stn/json_reader.hpp"
 
+#include <algorithm>
 #include <iterator>
 #include <nlohmann/json.hpp>
 #include <utility>
@@ -39,9 +40,7 @@ enum class Key : std::uint16_t {
   bounds = 1 << 10,
   label = 1 << 11,
   unknown = 1 << 12,
-  plan = 1 << 13,
-  activities = 1 << 14,
-  relations = 1 << 15,
+  extension = 1 << 13,  ///< a key that a JsonExtension reads
 };
 
 Key top_key(std::string_view k) {
@@ -52,8 +51,13 @@ Key top_key(std::string_view k) {
   if (k == "timepoints") return Key::timepoints;
   if (k == "constraints") return Key::constraints;
   if (k == "meta") return Key::meta;
-  if (k == "activities" || k == "relations") return Key::plan;
   return Key::unknown;
+}
+
+/// Top-level keys of documents that are not networks but become one with another command.
+const char* not_a_network(std::string_view k) {
+  if (k == "activities" || k == "relations") return "a plan";
+  return nullptr;
 }
 
 Key constraint_key(std::string_view k) {
@@ -68,19 +72,23 @@ Key constraint_key(std::string_view k) {
 
 class Handler : public nlohmann::json_sax<nlohmann::json> {
  public:
-  Handler(std::string_view text, bool plan, const PageRelease& release)
-      : text_(text), cursor_(text.data()), release_(release), builder_(text, plan) {}
+  Handler(const Input& input, JsonExtension* extension)
+      : text_(input.text()),
+        cursor_(text_.data()),
+        release_(input.page_release()),
+        extension_(extension),
+        builder_(text_, extension != nullptr) {}
 
   const char** cursor() { return &cursor_; }
   ParseResult finish();
 
   bool null() override;
-  bool boolean(bool) override { return scalar("a boolean"); }
+  bool boolean(bool b) override { return scalar("a boolean", offset() - (b ? 4 : 5)); }
   bool number_integer(number_integer_t value) override { return number(std::to_string(value)); }
   bool number_unsigned(number_unsigned_t value) override { return number(std::to_string(value)); }
   bool number_float(number_float_t, const string_t& text) override { return number(text); }
   bool string(string_t& value) override;
-  bool binary(binary_t&) override { return scalar("binary data"); }
+  bool binary(binary_t&) override { return scalar("binary data", offset() - 1); }
   bool start_object(std::size_t) override;
   bool key(string_t& key) override;
   bool end_object() override;
@@ -96,7 +104,8 @@ class Handler : public nlohmann::json_sax<nlohmann::json> {
   std::size_t offset() const { return static_cast<std::size_t>(cursor_ - text_.data()); }
   std::size_t number_start() const;
   std::size_t string_start() const;
-  bool scalar(const char* what);
+  bool scalar(const char* what, std::size_t start);
+  [[nodiscard]] bool is_extension_key(std::string_view key) const;
   bool number(const std::string& text);
   void value_done();
   void begin_skip(std::size_t start, bool capture);
@@ -108,6 +117,7 @@ class Handler : public nlohmann::json_sax<nlohmann::json> {
   std::string_view text_;
   const char* cursor_;
   const PageRelease& release_;
+  JsonExtension* extension_;
   State state_ = State::start;
   Key key_ = Key::unknown;
   std::string key_name_;
@@ -149,8 +159,6 @@ void Handler::unexpected(const char* got, std::size_t at) const {
       break;
     case State::top_value:
       if (key_ == Key::stn) what = "the number 1";
-      if (key_ == Key::activities) what = "an array of activities";
-      if (key_ == Key::relations) what = "an array of relations";
       if (key_ == Key::timepoints) what = "an array of timepoint names";
       if (key_ == Key::constraints) what = "an array of constraints";
       break;
@@ -190,11 +198,10 @@ std::string compact_json(std::string_view text) {
 }
 
 /// Keeps the text from `start` to here as the meta value of the network or the constraint,
-/// or as a plan section.
+/// or hands it to the extension.
 void Handler::store_meta(std::size_t start) {
-  if (key_ == Key::activities || key_ == Key::relations) {
-    builder_.plan()->sections.push_back(
-        {key_name_, std::string(text_.substr(start, offset() - start)), start});
+  if (key_ == Key::extension) {
+    extension_->sections.push_back({key_name_, text_.substr(start, offset() - start), start});
     return;
   }
   auto compact = compact_json(text_.substr(start, offset() - start));
@@ -204,8 +211,11 @@ void Handler::store_meta(std::size_t start) {
 
 void Handler::see_key(Key key, std::uint16_t& seen, const std::string& name) {
   const auto bit = static_cast<std::uint16_t>(key);
-  if (key != Key::unknown && (seen & bit) != 0)
-    fail(key_offset_, "duplicate key " + quote_name(name));
+  const auto named = [&](const JsonExtension::Section& s) { return s.key == name; };
+  const bool again = key == Key::extension ? std::any_of(extension_->sections.begin(),
+                                                         extension_->sections.end(), named)
+                                           : key != Key::unknown && (seen & bit) != 0;
+  if (again) fail(key_offset_, "duplicate key " + quote_name(name));
   seen |= bit;
 }
 
@@ -219,8 +229,8 @@ void Handler::begin_skip(std::size_t start, bool capture) {
 bool Handler::skipping_scalar(std::size_t start) {
   if (skip_depth_ > 0) return true;
   if (state_ != State::top_value && state_ != State::constraint_value) return false;
-  if (key_ != Key::meta && key_ != Key::unknown) return false;
-  if (key_ == Key::meta) store_meta(start);
+  if (key_ != Key::meta && key_ != Key::unknown && key_ != Key::extension) return false;
+  if (key_ != Key::unknown) store_meta(start);
   value_done();
   return true;
 }
@@ -230,9 +240,9 @@ void Handler::value_done() {
   if (state_ == State::constraint_value) state_ = State::constraint;
 }
 
-bool Handler::scalar(const char* what) {
-  if (skipping_scalar(offset() - 1)) return true;
-  unexpected(what, offset() - 1);
+bool Handler::scalar(const char* what, std::size_t start) {
+  if (skipping_scalar(start)) return true;
+  unexpected(what, start);
 }
 
 bool Handler::null() {
@@ -314,8 +324,8 @@ bool Handler::start_object(std::size_t) {
       return true;
     case State::top_value:
     case State::constraint_value:
-      if (key_ == Key::meta || key_ == Key::unknown)
-        return begin_skip(start, key_ == Key::meta), true;
+      if (key_ == Key::meta || key_ == Key::unknown || key_ == Key::extension)
+        return begin_skip(start, key_ != Key::unknown), true;
       break;
     default:
       break;
@@ -338,8 +348,7 @@ bool Handler::start_array(std::size_t) {
     return state_ = State::bounds, true;
   }
   if ((state_ == State::top_value || state_ == State::constraint_value) &&
-      (key_ == Key::meta || key_ == Key::unknown || key_ == Key::activities ||
-       key_ == Key::relations)) {
+      (key_ == Key::meta || key_ == Key::unknown || key_ == Key::extension)) {
     return begin_skip(start, key_ != Key::unknown), true;
   }
   unexpected("an array", start);
@@ -351,11 +360,11 @@ bool Handler::key(string_t& key) {
   key_name_ = key;
   if (state_ == State::top) {
     key_ = top_key(key);
-    if (key_ == Key::plan && !builder_.plan()) {
-      fail(key_offset_,
-           "this is a plan (" + quote_name(key) + "): compile it first with `stn compile`");
+    if (key_ == Key::unknown && is_extension_key(key)) key_ = Key::extension;
+    if (const auto* what = not_a_network(key); what && key_ != Key::extension) {
+      fail(key_offset_, std::string("this is ") + what + " (" + quote_name(key) +
+                            "): compile it first with `stn compile`");
     }
-    if (key_ == Key::plan) key_ = key == "activities" ? Key::activities : Key::relations;
     see_key(key_, top_seen_, key);
     state_ = State::top_value;
   } else {
@@ -413,18 +422,26 @@ bool Handler::parse_error(std::size_t position, const std::string& last_token,
   fail(position > 0 ? position - 1 : 0, "JSON " + printable);
 }
 
+bool Handler::is_extension_key(std::string_view key) const {
+  return extension_ != nullptr &&
+         std::find(extension_->keys.begin(), extension_->keys.end(), key) != extension_->keys.end();
+}
+
 ParseResult Handler::finish() {
   if (state_ != State::done) fail(text_.size(), "unexpected end of input");
   std::optional<std::pair<std::string, std::size_t>> origin;
   if ((top_seen_ & static_cast<std::uint16_t>(Key::origin)) != 0)
     origin.emplace(origin_name_, origin_offset_);
-  return builder_.finish(std::move(origin));
+  auto result = builder_.finish(std::move(origin));
+  if (extension_ != nullptr) extension_->undeclared = builder_.take_undeclared();
+  return result;
 }
 
 }  // namespace
 
-ParseResult read_json(std::string_view text, bool plan, const PageRelease& release) {
-  Handler handler(text, plan, release);
+ParseResult read_json(const Input& input, JsonExtension* extension) {
+  const auto text = input.text();
+  Handler handler(input, extension);
   const TrackingIterator first(text.data(), handler.cursor());
   const TrackingIterator last(text.data() + text.size(), handler.cursor());
   nlohmann::json::sax_parse(first, last, &handler);

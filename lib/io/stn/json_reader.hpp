@@ -1,16 +1,31 @@
 #pragma once
 /// STN JSON v1 reader (DESIGN.md section 5), streaming through nlohmann-json's SAX interface.
 
+#include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "stn/reader.hpp"
 
 namespace stn {
 
+/// What a reader built on STN JSON (the plan compiler) reads itself: top-level keys that the
+/// JSON reader hands over instead of refusing, and the timepoints it may define.
+struct JsonExtension {
+  std::vector<std::string> keys;  ///< top-level keys whose values are handed over
+  struct Section {
+    std::string key;
+    std::string_view text;  ///< the value, verbatim (in the input's text)
+    std::size_t offset;     ///< where it starts in the input
+  };
+  std::vector<Section> sections;  ///< filled by the reader, in file order
+  /// Filled by the reader: timepoints used but not in "timepoints" (when the file has that
+  /// list), with their place, instead of an error; the extension decides.
+  std::vector<std::pair<TimepointId, std::size_t>> undeclared;
+};
+
 /// Parses STN JSON v1. Throws stn::Error with the place of the offending value (no file name).
-/// With `plan`, "activities" and "relations" are kept for the plan compiler, not refused.
-/// `release` is told how far reading has got.
-[[nodiscard]] ParseResult read_json(std::string_view text, bool plan = false,
-                                    const PageRelease& release = {});
+[[nodiscard]] ParseResult read_json(const Input& input, JsonExtension* extension = nullptr);
 
 }  // namespace stn

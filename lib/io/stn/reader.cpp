@@ -6,7 +6,7 @@
 namespace stn {
 
 Format detect_format(std::string_view text) {
-  if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
+  text.remove_prefix(byte_order_mark(text));
   const auto first = text.find_first_not_of(" \t\r\n");
   if (first == std::string_view::npos)
     throw Error("empty input: expected an STN (JSON or DIMACS)", Place{1, 1});
@@ -28,9 +28,7 @@ Format detect_format(std::string_view text) {
 ParseResult read_network(const Input& input, Format format) {
   try {
     if (format == Format::automatic) format = detect_format(input.text());
-    const auto& release = input.page_release();
-    auto result = format == Format::json ? read_json(input.text(), false, release)
-                                         : read_dimacs(input.text(), release);
+    auto result = format == Format::json ? read_json(input) : read_dimacs(input);
     for (auto& warning : result.warnings)
       warning = Error(warning.message(), warning.place(), input.name());
     return result;

@@ -13,24 +13,10 @@ namespace stn {
 
 enum class Format { automatic, json, dimacs };
 
-/// The parts of a JSON plan that `stn compile` turns into constraints, kept as read.
-struct PlanParts {
-  struct Section {
-    std::string key;     ///< "activities" or "relations"
-    std::string text;    ///< the JSON array, verbatim
-    std::size_t offset;  ///< where it starts in the input
-  };
-  std::vector<Section> sections;
-  /// Timepoints used but not in "timepoints" (when the file has that list), with their place:
-  /// the compiler accepts those that activities define.
-  std::vector<std::pair<TimepointId, std::size_t>> undeclared;
-};
-
 /// A network and the warnings met while reading it (unknown keys, ...), each with its place.
 struct ParseResult {
   Network network;
   std::vector<Error> warnings;
-  std::optional<PlanParts> plan;  ///< read_json(..., plan) only
 };
 
 /// The format of `text` from its first significant character; throws on empty input.

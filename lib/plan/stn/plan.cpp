@@ -192,13 +192,18 @@ bool is_allen_relation(std::string_view name) {
 
 ParseResult compile_json_plan(const Input& input, const CompileOptions& options) {
   try {
-    auto result = read_json(input.text(), true, input.page_release());
+    JsonExtension plan{{"activities", "relations"}, {}, {}};
+    auto result = read_json(input, &plan);
     auto& network = result.network;
     PlanReader reader(input, network);
     std::map<std::string, Activity> activities;
     std::vector<JsonNode> relations;
-    for (const auto& section : result.plan->sections) {
+    for (const auto& section : plan.sections) {
       auto node = parse_json_tree(input.text(), section.offset, section.text.size());
+      if (node.kind != JsonNode::Kind::array) {
+        reader.fail(node, "expected an array of " + section.key + " for " +
+                              quote_name(section.key) + ", got " + node.what());
+      }
       if (section.key == "activities")
         activities = add_activities(reader, network, node);
       else
@@ -208,7 +213,7 @@ ParseResult compile_json_plan(const Input& input, const CompileOptions& options)
       add_relations(reader, network, list, activities, std::nullopt);
     const auto epsilon = epsilon_ticks(options, network);
     for (const auto& list : relations) add_relations(reader, network, list, activities, epsilon);
-    for (const auto& [id, at] : result.plan->undeclared) {
+    for (const auto& [id, at] : plan.undeclared) {
       const auto& name = network.timepoints.name(id);
       const bool defined =
           name.ends_with(".start")
@@ -219,7 +224,6 @@ ParseResult compile_json_plan(const Input& input, const CompileOptions& options)
                         " is not declared in \"timepoints\" nor by an activity",
                     place_at(input.text(), at));
     }
-    result.plan.reset();
     for (auto& warning : result.warnings)
       warning = Error(warning.message(), warning.place(), input.name());
     return result;

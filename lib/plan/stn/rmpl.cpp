@@ -62,7 +62,7 @@ void Lexer::skip_blanks_and_comments() {
 }
 
 Token Lexer::next() {
-  if (pos_ == 0 && text_.starts_with("\xEF\xBB\xBF")) pos_ = 3;
+  if (pos_ == 0) pos_ = byte_order_mark(text_);
   skip_blanks_and_comments();
   Token token;
   token.offset = pos_;
