@@ -16,7 +16,7 @@ stn_layer(base
   LINKS Threads::Threads)
 stn_layer(model
   SOURCES model/stn/network.cpp model/stn/distance_graph.cpp model/stn/distance_matrix.cpp
-          model/stn/pair_naming.cpp
+          model/stn/pair_naming.cpp model/stn/tick_scale.cpp
   LINKS stn_base)
 stn_layer(io
   SOURCES io/stn/json_cursor.cpp io/stn/json_network.cpp io/stn/json_reader.cpp

@@ -66,9 +66,10 @@ TEST_CASE("json_reader::read_json") {
     CHECK(n.constraints[1].upper == 30000);
   }
   SUBCASE("timepoints take the order of their list, wherever it stands") {
-    const auto n = test::read_json_text(R"({"constraints": [{"from": "b", "to": "a", "bounds": [0, 1]}],
+    const auto n =
+        test::read_json_text(R"({"constraints": [{"from": "b", "to": "a", "bounds": [0, 1]}],
       "timepoints": ["a", "b"], "stn": 1})")
-                       .network;
+            .network;
     CHECK(n.timepoints.name(0) == "a");
     CHECK(n.constraints[0].from == 1);
     CHECK(n.constraints[0].to == 0);
@@ -186,13 +187,14 @@ TEST_CASE("json_reader::hostile") {
   SUBCASE("long names") {
     const std::string name(1 << 20, 'x');
     const auto n = test::read_json_text("{\"stn\": 1, \"constraints\": [{\"from\": \"" + name +
-                             "\", \"to\": \"b\", \"bounds\": [0, 1]}]}")
+                                        "\", \"to\": \"b\", \"bounds\": [0, 1]}]}")
                        .network;
     CHECK(n.timepoints.name(0).size() == name.size());
   }
   SUBCASE("negative zero") {
     const auto n =
-        test::read_json_text(R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [-0, -0.0]}]})")
+        test::read_json_text(
+            R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [-0, -0.0]}]})")
             .network;
     CHECK(n.constraints[0].lower == 0);
     CHECK(n.constraints[0].upper == 0);

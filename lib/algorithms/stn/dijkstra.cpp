@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "stn/huge_pages.hpp"
+
 namespace stn {
 
 std::vector<Ticks> reduced_weights(const DistanceGraph& graph,

@@ -3,7 +3,6 @@
 #include <algorithm>
 
 #include "stn/distance_graph.hpp"
-#include "stn/huge_pages.hpp"
 #include "stn/input.hpp"
 
 namespace stn {
@@ -12,36 +11,18 @@ JsonNetworkBuilder::JsonNetworkBuilder(std::string_view text, bool undeclared_al
     : text_(text), undeclared_allowed_(undeclared_allowed) {
   // The shortest constraint, {"from":"a","to":"b","bounds":[0,0]}, takes 36 bytes. Reserving
   // touches nothing: untouched room costs address space (capped at 640 MB), not memory.
-  reserve_huge(network_.constraints, std::min<std::size_t>(text.size() / 36, 1 << 24));
+  reserve_constraints(network_.constraints, std::min<std::size_t>(text.size() / 36, 1 << 24));
 }
 
 void JsonNetworkBuilder::fail(std::size_t offset, const std::string& message) const {
   throw Error(message, place_at(text_, offset));
 }
 
-void JsonNetworkBuilder::rescale(PendingConstraint& pending, int places, std::size_t at) {
-  for (auto& bound : pending.bound) {
-    if (bound && !(bound = checked_scale(*bound, places - network_.decimals))) {
-      fail(at, "with " + std::to_string(places) +
-                   " decimal places, the other bound no longer fits in int64 ticks");
-    }
-  }
-  if (const auto overflow = network_.rescale(places)) {
-    fail(at, "with " + std::to_string(places) + " decimal places, a bound of constraint " +
-                 network_.describe(*overflow) + " no longer fits in int64 ticks");
-  }
-}
-
-void JsonNetworkBuilder::add_bound(PendingConstraint& pending, Decimal value,
-                                   const std::string& text, std::size_t at) {
-  if (value.places > network_.decimals) rescale(pending, value.places, at);
-  const auto scaled = checked_scale(value.mantissa, network_.decimals - value.places);
-  // Both bounds are negated to become arcs, so INT64_MIN is out of range too.
-  if (!scaled || *scaled == INT64_MIN) {
-    fail(at, "bound " + text + " does not fit in int64 ticks at " +
-                 std::to_string(network_.decimals) + " decimal places");
-  }
-  pending.bound[pending.bound_count++] = *scaled;
+void JsonNetworkBuilder::add_bound(PendingConstraint& pending, std::optional<Decimal> value,
+                                   std::size_t at) {
+  pending.bound_offset[pending.bound_count] = at;
+  (pending.bound_count == 0 ? pending.bounds.lower : pending.bounds.upper) = value;
+  ++pending.bound_count;
 }
 
 void JsonNetworkBuilder::declare_timepoint(const std::string& name, std::size_t start) {
@@ -70,14 +51,14 @@ void JsonNetworkBuilder::add_constraint(PendingConstraint& p) {
   if (!p.has_from) fail(p.offset, which + " has no \"from\"");
   if (!p.has_to) fail(p.offset, which + " has no \"to\"");
   if (!p.has_bounds) fail(p.offset, which + " has no \"bounds\"");
-  if (p.bound[0] && p.bound[1] && *p.bound[0] > *p.bound[1]) {
-    fail(p.bounds_offset, which + ": lower bound " + network_.format(*p.bound[0]) +
-                              " exceeds upper bound " + network_.format(*p.bound[1]));
-  }
+  const auto ticks = to_ticks(network_, p.bounds);
+  if (!ticks.why.empty()) fail(p.bound_offset[ticks.failed_upper ? 1 : 0], ticks.why);
+  if (const auto inverted = inverted_interval(network_, ticks.lower, ticks.upper))
+    fail(p.bounds_offset, which + ": " + *inverted);
   if (index >= kMaxConstraints)
     fail(p.offset, "too many constraints (at most " + std::to_string(kMaxConstraints) + ")");
   const Constraint c{use_timepoint(p.from, p.from_hash, p.from_offset),
-                     use_timepoint(p.to, p.to_hash, p.to_offset), p.bound[0], p.bound[1]};
+                     use_timepoint(p.to, p.to_hash, p.to_offset), ticks.lower, ticks.upper};
   network_.add(c, std::move(p.annotation));
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "stn/reader.hpp"
+#include "stn/tick_scale.hpp"
 
 namespace stn {
 
@@ -16,11 +17,12 @@ namespace stn {
 struct PendingConstraint {
   std::size_t offset = 0;
   std::size_t bounds_offset = 0;
+  std::size_t bound_offset[2] = {0, 0};
   std::string from, to;
   std::uint32_t from_hash = 0, to_hash = 0;  // from Timepoints::prefetch
   std::size_t from_offset = 0, to_offset = 0;
   bool has_from = false, has_to = false, has_bounds = false;
-  std::optional<Ticks> bound[2];
+  WrittenInterval bounds;
   int bound_count = 0;
   Annotation annotation;
 };
@@ -39,9 +41,8 @@ class JsonNetworkBuilder {
   [[nodiscard]] std::uint32_t prefetch_timepoint(const std::string& name) const {
     return network_.timepoints.prefetch(name);
   }
-  /// Adds `value` (its text `text`, at `at`) as the next bound, rescaling to its places.
-  void add_bound(PendingConstraint& pending, Decimal value, const std::string& text,
-                 std::size_t at);
+  /// Adds `value` (at `at`) as the next bound; `null` is nothing.
+  static void add_bound(PendingConstraint& pending, std::optional<Decimal> value, std::size_t at);
   /// Checks the constraint (names, bounds present, lower <= upper) and adds it.
   void add_constraint(PendingConstraint& pending);
   /// An unknown key at `at`: a warning, once per name (with a count), for the first few names.
@@ -59,7 +60,6 @@ class JsonNetworkBuilder {
   [[noreturn]] void fail(std::size_t offset, const std::string& message) const;
   TimepointId use_timepoint(const std::string& name, std::size_t at);
   TimepointId use_timepoint(const std::string& name, std::uint32_t hash, std::size_t at);
-  void rescale(PendingConstraint& pending, int places, std::size_t at);
   void renumber_in_declared_order();
 
   std::string_view text_;

@@ -250,7 +250,7 @@ bool Handler::null() {
   if (skipping_scalar(start)) return true;
   if (state_ != State::bounds) unexpected("null", start);
   if (pending_.bound_count >= 2) fail(start, "\"bounds\" has more than two entries");
-  ++pending_.bound_count;
+  builder_.add_bound(pending_, std::nullopt, start);
   return true;
 }
 
@@ -267,7 +267,7 @@ bool Handler::number(const std::string& text) {
   if (pending_.bound_count >= 2) fail(start, "\"bounds\" has more than two entries");
   const auto parsed = parse_decimal(text);
   if (!parsed.value) fail(start, "bound " + text + " is " + parsed.error);
-  builder_.add_bound(pending_, *parsed.value, text, start);
+  builder_.add_bound(pending_, *parsed.value, start);
   return true;
 }
 

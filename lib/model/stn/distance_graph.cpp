@@ -1,6 +1,24 @@
 #include "stn/distance_graph.hpp"
 
+#include "stn/huge_pages.hpp"
+
 namespace stn {
+
+DistanceGraph empty_graph(std::uint32_t n) {
+  DistanceGraph graph;
+  assign_huge(graph.begin, std::size_t{n} + 1, 0U);
+  return graph;
+}
+
+std::vector<std::uint32_t> place_arcs(DistanceGraph& graph, std::size_t arc_count) {
+  for (std::uint32_t v = 0; v < graph.size(); ++v) graph.begin[v + 1] += graph.begin[v];
+  reserve_huge(graph.arcs, arc_count);
+  graph.arcs.resize(arc_count);
+  std::vector<std::uint32_t> next;
+  reserve_huge(next, graph.size());
+  next.assign(graph.begin.begin(), graph.begin.end() - 1);
+  return next;
+}
 
 DistanceGraph distance_graph(const Network& network) {
   std::size_t arc_count = 0;

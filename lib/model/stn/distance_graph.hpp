@@ -5,7 +5,6 @@
 #include <span>
 #include <vector>
 
-#include "stn/huge_pages.hpp"
 #include "stn/network.hpp"
 
 namespace stn {
@@ -40,19 +39,19 @@ struct DistanceGraph {
 /// The maximum number of constraints: every arc index must fit in 32 bits.
 inline constexpr std::size_t kMaxConstraints = (std::size_t{1} << 31) - 1;
 
+/// A graph of n timepoints with no arcs yet (begin all 0), in storage for big arrays.
+[[nodiscard]] DistanceGraph empty_graph(std::uint32_t n);
+/// Turns the arc counts in begin[v + 1] into offsets, makes room for `arc_count` arcs, and
+/// returns where each tail's next arc goes.
+[[nodiscard]] std::vector<std::uint32_t> place_arcs(DistanceGraph& graph, std::size_t arc_count);
+
 /// CSR by counting sort: `emit(visit)` must call visit(tail, arc) for every arc, the same way
 /// each time; it is called twice (count, then place).
 template <typename Emit>
 [[nodiscard]] DistanceGraph group_by_tail(std::uint32_t n, std::size_t arc_count, Emit emit) {
-  DistanceGraph graph;
-  assign_huge(graph.begin, std::size_t{n} + 1, 0U);
+  auto graph = empty_graph(n);
   emit([&](TimepointId tail, const Arc&) { ++graph.begin[tail + 1]; });
-  for (std::uint32_t v = 0; v < n; ++v) graph.begin[v + 1] += graph.begin[v];
-  reserve_huge(graph.arcs, arc_count);
-  graph.arcs.resize(arc_count);
-  std::vector<std::uint32_t> next;
-  reserve_huge(next, n);
-  next.assign(graph.begin.begin(), graph.begin.end() - 1);
+  auto next = place_arcs(graph, arc_count);
   emit([&](TimepointId tail, const Arc& arc) { graph.arcs[next[tail]++] = arc; });
   return graph;
 }

@@ -106,6 +106,10 @@ std::optional<TimepointId> Timepoints::find(std::string_view name) const {
   return lookup(name, hash_name(name));
 }
 
+void reserve_constraints(std::vector<Constraint>& constraints, std::size_t n) {
+  reserve_huge(constraints, n);
+}
+
 std::string Network::describe(std::size_t constraint) const {
   if (const auto* a = annotation(constraint); a != nullptr && !a->id.empty())
     return quote_name(a->id);

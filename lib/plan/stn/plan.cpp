@@ -4,6 +4,7 @@
 
 #include "stn/json_reader.hpp"
 #include "stn/json_tree.hpp"
+#include "stn/tick_scale.hpp"
 
 namespace stn {
 
@@ -38,6 +39,11 @@ const std::map<std::string_view, std::vector<Link>>& relation_links() {
   return links;
 }
 
+/// Bounds in the network's ticks now (later rescales rescale them once they are added).
+struct Interval {
+  Bound lower, upper;
+};
+
 /// Reads plan values from JSON nodes, failing at their place.
 class PlanReader {
  public:
@@ -57,38 +63,23 @@ class PlanReader {
     }
     return *node;
   }
-  std::optional<Ticks> bound(const JsonNode& node) {
+  std::optional<Decimal> bound(const JsonNode& node) const {
     if (node.kind == JsonNode::Kind::null) return std::nullopt;
     if (node.kind != JsonNode::Kind::number)
       fail(node, std::string("expected a number or null, got ") + node.what());
-    return ticks(node.text, node);
+    const auto parsed = parse_decimal(node.text);
+    if (!parsed.value) fail(node, "bound " + node.text + " is " + parsed.error);
+    return parsed.value;
   }
-  /// `text` in ticks, rescaling the network when it has more decimal places.
-  Ticks ticks(const std::string& text, const JsonNode& at) {
-    const auto parsed = parse_decimal(text);
-    if (!parsed.value) fail(at, "bound " + text + " is " + parsed.error);
-    if (parsed.value->places > network_.decimals) {
-      if (const auto overflow = network_.rescale(parsed.value->places)) {
-        fail(at, "with " + std::to_string(parsed.value->places) +
-                     " decimal places, a bound of constraint " + network_.describe(*overflow) +
-                     " no longer fits in int64 ticks");
-      }
-    }
-    const auto value = parse_ticks(text, network_.decimals);
-    if (!value.value) fail(at, "bound " + text + " is " + value.error);
-    return *value.value;
-  }
-  std::pair<std::optional<Ticks>, std::optional<Ticks>> interval(const JsonNode& node,
-                                                                 const std::string& what) {
+  /// The interval `node` in ticks of the network, rescaling it when a number has more places.
+  Interval interval(const JsonNode& node, const std::string& what) {
     if (node.kind != JsonNode::Kind::array || node.children.size() != 2)
       fail(node, what + " needs two entries, [lower, upper]");
-    auto lower = bound(node.children[0]);
-    auto upper = bound(node.children[1]);
-    if (lower && upper && *lower > *upper) {
-      fail(node, what + ": lower bound " + network_.format(*lower) + " exceeds upper bound " +
-                     network_.format(*upper));
-    }
-    return {lower, upper};
+    const auto ticks = to_ticks(network_, {bound(node.children[0]), bound(node.children[1])});
+    if (!ticks.why.empty()) fail(node.children[ticks.failed_upper ? 1 : 0], ticks.why);
+    if (const auto inverted = inverted_interval(network_, ticks.lower, ticks.upper))
+      fail(node, what + ": " + *inverted);
+    return {ticks.lower, ticks.upper};
   }
 
  private:
@@ -108,15 +99,14 @@ std::map<std::string, Activity> add_activities(PlanReader& reader, Network& netw
       reader.fail(item, std::string("expected an activity object, got ") + item.what());
     const auto& id = reader.require(item, "id", JsonNode::Kind::string, "an activity").text;
     const auto* duration = item.member("duration");
-    const auto bounds =
-        duration ? reader.interval(*duration, "activity " + quote_name(id))
-                 : std::pair<std::optional<Ticks>, std::optional<Ticks>>{0, std::nullopt};
+    const auto bounds = duration ? reader.interval(*duration, "activity " + quote_name(id))
+                                 : Interval{0, std::nullopt};
     const auto* label = item.member("label");
     if (activities.count(id) > 0) reader.fail(item, "duplicate activity " + quote_name(id));
     const Activity a{network.timepoints.intern(id + ".start"),
                      network.timepoints.intern(id + ".end")};
     activities.emplace(id, a);
-    network.add({a.start, a.end, bounds.first, bounds.second},
+    network.add({a.start, a.end, bounds.lower, bounds.upper},
                 {id, label && label->kind == JsonNode::Kind::string ? label->text : id, ""});
   }
   return activities;
@@ -155,18 +145,17 @@ void add_relations(PlanReader& reader, Network& network, const JsonNode& list,
     if (gap && rel.text != "before" && rel.text != "after")
       reader.fail(*gap, "\"gap\" applies to before and after only");
     const auto gap_bounds =
-        gap ? reader.interval(*gap, "the gap")
-            : std::pair<std::optional<Ticks>, std::optional<Ticks>>{epsilon, std::nullopt};
+        gap ? reader.interval(*gap, "the gap") : Interval{epsilon, std::nullopt};
     if (!epsilon) continue;
     const TimepointId ends[] = {a.start, a.end, b.start, b.end};
     const auto label = a_name.text + " " + rel.text + " " + b_name.text;
     for (const auto& link : it->second) {
-      const auto lower = link.kind == Link::gap     ? gap_bounds.first
-                         : link.kind == Link::equal ? std::optional<Ticks>(0)
-                                                    : epsilon;
-      const auto upper = link.kind == Link::gap     ? gap_bounds.second
-                         : link.kind == Link::equal ? std::optional<Ticks>(0)
-                                                    : std::nullopt;
+      const auto lower = link.kind == Link::gap     ? gap_bounds.lower
+                         : link.kind == Link::equal ? Bound(0)
+                                                    : Bound(epsilon);
+      const auto upper = link.kind == Link::gap     ? gap_bounds.upper
+                         : link.kind == Link::equal ? Bound(0)
+                                                    : Bound();
       network.add({ends[link.from], ends[link.to], lower, upper}, {"", label, ""});
     }
   }
@@ -177,11 +166,9 @@ Ticks epsilon_ticks(const CompileOptions& options, Network& network) {
   const auto parsed = parse_decimal(*options.epsilon);
   if (!parsed.value || parsed.value->mantissa <= 0)
     throw Error("--epsilon: expected a positive time, got " + quote_name(*options.epsilon));
-  if (parsed.value->places > network.decimals && network.rescale(parsed.value->places)) {
-    throw Error("--epsilon " + *options.epsilon +
-                ": the plan's bounds no longer fit in int64 ticks at that precision");
-  }
-  return *parse_ticks(*options.epsilon, network.decimals).value;
+  const auto ticks = to_ticks(network, *parsed.value, "--epsilon");
+  if (!ticks.ticks) throw Error(ticks.why);
+  return *ticks.ticks;
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <map>
 
 #include "stn/error.hpp"
+#include "stn/tick_scale.hpp"
 
 namespace stn {
 
@@ -103,9 +104,12 @@ class Compiler {
   struct Span {
     TimepointId start, end;
   };
-  struct Bound {
-    std::optional<Ticks> lower, upper;
-    std::size_t offset = 0;
+  /// A bound as written, `[l, u]`: exact numbers, turned into ticks when its constraint is
+  /// added (so that a later number with more decimal places rescales it with the rest).
+  struct Written {
+    WrittenInterval bounds;
+    std::size_t offset = 0;                 ///< of the '['
+    std::size_t number_offset[2] = {0, 0};  ///< of each number
   };
 
   void advance() { token_ = lexer_.next(); }
@@ -125,14 +129,14 @@ class Compiler {
     advance();
     return text;
   }
-  Ticks number(bool allow_infinity, bool& infinite);
-  Bound bound();
+  std::optional<Decimal> number(bool allow_infinity);
+  Written bound();
   Span events(const std::string& base);
-  void constrain(TimepointId from, TimepointId to, std::optional<Ticks> lower,
-                 std::optional<Ticks> upper, Annotation a);
+  void constrain(TimepointId from, TimepointId to, Bound lower, Bound upper, Annotation a);
+  void constrain(TimepointId from, TimepointId to, const Written& bound, Annotation a);
   void header();
-  Span block(std::optional<Bound> given, std::size_t depth);
-  Span activity(std::optional<Bound> given);
+  Span block(std::optional<Written> given, std::size_t depth);
+  Span activity(std::optional<Written> given);
   Span item(std::size_t depth);
 
   Lexer lexer_;
@@ -142,41 +146,30 @@ class Compiler {
   std::map<std::string, int> uses_;  // occurrences of each activity text and block kind
 };
 
-Ticks Compiler::number(bool allow_infinity, bool& infinite) {
-  infinite = false;
+/// A number, or nothing for `inf` where that is allowed.
+std::optional<Decimal> Compiler::number(bool allow_infinity) {
   if (allow_infinity && token_.kind == Token::Kind::name &&
       (token_.text == "inf" || token_.text == "INF")) {
-    infinite = true;
     advance();
-    return 0;
+    return std::nullopt;
   }
   if (token_.kind != Token::Kind::number) expected(allow_infinity ? "a number or inf" : "a number");
   const auto parsed = parse_decimal(token_.text);
-  if (!parsed.value) lexer_.fail(token_.offset, "the bound " + token_.text + " is " + parsed.error);
-  if (parsed.value->places > network_.decimals && network_.rescale(parsed.value->places)) {
-    lexer_.fail(token_.offset, "with " + std::to_string(parsed.value->places) +
-                                   " decimal places, earlier bounds no longer fit in int64 ticks");
-  }
-  const auto ticks = parse_ticks(token_.text, network_.decimals);
-  if (!ticks.value) lexer_.fail(token_.offset, "the bound " + token_.text + " is " + ticks.error);
+  if (!parsed.value) lexer_.fail(token_.offset, "bound " + token_.text + " is " + parsed.error);
   advance();
-  return *ticks.value;
+  return parsed.value;
 }
 
-Compiler::Bound Compiler::bound() {
-  Bound b;
+Compiler::Written Compiler::bound() {
+  Written b;
   b.offset = token_.offset;
   expect("[", "to open a bound");
-  bool infinite = false;
-  b.lower = number(false, infinite);
+  b.number_offset[0] = token_.offset;
+  b.bounds.lower = number(false);
   expect(",", "between the bounds");
-  const auto upper = number(true, infinite);
-  if (!infinite) b.upper = upper;
+  b.number_offset[1] = token_.offset;
+  b.bounds.upper = number(true);
   expect("]", "to close the bound");
-  if (b.upper && *b.lower > *b.upper) {
-    lexer_.fail(b.offset, "lower bound " + network_.format(*b.lower) + " exceeds upper bound " +
-                              network_.format(*b.upper));
-  }
   return b;
 }
 
@@ -186,9 +179,16 @@ Compiler::Span Compiler::events(const std::string& base) {
   return {start, end};
 }
 
-void Compiler::constrain(TimepointId from, TimepointId to, std::optional<Ticks> lower,
-                         std::optional<Ticks> upper, Annotation a) {
+void Compiler::constrain(TimepointId from, TimepointId to, Bound lower, Bound upper, Annotation a) {
   network_.add({from, to, lower, upper}, std::move(a));
+}
+
+void Compiler::constrain(TimepointId from, TimepointId to, const Written& bound, Annotation a) {
+  const auto ticks = to_ticks(network_, bound.bounds);
+  if (!ticks.why.empty()) lexer_.fail(bound.number_offset[ticks.failed_upper ? 1 : 0], ticks.why);
+  if (const auto inverted = inverted_interval(network_, ticks.lower, ticks.upper))
+    lexer_.fail(bound.offset, *inverted);
+  constrain(from, to, ticks.lower, ticks.upper, std::move(a));
 }
 
 void Compiler::header() {
@@ -203,7 +203,7 @@ void Compiler::header() {
   advance();
 }
 
-Compiler::Span Compiler::block(std::optional<Bound> given, std::size_t depth) {
+Compiler::Span Compiler::block(std::optional<Written> given, std::size_t depth) {
   if (depth > kMaxDepth)
     lexer_.fail(token_.offset, "blocks nested deeper than " + std::to_string(kMaxDepth));
   expect("{", "to open a block");
@@ -231,12 +231,11 @@ Compiler::Span Compiler::block(std::optional<Bound> given, std::size_t depth) {
     constrain(previous.value_or(span.start), span.end, 0, 0, {"", base + " in order", ""});
   if (kind == "Parallel" && children == 0)
     constrain(span.start, span.end, 0, std::nullopt, {"", base + " (empty)", ""});
-  if (given)
-    constrain(span.start, span.end, given->lower, given->upper, {base, "the bound of " + base, ""});
+  if (given) constrain(span.start, span.end, *given, {base, "the bound of " + base, ""});
   return span;
 }
 
-Compiler::Span Compiler::activity(std::optional<Bound> given) {
+Compiler::Span Compiler::activity(std::optional<Written> given) {
   auto text = name("an activity or a block");
   if (at(".")) {
     advance();
@@ -259,20 +258,22 @@ Compiler::Span Compiler::activity(std::optional<Bound> given) {
   expect(";", "after activity");
   const auto id = text + "#" + std::to_string(++uses_[text]);
   const auto span = events(id);
-  const auto b = given.value_or(Bound{0, std::nullopt, 0});
-  constrain(span.start, span.end, b.lower, b.upper, {id, text, ""});
+  if (given)
+    constrain(span.start, span.end, *given, {id, text, ""});
+  else
+    constrain(span.start, span.end, 0, std::nullopt, {id, text, ""});
   return span;
 }
 
 Compiler::Span Compiler::item(std::size_t depth) {
-  std::optional<Bound> given;
+  std::optional<Written> given;
   if (at("[")) given = bound();
   return at("{") ? block(given, depth) : activity(given);
 }
 
 Network Compiler::run() {
   header();
-  std::optional<Bound> given;
+  std::optional<Written> given;
   if (at("[")) given = bound();
   if (!at("{")) expected("'{' to open the program's block");
   const auto span = block(given, 0);

@@ -63,3 +63,18 @@ Errors, with their place and what was expected:
   $ stn compile --epsilon 0 data/store.plan.json
   stn: error: data/store.plan.json: --epsilon: expected a positive time, got "0"
   [2]
+
+Numbers with different decimal places in one plan compile to exactly the numbers written, in
+an interval, next to a block bound, and in a gap:
+
+  $ echo '{"stn":1,"activities":[{"id":"drive","duration":[30,45.5]}]}' | stn compile | grep bounds
+      {"id": "drive", "from": "drive.start", "to": "drive.end", "bounds": [30, 45.5], "label": "drive"}
+  $ printf 'p() [1, 100] {Sequence [5, 10.5] a(); }' | stn compile --from rmpl | grep bounds
+      {"id": "a()#1", "from": "a()#1.start", "to": "a()#1.end", "bounds": [5, 10.5], "label": "a()"},
+      {"from": "p.start", "to": "a()#1.start", "bounds": [0, 0], "label": "p in order"},
+      {"from": "a()#1.end", "to": "p.end", "bounds": [0, 0], "label": "p in order"},
+      {"id": "p", "from": "p.start", "to": "p.end", "bounds": [1, 100], "label": "the bound of p"}
+  $ echo '{"stn":1,"activities":[{"id":"A","duration":[1,2]},{"id":"B"}],"relations":[{"a":"A","rel":"before","b":"B","gap":[3,4.25]}]}' | stn compile | grep bounds
+      {"id": "A", "from": "A.start", "to": "A.end", "bounds": [1, 2], "label": "A"},
+      {"id": "B", "from": "B.start", "to": "B.end", "bounds": [0, null], "label": "B"},
+      {"from": "A.end", "to": "B.start", "bounds": [3, 4.25], "label": "A before B"}

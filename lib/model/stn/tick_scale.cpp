@@ -1,0 +1,70 @@
+#include "stn/tick_scale.hpp"
+
+#include <algorithm>
+
+namespace stn {
+
+namespace {
+
+std::string named(std::string_view what, Decimal value) {
+  return std::string(what) + " " + format_ticks(value.mantissa, value.places);
+}
+
+}  // namespace
+
+std::optional<std::string> raise_decimals(Network& network, int places) {
+  if (places <= network.decimals) return std::nullopt;
+  if (const auto overflow = network.rescale(places)) {
+    return "with " + std::to_string(places) + " decimal places, a bound of constraint " +
+           network.describe(*overflow) + " no longer fits in int64 ticks";
+  }
+  return std::nullopt;
+}
+
+TicksOrWhy ticks_at_scale(const Network& network, Decimal value, std::string_view what) {
+  if (value.places > network.decimals) {
+    return {std::nullopt, named(what, value) + " has more decimal places than the network's " +
+                              std::to_string(network.decimals)};
+  }
+  const auto scaled = checked_scale(value.mantissa, network.decimals - value.places);
+  // Bounds are negated to become arcs, so INT64_MIN is out of range too.
+  if (!scaled || *scaled == INT64_MIN) {
+    return {std::nullopt, named(what, value) + " does not fit in int64 ticks at " +
+                              std::to_string(network.decimals) + " decimal places"};
+  }
+  return {scaled, {}};
+}
+
+TicksOrWhy to_ticks(Network& network, Decimal value, std::string_view what) {
+  if (auto why = raise_decimals(network, value.places)) return {std::nullopt, std::move(*why)};
+  return ticks_at_scale(network, value, what);
+}
+
+IntervalTicks to_ticks(Network& network, const WrittenInterval& written) {
+  const auto places = [](const std::optional<Decimal>& d) { return d ? d->places : 0; };
+  IntervalTicks result;
+  if (auto why = raise_decimals(network, std::max(places(written.lower), places(written.upper)))) {
+    result.why = std::move(*why);
+    result.failed_upper = places(written.upper) > places(written.lower);
+    return result;
+  }
+  for (const bool upper : {false, true}) {
+    const auto& side = upper ? written.upper : written.lower;
+    if (!side) continue;
+    auto ticks = ticks_at_scale(network, *side);
+    if (!ticks.ticks) {
+      result.why = std::move(ticks.why);
+      result.failed_upper = upper;
+      return result;
+    }
+    (upper ? result.upper : result.lower) = *ticks.ticks;
+  }
+  return result;
+}
+
+std::optional<std::string> inverted_interval(const Network& network, Bound lower, Bound upper) {
+  if (!lower || !upper || *lower <= *upper) return std::nullopt;
+  return "lower bound " + network.format(*lower) + " exceeds upper bound " + network.format(*upper);
+}
+
+}  // namespace stn
