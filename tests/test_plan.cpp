@@ -3,6 +3,7 @@
 #include <array>
 #include <functional>
 #include <map>
+#include <random>
 
 #include "oracle.hpp"
 #include "stn/plan.hpp"
@@ -126,4 +127,73 @@ TEST_CASE("plan::errors") {
       "plan.json:1:69: timepoint \"y\" is not declared in \"timepoints\" nor by an activity");
   CHECK(error_of(R"({"stn": 1, "activities": {}})") ==
         "plan.json:1:26: expected an array of activities for \"activities\", got an object");
+}
+
+namespace {
+
+/// A random decimal of up to `max_places` places, as text, and its value times 10^6.
+std::pair<std::string, std::int64_t> random_decimal(std::mt19937_64& rng, int max_places) {
+  const int places = std::uniform_int_distribution<int>(0, max_places)(rng);
+  const auto mantissa = std::uniform_int_distribution<std::int64_t>(0, 99999)(rng);
+  std::int64_t scale = 1;
+  for (int i = 0; i < places; ++i) scale *= 10;
+  const auto micro = mantissa * (1'000'000 / scale);
+  auto text = std::to_string(mantissa / scale);
+  if (places > 0) {
+    auto fraction = std::to_string(mantissa % scale);
+    text += "." + std::string(static_cast<std::size_t>(places) - fraction.size(), '0') + fraction;
+  }
+  return {text, micro};
+}
+
+/// A bound of the compiled network in millionths of a unit, for comparing with what was written.
+std::optional<std::int64_t> micro(const Network& network, Bound bound) {
+  if (!bound) return std::nullopt;
+  std::int64_t scale = 1;
+  for (int i = network.decimals; i < 6; ++i) scale *= 10;
+  return *bound * scale;
+}
+
+}  // namespace
+
+TEST_CASE("plan::numbers of mixed decimal places compile to exactly what is written") {
+  std::mt19937_64 rng(7);
+  for (int round = 0; round < 300; ++round) {
+    // Activities with durations, then a before-gap between consecutive ones: the oracle is the
+    // written numbers themselves, in millionths.
+    const int count = std::uniform_int_distribution<int>(1, 6)(rng);
+    std::string activities, relations;
+    std::vector<std::pair<std::int64_t, std::int64_t>> durations, gaps;
+    for (int i = 0; i < count; ++i) {
+      auto [low_text, low] = random_decimal(rng, 4);
+      auto [extra_text, extra] = random_decimal(rng, 4);
+      // upper = lower + extra, written exactly: both are at most 4 places.
+      const auto high = low + extra;
+      const auto high_text = format_ticks(high, 6);
+      activities += std::string(i ? ", " : "") + R"({"id": "a)" + std::to_string(i) +
+                    R"(", "duration": [)" + low_text + ", " + high_text + "]}";
+      durations.emplace_back(low, high);
+      if (i > 0) {
+        auto [gap_text, gap] = random_decimal(rng, 5);
+        relations += std::string(i > 1 ? ", " : "") + R"({"a": "a)" + std::to_string(i - 1) +
+                     R"(", "rel": "before", "b": "a)" + std::to_string(i) + R"(", "gap": [)" +
+                     gap_text + ", null]}";
+        gaps.emplace_back(gap, 0);
+      }
+    }
+    const auto text =
+        R"({"stn": 1, "activities": [)" + activities + R"(], "relations": [)" + relations + "]}";
+    CAPTURE(text);
+    const auto network = compile_json_plan(Input::from_text("plan.json", text), {}).network;
+    REQUIRE(network.constraints.size() == durations.size() + gaps.size());
+    for (std::size_t i = 0; i < durations.size(); ++i) {
+      CHECK(micro(network, network.constraints[i].lower) == durations[i].first);
+      CHECK(micro(network, network.constraints[i].upper) == durations[i].second);
+    }
+    for (std::size_t i = 0; i < gaps.size(); ++i) {
+      const auto& c = network.constraints[durations.size() + i];
+      CHECK(micro(network, c.lower) == gaps[i].first);
+      CHECK_FALSE(c.upper.has_value());
+    }
+  }
 }

@@ -1,6 +1,8 @@
 #include <doctest/doctest.h>
 
 #include <fstream>
+#include <map>
+#include <random>
 #include <set>
 #include <sstream>
 
@@ -128,4 +130,46 @@ TEST_CASE("rmpl::errors") {
   std::string deep = "p() ";
   for (int i = 0; i < 5000; ++i) deep += "{Sequence ";
   CHECK(error_of(deep).find("nested deeper than 1000") != std::string::npos);
+}
+
+TEST_CASE("rmpl::bounds of mixed decimal places compile to exactly what is written") {
+  std::mt19937_64 rng(11);
+  const auto pow10 = [](int k) {
+    Ticks p = 1;
+    for (int i = 0; i < k; ++i) p *= 10;
+    return p;
+  };
+  // A random number of up to 4 places: its text, and its value in units of 10^-4.
+  const auto decimal = [&] {
+    const int places = std::uniform_int_distribution<int>(0, 4)(rng);
+    const auto mantissa = std::uniform_int_distribution<Ticks>(0, 99999)(rng);
+    return std::pair{format_ticks(mantissa, places), mantissa * pow10(4 - places)};
+  };
+  for (int round = 0; round < 200; ++round) {
+    // The program's bound is read first and added last, after numbers of more places.
+    const char* ids[] = {"p", "a()#1", "Parallel#1", "b()#1"};
+    std::map<std::string, std::pair<Ticks, Ticks>> written;  // in units of 10^-4
+    std::string bounds[4];
+    for (int k = 0; k < 4; ++k) {
+      const auto [low_text, low] = decimal();
+      const auto width = decimal().second;
+      bounds[k] = "[" + low_text + ", " + format_ticks(low + width, 4) + "]";
+      written[ids[k]] = {low, low + width};
+    }
+    const auto program = "p() " + bounds[0] + " {Sequence " + bounds[1] + " a(); " + bounds[2] +
+                         " {Parallel " + bounds[3] + " b(); } }";
+    CAPTURE(program);
+    const auto network = compile_rmpl(Input::from_text("plan.rmpl", program));
+    REQUIRE(network.decimals <= 4);
+    const auto in_e4 = [&](Bound b) { return *b * pow10(4 - network.decimals); };
+    std::size_t found = 0;
+    for (std::size_t i = 0; i < network.constraints.size(); ++i) {
+      const auto it = written.find(network.annotations[i].id);
+      if (it == written.end()) continue;
+      ++found;
+      CHECK(in_e4(network.constraints[i].lower) == it->second.first);
+      CHECK(in_e4(network.constraints[i].upper) == it->second.second);
+    }
+    CHECK(found == 4);
+  }
 }
