@@ -21,13 +21,13 @@ stn_layer(model
 stn_layer(io
   SOURCES io/stn/json_cursor.cpp io/stn/json_network.cpp io/stn/json_reader.cpp
           io/stn/json_tree.cpp io/stn/dimacs_reader.cpp io/stn/reader.cpp io/stn/json_writer.cpp
-          io/stn/dimacs_writer.cpp io/stn/apsp_writer.cpp
+          io/stn/dimacs_writer.cpp io/stn/apsp_writer.cpp io/stn/observations.cpp
   LINKS stn_model
   PRIVATE_LINKS nlohmann_json::nlohmann_json)
 stn_layer(algorithms
   SOURCES algorithms/stn/consistency.cpp algorithms/stn/dijkstra.cpp algorithms/stn/apsp.cpp
           algorithms/stn/rigid.cpp algorithms/stn/minimize.cpp algorithms/stn/schedule.cpp
-          algorithms/stn/dispatch.cpp algorithms/stn/executive.cpp algorithms/stn/generate.cpp
+          algorithms/stn/dispatcher.cpp algorithms/stn/executive.cpp algorithms/stn/generate.cpp
   LINKS stn_model)
 stn_layer(plan
   SOURCES plan/stn/plan.cpp plan/stn/rmpl.cpp

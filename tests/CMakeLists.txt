@@ -15,7 +15,7 @@ add_executable(stn_tests
   test_rigid.cpp
   test_minimize.cpp
   test_schedule.cpp
-  test_dispatch.cpp
+  test_dispatcher.cpp
   test_dot_writer.cpp
   test_plan.cpp
   test_rmpl.cpp

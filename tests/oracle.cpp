@@ -71,14 +71,6 @@ Network random_network(std::mt19937_64& rng, const RandomOptions& options) {
   return network;
 }
 
-bool satisfies(const Network& network, const std::vector<Ticks>& times) {
-  for (const auto& c : network.constraints) {
-    const Ticks gap = times[c.to] - times[c.from];
-    if ((c.lower && gap < *c.lower) || (c.upper && gap > *c.upper)) return false;
-  }
-  return true;
-}
-
 bool same_distances(const Oracle& a, const Oracle& b) {
   return a.d == b.d;
 }

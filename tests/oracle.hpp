@@ -47,9 +47,6 @@ struct RandomOptions {
 /// A small random network; the same seed gives the same network.
 [[nodiscard]] Network random_network(std::mt19937_64& rng, const RandomOptions& options);
 
-/// True when `times` satisfies every constraint of `network`.
-[[nodiscard]] bool satisfies(const Network& network, const std::vector<Ticks>& times);
-
 /// Equal shortest distances on every pair (both oracles' matrices).
 [[nodiscard]] bool same_distances(const Oracle& a, const Oracle& b);
 

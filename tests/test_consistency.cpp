@@ -6,6 +6,7 @@
 #include "oracle.hpp"
 #include "stn/consistency.hpp"
 #include "stn/error.hpp"
+#include "stn/schedule.hpp"
 
 using namespace stn;
 
@@ -43,7 +44,7 @@ void check_against_oracle(const Network& network, const SearchOptions& options) 
   REQUIRE(result.consistent() == !oracle.negative_cycle);
   if (!result.consistent()) return check_cycle_evidence(network, *result.cycle);
   const auto schedule = schedule_from_potentials(result.potential, network.origin);
-  CHECK(test::satisfies(network, schedule));
+  CHECK(satisfies(network, schedule));
   if (network.origin) CHECK(schedule[*network.origin] == 0);
 }
 

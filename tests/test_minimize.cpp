@@ -3,6 +3,7 @@
 #include "oracle.hpp"
 #include "stn/consistency.hpp"
 #include "stn/minimize.hpp"
+#include "stn/schedule.hpp"
 
 using namespace stn;
 
@@ -58,7 +59,7 @@ TEST_CASE("minimize::fast equals filter, equivalent, dispatchable, minimal") {
     for (int run = 0; run < 20; ++run) {
       const auto times = test::greedy_dispatch(m.network, rng);
       REQUIRE(times.has_value());
-      CHECK(test::satisfies(input, *times));
+      CHECK(satisfies(input, *times));
     }
     arcs_seen += m.fast.arcs.size();
   }
@@ -76,7 +77,7 @@ TEST_CASE("minimize::larger networks, fast against filter") {
     for (int run = 0; run < 5; ++run) {
       const auto times = test::greedy_dispatch(m.network, rng);
       REQUIRE(times.has_value());
-      CHECK(test::satisfies(input, *times));
+      CHECK(satisfies(input, *times));
     }
   }
 }

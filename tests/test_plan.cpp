@@ -7,6 +7,7 @@
 
 #include "oracle.hpp"
 #include "stn/plan.hpp"
+#include "stn/schedule.hpp"
 
 using namespace stn;
 
@@ -66,8 +67,8 @@ TEST_CASE("plan::each Allen relation means exactly its definition") {
       for (int k = 0; k < 4; ++k) times[ids[k]] = t[k];
       const bool durations =
           t[1] - t[0] >= 1 && t[1] - t[0] <= 4 && t[3] - t[2] >= 1 && t[3] - t[2] <= 4;
-      CHECK(test::satisfies(network, times) == (durations && holds(t)));
-      solutions += test::satisfies(network, times);
+      CHECK(satisfies(network, times) == (durations && holds(t)));
+      solutions += satisfies(network, times);
     }
     CHECK(solutions > 0);
   }

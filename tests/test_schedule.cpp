@@ -54,8 +54,8 @@ TEST_CASE("schedule::windows and schedules against the oracle") {
     REQUIRE(windows == oracle_windows(network));
     const auto earliest = earliest_schedule(input, windows);
     const auto latest = latest_schedule(input, windows, earliest);
-    CHECK(test::satisfies(network, earliest));
-    CHECK(test::satisfies(network, latest));
+    CHECK(satisfies(network, earliest));
+    CHECK(satisfies(network, latest));
     CHECK(within(earliest, windows));
     CHECK(within(latest, windows));
     for (TimepointId v = 0; v < graph.size(); ++v) {

@@ -10,17 +10,11 @@ namespace {
 
 struct ApspOptions {
   InputOptions input;
-  std::string algorithm = "auto";
-  std::string format;
+  stn::ApspAlgorithm algorithm = stn::ApspAlgorithm::automatic;
+  OutputFormat format = OutputFormat::json;
   std::string output;
   ResourceOptions resources;
 };
-
-stn::ApspAlgorithm algorithm_named(const std::string& name) {
-  if (name == "johnson") return stn::ApspAlgorithm::johnson;
-  if (name == "floyd-warshall") return stn::ApspAlgorithm::floyd_warshall;
-  return stn::ApspAlgorithm::automatic;
-}
 
 int run_apsp(const ApspOptions& options) {
   const auto network = load_network(options.input);
@@ -28,10 +22,10 @@ int run_apsp(const ApspOptions& options) {
   const auto graph = stn::distance_graph(network);
   const auto consistency = require_consistent(network, graph);
   if (!consistency) return kExitNo;
-  const auto distances = stn::apsp(graph, consistency->potential,
-                                   algorithm_named(options.algorithm), options.resources.threads);
+  const auto distances =
+      stn::apsp(graph, consistency->potential, options.algorithm, options.resources.threads);
   stn::Output out(options.output);
-  if (options.format == "table") {
+  if (options.format == OutputFormat::table) {
     stn::write_apsp_table(out, network, distances);
   } else {
     stn::write_apsp_json(out, network, distances);
@@ -55,10 +49,13 @@ void setup_apsp(CLI::App& stn, int& status) {
       "Exit status: 0 success, 1 inconsistent (the conflict is printed), 2 bad usage or input\n"
       "or an answer above --max-memory, 3 internal error.");
   add_input_options(*command, options->input);
-  command->add_option("--algorithm", options->algorithm, "all-pairs algorithm")
-      ->check(CLI::IsMember({"auto", "johnson", "floyd-warshall"}))
-      ->capture_default_str();
-  add_format_option(*command, options->format, {"json", "table"});
+  add_choice(*command, "--algorithm", options->algorithm,
+             {{"auto", stn::ApspAlgorithm::automatic},
+              {"johnson", stn::ApspAlgorithm::johnson},
+              {"floyd-warshall", stn::ApspAlgorithm::floyd_warshall}},
+             "all-pairs algorithm");
+  add_format_option(*command, options->format,
+                    {{"json", OutputFormat::json}, {"table", OutputFormat::table}});
   add_output_option(*command, options->output);
   add_resource_options(*command, options->resources);
   on_run(*command, options, status, run_apsp);

@@ -9,7 +9,7 @@ namespace {
 
 struct CheckOptions {
   InputOptions input;
-  std::string format;
+  OutputFormat format = OutputFormat::text;
   bool quiet = false;
   bool witness = false;
 };
@@ -52,7 +52,7 @@ int run_check(const CheckOptions& options) {
   const auto network = load_network(options.input);
   const auto graph = stn::distance_graph(network);
   const auto result = stn::check_consistency(graph);
-  const bool json = options.format == "json";
+  const bool json = options.format == OutputFormat::json;
   stn::Output out("-");
   if (!result.consistent()) {
     if (!options.quiet) {
@@ -85,7 +85,8 @@ void setup_check(CLI::App& stn, int& status) {
       "inequality it stands for and its weight; the weights sum below zero.\n\n"
       "Exit status: 0 consistent, 1 inconsistent, 2 bad usage or input, 3 internal error.");
   add_input_options(*command, options->input);
-  add_format_option(*command, options->format, {"text", "json"});
+  add_format_option(*command, options->format,
+                    {{"text", OutputFormat::text}, {"json", OutputFormat::json}});
   command->add_flag("-q,--quiet", options->quiet, "print nothing: the exit status tells");
   command->add_flag(
       "--witness", options->witness,

@@ -5,6 +5,7 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "stn/json_writer.hpp"
+#include "stn/reader.hpp"
 #include "stn/rmpl.hpp"
 
 namespace stn_cli {
@@ -13,21 +14,27 @@ namespace {
 
 struct CompileOptions {
   std::string file = "-";
-  std::string from = "auto";
+  stn::Format from = stn::Format::automatic;
   std::string epsilon;
   std::string output;
 };
 
-bool looks_like_json(std::string_view text) {
-  if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
-  const auto first = text.find_first_not_of(" \t\r\n");
-  return first != std::string_view::npos && text[first] == '{';
-}
-
 int run_compile(const CompileOptions& options) {
   const auto input = stn::Input::open(options.file);
-  const bool json =
-      options.from == "json" || (options.from == "auto" && looks_like_json(input.text()));
+  auto format = options.from;
+  if (format == stn::Format::automatic) {
+    try {
+      format = stn::detect_format(input.text());
+    } catch (const stn::Error& e) {
+      throw stn::Error(e.message(), e.place(), input.name());
+    }
+  }
+  if (format == stn::Format::dimacs) {
+    throw stn::Error(input.name() +
+                     " is a DIMACS network, not a plan: it needs no compiling (`stn convert` "
+                     "writes it as STN JSON)");
+  }
+  const bool json = format == stn::Format::json;
   stn::Network network;
   if (json) {
     stn::CompileOptions compile;
@@ -69,8 +76,10 @@ void setup_compile(CLI::App& stn, int& status) {
       "Exit status: 0 success, 2 bad usage or input, 3 internal error.");
   command->add_option("FILE", options->file,
                       "the plan (JSON or RMPL text); - or absent: standard input");
-  command->add_option("--from", options->from, "plan format, detected from the content by default")
-      ->check(CLI::IsMember({"auto", "json", "rmpl"}));
+  add_choice(
+      *command, "--from", options->from,
+      {{"auto", stn::Format::automatic}, {"json", stn::Format::json}, {"rmpl", stn::Format::rmpl}},
+      "plan format, detected from the content by default");
   command->add_option("--epsilon", options->epsilon, "the least gap of a strict < (file units)");
   add_output_option(*command, options->output);
   on_run(*command, options, status, run_compile);

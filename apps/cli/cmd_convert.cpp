@@ -7,7 +7,7 @@ namespace {
 
 struct ConvertOptions {
   InputOptions input;
-  std::string to = "json";
+  OutputFormat to = OutputFormat::json;
   std::string output;
 };
 

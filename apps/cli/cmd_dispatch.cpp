@@ -1,17 +1,16 @@
-#include "stn/dispatch.hpp"
+#include "stn/dispatcher.hpp"
 
-#include <chrono>
-#include <cmath>
-#include <iostream>
 #include <map>
-#include <thread>
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "stn/error.hpp"
+#include "stn/executive.hpp"
 #include "stn/input.hpp"
 #include "stn/json_writer.hpp"
+#include "stn/observations.hpp"
 #include "stn/text_table.hpp"
+#include "stn/tick_scale.hpp"
 
 namespace stn_cli {
 
@@ -27,7 +26,7 @@ struct DispatchOptions {
   bool realtime = false;
   double time_scale = 1.0;
   int decimals = 3;
-  std::string format;
+  OutputFormat format = OutputFormat::text;
   unsigned threads = 0;
 };
 
@@ -46,17 +45,24 @@ class Trace {
   }
   void step(stn::TimepointId event, const stn::Window& window, const std::string& note,
             bool with_enabled);
-  void refused(const std::string& event, const std::string& time, const stn::Refusal& refusal);
-  [[nodiscard]] std::string enabled_list() const;
+  void refused(const std::string& event, stn::Ticks time, const stn::Refusal& refusal);
+  void enabled();
+  void due(stn::TimepointId event, stn::Ticks time);
+
+ private:
   void line(const std::string& text) {
     out_ << (json_ ? text : stn::printable(text)) << "\n";
     out_.flush();
   }
-
- private:
-  [[nodiscard]] std::string name(stn::TimepointId v) const {
+  [[nodiscard]] const std::string& name(stn::TimepointId v) const {
     return form_.network.timepoints.name(v);
   }
+  [[nodiscard]] std::string window_of(stn::TimepointId v) const {
+    const auto w = dispatcher_.window(v);
+    return json_ ? window_json(form_.network, w) : window_text(form_.network, w);
+  }
+  /// `NAME WINDOW, ...` or the JSON object of names to windows.
+  [[nodiscard]] std::string windows_text(const std::vector<stn::TimepointId>& events) const;
   [[nodiscard]] std::string constraint_text(std::uint32_t c) const;
 
   const stn::DispatchableForm& form_;
@@ -66,17 +72,14 @@ class Trace {
   std::map<stn::TimepointId, stn::Window> windows_;
 };
 
-std::string Trace::enabled_list() const {
+std::string Trace::windows_text(const std::vector<stn::TimepointId>& events) const {
+  auto object = stn::JsonBuilder::object();
   std::string text;
-  for (const auto v : dispatcher_.enabled()) {
-    const auto w = window_text(form_.network, dispatcher_.window(v));
-    const auto j = window_json(form_.network, dispatcher_.window(v));
-    text += (text.empty() ? ""
-             : json_      ? ", "
-                          : ", ") +
-            (json_ ? stn::json_quote(name(v)) + ": " + j : name(v) + " " + w);
+  for (const auto v : events) {
+    object.raw(name(v), window_of(v));
+    text += (text.empty() ? "" : ", ") + name(v) + " " + window_of(v);
   }
-  return text;
+  return json_ ? object.text() : text;
 }
 
 std::string Trace::constraint_text(std::uint32_t c) const {
@@ -87,182 +90,134 @@ std::string Trace::constraint_text(std::uint32_t c) const {
   return id + name(k.from) + " -> " + name(k.to) + " " + window_text(net, {k.lower, k.upper});
 }
 
+void Trace::enabled() {
+  const auto text = windows_text(dispatcher_.enabled());
+  line(json_ ? stn::JsonBuilder::object().raw("enabled", text).text() : "enabled: " + text);
+}
+
 void Trace::step(stn::TimepointId event, const stn::Window& window, const std::string& note,
                  bool with_enabled) {
   const auto& net = form_.network;
   const auto time = net.format(*dispatcher_.time(event));
-  std::string members, updates;
-  for (const auto m : dispatcher_.unit(event))
-    members += (members.empty() ? ""
-                : json_         ? ", "
-                                : "+") +
-               (json_ ? stn::json_quote(name(m)) : name(m));
+  std::vector<stn::TimepointId> changed;
   for (const auto& [v, old] : windows_) {
-    if (dispatcher_.executed(v) || dispatcher_.window(v) == old) continue;
-    updates += (updates.empty() ? "" : ", ") +
-               (json_ ? stn::json_quote(name(v)) + ": " + window_json(net, dispatcher_.window(v))
-                      : name(v) + " " + window_text(net, dispatcher_.window(v)));
+    if (!dispatcher_.executed(v) && dispatcher_.window(v) != old) changed.push_back(v);
   }
+  const auto& unit = dispatcher_.unit(event);
   if (json_) {
-    line("{\"time\": " + time + ", \"events\": [" + members +
-         "], \"window\": " + window_json(net, window) +
-         (note.empty() ? "" : ", \"note\": " + stn::json_quote(note)) + ", \"updates\": {" +
-         updates + "}" + (with_enabled ? ", \"enabled\": {" + enabled_list() + "}" : "") + "}");
-    return;
+    auto events = stn::JsonBuilder::array();
+    for (const auto m : unit) events.item(stn::json_quote(name(m)));
+    auto object = stn::JsonBuilder::object();
+    object.raw("time", time).raw("events", events.text()).raw("window", window_json(net, window));
+    if (!note.empty()) object.string("note", note);
+    object.raw("updates", windows_text(changed));
+    if (with_enabled) object.raw("enabled", windows_text(dispatcher_.enabled()));
+    return line(object.text());
   }
+  std::string members;
+  for (const auto m : unit) members += (members.empty() ? "" : "+") + name(m);
+  const auto updates = windows_text(changed);
   line(time + "  " + members + "  window " + window_text(net, window) +
        (note.empty() ? "" : "  (" + note + ")") + (updates.empty() ? "" : "  ->  " + updates));
-  if (with_enabled)
-    line("enabled: " + (dispatcher_.finished() ? std::string("(all executed)") : enabled_list()));
+  if (with_enabled && dispatcher_.finished()) return line("enabled: (all executed)");
+  if (with_enabled) enabled();
 }
 
-void Trace::refused(const std::string& event, const std::string& time,
-                    const stn::Refusal& refusal) {
+void Trace::refused(const std::string& event, stn::Ticks time, const stn::Refusal& refusal) {
   std::string constraints;
   for (const auto c : refusal.constraints)
     constraints += (constraints.empty() ? "" : "; ") + constraint_text(c);
+  const auto at = form_.network.format(time);
   if (json_) {
-    line("{\"refused\": " + stn::json_quote(event) + ", \"time\": " + time +
-         ", \"reason\": " + stn::json_quote(refusal.reason) + ", \"violates\": [" +
-         (constraints.empty() ? "" : stn::json_quote(constraints)) + "]}");
-    return;
+    auto violates = stn::JsonBuilder::array();
+    if (!constraints.empty()) violates.item(stn::json_quote(constraints));
+    return line(stn::JsonBuilder::object()
+                    .string("refused", event)
+                    .raw("time", at)
+                    .string("reason", refusal.reason)
+                    .raw("violates", violates.text())
+                    .text());
   }
-  line("refused: " + event + " at " + time + ": " + refusal.reason +
+  line("refused: " + event + " at " + at + ": " + refusal.reason +
        (constraints.empty() ? "" : " (violates " + constraints + ")"));
 }
 
-/// --delay EVENT=+VALUE, in ticks, by event.
-std::map<stn::TimepointId, stn::Ticks> parse_delays(const std::vector<std::string>& delays,
-                                                    const stn::Network& network) {
-  std::map<stn::TimepointId, stn::Ticks> result;
-  for (const auto& text : delays) {
-    const auto equals = text.rfind('=');
-    if (equals == std::string::npos)
-      throw stn::Error("--delay: expected EVENT=+VALUE, got " + stn::quote_name(text));
-    const auto event = network.timepoints.find(text.substr(0, equals));
-    if (!event)
-      throw stn::Error("--delay: unknown event " + stn::quote_name(text.substr(0, equals)));
-    auto value = text.substr(equals + 1);
-    if (!value.empty() && value[0] == '+') value.erase(0, 1);
-    const auto ticks = stn::parse_ticks(value, network.decimals);
-    if (!ticks.value)
-      throw stn::Error("--delay: " + stn::quote_name(text) + ": the delay is " + ticks.error);
-    result[*event] = *ticks.value;
+void Trace::due(stn::TimepointId event, stn::Ticks time) {
+  for (const auto m : dispatcher_.unit(event)) line(form_.network.format(time) + " " + name(m));
+}
+
+stn::SimulationOptions simulation_options(const DispatchOptions& options,
+                                          const stn::Network& network) {
+  stn::SimulationOptions simulation;
+  simulation.pick = options.realtime ? stn::Pick::earliest : options.pick.pick;
+  simulation.seed = options.pick.seed;
+  for (const auto& text : options.delays) {
+    const auto [event, delay] = stn::parse_delay(text, network);
+    simulation.delays[event] = delay;
   }
-  return result;
+  if (!options.noise.empty()) {
+    const auto noise = stn::parse_time(options.noise, network, "--noise");
+    if (noise < 0)
+      throw stn::Error("--noise: expected a non-negative time, got " +
+                       stn::quote_name(options.noise));
+    simulation.noise = noise;
+  }
+  if (options.realtime) simulation.time_scale = options.time_scale;
+  return simulation;
 }
 
 int simulate(const DispatchOptions& options, const stn::DispatchableForm& form,
              stn::Dispatcher& dispatcher, Trace& trace) {
-  const auto& net = form.network;
-  const auto delays = parse_delays(options.delays, net);
-  const auto noise = options.noise.empty() ? stn::TicksParse{0, {}}
-                                           : stn::parse_ticks(options.noise, net.decimals);
-  if (!noise.value || *noise.value < 0)
-    throw stn::Error("--noise: expected a non-negative time, got " +
-                     stn::quote_name(options.noise));
-  std::mt19937_64 rng(options.pick.seed);
-  const auto started = std::chrono::steady_clock::now();
-  while (!dispatcher.finished()) {
-    const auto step = stn::next_step(
-        dispatcher, options.realtime ? stn::Pick::earliest : pick_named(options.pick.pick), rng);
-    if (!step) throw std::logic_error("the dispatcher got stuck");
-    auto time = step->time;
-    std::string note;
-    if (const auto it = delays.find(step->event); it != delays.end() && it->second != 0) {
-      time = stn::add(time, it->second),
-      note = "planned " + net.format(step->time) + ", delayed by " + net.format(it->second);
-    }
-    if (*noise.value > 0)
-      time = stn::add(time, std::uniform_int_distribution<stn::Ticks>(0, *noise.value)(rng));
-    if (time != step->time && note.empty()) note = "planned " + net.format(step->time);
-    if (options.realtime)
-      std::this_thread::sleep_until(
-          started + std::chrono::duration<double>(static_cast<double>(time) * options.time_scale /
-                                                  std::pow(10.0, net.decimals)));
+  stn::Simulation simulation(dispatcher, form.network, form.origin,
+                             simulation_options(options, form.network));
+  while (const auto step = simulation.next()) {
     trace.before();
-    if (const auto refusal = dispatcher.execute(step->event, time)) {
-      trace.refused(net.timepoints.name(step->event), net.format(time), *refusal);
+    if (const auto refusal = dispatcher.execute(step->planned.event, step->time)) {
+      trace.refused(form.network.timepoints.name(step->planned.event), step->time, *refusal);
       return kExitNo;
     }
-    if (options.realtime) {
-      for (const auto m : dispatcher.unit(step->event))
-        trace.line(net.format(time) + " " + net.timepoints.name(m));
-    } else {
-      trace.step(step->event, step->window, note, false);
-    }
+    if (options.realtime)
+      trace.due(step->planned.event, step->time);
+    else
+      trace.step(step->planned.event, step->planned.window, step->note, false);
   }
   return kExitOk;
 }
 
 int observe(const DispatchOptions& options, const stn::DispatchableForm& form,
             stn::Dispatcher& dispatcher, Trace& trace) {
-  const auto& net = form.network;
   const auto input = stn::Input::open(options.observe);
-  const auto text = input.text();
-  std::size_t start = 0;
+  stn::ObservationReader observations(input, form.network);
   int status = kExitOk;
-  for (std::uint64_t line_number = 1; start < text.size(); ++line_number) {
-    auto end = text.find('\n', start);
-    if (end == std::string_view::npos) end = text.size();
-    auto line = text.substr(start, end - start);
-    start = end + 1;
-    if (const auto hash = line.find('#'); hash != std::string_view::npos)
-      line = line.substr(0, hash);
-    while (!line.empty() && (line.back() == ' ' || line.back() == '\t' || line.back() == '\r'))
-      line.remove_suffix(1);
-    const auto first = line.find_first_not_of(" \t");
-    if (first == std::string_view::npos) continue;
-    const auto space = line.find_last_of(" \t");
-    if (space == std::string_view::npos || space < first) {
-      throw stn::Error("expected `EVENT TIME`, got " + stn::quote_name(line),
-                       {line_number, first + 1}, input.name());
-    }
-    const auto name = line.substr(first, line.find_last_not_of(" \t", space) + 1 - first);
-    const auto event = net.timepoints.find(name);
-    if (!event)
-      throw stn::Error("unknown event " + stn::quote_name(name), {line_number, first + 1},
-                       input.name());
-    const auto time = stn::parse_ticks(line.substr(space + 1), net.decimals);
-    if (!time.value) {
-      throw stn::Error("the time " + stn::quote_name(line.substr(space + 1)) + " is " + time.error,
-                       {line_number, space + 2}, input.name());
-    }
-    const auto window = dispatcher.window(*event);
+  trace.enabled();
+  while (const auto observed = observations.next()) {
+    const auto window = dispatcher.window(observed->event);
     trace.before();
-    if (const auto refusal = dispatcher.execute(*event, *time.value)) {
-      trace.refused(std::string(name), net.format(*time.value),
-                    *refusal);  // the state stays as it was
+    if (const auto refusal = dispatcher.execute(observed->event, observed->time)) {
+      // The state stays as it was: the run goes on.
+      trace.refused(form.network.timepoints.name(observed->event), observed->time, *refusal);
       status = kExitNo;
       continue;
     }
-    trace.step(*event, window, "", true);
+    trace.step(observed->event, window, "", true);
   }
   return status;
 }
 
 int run_dispatch(const DispatchOptions& options) {
   auto network = load_network(options.input);
-  if (options.decimals > network.decimals) {
-    if (options.decimals > stn::kMaxDecimals)
-      throw stn::Error("--decimals: at most " + std::to_string(stn::kMaxDecimals));
-    if (const auto overflow = network.rescale(options.decimals)) {
-      throw stn::Error("--decimals " + std::to_string(options.decimals) +
-                       ": a bound of constraint " + network.describe(*overflow) +
-                       " no longer fits in int64 ticks; use fewer decimals");
-    }
-  }
+  if (options.decimals > stn::kMaxDecimals)
+    throw stn::Error("--decimals: at most " + std::to_string(stn::kMaxDecimals));
+  if (const auto why = stn::raise_decimals(network, options.decimals))
+    throw stn::Error("--decimals " + std::to_string(options.decimals) + ": " + *why);
   const auto graph = stn::distance_graph(network);
   if (!require_consistent(network, graph)) return kExitNo;
   if (options.time_scale <= 0) throw stn::Error("--time-scale must be positive");
   const auto form = stn::dispatchable_form(network, options.threads);
   stn::Dispatcher dispatcher(form.network, form.windows);
-  Trace trace(form, dispatcher, options.format == "json");
+  Trace trace(form, dispatcher, options.format == OutputFormat::json);
   if (form.virtual_origin)
     (void)dispatcher.execute(form.origin, 0);  // it precedes everything, at 0
-  if (!options.observe.empty())
-    trace.line(options.format == "json" ? "{\"enabled\": {" + trace.enabled_list() + "}}"
-                                        : "enabled: " + trace.enabled_list());
   return options.observe.empty() ? simulate(options, form, dispatcher, trace)
                                  : observe(options, form, dispatcher, trace);
 }
@@ -307,9 +262,9 @@ void setup_dispatch(CLI::App& stn, int& status) {
   command
       ->add_option("--decimals", options->decimals, "decimal places of observed times and delays")
       ->capture_default_str();
-  add_format_option(*command, options->format, {"text", "json"});
-  command->add_option("--threads", options->threads,
-                      "threads for the dispatchable form (0: all cores)");
+  add_format_option(*command, options->format,
+                    {{"text", OutputFormat::text}, {"json", OutputFormat::json}});
+  add_threads_option(*command, options->threads, "the dispatchable form");
   on_run(*command, options, status, run_dispatch);
 }
 

@@ -15,7 +15,7 @@ namespace {
 
 struct DotOptions {
   InputOptions input;
-  std::string stage = "input";
+  enum class Stage { input, distance, apsp, minimal, schedule } stage = Stage::input;
   std::string output;
   std::uint32_t max_nodes = 100;
   unsigned threads = 0;
@@ -28,12 +28,13 @@ std::optional<stn::Drawing> consistent_stage(const stn::Network& network,
   const auto graph = stn::distance_graph(network);
   const auto consistency = require_consistent(network, graph);
   if (!consistency) return std::nullopt;
-  if (options.stage == "minimal") {
+  using Stage = DotOptions::Stage;
+  if (options.stage == Stage::minimal) {
     const auto minimal = stn::dispatchable_network(
         network, stn::minimize_fast(graph, consistency->potential, options.threads));
     return stn::minimal_drawing(minimal);
   }
-  if (options.stage == "apsp") {
+  if (options.stage == Stage::apsp) {
     if (network.timepoints.size() > options.max_nodes) {
       throw stn::Error("the all-pairs drawing of " + std::to_string(network.timepoints.size()) +
                        " timepoints would be unreadable (more than --max-nodes " +
@@ -51,10 +52,11 @@ std::optional<stn::Drawing> consistent_stage(const stn::Network& network,
 int run_dot(const DotOptions& options) {
   const auto network = load_network(options.input);
   std::optional<stn::Drawing> drawing;
-  if (options.stage == "input" || options.stage == "distance") {
+  using Stage = DotOptions::Stage;
+  if (options.stage == Stage::input || options.stage == Stage::distance) {
     const auto consistency = stn::check_consistency(stn::distance_graph(network));
-    drawing = options.stage == "input" ? stn::input_drawing(network, consistency.cycle)
-                                       : stn::distance_drawing(network, consistency.cycle);
+    drawing = options.stage == Stage::input ? stn::input_drawing(network, consistency.cycle)
+                                            : stn::distance_drawing(network, consistency.cycle);
   } else {
     drawing = consistent_stage(network, options);
     if (!drawing) return kExitNo;
@@ -85,15 +87,20 @@ void setup_dot(CLI::App& stn, int& status) {
       "Exit status: 0 success, 1 inconsistent (later stages), 2 bad usage or input, 3 internal "
       "error.");
   add_input_options(*command, options->input);
-  command->add_option("--stage", options->stage, "what to draw")
-      ->check(CLI::IsMember({"input", "distance", "apsp", "minimal", "schedule"}))
-      ->capture_default_str();
+  using Stage = DotOptions::Stage;
+  add_choice(*command, "--stage", options->stage,
+             {{"input", Stage::input},
+              {"distance", Stage::distance},
+              {"apsp", Stage::apsp},
+              {"minimal", Stage::minimal},
+              {"schedule", Stage::schedule}},
+             "what to draw");
   command
       ->add_option("--max-nodes", options->max_nodes,
                    "refuse the apsp drawing, warn for others, above this size")
       ->capture_default_str();
   add_output_option(*command, options->output);
-  command->add_option("--threads", options->threads, "threads for apsp and minimal (0: all cores)");
+  add_threads_option(*command, options->threads, "apsp and minimal");
   on_run(*command, options, status, run_dot);
 }
 

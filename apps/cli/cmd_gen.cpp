@@ -9,21 +9,11 @@ namespace stn_cli {
 namespace {
 
 struct GenOptions {
-  std::string family = "random";
   stn::GenerateOptions generate;
   bool keep_order = false;
-  std::string to = "json";
+  OutputFormat to = OutputFormat::json;
   std::string output;
 };
-
-stn::Family family_named(const std::string& name) {
-  if (name == "chains") return stn::Family::chains;
-  if (name == "jobshop") return stn::Family::jobshop;
-  if (name == "grid") return stn::Family::grid;
-  if (name == "scalefree") return stn::Family::scalefree;
-  if (name == "chordal") return stn::Family::chordal;
-  return stn::Family::random;
-}
 
 void validate(const stn::GenerateOptions& o) {
   const bool sized = o.family == stn::Family::random || o.family == stn::Family::scalefree ||
@@ -39,7 +29,6 @@ void validate(const stn::GenerateOptions& o) {
 }
 
 int run_gen(GenOptions options) {
-  options.generate.family = family_named(options.family);
   options.generate.permute = !options.keep_order;
   validate(options.generate);
   write_network(stn::generate(options.generate), options.to, options.output);
@@ -63,10 +52,15 @@ void setup_gen(CLI::App& stn, int& status) {
       "--inconsistent K plants K negative cycles. Timepoint numbers are shuffled unless\n"
       "--keep-order, so that the order of the file gives nothing away.\n\n"
       "Exit status: 0 success, 2 bad usage, 3 internal error.");
-  command->add_option("family", options->family, "the family")
-      ->check(CLI::IsMember({"random", "chains", "jobshop", "grid", "scalefree", "chordal"}))
-      ->capture_default_str();
   auto& g = options->generate;
+  add_choice(*command, "family", g.family,
+             {{"random", stn::Family::random},
+              {"chains", stn::Family::chains},
+              {"jobshop", stn::Family::jobshop},
+              {"grid", stn::Family::grid},
+              {"scalefree", stn::Family::scalefree},
+              {"chordal", stn::Family::chordal}},
+             "the family");
   command->add_option("-n,--timepoints", g.timepoints, "timepoints (random, scalefree)")
       ->capture_default_str();
   command->add_option("-m,--constraints", g.constraints, "constraints (random, scalefree)")

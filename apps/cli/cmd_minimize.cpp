@@ -10,19 +10,20 @@ namespace {
 
 struct MinimizeOptions {
   InputOptions input;
-  std::string algorithm = "fast";
+  enum class Algorithm { fast, filter } algorithm = Algorithm::fast;
   std::string output;
   ResourceOptions resources;
 };
 
 int run_minimize(const MinimizeOptions& options) {
   const auto network = load_network(options.input);
-  if (options.algorithm == "filter") require_matrix_fits(network, options.resources);
+  const bool filter = options.algorithm == MinimizeOptions::Algorithm::filter;
+  if (filter) require_matrix_fits(network, options.resources);
   const auto graph = stn::distance_graph(network);
   const auto consistency = require_consistent(network, graph);
   if (!consistency) return kExitNo;
   const auto threads = options.resources.threads;
-  const auto minimal = options.algorithm == "filter"
+  const auto minimal = filter
                            ? stn::minimize_filter(stn::apsp(graph, consistency->potential,
                                                             stn::ApspAlgorithm::automatic, threads))
                            : stn::minimize_fast(graph, consistency->potential, threads);
@@ -49,9 +50,9 @@ void setup_minimize(CLI::App& stn, int& status) {
       "Exit status: 0 success, 1 inconsistent (the conflict is printed), 2 bad usage or input,\n"
       "3 internal error.");
   add_input_options(*command, options->input);
-  command->add_option("--algorithm", options->algorithm, "minimization algorithm")
-      ->check(CLI::IsMember({"fast", "filter"}))
-      ->capture_default_str();
+  using Algorithm = MinimizeOptions::Algorithm;
+  add_choice(*command, "--algorithm", options->algorithm,
+             {{"fast", Algorithm::fast}, {"filter", Algorithm::filter}}, "minimization algorithm");
   add_output_option(*command, options->output);
   add_resource_options(*command, options->resources);
   on_run(*command, options, status, run_minimize);

@@ -7,6 +7,7 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "stn/error.hpp"
+#include "stn/executive.hpp"
 #include "stn/json_writer.hpp"
 #include "stn/text_table.hpp"
 
@@ -16,37 +17,12 @@ namespace {
 
 struct ScheduleOptions {
   InputOptions input;
-  std::string policy = "earliest";
+  enum class Policy { earliest, latest, greedy } policy = Policy::earliest;
   PickOptions pick;
-  std::string format;
+  OutputFormat format = OutputFormat::text;
   std::string output;
   unsigned threads = 0;
 };
-
-/// The lecture's offline scheduling on the dispatchable form: run every event in turn at a
-/// time its window allows, propagating to its neighbours.
-std::vector<stn::Ticks> greedy_schedule(const stn::Network& network,
-                                        const ScheduleOptions& options) {
-  const auto form = stn::dispatchable_form(network, options.threads);
-  stn::Dispatcher dispatcher(form.network, form.windows);
-  std::mt19937_64 rng(options.pick.seed);
-  while (!dispatcher.finished()) {
-    const auto step = stn::next_step(dispatcher, pick_named(options.pick.pick), rng);
-    if (!step || dispatcher.execute(step->event, step->time))
-      throw std::logic_error("the dispatcher got stuck");
-  }
-  std::vector<stn::Ticks> times(network.timepoints.size());
-  for (stn::TimepointId v = 0; v < times.size(); ++v) times[v] = *dispatcher.time(v);
-  return times;
-}
-
-void verify(const stn::Network& network, const std::vector<stn::Ticks>& times) {
-  for (const auto& c : network.constraints) {
-    const auto gap = stn::add(times[c.to], stn::negate(times[c.from]));
-    if ((c.lower && gap < *c.lower) || (c.upper && gap > *c.upper))
-      throw std::logic_error("a schedule violates a constraint");
-  }
-}
 
 std::string schedule_text(const stn::Network& network, const std::vector<stn::Ticks>& times,
                           const std::vector<stn::Window>& windows) {
@@ -109,16 +85,17 @@ int run_schedule(const ScheduleOptions& options) {
   const stn::ScheduleInput input{graph, consistency->potential, network.origin};
   const auto windows = ahead.valid() ? ahead.get() : stn::execution_windows(input);
   std::vector<stn::Ticks> times;
-  if (options.policy == "greedy") {
-    times = greedy_schedule(network, options);
+  using Policy = ScheduleOptions::Policy;
+  if (options.policy == Policy::greedy) {
+    times = stn::greedy_schedule(network, options.pick.pick, options.pick.seed, options.threads);
   } else {
     times = stn::earliest_schedule(input, windows);
-    if (options.policy == "latest") times = stn::latest_schedule(input, windows, times);
+    if (options.policy == Policy::latest) times = stn::latest_schedule(input, windows, times);
   }
-  verify(network, times);
+  if (!stn::satisfies(network, times)) throw std::logic_error("a schedule violates a constraint");
   stn::Output out(options.output);
-  out << (options.format == "json" ? schedule_json(network, times, windows)
-                                   : schedule_text(network, times, windows));
+  out << (options.format == OutputFormat::json ? schedule_json(network, times, windows)
+                                               : schedule_text(network, times, windows));
   out.commit();
   return kExitOk;
 }
@@ -140,14 +117,16 @@ void setup_schedule(CLI::App& stn, int& status) {
       "Exit status: 0 success, 1 inconsistent (the conflict is printed), 2 bad usage or input,\n"
       "3 internal error.");
   add_input_options(*command, options->input);
-  command->add_option("--policy", options->policy, "how to choose the times")
-      ->check(CLI::IsMember({"earliest", "latest", "greedy"}))
-      ->capture_default_str();
+  using Policy = ScheduleOptions::Policy;
+  add_choice(
+      *command, "--policy", options->policy,
+      {{"earliest", Policy::earliest}, {"latest", Policy::latest}, {"greedy", Policy::greedy}},
+      "how to choose the times");
   add_pick_options(*command, options->pick);
-  add_format_option(*command, options->format, {"text", "json"});
+  add_format_option(*command, options->format,
+                    {{"text", OutputFormat::text}, {"json", OutputFormat::json}});
   add_output_option(*command, options->output);
-  command->add_option("--threads", options->threads,
-                      "threads for the dispatchable form (0: all cores)");
+  add_threads_option(*command, options->threads, "the dispatchable form");
   on_run(*command, options, status, run_schedule);
 }
 

@@ -13,26 +13,31 @@ namespace stn_cli {
 void add_input_options(CLI::App& command, InputOptions& options) {
   command.add_option("FILE", options.file,
                      "input network (STN JSON or DIMACS); - or absent: standard input");
-  command.add_option("--from", options.from, "input format, detected from the content by default")
-      ->check(CLI::IsMember({"auto", "json", "dimacs"}));
+  add_choice(command, "--from", options.from,
+             {{"auto", stn::Format::automatic},
+              {"json", stn::Format::json},
+              {"dimacs", stn::Format::dimacs}},
+             "input format, detected from the content by default");
+}
+
+void add_threads_option(CLI::App& command, unsigned& threads, const std::string& what) {
+  command.add_option("--threads", threads, "threads for " + what + " (0: all cores)")
+      ->capture_default_str();
 }
 
 void add_output_option(CLI::App& command, std::string& path) {
   command.add_option("-o,--output", path, "write the result to FILE (replaced only when complete)");
 }
 
-void add_format_option(CLI::App& command, std::string& format,
-                       const std::vector<std::string>& choices) {
-  format = choices.front();
-  command.add_option("--format", format, "output format")
-      ->check(CLI::IsMember(choices))
-      ->capture_default_str();
+void add_format_option(CLI::App& command, OutputFormat& format,
+                       const Choices<OutputFormat>& choices) {
+  format = choices.front().second;
+  add_choice(command, "--format", format, choices, "output format");
 }
 
-void write_network(const stn::Network& network, const std::string& format,
-                   const std::string& path) {
+void write_network(const stn::Network& network, OutputFormat format, const std::string& path) {
   stn::Output out(path);
-  if (format == "dimacs") {
+  if (format == OutputFormat::dimacs) {
     stn::write_dimacs(out, network);
   } else {
     stn::write_json(out, network);
@@ -40,24 +45,21 @@ void write_network(const stn::Network& network, const std::string& format,
   out.commit();
 }
 
-void add_to_option(CLI::App& command, std::string& format) {
-  format = "json";
-  command.add_option("--to", format, "output format")
-      ->check(CLI::IsMember({"json", "dimacs"}))
-      ->capture_default_str();
+void add_to_option(CLI::App& command, OutputFormat& format) {
+  format = OutputFormat::json;
+  add_choice(command, "--to", format,
+             {{"json", OutputFormat::json}, {"dimacs", OutputFormat::dimacs}}, "output format");
 }
 
 stn::Network load_network(const InputOptions& options) {
-  auto parsed =
-      stn::read_network(stn::Input::open(options.file), stn::parse_format_name(options.from));
+  auto parsed = stn::read_network(stn::Input::open(options.file), options.from);
   for (const auto& warning : parsed.warnings)
     std::cerr << "stn: warning: " << warning.located() << "\n";
   return std::move(parsed.network);
 }
 
 void add_resource_options(CLI::App& command, ResourceOptions& options) {
-  command.add_option("--threads", options.threads, "threads to use (0: all cores)")
-      ->capture_default_str();
+  add_threads_option(command, options.threads, "the work");
   command
       .add_option("--max-memory", options.max_memory,
                   "refuse an n x n answer larger than this (bytes; K, M, G suffixes)")
@@ -187,20 +189,14 @@ std::string window_json(const stn::Network& network, const stn::Window& window) 
 }
 
 void add_pick_options(CLI::App& command, PickOptions& options) {
-  command
-      .add_option("--pick", options.pick,
-                  "which time in a window: earliest, latest, middle or random")
-      ->check(CLI::IsMember({"earliest", "latest", "middle", "random"}))
-      ->capture_default_str();
+  add_choice(command, "--pick", options.pick,
+             {{"earliest", stn::Pick::earliest},
+              {"latest", stn::Pick::latest},
+              {"middle", stn::Pick::middle},
+              {"random", stn::Pick::random}},
+             "which time in a window");
   command.add_option("--seed", options.seed, "random seed for --pick random")
       ->capture_default_str();
-}
-
-stn::Pick pick_named(const std::string& name) {
-  if (name == "latest") return stn::Pick::latest;
-  if (name == "middle") return stn::Pick::middle;
-  if (name == "random") return stn::Pick::random;
-  return stn::Pick::earliest;
 }
 
 std::optional<stn::Consistency> require_consistent(const stn::Network& network,

@@ -8,6 +8,7 @@
 #include "stn/executive.hpp"
 #include "stn/network.hpp"
 #include "stn/output.hpp"
+#include "stn/reader.hpp"
 #include "stn/schedule.hpp"
 
 namespace stn_cli {
@@ -16,18 +17,50 @@ namespace stn_cli {
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitNo = 1;
 
+/// An option's choices, name to value, written once: CLI11 turns the name into the value and
+/// refuses any other name, listing these.
+template <typename Enum>
+using Choices = std::vector<std::pair<std::string, Enum>>;
+
+/// Adds option `name` holding one of `choices`; its current value is the default shown.
+template <typename Enum>
+CLI::Option* add_choice(CLI::App& command, const std::string& name, Enum& value,
+                        const Choices<Enum>& choices, const std::string& help) {
+  std::vector<std::string> names;
+  for (const auto& choice : choices) names.push_back(choice.first);
+  auto* option = command.add_option_function<std::string>(
+      name,
+      [&value, choices](const std::string& text) {
+        for (const auto& [choice_name, choice] : choices) {
+          if (choice_name == text) value = choice;
+        }
+      },
+      help);
+  option->check(CLI::IsMember(names));
+  for (const auto& [text, choice] : choices) {
+    if (choice == value) option->default_str(text);
+  }
+  return option;
+}
+
+/// Adds `--threads`.
+void add_threads_option(CLI::App& command, unsigned& threads, const std::string& what);
+
 struct InputOptions {
   std::string file = "-";
-  std::string from = "auto";
+  stn::Format from = stn::Format::automatic;
 };
+
+/// What a command prints: `--format`, or the network format of `--to`.
+enum class OutputFormat { text, json, table, dimacs };
 
 /// Adds `[FILE]` and `--from`.
 void add_input_options(CLI::App& command, InputOptions& options);
 /// Adds `-o,--output FILE`.
 void add_output_option(CLI::App& command, std::string& path);
 /// Adds `--format` with the given choices; the first is the default.
-void add_format_option(CLI::App& command, std::string& format,
-                       const std::vector<std::string>& choices);
+void add_format_option(CLI::App& command, OutputFormat& format,
+                       const Choices<OutputFormat>& choices);
 
 /// Limits on what a command may use.
 struct ResourceOptions {
@@ -42,9 +75,9 @@ void add_resource_options(CLI::App& command, ResourceOptions& options);
 void require_matrix_fits(const stn::Network& network, const ResourceOptions& options);
 
 /// Writes `network` as STN JSON or DIMACS (`format`) to `path` (standard output when empty).
-void write_network(const stn::Network& network, const std::string& format, const std::string& path);
+void write_network(const stn::Network& network, OutputFormat format, const std::string& path);
 /// Adds `--to json|dimacs`.
-void add_to_option(CLI::App& command, std::string& format);
+void add_to_option(CLI::App& command, OutputFormat& format);
 
 /// Reads the network; warnings go to standard error, errors are thrown as stn::Error.
 [[nodiscard]] stn::Network load_network(const InputOptions& options);
@@ -68,11 +101,10 @@ void append_window_text(std::string& out, const stn::Network& network, const stn
 
 /// Adds `--pick` and `--seed`, shared by schedule and dispatch.
 struct PickOptions {
-  std::string pick = "earliest";
+  stn::Pick pick = stn::Pick::earliest;
   std::uint64_t seed = 1;
 };
 void add_pick_options(CLI::App& command, PickOptions& options);
-[[nodiscard]] stn::Pick pick_named(const std::string& name);
 
 /// Registers a subcommand whose callback stores run()'s exit status in `status`.
 template <typename Options, typename Run>

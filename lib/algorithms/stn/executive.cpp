@@ -1,5 +1,9 @@
 #include "stn/executive.hpp"
 
+#include <cmath>
+#include <stdexcept>
+#include <thread>
+
 #include "stn/consistency.hpp"
 #include "stn/minimize.hpp"
 #include "stn/schedule.hpp"
@@ -55,6 +59,58 @@ std::optional<Step> next_step(const Dispatcher& dispatcher, Pick pick, std::mt19
   if (pick == Pick::random)
     best->time = std::uniform_int_distribution<Ticks>(best_start, best_end)(rng);
   return best;
+}
+
+std::vector<Ticks> greedy_schedule(const Network& network, Pick pick, std::uint64_t seed,
+                                   unsigned threads) {
+  const auto form = dispatchable_form(network, threads);
+  Dispatcher dispatcher(form.network, form.windows);
+  std::mt19937_64 rng(seed);
+  while (!dispatcher.finished()) {
+    const auto step = next_step(dispatcher, pick, rng);
+    if (!step || dispatcher.execute(step->event, step->time))
+      throw std::logic_error("the dispatcher got stuck");
+  }
+  std::vector<Ticks> times(network.timepoints.size());
+  for (TimepointId v = 0; v < times.size(); ++v) times[v] = *dispatcher.time(v);
+  return times;
+}
+
+Simulation::Simulation(const Dispatcher& dispatcher, const Network& network, TimepointId origin,
+                       SimulationOptions options)
+    : dispatcher_(dispatcher),
+      network_(network),
+      origin_(origin),
+      options_(std::move(options)),
+      rng_(options_.seed) {}
+
+std::optional<SimulatedStep> Simulation::next() {
+  if (dispatcher_.finished()) return std::nullopt;
+  const auto step = next_step(dispatcher_, options_.pick, rng_);
+  if (!step) throw std::logic_error("the dispatcher got stuck");
+  SimulatedStep result{*step, step->time, {}};
+  if (const auto it = options_.delays.find(step->event);
+      it != options_.delays.end() && it->second != 0) {
+    result.time = add(result.time, it->second);
+    result.note =
+        "planned " + network_.format(step->time) + ", delayed by " + network_.format(it->second);
+  } else if (options_.noise > 0 && step->event != origin_) {
+    // Noise explores the flexibility: never past the window or a pending deadline.
+    auto room = options_.noise;
+    const auto deadline = dispatcher_.deadline();
+    for (const auto& latest : {step->window.latest, deadline}) {
+      if (latest) room = std::min(room, std::max<Ticks>(0, add(*latest, negate(step->time))));
+    }
+    result.time = add(result.time, std::uniform_int_distribution<Ticks>(0, room)(rng_));
+  }
+  if (result.time != step->time && result.note.empty())
+    result.note = "planned " + network_.format(step->time);
+  if (options_.time_scale > 0) {
+    const auto seconds =
+        static_cast<double>(result.time) * options_.time_scale / std::pow(10.0, network_.decimals);
+    std::this_thread::sleep_until(started_ + std::chrono::duration<double>(seconds));
+  }
+  return result;
 }
 
 }  // namespace stn

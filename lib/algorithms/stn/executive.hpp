@@ -2,10 +2,13 @@
 /// Running a plan: its dispatchable form with an origin, and an executive that chooses the
 /// next event and its time, for offline greedy schedules and online simulations.
 
+#include <chrono>
+#include <map>
 #include <random>
+#include <string>
 #include <vector>
 
-#include "stn/dispatch.hpp"
+#include "stn/dispatcher.hpp"
 #include "stn/network.hpp"
 
 namespace stn {
@@ -36,5 +39,46 @@ struct Step {
 /// finished or stuck.
 [[nodiscard]] std::optional<Step> next_step(const Dispatcher& dispatcher, Pick pick,
                                             std::mt19937_64& rng);
+
+/// The lecture's offline scheduling: every event of the dispatchable form of `network` in
+/// turn, at the time `pick` chooses in its window. REQUIRES: `network` consistent.
+[[nodiscard]] std::vector<Ticks> greedy_schedule(const Network& network, Pick pick,
+                                                 std::uint64_t seed, unsigned threads = 0);
+
+struct SimulationOptions {
+  Pick pick = Pick::earliest;
+  std::uint64_t seed = 1;
+  std::map<TimepointId, Ticks> delays;  ///< run these events that much after their time
+  Ticks noise = 0;  ///< delay others by a random time in [0, noise] that their window allows
+  /// Wall-clock seconds per time unit: each step waits until it is due. 0: no waiting.
+  double time_scale = 0;
+};
+
+/// One step of a simulated run: the planned step and the time it actually runs at.
+struct SimulatedStep {
+  Step planned;
+  Ticks time = 0;
+  std::string note;  ///< "planned 3, delayed by 2", or empty when on plan
+};
+
+/// A simulated clock running a plan: the next event and the time it runs at, perturbed by
+/// delays and noise. The caller executes each step on the dispatcher.
+class Simulation {
+ public:
+  /// REQUIRES: `dispatcher` outlives the simulation; `origin` is the form's origin.
+  Simulation(const Dispatcher& dispatcher, const Network& network, TimepointId origin,
+             SimulationOptions options);
+  /// The next step (after waiting for it on the wall clock, with a time scale), or nothing
+  /// when every event has run. Throws std::logic_error when the dispatcher is stuck.
+  [[nodiscard]] std::optional<SimulatedStep> next();
+
+ private:
+  const Dispatcher& dispatcher_;
+  const Network& network_;
+  TimepointId origin_;
+  SimulationOptions options_;
+  std::mt19937_64 rng_;
+  std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
+};
 
 }  // namespace stn

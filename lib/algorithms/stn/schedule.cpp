@@ -131,4 +131,11 @@ std::vector<Ticks> latest_schedule(const ScheduleInput& input, const std::vector
   return times;
 }
 
+bool satisfies(const Network& network, const std::vector<Ticks>& times) {
+  return std::all_of(network.constraints.begin(), network.constraints.end(), [&](const auto& c) {
+    const auto gap = add(times[c.to], negate(times[c.from]));
+    return (!c.lower || gap >= *c.lower) && (!c.upper || gap <= *c.upper);
+  });
+}
+
 }  // namespace stn

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "stn/distance_graph.hpp"
+#include "stn/network.hpp"
 
 namespace stn {
 
@@ -36,6 +37,9 @@ struct ScheduleInput {
 /// that any bounded timepoint (or some schedule) reaches.
 [[nodiscard]] std::vector<Ticks> earliest_schedule(const ScheduleInput& input,
                                                    const std::vector<Window>& windows);
+
+/// True when `times` (one per timepoint) satisfies every constraint of `network`.
+[[nodiscard]] bool satisfies(const Network& network, const std::vector<Ticks>& times);
 
 /// Every timepoint at its latest time; those without one no later than the plan's horizon:
 /// the largest finite latest time or earliest-schedule time.

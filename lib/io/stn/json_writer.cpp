@@ -44,6 +44,28 @@ void append_quoted(std::string& out, std::string_view text) {
   out += '"';
 }
 
+void JsonBuilder::separate() {
+  if (!empty()) text_ += ", ";
+}
+
+JsonBuilder& JsonBuilder::raw(std::string_view key, std::string_view json) {
+  separate();
+  append_quoted(text_, key);
+  text_ += ": ";
+  text_ += json;
+  return *this;
+}
+
+JsonBuilder& JsonBuilder::string(std::string_view key, std::string_view value) {
+  return raw(key, json_quote(value));
+}
+
+JsonBuilder& JsonBuilder::item(std::string_view json) {
+  separate();
+  text_ += json;
+  return *this;
+}
+
 std::string json_quote(std::string_view text) {
   std::string out;
   out.reserve(text.size() + 2);

@@ -20,6 +20,29 @@ void append_quoted(std::string& out, std::string_view text);
 /// The same, appended to `out`.
 void append_json_bound(std::string& out, const Network& network, std::optional<Ticks> bound);
 
+/// A JSON object or array built member by member, in the order added: `{"a": 1, "b": [2]}`.
+/// Values are JSON text (numbers, nested objects) or strings to quote.
+class JsonBuilder {
+ public:
+  static JsonBuilder object() { return JsonBuilder('{', '}'); }
+  static JsonBuilder array() { return JsonBuilder('[', ']'); }
+  /// A member with a JSON value (a number, `null`, a nested object's text).
+  JsonBuilder& raw(std::string_view key, std::string_view json);
+  /// A member whose value is the string `value`, quoted.
+  JsonBuilder& string(std::string_view key, std::string_view value);
+  /// An array item (a JSON value).
+  JsonBuilder& item(std::string_view json);
+  [[nodiscard]] bool empty() const { return text_.size() == 1; }
+  /// The text, closed.
+  [[nodiscard]] std::string text() const { return text_ + close_; }
+
+ private:
+  JsonBuilder(char open, char close) : text_(1, open), close_(close) {}
+  void separate();
+  std::string text_;
+  char close_;
+};
+
 /// Streams an STN JSON document whose header (name, units, origin, timepoints, meta) is that
 /// of `header`; constraints are added one at a time. The output is complete after finish().
 class JsonNetworkWriter {

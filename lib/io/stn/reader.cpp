@@ -10,17 +10,26 @@ Format detect_format(std::string_view text) {
   const auto first = text.find_first_not_of(" \t\r\n");
   if (first == std::string_view::npos)
     throw Error("empty input: expected an STN (JSON or DIMACS)", Place{1, 1});
-  switch (text[first]) {
-    case '{':
-      return Format::json;
-    case 'c':
-    case 'p':
-    case 'a':
-    case 'n':
-      return Format::dimacs;
-    default:
-      break;
+  const auto rest = text.substr(first);
+  const auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; };
+  const auto word_end =
+      rest.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_");
+  const auto word = rest.substr(0, word_end);
+  const auto after_word = rest.find_first_not_of(" \t\r\n", word.size());
+  const auto next = after_word == std::string_view::npos ? '\0' : rest[after_word];
+  if (rest[0] == '{') {
+    const auto first_inner = rest.find_first_not_of(" \t\r\n", 1);
+    const bool block = first_inner != std::string_view::npos &&
+                       (rest.substr(first_inner).starts_with("Sequence") ||
+                        rest.substr(first_inner).starts_with("Parallel"));
+    return block ? Format::rmpl : Format::json;
   }
+  if (word.size() == 1 && std::string_view("cpan").find(word[0]) != std::string_view::npos &&
+      (rest.size() == 1 || blank(rest[1])))
+    return Format::dimacs;
+  if (rest[0] == '[' || rest.starts_with("//") || rest.starts_with("/*") ||
+      (!word.empty() && next == '('))
+    return Format::rmpl;
   throw Error("unrecognized input: expected STN JSON ('{') or DIMACS ('c', 'p' lines)",
               place_at(text, first));
 }
@@ -28,6 +37,8 @@ Format detect_format(std::string_view text) {
 ParseResult read_network(const Input& input, Format format) {
   try {
     if (format == Format::automatic) format = detect_format(input.text());
+    if (format == Format::rmpl)
+      throw Error("this is an RMPL plan: compile it first with `stn compile`", Place{1, 1});
     auto result = format == Format::json ? read_json(input) : read_dimacs(input);
     for (auto& warning : result.warnings)
       warning = Error(warning.message(), warning.place(), input.name());
@@ -35,13 +46,6 @@ ParseResult read_network(const Input& input, Format format) {
   } catch (const Error& e) {
     throw Error(e.message(), e.place(), input.name());
   }
-}
-
-Format parse_format_name(std::string_view name) {
-  if (name == "json") return Format::json;
-  if (name == "dimacs") return Format::dimacs;
-  if (name == "auto") return Format::automatic;
-  throw Error("unknown format " + quote_name(name) + " (expected json, dimacs or auto)");
 }
 
 }  // namespace stn

@@ -11,7 +11,9 @@
 
 namespace stn {
 
-enum class Format { automatic, json, dimacs };
+/// The formats stn detects. RMPL plans are detected so that a command can say what to do
+/// with one; only `stn compile` reads them.
+enum class Format { automatic, json, dimacs, rmpl };
 
 /// A network and the warnings met while reading it (unknown keys, ...), each with its place.
 struct ParseResult {
@@ -19,13 +21,10 @@ struct ParseResult {
   std::vector<Error> warnings;
 };
 
-/// The format of `text` from its first significant character; throws on empty input.
+/// The format of `text` from how it starts; throws on empty or unrecognized input.
 [[nodiscard]] Format detect_format(std::string_view text);
 
 /// Parses `input` in `format`; errors and warnings carry the input's name and the place.
 [[nodiscard]] ParseResult read_network(const Input& input, Format format = Format::automatic);
-
-/// "json" or "dimacs" to a Format; throws stn::Error for other names.
-[[nodiscard]] Format parse_format_name(std::string_view name);
 
 }  // namespace stn

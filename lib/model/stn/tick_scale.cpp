@@ -7,7 +7,8 @@ namespace stn {
 namespace {
 
 std::string named(std::string_view what, Decimal value) {
-  return std::string(what) + " " + format_ticks(value.mantissa, value.places);
+  const auto text = format_ticks(value.mantissa, value.places);
+  return what.empty() ? text : std::string(what) + " " + text;
 }
 
 }  // namespace

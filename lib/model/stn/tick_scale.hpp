@@ -24,7 +24,8 @@ struct TicksOrWhy {
 
 /// `value` in ticks of `network` as it is scaled now, without rescaling: or why not
 /// ("bound 1.25 has more decimal places than the network's 1", "... does not fit in int64
-/// ticks at 3 decimal places"). `what` names the number in those words ("bound", "time").
+/// ticks at 3 decimal places"). `what` names the number in those words ("bound"; empty: the
+/// number alone).
 [[nodiscard]] TicksOrWhy ticks_at_scale(const Network& network, Decimal value,
                                         std::string_view what = "bound");
 

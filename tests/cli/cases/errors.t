@@ -101,3 +101,21 @@ A full disk is an error, whether through -o or standard output.
   $ stn convert data/lecture-abcd.json > /dev/full
   stn: error: <stdout>: cannot write output: No space left on device
   [2]
+
+Detected formats say what to do with a file that the command does not read:
+
+  $ stn check data/rovers.rmpl
+  stn: error: data/rovers.rmpl:1:1: this is an RMPL plan: compile it first with `stn compile`
+  [2]
+  $ printf '{Sequence [1, 2] a(); }' | stn compile | grep bounds
+      {"id": "a()#1", "from": "a()#1.start", "to": "a()#1.end", "bounds": [1, 2], "label": "a()"},
+      {"from": "plan.start", "to": "a()#1.start", "bounds": [0, 0], "label": "plan in order"},
+      {"from": "a()#1.end", "to": "plan.end", "bounds": [0, 0], "label": "plan in order"}
+  $ stn gen chains --width 1 --length 2 --to dimacs > $SCRATCH/chain.gr; stn compile $SCRATCH/chain.gr 2>&1 | sed "s|$SCRATCH|SCRATCH|"
+  stn: error: SCRATCH/chain.gr is a DIMACS network, not a plan: it needs no compiling (`stn convert` writes it as STN JSON)
+
+Meta values that are literals travel whole:
+
+  $ echo '{"stn": 1, "meta": true, "constraints": [{"from": "a", "to": "b", "bounds": [1, 2], "meta": false}]}' | stn convert | grep meta
+      {"from": "a", "to": "b", "bounds": [1, 2], "meta": false}
+    "meta": true

@@ -146,3 +146,8 @@ Without an origin, a virtual one precedes every timepoint:
   a          0     [0, inf]
   c          0     [0, inf]
   b          2     [2, inf]
+
+Noise explores the flexibility and never manufactures a failure: the origin is never delayed,
+nor any event past its window:
+
+  $ for seed in 1 2 3 4 5 6 7 8 9 10; do stn dispatch --noise 0.5 --seed $seed data/lecture-abcd.json > /dev/null || echo "seed $seed: $?"; done

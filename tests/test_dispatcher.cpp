@@ -1,8 +1,9 @@
 #include <doctest/doctest.h>
 
 #include "oracle.hpp"
-#include "stn/dispatch.hpp"
+#include "stn/dispatcher.hpp"
 #include "stn/executive.hpp"
+#include "stn/schedule.hpp"
 
 using namespace stn;
 
@@ -30,7 +31,7 @@ std::vector<std::string> snapshot(const Dispatcher& d, std::size_t n) {
 
 }  // namespace
 
-TEST_CASE("dispatch::every run satisfies every constraint, whatever the choices") {
+TEST_CASE("dispatcher::every run satisfies every constraint, whatever the choices") {
   std::mt19937_64 rng(16412);
   for (int round = 0; round < 1500; ++round) {
     const auto input = test::random_network(rng, test::consistent_options(round, 2, 3, 8));
@@ -44,7 +45,7 @@ TEST_CASE("dispatch::every run satisfies every constraint, whatever the choices"
         REQUIRE(step.has_value());
         REQUIRE_FALSE(dispatcher.execute(step->event, step->time).has_value());
       }
-      CHECK(test::satisfies(input, input_times(input, dispatcher)));
+      CHECK(satisfies(input, input_times(input, dispatcher)));
     }
   }
 }
@@ -90,12 +91,12 @@ TEST_CASE(
       }
       REQUIRE_FALSE(dispatcher.execute(step->event, step->time).has_value());
     }
-    CHECK(test::satisfies(input, input_times(input, dispatcher)));
+    CHECK(satisfies(input, input_times(input, dispatcher)));
   }
   CHECK(refusals > 1000);
 }
 
-TEST_CASE("dispatch::the lecture's example") {
+TEST_CASE("dispatcher::the lecture's example") {
   // A -> B [1, 10], C -> B [1, 1], B -> D [1, 1], A -> C [0, inf), origin A.
   auto input = test::make_network(
       {{"A", "B", "1", "10"}, {"C", "B", "1", "1"}, {"B", "D", "1", "1"}, {"A", "C", "0", "-"}});

@@ -1,4 +1,4 @@
-#include "stn/dispatch.hpp"
+#include "stn/dispatcher.hpp"
 
 #include <algorithm>
 #include <numeric>
