@@ -54,10 +54,13 @@ Dispatcher::Dispatcher(const Network& network, const std::vector<Window>& window
     lower_[v] = windows[v].earliest, upper_[v] = windows[v].latest;
 }
 
-bool Dispatcher::waits_for_others(TimepointId member) const {
-  return std::any_of(out_[member].begin(), out_[member].end(), [&](const Edge& e) {
+/// The enabling rule: `member` waits for every event it must follow over a negative edge,
+/// outside its own unit, until that event has run.
+const Dispatcher::Edge* Dispatcher::awaited(TimepointId member) const {
+  const auto it = std::find_if(out_[member].begin(), out_[member].end(), [&](const Edge& e) {
     return e.weight < 0 && !executed(e.other) && unit_of_[e.other] != unit_of_[member];
   });
+  return it == out_[member].end() ? nullptr : &*it;
 }
 
 std::vector<TimepointId> Dispatcher::enabled() const {
@@ -65,7 +68,7 @@ std::vector<TimepointId> Dispatcher::enabled() const {
   for (const auto& members : units_) {
     if (executed(members.front())) continue;
     if (std::none_of(members.begin(), members.end(),
-                     [&](TimepointId m) { return waits_for_others(m); })) {
+                     [&](TimepointId m) { return awaited(m) != nullptr; })) {
       result.push_back(members.front());
     }
   }
@@ -94,12 +97,9 @@ std::optional<Refusal> Dispatcher::execute(TimepointId v, Ticks t) {
   if (now_ && t < *now_)
     return Refusal{"time runs forward: it is already " + network_.format(*now_), {}};
   for (const auto m : unit(v)) {
-    for (const auto& e : out_[m]) {
-      if (e.weight < 0 && !executed(e.other) && unit_of_[e.other] != unit_of_[m]) {
-        return Refusal{
-            "it is not enabled: " + network_.timepoints.name(e.other) + " must run first",
-            {e.constraint}};
-      }
+    if (const auto* e = awaited(m)) {
+      return Refusal{"it is not enabled: " + network_.timepoints.name(e->other) + " must run first",
+                     {e->constraint}};
     }
     const auto because = [](const std::optional<BoundCause>& cause) {
       return cause ? std::vector<std::uint32_t>{cause->constraint} : std::vector<std::uint32_t>{};

@@ -63,7 +63,7 @@ class Dispatcher {
     Ticks weight;  ///< t(head) - t(tail) <= weight, for the arc stored under its tail
     std::uint32_t constraint;
   };
-  [[nodiscard]] bool waits_for_others(TimepointId member) const;
+  [[nodiscard]] const Edge* awaited(TimepointId member) const;
   void propagate(TimepointId v, Ticks t);
 
   const Network& network_;

@@ -46,8 +46,7 @@ TimepointId JsonNetworkBuilder::use_timepoint(const std::string& name, std::uint
 
 void JsonNetworkBuilder::add_constraint(PendingConstraint& p) {
   const auto index = network_.constraints.size();
-  const auto which = p.annotation.id.empty() ? "constraint #" + std::to_string(index)
-                                             : "constraint " + quote_name(p.annotation.id);
+  const auto which = "constraint " + Network::describe(index, p.annotation.id, p.from, p.to);
   if (!p.has_from) fail(p.offset, which + " has no \"from\"");
   if (!p.has_to) fail(p.offset, which + " has no \"to\"");
   if (!p.has_bounds) fail(p.offset, which + " has no \"bounds\"");

@@ -111,11 +111,19 @@ void reserve_constraints(std::vector<Constraint>& constraints, std::size_t n) {
 }
 
 std::string Network::describe(std::size_t constraint) const {
-  if (const auto* a = annotation(constraint); a != nullptr && !a->id.empty())
-    return quote_name(a->id);
+  const auto* a = annotation(constraint);
   const auto& c = constraints[constraint];
-  return "#" + std::to_string(constraint) + " (" + timepoints.name(c.from) + " -> " +
-         timepoints.name(c.to) + ")";
+  return describe(constraint, a != nullptr ? a->id : std::string_view(), timepoints.name(c.from),
+                  timepoints.name(c.to));
+}
+
+std::string Network::describe(std::size_t index, std::string_view id, std::string_view from,
+                              std::string_view to) {
+  if (!id.empty()) return quote_name(id);
+  auto text = "#" + std::to_string(index);
+  if (!from.empty() && !to.empty())
+    text += " (" + std::string(from) + " -> " + std::string(to) + ")";
+  return text;
 }
 
 std::optional<std::size_t> Network::rescale(int new_decimals) {

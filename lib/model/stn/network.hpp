@@ -130,6 +130,10 @@ struct Network {
   }
   /// How messages name a constraint: `"c3"` when it has an id, else `#3 (A -> B)`.
   [[nodiscard]] std::string describe(std::size_t constraint) const;
+  /// The same for a constraint being read, whose parts may be missing (empty): `#3` alone
+  /// when its timepoints are not both known.
+  [[nodiscard]] static std::string describe(std::size_t index, std::string_view id,
+                                            std::string_view from, std::string_view to);
   /// A tick count in the file's units, as text.
   [[nodiscard]] std::string format(Ticks ticks) const { return format_ticks(ticks, decimals); }
   /// Rescales every bound to `decimals` (>= the current) places, all or nothing. Returns the
