@@ -170,7 +170,7 @@ TEST_CASE("plan::numbers of mixed decimal places compile to exactly what is writ
       auto [extra_text, extra] = random_decimal(rng, 4);
       // upper = lower + extra, written exactly: both are at most 4 places.
       const auto high = low + extra;
-      const auto high_text = format_ticks(high, 6);
+      const auto high_text = ticks_text(high, 6);
       activities += std::string(i ? ", " : "") + R"({"id": "a)" + std::to_string(i) +
                     R"(", "duration": [)" + low_text + ", " + high_text + "]}";
       durations.emplace_back(low, high);

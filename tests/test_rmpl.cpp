@@ -143,7 +143,7 @@ TEST_CASE("rmpl::bounds of mixed decimal places compile to exactly what is writt
   const auto decimal = [&] {
     const int places = std::uniform_int_distribution<int>(0, 4)(rng);
     const auto mantissa = std::uniform_int_distribution<Ticks>(0, 99999)(rng);
-    return std::pair{format_ticks(mantissa, places), mantissa * pow10(4 - places)};
+    return std::pair{ticks_text(mantissa, places), mantissa * pow10(4 - places)};
   };
   for (int round = 0; round < 200; ++round) {
     // The program's bound is read first and added last, after numbers of more places.
@@ -153,7 +153,7 @@ TEST_CASE("rmpl::bounds of mixed decimal places compile to exactly what is writt
     for (int k = 0; k < 4; ++k) {
       const auto [low_text, low] = decimal();
       const auto width = decimal().second;
-      bounds[k] = "[" + low_text + ", " + format_ticks(low + width, 4) + "]";
+      bounds[k] = "[" + low_text + ", " + ticks_text(low + width, 4) + "]";
       written[ids[k]] = {low, low + width};
     }
     const auto program = "p() " + bounds[0] + " {Sequence " + bounds[1] + " a(); " + bounds[2] +

@@ -52,13 +52,13 @@ TEST_CASE("ticks::parse_decimal") {
 }
 
 TEST_CASE("ticks::format_ticks") {
-  CHECK(format_ticks(0, 0) == "0");
-  CHECK(format_ticks(1250, 3) == "1.25");
-  CHECK(format_ticks(-5, 1) == "-0.5");
-  CHECK(format_ticks(-1000, 3) == "-1");
-  CHECK(format_ticks(7, 3) == "0.007");
-  CHECK(format_ticks(INT64_MIN, 0) == "-9223372036854775808");
-  CHECK(format_ticks(INT64_MIN, 18) == "-9.223372036854775808");
+  CHECK(ticks_text(0, 0) == "0");
+  CHECK(ticks_text(1250, 3) == "1.25");
+  CHECK(ticks_text(-5, 1) == "-0.5");
+  CHECK(ticks_text(-1000, 3) == "-1");
+  CHECK(ticks_text(7, 3) == "0.007");
+  CHECK(ticks_text(INT64_MIN, 0) == "-9223372036854775808");
+  CHECK(ticks_text(INT64_MIN, 18) == "-9.223372036854775808");
 }
 
 TEST_CASE("ticks::format_ticks reads back") {
@@ -72,7 +72,7 @@ TEST_CASE("ticks::format_ticks reads back") {
     if (rng() % 3 == 0) ticks = ticks / 100000 * 100000;  // trailing zeros to strip
     // INT64_MIN prints too, but no bound may be INT64_MIN: its arc could not be negated.
     if (rng() % 10 == 0) ticks = rng() % 2 == 0 ? INT64_MIN + 1 : INT64_MAX;
-    const auto text = format_ticks(ticks, decimals);
+    const auto text = ticks_text(ticks, decimals);
     CAPTURE(ticks);
     CAPTURE(decimals);
     CHECK(parse_ticks(text, decimals).value == ticks);

@@ -18,7 +18,7 @@ namespace {
 bool same_constraints(const Network& a, const Network& b) {
   if (a.constraints.size() != b.constraints.size()) return false;
   const auto text = [](const Network& n, std::optional<Ticks> t) {
-    return t ? n.format(*t) : "null";
+    return t ? n.decimal_text(*t) : "null";
   };
   for (std::size_t i = 0; i < a.constraints.size(); ++i) {
     const auto &x = a.constraints[i], &y = b.constraints[i];

@@ -28,7 +28,7 @@ std::string consistent_text(const stn::Network& network, const stn::DistanceGrap
     stn::append_ticks(time, schedule[v], network.decimals);
     table.add_row({network.timepoints.name(v), time});
   }
-  return text + "a schedule that satisfies every constraint:\n" + table.format(2);
+  return text + "a schedule that satisfies every constraint:\n" + table.text(2);
 }
 
 std::string consistent_json(const stn::Network& network, const stn::DistanceGraph& graph,
@@ -41,7 +41,7 @@ std::string consistent_json(const stn::Network& network, const stn::DistanceGrap
     text += ", \"schedule\": {";
     for (stn::TimepointId v = 0; v < schedule.size(); ++v) {
       text += (v == 0 ? "" : ", ") + stn::json_quote(network.timepoints.name(v)) + ": " +
-              network.format(schedule[v]);
+              network.decimal_text(schedule[v]);
     }
     text += "}";
   }

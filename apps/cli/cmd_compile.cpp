@@ -14,7 +14,7 @@ namespace {
 
 struct CompileOptions {
   std::string file = "-";
-  stn::Format from = stn::Format::automatic;
+  stn::FileFormat from = stn::FileFormat::automatic;
   std::string epsilon;
   std::string output;
 };
@@ -22,19 +22,19 @@ struct CompileOptions {
 int run_compile(const CompileOptions& options) {
   const auto input = stn::Input::open(options.file);
   auto format = options.from;
-  if (format == stn::Format::automatic) {
+  if (format == stn::FileFormat::automatic) {
     try {
       format = stn::detect_format(input.text());
     } catch (const stn::Error& e) {
       throw stn::Error(e.message(), e.place(), input.name());
     }
   }
-  if (format == stn::Format::dimacs) {
+  if (format == stn::FileFormat::dimacs) {
     throw stn::Error(input.name() +
                      " is a DIMACS network, not a plan: it needs no compiling (`stn convert` "
                      "writes it as STN JSON)");
   }
-  const bool json = format == stn::Format::json;
+  const bool json = format == stn::FileFormat::json;
   stn::Network network;
   if (json) {
     stn::CompileOptions compile;
@@ -76,10 +76,11 @@ void setup_compile(CLI::App& stn, int& status) {
       "Exit status: 0 success, 2 bad usage or input, 3 internal error.");
   command->add_option("FILE", options->file,
                       "the plan (JSON or RMPL text); - or absent: standard input");
-  add_choice(
-      *command, "--from", options->from,
-      {{"auto", stn::Format::automatic}, {"json", stn::Format::json}, {"rmpl", stn::Format::rmpl}},
-      "plan format, detected from the content by default");
+  add_choice(*command, "--from", options->from,
+             {{"auto", stn::FileFormat::automatic},
+              {"json", stn::FileFormat::json},
+              {"rmpl", stn::FileFormat::rmpl}},
+             "plan format, detected from the content by default");
   command->add_option("--epsilon", options->epsilon, "the least gap of a strict < (file units)");
   add_output_option(*command, options->output);
   on_run(*command, options, status, run_compile);

@@ -98,7 +98,7 @@ void Trace::enabled() {
 void Trace::step(stn::TimepointId event, const stn::Window& window, const std::string& note,
                  bool with_enabled) {
   const auto& net = form_.network;
-  const auto time = net.format(*dispatcher_.time(event));
+  const auto time = net.decimal_text(*dispatcher_.time(event));
   std::vector<stn::TimepointId> changed;
   for (const auto& [v, old] : windows_) {
     if (!dispatcher_.executed(v) && dispatcher_.window(v) != old) changed.push_back(v);
@@ -127,7 +127,7 @@ void Trace::refused(const std::string& event, stn::Ticks time, const stn::Refusa
   std::string constraints;
   for (const auto c : refusal.constraints)
     constraints += (constraints.empty() ? "" : "; ") + constraint_text(c);
-  const auto at = form_.network.format(time);
+  const auto at = form_.network.decimal_text(time);
   if (json_) {
     auto violates = stn::JsonBuilder::array();
     if (!constraints.empty()) violates.item(stn::json_quote(constraints));
@@ -143,7 +143,8 @@ void Trace::refused(const std::string& event, stn::Ticks time, const stn::Refusa
 }
 
 void Trace::due(stn::TimepointId event, stn::Ticks time) {
-  for (const auto m : dispatcher_.unit(event)) line(form_.network.format(time) + " " + name(m));
+  for (const auto m : dispatcher_.unit(event))
+    line(form_.network.decimal_text(time) + " " + name(m));
 }
 
 stn::SimulationOptions simulation_options(const DispatchOptions& options,

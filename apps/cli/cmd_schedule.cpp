@@ -47,7 +47,7 @@ std::string schedule_text(const stn::Network& network, const std::vector<stn::Ti
     append_window_text(window, network, windows[v]);
     table.add_row({network.timepoints.name(v), time, window});
   }
-  return table.format();
+  return table.text();
 }
 
 std::string schedule_json(const stn::Network& network, const std::vector<stn::Ticks>& times,

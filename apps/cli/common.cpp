@@ -14,9 +14,9 @@ void add_input_options(CLI::App& command, InputOptions& options) {
   command.add_option("FILE", options.file,
                      "input network (STN JSON or DIMACS); - or absent: standard input");
   add_choice(command, "--from", options.from,
-             {{"auto", stn::Format::automatic},
-              {"json", stn::Format::json},
-              {"dimacs", stn::Format::dimacs}},
+             {{"auto", stn::FileFormat::automatic},
+              {"json", stn::FileFormat::json},
+              {"dimacs", stn::FileFormat::dimacs}},
              "input format, detected from the content by default");
 }
 
@@ -115,8 +115,8 @@ namespace {
 std::string arc_meaning(const stn::Network& network, const stn::CycleArc& arc) {
   const auto& c = network.constraints[arc.source.constraint()];
   const auto difference = network.timepoints.name(c.to) + " - " + network.timepoints.name(c.from);
-  return arc.source.is_lower() ? difference + " >= " + network.format(*c.lower)
-                               : difference + " <= " + network.format(*c.upper);
+  return arc.source.is_lower() ? difference + " >= " + network.decimal_text(*c.lower)
+                               : difference + " <= " + network.decimal_text(*c.upper);
 }
 
 std::string constraint_column(const stn::Network& network, std::uint32_t constraint) {
@@ -137,24 +137,24 @@ std::string conflict_text(const stn::Network& network, const stn::NegativeCycle&
     table.add_row({constraint_column(network, arc.source.constraint()),
                    arc.source.is_lower() ? "lower" : "upper", arc_meaning(network, arc),
                    network.timepoints.name(arc.from) + " -> " + network.timepoints.name(arc.to),
-                   network.format(arc.weight)});
+                   network.decimal_text(arc.weight)});
   }
   const auto count = cycle.arcs.size();
   return "inconsistent: " + std::to_string(count) +
          (count == 1 ? " bound conflicts" : " bounds conflict") +
-         ": their arcs form a cycle of weight " + network.format(cycle.sum) + " < 0\n" +
-         table.format(2);
+         ": their arcs form a cycle of weight " + network.decimal_text(cycle.sum) + " < 0\n" +
+         table.text(2);
 }
 
 std::string conflict_json(const stn::Network& network, const stn::NegativeCycle& cycle) {
-  std::string out = "{\"sum\": " + network.format(cycle.sum) + ", \"arcs\": [";
+  std::string out = "{\"sum\": " + network.decimal_text(cycle.sum) + ", \"arcs\": [";
   for (std::size_t i = 0; i < cycle.arcs.size(); ++i) {
     const auto& arc = cycle.arcs[i];
     const auto* annotation = network.annotation(arc.source.constraint());
     out += i == 0 ? "" : ", ";
     out += "{\"from\": " + stn::json_quote(network.timepoints.name(arc.from)) +
            ", \"to\": " + stn::json_quote(network.timepoints.name(arc.to)) +
-           ", \"weight\": " + network.format(arc.weight) +
+           ", \"weight\": " + network.decimal_text(arc.weight) +
            ", \"constraint\": " + std::to_string(arc.source.constraint());
     if (annotation != nullptr && !annotation->id.empty())
       out += ", \"id\": " + stn::json_quote(annotation->id);

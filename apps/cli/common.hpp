@@ -48,7 +48,7 @@ void add_threads_option(CLI::App& command, unsigned& threads, const std::string&
 
 struct InputOptions {
   std::string file = "-";
-  stn::Format from = stn::Format::automatic;
+  stn::FileFormat from = stn::FileFormat::automatic;
 };
 
 /// What a command prints: `--format`, or the network format of `--to`.

@@ -12,7 +12,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto input =
       stn::Input::from_text("fuzz", std::string(reinterpret_cast<const char*>(data), size));
   try {
-    const auto parsed = stn::read_network(input, stn::Format::STN_FUZZ_FORMAT);
+    const auto parsed = stn::read_network(input, stn::FileFormat::STN_FUZZ_FORMAT);
     (void)stn::check_consistency(stn::distance_graph(parsed.network));
   } catch (const stn::Error&) {
     // a clear error is the right answer to bad input

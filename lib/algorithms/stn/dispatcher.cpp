@@ -93,9 +93,9 @@ std::optional<Ticks> Dispatcher::deadline() const {
 }
 
 std::optional<Refusal> Dispatcher::execute(TimepointId v, Ticks t) {
-  if (executed(v)) return Refusal{"it has already run, at " + network_.format(*time_[v]), {}};
+  if (executed(v)) return Refusal{"it has already run, at " + network_.decimal_text(*time_[v]), {}};
   if (now_ && t < *now_)
-    return Refusal{"time runs forward: it is already " + network_.format(*now_), {}};
+    return Refusal{"time runs forward: it is already " + network_.decimal_text(*now_), {}};
   for (const auto m : unit(v)) {
     if (const auto* e = awaited(m)) {
       return Refusal{"it is not enabled: " + network_.timepoints.name(e->other) + " must run first",
@@ -109,12 +109,12 @@ std::optional<Refusal> Dispatcher::execute(TimepointId v, Ticks t) {
     };
     if (lower_[m] && t < *lower_[m]) {
       return Refusal{"too early: " + network_.timepoints.name(m) + " may not run before " +
-                         network_.format(*lower_[m]) + source(lower_cause_[m]),
+                         network_.decimal_text(*lower_[m]) + source(lower_cause_[m]),
                      because(lower_cause_[m])};
     }
     if (upper_[m] && t > *upper_[m]) {
       return Refusal{"too late: " + network_.timepoints.name(m) + " had to run by " +
-                         network_.format(*upper_[m]) + source(upper_cause_[m]),
+                         network_.decimal_text(*upper_[m]) + source(upper_cause_[m]),
                      because(upper_cause_[m])};
     }
   }

@@ -92,8 +92,8 @@ std::optional<SimulatedStep> Simulation::next() {
   if (const auto it = options_.delays.find(step->event);
       it != options_.delays.end() && it->second != 0) {
     result.time = add(result.time, it->second);
-    result.note =
-        "planned " + network_.format(step->time) + ", delayed by " + network_.format(it->second);
+    result.note = "planned " + network_.decimal_text(step->time) + ", delayed by " +
+                  network_.decimal_text(it->second);
   } else if (options_.noise > 0 && step->event != origin_) {
     // Noise explores the flexibility: never past the window or a pending deadline.
     auto room = options_.noise;
@@ -104,7 +104,7 @@ std::optional<SimulatedStep> Simulation::next() {
     result.time = add(result.time, std::uniform_int_distribution<Ticks>(0, room)(rng_));
   }
   if (result.time != step->time && result.note.empty())
-    result.note = "planned " + network_.format(step->time);
+    result.note = "planned " + network_.decimal_text(step->time);
   if (options_.time_scale > 0) {
     const auto seconds =
         static_cast<double>(result.time) * options_.time_scale / std::pow(10.0, network_.decimals);

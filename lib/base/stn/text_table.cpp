@@ -54,7 +54,7 @@ void Table::add_row(std::initializer_list<std::string_view> cells) {
   for (const auto cell : cells) add(cell);
 }
 
-std::string Table::format(std::size_t indent, Widths widths) const {
+std::string Table::text(std::size_t indent, Widths widths) const {
   const auto columns = width_.size();
   auto width = width_;
   if (widths == Widths::uniform)

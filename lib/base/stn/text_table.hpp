@@ -22,8 +22,7 @@ class Table {
   /// The rows padded to aligned columns (each as wide as its widest cell, or all as wide as
   /// the widest cell of the table), two spaces apart, each line indented by `indent` spaces;
   /// no trailing blanks.
-  [[nodiscard]] std::string format(std::size_t indent = 0,
-                                   Widths widths = Widths::per_column) const;
+  [[nodiscard]] std::string text(std::size_t indent = 0, Widths widths = Widths::per_column) const;
 
  private:
   std::vector<std::size_t> width_;

@@ -118,7 +118,7 @@ TicksParse parse_ticks(std::string_view text, int decimals) {
   return {ticks, {}};
 }
 
-std::string format_ticks(Ticks ticks, int decimals) {
+std::string ticks_text(Ticks ticks, int decimals) {
   std::string text;
   append_ticks(text, ticks, decimals);
   return text;

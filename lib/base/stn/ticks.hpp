@@ -63,7 +63,7 @@ struct TicksParse {
 [[nodiscard]] TicksParse parse_ticks(std::string_view text, int decimals);
 
 /// Ticks back to file units: 1250 with 3 decimals is "1.25"; no trailing zeros.
-[[nodiscard]] std::string format_ticks(Ticks ticks, int decimals);
+[[nodiscard]] std::string ticks_text(Ticks ticks, int decimals);
 /// The same, appended to `out` (writers of millions of bounds: no string per number).
 void append_ticks(std::string& out, Ticks ticks, int decimals);
 

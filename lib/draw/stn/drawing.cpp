@@ -11,7 +11,7 @@ namespace stn {
 namespace {
 
 std::string bound_text(const Network& network, std::optional<Ticks> bound, const char* unbounded) {
-  return bound ? network.format(*bound) : unbounded;
+  return bound ? network.decimal_text(*bound) : unbounded;
 }
 
 std::string interval(const Network& network, std::optional<Ticks> lower,
@@ -66,7 +66,7 @@ Drawing input_drawing(const Network& network, const std::optional<NegativeCycle>
     d.edges.push_back({c.from, c.to, interval(network, c.lower, c.upper), tooltip_of(network, i),
                        EdgeKind::constraint, used});
   }
-  if (cycle) d.title += "; inconsistent: the red cycle sums to " + network.format(cycle->sum);
+  if (cycle) d.title += "; inconsistent: the red cycle sums to " + network.decimal_text(cycle->sum);
   return d;
 }
 
@@ -78,12 +78,13 @@ Drawing distance_drawing(const Network& network, const std::optional<NegativeCyc
     for (const auto& arc : graph.out(u)) {
       const auto c = arc.source.constraint();
       const auto bound = arc.source.is_lower() ? " (lower bound)" : " (upper bound)";
-      d.edges.push_back({u, arc.head, network.format(arc.weight), tooltip_of(network, c) + bound,
+      d.edges.push_back({u, arc.head, network.decimal_text(arc.weight),
+                         tooltip_of(network, c) + bound,
                          arc.source.is_lower() ? EdgeKind::lower : EdgeKind::upper,
                          in_cycle.count(arc.source.packed) > 0});
     }
   }
-  if (cycle) d.title += "; inconsistent: the red cycle sums to " + network.format(cycle->sum);
+  if (cycle) d.title += "; inconsistent: the red cycle sums to " + network.decimal_text(cycle->sum);
   return d;
 }
 
@@ -98,9 +99,9 @@ Drawing minimal_drawing(const Network& minimal) {
       const bool negative = arc.weight < 0;
       const auto tip =
           negative ? minimal.timepoints.name(u) + " waits for " + minimal.timepoints.name(arc.head)
-                   : minimal.timepoints.name(arc.head) + " by " + minimal.format(arc.weight) +
+                   : minimal.timepoints.name(arc.head) + " by " + minimal.decimal_text(arc.weight) +
                          " after " + minimal.timepoints.name(u) + " at the latest";
-      d.edges.push_back({u, arc.head, minimal.format(arc.weight), tip,
+      d.edges.push_back({u, arc.head, minimal.decimal_text(arc.weight), tip,
                          negative ? EdgeKind::negative : EdgeKind::upper, false});
     }
   }
@@ -116,8 +117,8 @@ Drawing schedule_drawing(const Network& network, const std::vector<Ticks>& times
   std::map<Ticks, std::vector<TimepointId>> by_time;
   for (TimepointId v = 0; v < times.size(); ++v) {
     by_time[times[v]].push_back(v);
-    d.nodes[v].label = network.timepoints.name(v) + "\nt = " + network.format(times[v]) + "\n" +
-                       interval(network, windows[v].earliest, windows[v].latest);
+    d.nodes[v].label = network.timepoints.name(v) + "\nt = " + network.decimal_text(times[v]) +
+                       "\n" + interval(network, windows[v].earliest, windows[v].latest);
     d.nodes[v].tooltip = "window " + interval(network, windows[v].earliest, windows[v].latest);
   }
   for (auto& [time, members] : by_time) d.ranks.push_back(std::move(members));

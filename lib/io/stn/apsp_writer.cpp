@@ -30,7 +30,7 @@ void write_apsp_table(Output& out, const Network& input, const DistanceMatrix& d
       table.add(cell);
     }
   }
-  out << table.format(0, Table::Widths::uniform);
+  out << table.text(0, Table::Widths::uniform);
 }
 
 }  // namespace stn

@@ -5,7 +5,7 @@
 
 namespace stn {
 
-Format detect_format(std::string_view text) {
+FileFormat detect_format(std::string_view text) {
   text.remove_prefix(byte_order_mark(text));
   const auto first = text.find_first_not_of(" \t\r\n");
   if (first == std::string_view::npos)
@@ -22,24 +22,24 @@ Format detect_format(std::string_view text) {
     const bool block = first_inner != std::string_view::npos &&
                        (rest.substr(first_inner).starts_with("Sequence") ||
                         rest.substr(first_inner).starts_with("Parallel"));
-    return block ? Format::rmpl : Format::json;
+    return block ? FileFormat::rmpl : FileFormat::json;
   }
   if (word.size() == 1 && std::string_view("cpan").find(word[0]) != std::string_view::npos &&
       (rest.size() == 1 || blank(rest[1])))
-    return Format::dimacs;
+    return FileFormat::dimacs;
   if (rest[0] == '[' || rest.starts_with("//") || rest.starts_with("/*") ||
       (!word.empty() && next == '('))
-    return Format::rmpl;
+    return FileFormat::rmpl;
   throw Error("unrecognized input: expected STN JSON ('{') or DIMACS ('c', 'p' lines)",
               place_at(text, first));
 }
 
-ParseResult read_network(const Input& input, Format format) {
+ParseResult read_network(const Input& input, FileFormat format) {
   try {
-    if (format == Format::automatic) format = detect_format(input.text());
-    if (format == Format::rmpl)
+    if (format == FileFormat::automatic) format = detect_format(input.text());
+    if (format == FileFormat::rmpl)
       throw Error("this is an RMPL plan: compile it first with `stn compile`", Place{1, 1});
-    auto result = format == Format::json ? read_json(input) : read_dimacs(input);
+    auto result = format == FileFormat::json ? read_json(input) : read_dimacs(input);
     for (auto& warning : result.warnings)
       warning = Error(warning.message(), warning.place(), input.name());
     return result;

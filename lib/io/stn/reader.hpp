@@ -13,7 +13,7 @@ namespace stn {
 
 /// The formats stn detects. RMPL plans are detected so that a command can say what to do
 /// with one; only `stn compile` reads them.
-enum class Format { automatic, json, dimacs, rmpl };
+enum class FileFormat { automatic, json, dimacs, rmpl };
 
 /// A network and the warnings met while reading it (unknown keys, ...), each with its place.
 struct ParseResult {
@@ -22,9 +22,10 @@ struct ParseResult {
 };
 
 /// The format of `text` from how it starts; throws on empty or unrecognized input.
-[[nodiscard]] Format detect_format(std::string_view text);
+[[nodiscard]] FileFormat detect_format(std::string_view text);
 
 /// Parses `input` in `format`; errors and warnings carry the input's name and the place.
-[[nodiscard]] ParseResult read_network(const Input& input, Format format = Format::automatic);
+[[nodiscard]] ParseResult read_network(const Input& input,
+                                       FileFormat format = FileFormat::automatic);
 
 }  // namespace stn

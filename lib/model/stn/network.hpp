@@ -135,7 +135,7 @@ struct Network {
   [[nodiscard]] static std::string describe(std::size_t index, std::string_view id,
                                             std::string_view from, std::string_view to);
   /// A tick count in the file's units, as text.
-  [[nodiscard]] std::string format(Ticks ticks) const { return format_ticks(ticks, decimals); }
+  [[nodiscard]] std::string decimal_text(Ticks ticks) const { return ticks_text(ticks, decimals); }
   /// Rescales every bound to `decimals` (>= the current) places, all or nothing. Returns the
   /// first constraint whose bound would leave int64 (then nothing changed), or nothing.
   [[nodiscard]] std::optional<std::size_t> rescale(int new_decimals);

@@ -7,7 +7,7 @@ namespace stn {
 namespace {
 
 std::string named(std::string_view what, Decimal value) {
-  const auto text = format_ticks(value.mantissa, value.places);
+  const auto text = ticks_text(value.mantissa, value.places);
   return what.empty() ? text : std::string(what) + " " + text;
 }
 
@@ -65,7 +65,8 @@ IntervalTicks to_ticks(Network& network, const WrittenInterval& written) {
 
 std::optional<std::string> inverted_interval(const Network& network, Bound lower, Bound upper) {
   if (!lower || !upper || *lower <= *upper) return std::nullopt;
-  return "lower bound " + network.format(*lower) + " exceeds upper bound " + network.format(*upper);
+  return "lower bound " + network.decimal_text(*lower) + " exceeds upper bound " +
+         network.decimal_text(*upper);
 }
 
 }  // namespace stn
