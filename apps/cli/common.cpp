@@ -147,20 +147,21 @@ std::string conflict_text(const stn::Network& network, const stn::NegativeCycle&
 }
 
 std::string conflict_json(const stn::Network& network, const stn::NegativeCycle& cycle) {
-  std::string out = "{\"sum\": " + network.decimal_text(cycle.sum) + ", \"arcs\": [";
-  for (std::size_t i = 0; i < cycle.arcs.size(); ++i) {
-    const auto& arc = cycle.arcs[i];
+  auto arcs = stn::JsonBuilder::array();
+  for (const auto& arc : cycle.arcs) {
     const auto* annotation = network.annotation(arc.source.constraint());
-    out += i == 0 ? "" : ", ";
-    out += "{\"from\": " + stn::json_quote(network.timepoints.name(arc.from)) +
-           ", \"to\": " + stn::json_quote(network.timepoints.name(arc.to)) +
-           ", \"weight\": " + network.decimal_text(arc.weight) +
-           ", \"constraint\": " + std::to_string(arc.source.constraint());
-    if (annotation != nullptr && !annotation->id.empty())
-      out += ", \"id\": " + stn::json_quote(annotation->id);
-    out += std::string(", \"bound\": ") + (arc.source.is_lower() ? "\"lower\"" : "\"upper\"") + "}";
+    auto object = stn::JsonBuilder::object();
+    object.string("from", network.timepoints.name(arc.from))
+        .string("to", network.timepoints.name(arc.to))
+        .raw("weight", network.decimal_text(arc.weight))
+        .raw("constraint", std::to_string(arc.source.constraint()));
+    if (annotation != nullptr && !annotation->id.empty()) object.string("id", annotation->id);
+    arcs.item(object.string("bound", arc.source.is_lower() ? "lower" : "upper").text());
   }
-  return out + "]}";
+  return stn::JsonBuilder::object()
+      .raw("sum", network.decimal_text(cycle.sum))
+      .raw("arcs", arcs.text())
+      .text();
 }
 
 void append_window_text(std::string& out, const stn::Network& network, const stn::Window& window) {
@@ -203,9 +204,8 @@ std::optional<stn::Consistency> require_consistent(const stn::Network& network,
                                                    const stn::DistanceGraph& graph) {
   auto result = stn::check_consistency(graph);
   if (result.consistent()) return result;
-  stn::Output out("-");
-  out << conflict_text(network, *result.cycle);
-  out.commit();
+  // The evidence goes to standard error: standard output carries only what was asked for.
+  std::cerr << conflict_text(network, *result.cycle);
   return std::nullopt;
 }
 

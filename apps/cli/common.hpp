@@ -88,8 +88,8 @@ void add_to_option(CLI::App& command, OutputFormat& format);
 [[nodiscard]] std::string conflict_json(const stn::Network& network,
                                         const stn::NegativeCycle& cycle);
 
-/// Checks consistency; when inconsistent, prints check's conflict text on standard output
-/// (never into an -o file) and returns nothing: the command then exits 1.
+/// Checks consistency; when inconsistent, prints check's conflict text on standard error
+/// and returns nothing: the command then exits 1.
 [[nodiscard]] std::optional<stn::Consistency> require_consistent(const stn::Network& network,
                                                                  const stn::DistanceGraph& graph);
 

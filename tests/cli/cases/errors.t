@@ -119,3 +119,20 @@ Meta values that are literals travel whole:
   $ echo '{"stn": 1, "meta": true, "constraints": [{"from": "a", "to": "b", "bounds": [1, 2], "meta": false}]}' | stn convert | grep meta
       {"from": "a", "to": "b", "bounds": [1, 2], "meta": false}
     "meta": true
+
+A command that needs a consistent network prints the conflict on standard error, never into
+a pipe, and exits 1:
+
+  $ for command in apsp minimize schedule dispatch "dot --stage minimal" "dot --stage schedule"; do stn $command data/lecture-abcd-late.json 2>/dev/null | wc -c; echo "status ${PIPESTATUS[0]}"; done
+  0
+  status 1
+  0
+  status 1
+  0
+  status 1
+  0
+  status 1
+  0
+  status 1
+  0
+  status 1
