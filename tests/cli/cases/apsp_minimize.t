@@ -95,7 +95,7 @@ Inconsistent input: exit 1 with check's evidence, and -o is left alone.
     #4 "deadline" (D within 1.5 of A)  upper  D - A <= 1.5  A -> D  1.5
   [1]
 
-  $ echo keep > $SCRATCH/m.json; stn minimize data/lecture-abcd-late.json -o $SCRATCH/m.json >/dev/null; cat $SCRATCH/m.json
+  $ echo keep > $SCRATCH/m.json; stn minimize data/lecture-abcd-late.json -o $SCRATCH/m.json 2>/dev/null; cat $SCRATCH/m.json
   keep
 
 An n x n answer above --max-memory is refused before any work.
