@@ -16,6 +16,15 @@ add_executable(stn_tests
   test_minimize.cpp
   test_schedule.cpp
   test_dispatcher.cpp
+  test_executive.cpp
+  test_observations.cpp
+  test_tick_scale.cpp
+  test_reader.cpp
+  test_text_table.cpp
+  test_input.cpp
+  test_output.cpp
+  test_pair_naming.cpp
+  test_json_tree.cpp
   test_dot_writer.cpp
   test_plan.cpp
   test_rmpl.cpp

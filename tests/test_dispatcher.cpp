@@ -51,7 +51,7 @@ TEST_CASE("dispatcher::every run satisfies every constraint, whatever the choice
 }
 
 TEST_CASE(
-    "dispatch::observations outside their window are refused, explained, and change nothing") {
+    "dispatcher::observations outside their window are refused, explained, and change nothing") {
   std::mt19937_64 rng(99);
   int refusals = 0;
   for (int round = 0; round < 1500; ++round) {

@@ -1,0 +1,64 @@
+#include <doctest/doctest.h>
+
+#include "oracle.hpp"
+#include "stn/executive.hpp"
+#include "stn/schedule.hpp"
+
+using namespace stn;
+
+TEST_CASE("executive::greedy_schedule satisfies every constraint, whatever the pick") {
+  std::mt19937_64 rng(5);
+  for (int round = 0; round < 400; ++round) {
+    const auto input = test::random_network(rng, test::consistent_options(round, 2, 3, 8));
+    CAPTURE(round);
+    for (const auto pick : {Pick::earliest, Pick::latest, Pick::middle, Pick::random}) {
+      const auto times = greedy_schedule(input, pick, round, 1);
+      CHECK(satisfies(input, times));
+      if (input.origin) CHECK(times[*input.origin] == 0);
+    }
+  }
+}
+
+TEST_CASE("executive::Simulation with noise never fails a consistent plan") {
+  std::mt19937_64 rng(6);
+  for (int round = 0; round < 400; ++round) {
+    const auto input = test::random_network(rng, test::consistent_options(round, 2, 3, 8));
+    const auto form = dispatchable_form(input, 1);
+    CAPTURE(round);
+    for (const Ticks noise : {1, 5, 1000}) {
+      Dispatcher dispatcher(form.network, form.windows);
+      if (form.virtual_origin) REQUIRE_FALSE(dispatcher.execute(form.origin, 0).has_value());
+      Simulation simulation(
+          dispatcher, form.network, form.origin,
+          {.pick = Pick::random, .seed = 7, .delays = {}, .noise = noise, .time_scale = 0});
+      while (const auto step = simulation.next()) {
+        if (step->planned.event == form.origin) CHECK(step->time == step->planned.time);
+        REQUIRE_FALSE(dispatcher.execute(step->planned.event, step->time).has_value());
+      }
+      std::vector<Ticks> times(input.timepoints.size());
+      for (TimepointId v = 0; v < times.size(); ++v) times[v] = *dispatcher.time(v);
+      CHECK(satisfies(input, times));
+    }
+  }
+}
+
+TEST_CASE("executive::Simulation delays what it is told, and says so") {
+  const auto input = test::make_network({{"A", "B", "1", "5"}});
+  const auto form = dispatchable_form(input, 1);
+  Dispatcher dispatcher(form.network, form.windows);
+  REQUIRE(form.virtual_origin);
+  REQUIRE_FALSE(dispatcher.execute(form.origin, 0).has_value());
+  const auto b = *form.network.timepoints.find("B");
+  Simulation simulation(
+      dispatcher, form.network, form.origin,
+      {.pick = Pick::earliest, .seed = 1, .delays = {{b, 2}}, .noise = 0, .time_scale = 0});
+  std::vector<SimulatedStep> steps;
+  while (const auto step = simulation.next()) {
+    REQUIRE_FALSE(dispatcher.execute(step->planned.event, step->time).has_value());
+    steps.push_back(*step);
+  }
+  REQUIRE(steps.size() == 2);
+  CHECK(steps[1].planned.event == b);
+  CHECK(steps[1].time == 3);
+  CHECK(steps[1].note == "planned 1, delayed by 2");
+}

@@ -1,0 +1,41 @@
+#include <doctest/doctest.h>
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "stn/input.hpp"
+
+using namespace stn;
+
+TEST_CASE("input::places") {
+  const std::string_view text = "ab\ncd\n\nx";
+  CHECK(place_at(text, 0).line == 1);
+  CHECK(place_at(text, 4).line == 2);
+  CHECK(place_at(text, 4).column == 2);
+  CHECK(place_at(text, 7).line == 4);
+  PlaceCounter counter(text);
+  CHECK(counter.at(1).column == 2);
+  CHECK(counter.at(3).line == 2);
+  CHECK(counter.at(7).column == 1);
+  CHECK(byte_order_mark("\xEF\xBB\xBF{}") == 3);
+  CHECK(byte_order_mark("{}") == 0);
+}
+
+TEST_CASE("input::Input") {
+  const auto held = Input::from_text("t", "text");
+  CHECK(held.name() == "t");
+  CHECK(held.text() == "text");
+  CHECK_FALSE(held.page_release().active());
+  char path[] = "/tmp/stn-input-XXXXXX";
+  const int fd = mkstemp(path);
+  REQUIRE(fd >= 0);
+  close(fd);
+  std::ofstream(path) << "mapped bytes";
+  const auto mapped = Input::open(path);
+  CHECK(mapped.name() == path);
+  CHECK(mapped.text() == "mapped bytes");
+  std::remove(path);
+  CHECK_THROWS_AS((void)Input::open(path), Error);
+}

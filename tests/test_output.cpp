@@ -1,0 +1,43 @@
+#include <doctest/doctest.h>
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "stn/error.hpp"
+#include "stn/output.hpp"
+
+using namespace stn;
+
+namespace {
+
+std::string contents(const std::string& path) {
+  std::stringstream text;
+  text << std::ifstream(path).rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+TEST_CASE("output::Output replaces a file only when complete") {
+  char path[] = "/tmp/stn-output-XXXXXX";
+  const int fd = mkstemp(path);
+  REQUIRE(fd >= 0);
+  close(fd);
+  std::ofstream(path) << "old";
+  {
+    Output out(path);
+    out << "half written";
+  }  // no commit: an error happened
+  CHECK(contents(path) == "old");
+  {
+    Output out(path);
+    out << "new " << std::string(3 << 20, 'x');  // big enough to go straight through
+    out.commit();
+  }
+  CHECK(contents(path).size() == 4 + (3 << 20));
+  std::remove(path);
+  CHECK_THROWS_AS(Output("/nonexistent-dir/x"), Error);
+}

@@ -1,0 +1,76 @@
+#include <doctest/doctest.h>
+
+#include <random>
+
+#include "oracle.hpp"
+#include "stn/tick_scale.hpp"
+
+using namespace stn;
+
+namespace {
+
+Decimal decimal(const char* text) {
+  return *parse_decimal(text).value;
+}
+
+}  // namespace
+
+TEST_CASE("tick_scale::to_ticks") {
+  SUBCASE("an interval is scaled to the most places of its two sides, both of them") {
+    Network network;
+    const auto ticks = to_ticks(network, WrittenInterval{decimal("30"), decimal("45.5")});
+    CHECK(ticks.why.empty());
+    CHECK(network.decimals == 1);
+    CHECK(*ticks.lower == 300);
+    CHECK(*ticks.upper == 455);
+  }
+  SUBCASE("raising the scale rescales what the network holds") {
+    auto network = test::make_network({{"a", "b", "1", "100"}});
+    CHECK(*to_ticks(network, decimal("0.25")).ticks == 25);
+    CHECK(network.decimal_text(*network.constraints[0].upper) == "100");
+    CHECK(*network.constraints[0].upper == 10000);
+  }
+  SUBCASE("one wording for every caller") {
+    auto network = test::make_network({{"a", "b", "0", "9223372036854775807"}});
+    const auto ticks = to_ticks(network, WrittenInterval{std::nullopt, decimal("0.5")});
+    CHECK(ticks.failed_upper);
+    CHECK(ticks.why ==
+          "with 1 decimal places, a bound of constraint #0 (a -> b) no longer fits in int64 ticks");
+    CHECK(to_ticks(network, decimal("-9223372036854775808")).why ==
+          "bound -9223372036854775808 does not fit in int64 ticks at 0 decimal places");
+    CHECK(ticks_at_scale(network, decimal("1.5"), "time").why ==
+          "time 1.5 has more decimal places than the network's 0");
+    CHECK(ticks_at_scale(network, decimal("1.5"), "").why ==
+          "1.5 has more decimal places than the network's 0");
+  }
+  SUBCASE("inverted intervals") {
+    Network network;
+    network.decimals = 1;
+    CHECK(inverted_interval(network, 50, -30) == "lower bound 5 exceeds upper bound -3");
+    CHECK_FALSE(inverted_interval(network, 5, 5).has_value());
+    CHECK_FALSE(inverted_interval(network, 5, std::nullopt).has_value());
+  }
+}
+
+TEST_CASE("tick_scale::numbers of any places in any order keep their exact values") {
+  std::mt19937_64 rng(2024);
+  for (int round = 0; round < 2000; ++round) {
+    Network network;
+    std::vector<std::pair<Decimal, std::size_t>> written;  // value, constraint
+    for (int k = 0; k < 6; ++k) {
+      const Decimal lower{std::uniform_int_distribution<Ticks>(-99999, 99999)(rng),
+                          std::uniform_int_distribution<int>(0, 5)(rng)};
+      const auto ticks = to_ticks(network, WrittenInterval{lower, std::nullopt});
+      REQUIRE(ticks.why.empty());
+      network.add({0, 0, ticks.lower, std::nullopt});
+      written.emplace_back(lower, network.constraints.size() - 1);
+    }
+    for (const auto& [value, index] : written) {
+      // value = mantissa * 10^-places and ticks = value * 10^decimals, exactly.
+      __extension__ using Wide = __int128;
+      Wide expected = value.mantissa;
+      for (int d = value.places; d < network.decimals; ++d) expected *= 10;
+      CHECK(static_cast<Wide>(*network.constraints[index].lower) == expected);
+    }
+  }
+}
