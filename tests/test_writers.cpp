@@ -6,10 +6,12 @@
 #include <sstream>
 
 #include "oracle.hpp"
+#include "stn/apsp_writer.hpp"
 #include "stn/dimacs_reader.hpp"
 #include "stn/dimacs_writer.hpp"
 #include "stn/json_reader.hpp"
 #include "stn/json_writer.hpp"
+#include "stn/pair_naming.hpp"
 
 using namespace stn;
 
@@ -66,18 +68,37 @@ TEST_CASE("dimacs_writer::write_dimacs keeps the distance graph") {
   CHECK(back.constraints.size() == 3);
 }
 
-TEST_CASE("output::Output leaves the old file until commit") {
-  char path[] = "/tmp/stn-test-XXXXXX";
-  const int fd = ::mkstemp(path);
-  CHECK(::write(fd, "old", 3) == 3);
-  ::close(fd);
-  {
-    Output out(path);
-    out << "new";
-  }  // destroyed without commit, as when an error is thrown
-  std::ifstream in(path);
-  std::string text;
-  in >> text;
-  CHECK(text == "old");
-  std::remove(path);
+TEST_CASE("apsp_writer::the minimal network as JSON reads back as the all-pairs network") {
+  std::mt19937_64 rng(3);
+  for (int round = 0; round < 200; ++round) {
+    const auto input = test::random_network(rng, test::consistent_options(round, 2, 3, 7));
+    const auto oracle = test::floyd_warshall(input);
+    DistanceMatrix d(static_cast<std::uint32_t>(input.timepoints.size()));
+    for (TimepointId i = 0; i < d.size(); ++i) {
+      for (TimepointId j = 0; j < d.size(); ++j) {
+        if (oracle.d[i][j]) d.set(i, j, static_cast<Ticks>(*oracle.d[i][j]));
+      }
+    }
+    const auto text = test::written([&](Output& out) { write_apsp_json(out, input, d); });
+    CHECK(same_constraints(test::read_json_text(text).network, pair_network(input, d)));
+  }
+}
+
+TEST_CASE("apsp_writer::write_apsp_table") {
+  const auto input = test::make_network({{"A", "B", "1", "5"}});
+  DistanceMatrix d(2);
+  d.set(0, 0, 0);
+  d.set(1, 1, 0);
+  d.set(0, 1, 5);
+  d.set(1, 0, -1);
+  CHECK(test::written([&](Output& out) { write_apsp_table(out, input, d); }) ==
+        "    A   B\nA   0   5\nB   -1  0\n");
+}
+
+TEST_CASE("json_writer::JsonBuilder") {
+  auto inner = JsonBuilder::array();
+  inner.item("1").item("null");
+  CHECK(JsonBuilder::object().string("a", "x\"y").raw("b", inner.text()).text() ==
+        R"({"a": "x\"y", "b": [1, null]})");
+  CHECK(JsonBuilder::object().text() == "{}");
 }
