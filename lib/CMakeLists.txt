@@ -12,7 +12,7 @@ endfunction()
 
 stn_layer(base
   SOURCES base/stn/error.cpp base/stn/ticks.cpp base/stn/input.cpp base/stn/output.cpp
-          base/stn/huge_pages.cpp base/stn/text_table.cpp
+          base/stn/huge_pages.cpp base/stn/text_table.cpp base/stn/suggest.cpp
   LINKS Threads::Threads)
 stn_layer(model
   SOURCES model/stn/network.cpp model/stn/distance_graph.cpp model/stn/distance_matrix.cpp

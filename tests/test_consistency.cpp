@@ -121,3 +121,24 @@ TEST_CASE("consistency::special cases") {
     CHECK_THROWS_AS((void)check_consistency(distance_graph(network)), Error);
   }
 }
+
+TEST_CASE("consistency::check_network: a constraint with lower above upper is the conflict alone") {
+  std::mt19937_64 rng(41);
+  for (int round = 0; round < 500; ++round) {
+    auto network = test::random_network(rng, test::consistent_options(round, 3, 4, 8));
+    if (network.constraints.empty()) continue;
+    // Invert one constraint's interval somewhere in the network.
+    auto& c = network.constraints[static_cast<std::size_t>(round) % network.constraints.size()];
+    c.lower = c.upper.value_or(0) + 1 + round % 5;
+    if (!c.upper) c.upper = c.lower.value_or(0) - 1;
+    const auto result = check_network(network, distance_graph(network));
+    REQUIRE_FALSE(result.consistent());
+    REQUIRE(test::floyd_warshall(network).negative_cycle);
+    check_cycle_evidence(network, *result.cycle);
+    REQUIRE(result.cycle->arcs.size() == 2);
+    CHECK(result.cycle->arcs[0].source.constraint() == result.cycle->arcs[1].source.constraint());
+    CHECK(result.cycle->sum ==
+          *network.constraints[result.cycle->arcs[0].source.constraint()].upper -
+              *network.constraints[result.cycle->arcs[0].source.constraint()].lower);
+  }
+}

@@ -50,3 +50,21 @@ TEST_CASE("generate::chordal is a k-tree") {
   // A k-tree on n vertices has k*n - k*(k+1)/2 edges.
   CHECK(network.constraints.size() == 3 * 500 - 6);
 }
+
+TEST_CASE("generate::planted cycles have sane bounds, for every seed") {
+  GenerateOptions o;
+  o.timepoints = 30;
+  o.constraints = 80;
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+    CAPTURE(seed);
+    o.seed = seed;
+    o.inconsistent = static_cast<std::uint32_t>(1 + seed % 4);
+    const auto network = generate(o);
+    for (const auto& c : network.constraints) {
+      for (const auto bound : {c.lower, c.upper}) {
+        if (bound) CHECK(std::abs(*bound) < (Ticks{1} << 40));
+      }
+    }
+    CHECK_FALSE(check_consistency(distance_graph(network)).consistent());
+  }
+}

@@ -48,6 +48,14 @@ TEST_CASE("json_reader::read_json") {
     CHECK(n.annotations[2].meta == R"({"why":[1,"x"]})");
     CHECK(n.meta == R"({"author":"me"})");
   }
+  SUBCASE("a constraint with lower above upper is read: it is a conflict, not an error") {
+    const auto n =
+        test::read_json_text(
+            R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [5, -3]}]})")
+            .network;
+    CHECK(*n.constraints[0].lower == 5);
+    CHECK(*n.constraints[0].upper == -3);
+  }
   SUBCASE("meta that is a literal keeps the whole literal") {
     const auto n = test::read_json_text(R"({"stn": 1, "meta": true, "constraints": [
       {"from": "a", "to": "b", "bounds": [1, 2], "meta": false}]})")
@@ -114,10 +122,6 @@ TEST_CASE("json_reader::read_json") {
 }
 
 TEST_CASE("json_reader::errors") {
-  CHECK(
-      error_of(
-          R"({"stn": 1, "constraints": [{"id": "c3", "from": "a", "to": "b", "bounds": [5, -3]}]})") ==
-      "1:75: constraint \"c3\": lower bound 5 exceeds upper bound -3");
   CHECK(error_of("{\"stn\": 1, \"timepoints\": [\"a\"],\n\"constraints\": [{\"from\": \"a\", "
                  "\"to\": \"bb\", \"bounds\": [0, 1]}]}") ==
         "2:37: timepoint \"bb\" is not declared in \"timepoints\"");
@@ -169,7 +173,19 @@ TEST_CASE("json_reader::errors") {
         "1:11: JSON syntax error while parsing object key - unexpected end of input; expected "
         "string literal");
   CHECK(error_of(R"({"stn": 1, "origin": "z", "timepoints": ["a"]})") ==
-        "1:22: timepoint \"z\" is not declared in \"timepoints\"");
+        "1:22: origin \"z\" is not a timepoint of the network");
+  CHECK(error_of(R"({"stn": 1, "origin": "strat", "timepoints": ["start"]})") ==
+        "1:22: origin \"strat\" is not a timepoint of the network (did you mean start?)");
+  CHECK(error_of("{}") ==
+        "1:1: no \"constraints\": is this an STN? (STN JSON has "
+        "\"constraints\", possibly empty, or \"stn\": 1)");
+  CHECK(error_of(R"({"schedule": {"A": 0}, "windows": {"A": [0, 0]}})") ==
+        "1:1: this is a schedule (what `stn schedule --format json` prints), not a network");
+  CHECK(error_of(R"({"directed": true, "nodes": [], "links": []})") ==
+        "1:1: this is another tool's graph (\"nodes\" and \"links\"), not STN JSON, whose "
+        "constraints are under \"constraints\"");
+  CHECK(error_of(R"({"consistent": true, "timepoints": 4})")
+            .starts_with("1:1: this is an answer of `stn check --format json`"));
 }
 
 TEST_CASE("json_reader::hostile") {

@@ -112,8 +112,6 @@ TEST_CASE("plan::errors") {
       error_of(
           R"({"stn": 1, "activities": [{"id": "A"}], "relations": [{"a": "A", "rel": "meets", "b": "Z"}]})") ==
       "plan.json:1:87: unknown activity \"Z\"");
-  CHECK(error_of(R"({"stn": 1, "activities": [{"id": "A", "duration": [5, 2]}]})") ==
-        "plan.json:1:51: activity \"A\": lower bound 5 exceeds upper bound 2");
   CHECK(error_of(R"({"stn": 1, "activities": [{"duration": [1, 2]}]})") ==
         "plan.json:1:27: an activity has no \"id\"");
   CHECK(error_of(R"({"stn": 1, "activities": [{"id": "A"}, {"id": "A"}]})") ==

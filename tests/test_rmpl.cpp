@@ -114,8 +114,6 @@ TEST_CASE("rmpl::errors") {
         "plan.rmpl:4:3: expected ';' after activity, got '}'");
   CHECK(error_of("p() {Serial }") ==
         "plan.rmpl:1:6: expected Sequence or Parallel after '{', got name \"Serial\"");
-  CHECK(error_of("p() {Sequence [3, 1] a(); }") ==
-        "plan.rmpl:1:15: lower bound 3 exceeds upper bound 1");
   CHECK(error_of("p() {Sequence [x, 1] a(); }") ==
         "plan.rmpl:1:16: expected a number, got name \"x\"");
   CHECK(error_of("p() {Sequence a();") ==

@@ -43,13 +43,6 @@ TEST_CASE("tick_scale::to_ticks") {
     CHECK(ticks_at_scale(network, decimal("1.5"), "").why ==
           "1.5 has more decimal places than the network's 0");
   }
-  SUBCASE("inverted intervals") {
-    Network network;
-    network.decimals = 1;
-    CHECK(inverted_interval(network, 50, -30) == "lower bound 5 exceeds upper bound -3");
-    CHECK_FALSE(inverted_interval(network, 5, 5).has_value());
-    CHECK_FALSE(inverted_interval(network, 5, std::nullopt).has_value());
-  }
 }
 
 TEST_CASE("tick_scale::numbers of any places in any order keep their exact values") {

@@ -1,3 +1,5 @@
+#include <iostream>
+
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "stn/json_writer.hpp"
@@ -8,8 +10,10 @@ namespace stn_cli {
 namespace {
 
 struct CheckOptions {
-  InputOptions input;
+  std::vector<std::string> files;
+  stn::FileFormat from = stn::FileFormat::automatic;
   OutputFormat format = OutputFormat::text;
+  std::string output;
   bool quiet = false;
   bool witness = false;
 };
@@ -48,30 +52,76 @@ std::string consistent_json(const stn::Network& network, const stn::DistanceGrap
   return text + "}\n";
 }
 
-int run_check(const CheckOptions& options) {
-  const auto network = load_network(options.input);
+/// The answer for one network: the exit status, and the report (text or JSON).
+struct Answer {
+  int status = kExitOk;
+  std::string report;
+};
+
+Answer check_one(const InputOptions& input, const CheckOptions& options) {
+  const auto network = load_network(input);
   const auto graph = stn::distance_graph(network);
-  const auto result = stn::check_consistency(graph);
+  const auto result = stn::check_network(network, graph);
   const bool json = options.format == OutputFormat::json;
-  stn::Output out("-");
   if (!result.consistent()) {
-    if (!options.quiet) {
-      out << (json ? "{\"consistent\": false, \"negative_cycle\": " +
-                         conflict_json(network, *result.cycle) + "}\n"
-                   : conflict_text(network, *result.cycle));
-    }
-    out.commit();
-    return kExitNo;
+    return {kExitNo, json ? "{\"consistent\": false, \"negative_cycle\": " +
+                                conflict_json(network, *result.cycle) + "}\n"
+                          : conflict_text(network, *result.cycle)};
   }
   const auto schedule = options.witness
                             ? stn::schedule_from_potentials(result.potential, network.origin)
                             : std::vector<stn::Ticks>{};
-  if (!options.quiet) {
-    out << (json ? consistent_json(network, graph, schedule)
-                 : consistent_text(network, graph, schedule));
+  return {kExitOk, json ? consistent_json(network, graph, schedule)
+                        : consistent_text(network, graph, schedule)};
+}
+
+/// Several files, as grep does: a line each (its report's first line) or one JSON array,
+/// errors on standard error, and the exit status of the worst.
+int check_each(const CheckOptions& options, std::string& out) {
+  int status = kExitOk;
+  auto array = stn::JsonBuilder::array();
+  const bool json = options.format == OutputFormat::json;
+  for (const auto& file : options.files) {
+    Answer answer;
+    try {
+      answer = check_one({file, options.from}, options);
+    } catch (const stn::Error& e) {
+      std::cerr << "stn: error: " << e.located() << "\n";
+      answer = {kExitUsage, stn::JsonBuilder::object().string("error", e.located()).text()};
+    }
+    status = std::max(status, answer.status);
+    const auto& report = answer.report;
+    if (json) {
+      // The report's members after the file's name: `{"file": F, "consistent": ...}`.
+      const auto members = report.substr(1, report.find_last_of('}') - 1);
+      array.item("{\"file\": " + stn::json_quote(file) + ", " + members + "}");
+    } else if (answer.status != kExitUsage) {
+      out += file + ": " + report.substr(0, report.find('\n') + 1);
+    }
   }
-  out.commit();
-  return kExitOk;
+  if (json) out += array.text() + "\n";
+  return status;
+}
+
+int run_check(const CheckOptions& options) {
+  if (options.files.size() > 1 && options.witness)
+    throw stn::Error("--witness takes one file (each has its own schedule)");
+  std::string report;
+  int status = kExitOk;
+  if (options.files.size() > 1) {
+    status = check_each(options, report);
+  } else {
+    const auto file = options.files.empty() ? std::string("-") : options.files[0];
+    auto answer = check_one({file, options.from}, options);
+    report = std::move(answer.report);
+    status = answer.status;
+  }
+  if (!options.quiet) {
+    stn::Output out(options.output);
+    out << report;
+    out.commit();
+  }
+  return status;
 }
 
 }  // namespace
@@ -84,9 +134,13 @@ void setup_check(CLI::App& stn, int& status) {
       "check prints the input constraints whose bounds conflict: each with the bound used, the\n"
       "inequality it stands for and its weight; the weights sum below zero.\n\n"
       "Exit status: 0 consistent, 1 inconsistent, 2 bad usage or input, 3 internal error.");
-  add_input_options(*command, options->input);
+  command->add_option("FILE", options->files,
+                      "networks (STN JSON or DIMACS); - or absent: standard input; several: a "
+                      "line each, and the exit status of the worst");
+  add_from_option(*command, options->from);
   add_format_option(*command, options->format,
                     {{"text", OutputFormat::text}, {"json", OutputFormat::json}});
+  add_output_option(*command, options->output);
   command->add_flag("-q,--quiet", options->quiet, "print nothing: the exit status tells");
   command->add_flag(
       "--witness", options->witness,

@@ -12,7 +12,7 @@ struct ConvertOptions {
 };
 
 int run_convert(const ConvertOptions& options) {
-  write_network(load_network(options.input), options.to, options.output);
+  write_network(load_network(options.input, Use::convert), options.to, options.output);
   return kExitOk;
 }
 

@@ -1,5 +1,6 @@
 #include "stn/dispatcher.hpp"
 
+#include <iostream>
 #include <map>
 
 #include "cli/commands.hpp"
@@ -24,6 +25,8 @@ struct DispatchOptions {
   std::string noise;
   std::string observe;
   bool realtime = false;
+  bool partial = false;
+  std::string output;
   double time_scale = 1.0;
   int decimals = 3;
   OutputFormat format = OutputFormat::text;
@@ -33,8 +36,11 @@ struct DispatchOptions {
 /// Prints the trace, as text lines or JSON lines, one per dispatched unit.
 class Trace {
  public:
-  Trace(const stn::DispatchableForm& form, const stn::Dispatcher& dispatcher, bool json)
-      : form_(form), dispatcher_(dispatcher), json_(json), out_("-") {}
+  Trace(const stn::DispatchableForm& form, const stn::Dispatcher& dispatcher, bool json,
+        const std::string& path)
+      : form_(form), dispatcher_(dispatcher), json_(json), out_(path) {}
+  /// The trace is complete: a file named by -o appears.
+  void commit() { out_.commit(); }
 
   /// Remembers the windows before a step, to report what it changed.
   void before() {
@@ -57,8 +63,11 @@ class Trace {
   [[nodiscard]] const std::string& name(stn::TimepointId v) const {
     return form_.network.timepoints.name(v);
   }
+  /// v's window from now on: an event not yet run can run no earlier than now.
   [[nodiscard]] std::string window_of(stn::TimepointId v) const {
-    const auto w = dispatcher_.window(v);
+    auto w = dispatcher_.window(v);
+    if (const auto now = dispatcher_.now(); now && (!w.earliest || *w.earliest < *now))
+      w.earliest = now;
     return json_ ? window_json(form_.network, w) : window_text(form_.network, w);
   }
   /// `NAME WINDOW, ...` or the JSON object of names to windows.
@@ -143,8 +152,11 @@ void Trace::refused(const std::string& event, stn::Ticks time, const stn::Refusa
 }
 
 void Trace::due(stn::TimepointId event, stn::Ticks time) {
-  for (const auto m : dispatcher_.unit(event))
-    line(form_.network.decimal_text(time) + " " + name(m));
+  const auto at = form_.network.decimal_text(time);
+  for (const auto m : dispatcher_.unit(event)) {
+    line(json_ ? stn::JsonBuilder::object().raw("time", at).string("event", name(m)).text()
+               : at + " " + name(m));
+  }
 }
 
 stn::SimulationOptions simulation_options(const DispatchOptions& options,
@@ -202,6 +214,16 @@ int observe(const DispatchOptions& options, const stn::DispatchableForm& form,
     }
     trace.step(observed->event, window, "", true);
   }
+  if (!options.partial && !dispatcher.finished()) {
+    std::string left;
+    for (stn::TimepointId v = 0; v < form.network.timepoints.size(); ++v) {
+      if (!dispatcher.executed(v))
+        left += (left.empty() ? "" : ", ") + form.network.timepoints.name(v);
+    }
+    std::cerr << "stn: unfinished: the observations end with events not executed: "
+              << stn::printable(left) << " (--partial if that is meant)\n";
+    status = kExitNo;
+  }
   return status;
 }
 
@@ -216,11 +238,13 @@ int run_dispatch(const DispatchOptions& options) {
   if (options.time_scale <= 0) throw stn::Error("--time-scale must be positive");
   const auto form = stn::dispatchable_form(network, options.threads);
   stn::Dispatcher dispatcher(form.network, form.windows);
-  Trace trace(form, dispatcher, options.format == OutputFormat::json);
+  Trace trace(form, dispatcher, options.format == OutputFormat::json, options.output);
   if (form.virtual_origin)
     (void)dispatcher.execute(form.origin, 0);  // it precedes everything, at 0
-  return options.observe.empty() ? simulate(options, form, dispatcher, trace)
-                                 : observe(options, form, dispatcher, trace);
+  const auto status = options.observe.empty() ? simulate(options, form, dispatcher, trace)
+                                              : observe(options, form, dispatcher, trace);
+  trace.commit();
+  return status;
 }
 
 }  // namespace
@@ -238,33 +262,52 @@ void setup_dispatch(CLI::App& stn, int& status) {
       "  --simulate (default)  a clock runs the plan; --pick chooses times, --delay and --noise\n"
       "                        perturb them to show what the flexibility absorbs\n"
       "  --observe FILE        reads `EVENT TIME` lines (- for standard input); after each, the\n"
-      "                        enabled events and their windows; a refused one changes nothing\n"
-      "                        (the run goes on and exits 1)\n"
+      "                        enabled events and their windows from now on; a refused one\n"
+      "                        changes nothing (the run goes on and exits 1); events left\n"
+      "                        unexecuted at the end are listed and exit 1, unless --partial\n"
       "  --realtime            prints `TIME EVENT` when each event is due on the wall clock\n"
-      "                        (--time-scale seconds per unit), for pipelines to act on\n\n"
-      "Exit status: 0 success, 1 inconsistent plan or a refused execution (the violated\n"
-      "constraint is named), 2 bad usage or input, 3 internal error.");
+      "                        (--time-scale seconds per unit), for pipelines to act on\n"
+      "The modes exclude each other, and options of one mode are refused in another.\n\n"
+      "Exit status: 0 success, 1 inconsistent plan, a refused execution (the violated\n"
+      "constraint is named) or an unfinished plan, 2 bad usage or input, 3 internal error.");
   add_input_options(*command, options->input);
-  command->add_flag("--simulate", options->simulate,
-                    "run the plan on a simulated clock (the default)");
+  auto* simulate = command->add_flag("--simulate", options->simulate,
+                                     "run the plan on a simulated clock (the default)");
   add_pick_options(*command, options->pick);
-  command
-      ->add_option("--delay", options->delays,
-                   "EVENT=+VALUE: run EVENT that much after its planned time (repeatable)")
-      ->allow_extra_args(false);
-  command->add_option("--noise", options->noise,
-                      "delay every event by a random time in [0, VALUE] (with --seed)");
-  command->add_option("--observe", options->observe,
-                      "read observed `EVENT TIME` lines from FILE (- for standard input)");
-  command->add_flag("--realtime", options->realtime,
-                    "emit each event when its time comes on the wall clock");
-  command->add_option("--time-scale", options->time_scale, "seconds of wall clock per time unit")
-      ->capture_default_str();
+  auto* delay =
+      command
+          ->add_option("--delay", options->delays,
+                       "EVENT=+VALUE: run EVENT that much after its planned time (repeatable, "
+                       "or comma-separated)")
+          ->allow_extra_args(false)
+          ->delimiter(',');
+  auto* noise = command->add_option(
+      "--noise", options->noise,
+      "delay events by a random time in [0, VALUE] that their windows allow (with --seed)");
+  auto* observe =
+      command->add_option("--observe", options->observe,
+                          "read observed `EVENT TIME` lines from FILE (- for standard input)");
+  auto* partial = command->add_flag("--partial", options->partial,
+                                    "with --observe: events may be left unexecuted at the end");
+  auto* realtime = command->add_flag("--realtime", options->realtime,
+                                     "emit each event when its time comes on the wall clock");
+  auto* scale =
+      command
+          ->add_option("--time-scale", options->time_scale, "seconds of wall clock per time unit")
+          ->capture_default_str();
+  partial->needs(observe);
+  realtime->excludes(command->get_option("--pick"));
+  scale->needs(realtime);
+  for (auto* simulation_only : {simulate, delay, noise, realtime, command->get_option("--pick"),
+                                command->get_option("--seed")})
+    observe->excludes(simulation_only);
   command
       ->add_option("--decimals", options->decimals, "decimal places of observed times and delays")
+      ->check(CLI::Range(0, stn::kMaxDecimals))
       ->capture_default_str();
   add_format_option(*command, options->format,
                     {{"text", OutputFormat::text}, {"json", OutputFormat::json}});
+  add_output_option(*command, options->output);
   add_threads_option(*command, options->threads, "the dispatchable form");
   on_run(*command, options, status, run_dispatch);
 }

@@ -54,7 +54,7 @@ int run_dot(const DotOptions& options) {
   std::optional<stn::Drawing> drawing;
   using Stage = DotOptions::Stage;
   if (options.stage == Stage::input || options.stage == Stage::distance) {
-    const auto consistency = stn::check_consistency(stn::distance_graph(network));
+    const auto consistency = stn::check_network(network, stn::distance_graph(network));
     drawing = options.stage == Stage::input ? stn::input_drawing(network, consistency.cycle)
                                             : stn::distance_drawing(network, consistency.cycle);
   } else {

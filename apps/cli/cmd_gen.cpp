@@ -13,7 +13,29 @@ struct GenOptions {
   bool keep_order = false;
   OutputFormat to = OutputFormat::json;
   std::string output;
+  const CLI::Option* timepoints = nullptr;  ///< the sizes, to refuse those a family ignores
+  const CLI::Option* constraints = nullptr;
+  const CLI::Option* width = nullptr;
+  const CLI::Option* length = nullptr;
 };
+
+/// An option given to a family that does not read it is an error, not ignored.
+void refuse_unused(const GenOptions& options) {
+  using stn::Family;
+  const auto family = options.generate.family;
+  const bool sized = family == Family::random || family == Family::scalefree;
+  const std::pair<const CLI::Option*, bool> reads[] = {
+      {options.timepoints, sized || family == Family::chordal},
+      {options.constraints, sized},
+      {options.width, !sized},
+      {options.length, !sized && family != Family::chordal},
+  };
+  for (const auto& [option, read] : reads) {
+    if (option->count() > 0 && !read)
+      throw stn::Error(option->get_name() +
+                       " does not apply to this family (see `stn gen --help`)");
+  }
+}
 
 void validate(const stn::GenerateOptions& o) {
   const bool sized = o.family == stn::Family::random || o.family == stn::Family::scalefree ||
@@ -29,6 +51,7 @@ void validate(const stn::GenerateOptions& o) {
 }
 
 int run_gen(GenOptions options) {
+  refuse_unused(options);
   options.generate.permute = !options.keep_order;
   validate(options.generate);
   write_network(stn::generate(options.generate), options.to, options.output);
@@ -61,15 +84,20 @@ void setup_gen(CLI::App& stn, int& status) {
               {"scalefree", stn::Family::scalefree},
               {"chordal", stn::Family::chordal}},
              "the family");
-  command->add_option("-n,--timepoints", g.timepoints, "timepoints (random, scalefree)")
-      ->capture_default_str();
-  command->add_option("-m,--constraints", g.constraints, "constraints (random, scalefree)")
-      ->capture_default_str();
-  command->add_option("--width", g.width, "chains, jobs or grid rows");
-  command->add_option("--length", g.length, "timepoints per chain, tasks per job, or grid columns");
+  options->timepoints =
+      command->add_option("-n,--timepoints", g.timepoints, "timepoints (random, scalefree)")
+          ->capture_default_str();
+  options->constraints =
+      command->add_option("-m,--constraints", g.constraints, "constraints (random, scalefree)")
+          ->capture_default_str();
+  options->width = command->add_option("--width", g.width, "chains, jobs or grid rows");
+  options->length = command->add_option("--length", g.length,
+                                        "timepoints per chain, tasks per job, or grid columns");
   command->add_option("--inconsistent", g.inconsistent, "negative cycles to plant")
       ->capture_default_str();
-  command->add_option("--seed", g.seed, "random seed")->capture_default_str();
+  command->add_option("--seed", g.seed, "random seed")
+      ->check(non_negative())
+      ->capture_default_str();
   command->add_flag("--keep-order", options->keep_order, "do not shuffle timepoint numbers");
   add_to_option(*command, options->to);
   add_output_option(*command, options->output);

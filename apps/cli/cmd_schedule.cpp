@@ -19,6 +19,7 @@ struct ScheduleOptions {
   InputOptions input;
   enum class Policy { earliest, latest, greedy } policy = Policy::earliest;
   PickOptions pick;
+  std::vector<const CLI::Option*> greedy_only;  ///< options that --policy greedy alone reads
   OutputFormat format = OutputFormat::text;
   std::string output;
   unsigned threads = 0;
@@ -74,6 +75,10 @@ std::string schedule_json(const stn::Network& network, const std::vector<stn::Ti
 }
 
 int run_schedule(const ScheduleOptions& options) {
+  for (const auto* option : options.greedy_only) {
+    if (option->count() > 0 && options.policy != ScheduleOptions::Policy::greedy)
+      throw stn::Error(option->get_name() + " applies to --policy greedy only");
+  }
   const auto network = load_network(options.input);
   const auto graph = stn::distance_graph(network);
   // Without an origin the windows need no potentials: a second thread finds them meanwhile.
@@ -123,6 +128,7 @@ void setup_schedule(CLI::App& stn, int& status) {
       {{"earliest", Policy::earliest}, {"latest", Policy::latest}, {"greedy", Policy::greedy}},
       "how to choose the times");
   add_pick_options(*command, options->pick);
+  options->greedy_only = {command->get_option("--pick"), command->get_option("--seed")};
   add_format_option(*command, options->format,
                     {{"text", OutputFormat::text}, {"json", OutputFormat::json}});
   add_output_option(*command, options->output);

@@ -7,17 +7,30 @@
 #include "stn/json_writer.hpp"
 #include "stn/reader.hpp"
 #include "stn/text_table.hpp"
+#include "stn/tick_scale.hpp"
 
 namespace stn_cli {
 
 void add_input_options(CLI::App& command, InputOptions& options) {
   command.add_option("FILE", options.file,
                      "input network (STN JSON or DIMACS); - or absent: standard input");
-  add_choice(command, "--from", options.from,
+  add_from_option(command, options.from);
+}
+
+void add_from_option(CLI::App& command, stn::FileFormat& from) {
+  add_choice(command, "--from", from,
              {{"auto", stn::FileFormat::automatic},
               {"json", stn::FileFormat::json},
               {"dimacs", stn::FileFormat::dimacs}},
              "input format, detected from the content by default");
+}
+
+CLI::Validator non_negative() {
+  return {[](const std::string& text) {
+            return text.starts_with("-") ? "expected a number 0 or more, got " + text
+                                         : std::string();
+          },
+          "", "non-negative"};
 }
 
 void add_threads_option(CLI::App& command, unsigned& threads, const std::string& what) {
@@ -47,14 +60,19 @@ void write_network(const stn::Network& network, OutputFormat format, const std::
 
 void add_to_option(CLI::App& command, OutputFormat& format) {
   format = OutputFormat::json;
-  add_choice(command, "--to", format,
+  add_choice(command, "--format,--to", format,
              {{"json", OutputFormat::json}, {"dimacs", OutputFormat::dimacs}}, "output format");
 }
 
-stn::Network load_network(const InputOptions& options) {
-  auto parsed = stn::read_network(stn::Input::open(options.file), options.from);
+stn::Network load_network(const InputOptions& options, Use use) {
+  const auto input = stn::Input::open(options.file);
+  auto parsed = stn::read_network(input, options.from);
   for (const auto& warning : parsed.warnings)
     std::cerr << "stn: warning: " << warning.located() << "\n";
+  if (use == Use::compute) {
+    if (const auto why = stn::sums_out_of_range(parsed.network))
+      throw stn::Error(*why, {}, input.name());
+  }
   return std::move(parsed.network);
 }
 
@@ -91,9 +109,15 @@ std::uint64_t parse_bytes(const std::string& text) {
   return std::uint64_t{value} << shift;
 }
 
-std::string gib(std::uint64_t bytes) {
-  const auto tenths = (bytes * 10 + (1ULL << 29)) >> 30;
-  return std::to_string(tenths / 10) + "." + std::to_string(tenths % 10) + " GiB";
+/// A size in the unit that shows it: "512 bytes", "1.5 MiB", "3.2 GiB".
+std::string size_text(std::uint64_t bytes) {
+  const char* units[] = {"bytes", "KiB", "MiB", "GiB", "TiB"};
+  int unit = 0;
+  std::uint64_t scale = 1;
+  while (unit < 4 && bytes >= scale * 1024) scale *= 1024, ++unit;
+  if (unit == 0) return std::to_string(bytes) + " bytes";
+  const auto tenths = (bytes * 10 + scale / 2) / scale;
+  return std::to_string(tenths / 10) + "." + std::to_string(tenths % 10) + " " + units[unit];
 }
 
 }  // namespace
@@ -103,8 +127,8 @@ void require_matrix_fits(const stn::Network& network, const ResourceOptions& opt
   const auto needed = stn::DistanceMatrix::bytes_for(network.timepoints.size());
   if (needed > limit) {
     throw stn::Error("the " + std::to_string(network.timepoints.size()) + " x " +
-                     std::to_string(network.timepoints.size()) + " answer needs " + gib(needed) +
-                     ", more than --max-memory " + options.max_memory +
+                     std::to_string(network.timepoints.size()) + " answer needs " +
+                     size_text(needed) + ", more than --max-memory " + options.max_memory +
                      "; raise --max-memory to allow it");
   }
 }
@@ -197,12 +221,13 @@ void add_pick_options(CLI::App& command, PickOptions& options) {
               {"random", stn::Pick::random}},
              "which time in a window");
   command.add_option("--seed", options.seed, "random seed for --pick random")
+      ->check(non_negative())
       ->capture_default_str();
 }
 
 std::optional<stn::Consistency> require_consistent(const stn::Network& network,
                                                    const stn::DistanceGraph& graph) {
-  auto result = stn::check_consistency(graph);
+  auto result = stn::check_network(network, graph);
   if (result.consistent()) return result;
   // The evidence goes to standard error: standard output carries only what was asked for.
   std::cerr << conflict_text(network, *result.cycle);

@@ -16,6 +16,7 @@ namespace stn_cli {
 /// Exit statuses, as diff and grep use them.
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitNo = 1;
+inline constexpr int kExitUsage = 2;
 
 /// An option's choices, name to value, written once: CLI11 turns the name into the value and
 /// refuses any other name, listing these.
@@ -43,6 +44,9 @@ CLI::Option* add_choice(CLI::App& command, const std::string& name, Enum& value,
   return option;
 }
 
+/// Refuses a negative number for an unsigned option (CLI11 would wrap it, or say worse).
+[[nodiscard]] CLI::Validator non_negative();
+
 /// Adds `--threads`.
 void add_threads_option(CLI::App& command, unsigned& threads, const std::string& what);
 
@@ -56,6 +60,8 @@ enum class OutputFormat { text, json, table, dimacs };
 
 /// Adds `[FILE]` and `--from`.
 void add_input_options(CLI::App& command, InputOptions& options);
+/// Adds `--from`.
+void add_from_option(CLI::App& command, stn::FileFormat& from);
 /// Adds `-o,--output FILE`.
 void add_output_option(CLI::App& command, std::string& path);
 /// Adds `--format` with the given choices; the first is the default.
@@ -76,11 +82,16 @@ void require_matrix_fits(const stn::Network& network, const ResourceOptions& opt
 
 /// Writes `network` as STN JSON or DIMACS (`format`) to `path` (standard output when empty).
 void write_network(const stn::Network& network, OutputFormat format, const std::string& path);
-/// Adds `--to json|dimacs`.
+/// Adds `--format json|dimacs` (also spelt `--to`).
 void add_to_option(CLI::App& command, OutputFormat& format);
 
+/// What a command does with a network: compute with it (then its sums must be representable,
+/// the one rule of stn::sums_out_of_range, so that every command gives it the same status),
+/// or only convert it.
+enum class Use { compute, convert };
+
 /// Reads the network; warnings go to standard error, errors are thrown as stn::Error.
-[[nodiscard]] stn::Network load_network(const InputOptions& options);
+[[nodiscard]] stn::Network load_network(const InputOptions& options, Use use = Use::compute);
 
 /// The conflict evidence of `stn check`: text lines or the JSON `negative_cycle` object.
 [[nodiscard]] std::string conflict_text(const stn::Network& network,

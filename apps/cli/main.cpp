@@ -6,11 +6,13 @@
 #include <new>
 
 #include "cli/commands.hpp"
+#include "cli/common.hpp"
 #include "stn/error.hpp"
+#include "stn/suggest.hpp"
 
 namespace {
 
-constexpr int kExitUsage = 2;
+using stn_cli::kExitUsage;
 constexpr int kExitInternal = 3;
 
 using Setup = void (*)(CLI::App&, int&);
@@ -19,6 +21,69 @@ constexpr Setup kCommands[] = {
     stn_cli::setup_schedule, stn_cli::setup_dispatch, stn_cli::setup_dot,
     stn_cli::setup_compile,  stn_cli::setup_convert,  stn_cli::setup_gen,
 };
+
+/// The subcommand called `name`, or nullptr.
+const CLI::App* find_command(const CLI::App& app, const std::string& name) {
+  const auto found =
+      app.get_subcommands([&](const CLI::App* command) { return command->check_name(name); });
+  return found.empty() ? nullptr : found.front();
+}
+
+/// The names of `app`'s subcommands, or of a command's options (`--format`, `-o`).
+std::vector<std::string> subcommand_names(const CLI::App& app) {
+  std::vector<std::string> names;
+  for (const auto* command : app.get_subcommands([](const CLI::App*) { return true; }))
+    names.push_back(command->get_name());
+  return names;
+}
+
+std::vector<std::string> option_names(const CLI::App& command) {
+  std::vector<std::string> names;
+  for (const auto* option : command.get_options()) {
+    for (const auto& name : option->get_lnames()) names.push_back("--" + name);
+    for (const auto& name : option->get_snames()) names.push_back("-" + name);
+  }
+  return names;
+}
+
+/// What went wrong on the command line, in words a person can act on, and where to look.
+int usage_error(const CLI::App& app, const CLI::ParseError& e, int argc, char** argv) {
+  if (argc == 1) {
+    std::cerr << "stn: error: a command is required\n(try `stn --help`)\n";
+    return kExitUsage;
+  }
+  const auto* command = argv[1][0] == '-' ? nullptr : find_command(app, argv[1]);
+  if (argv[1][0] != '-' && command == nullptr) {
+    std::cerr << "stn: error: unknown command " << stn::quote_name(argv[1])
+              << stn::did_you_mean(argv[1], subcommand_names(app)) << "\n(try `stn --help`)\n";
+    return kExitUsage;
+  }
+  std::string message = e.what();
+  if (command != nullptr && dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr) {
+    for (const auto& extra : command->remaining()) {
+      message = extra.starts_with("-")
+                    ? "unknown option " + extra + stn::did_you_mean(extra, option_names(*command))
+                    : "unexpected argument " + stn::quote_name(extra);
+      break;
+    }
+  }
+  const auto help = command != nullptr ? "stn " + command->get_name() + " --help" : "stn --help";
+  std::cerr << "stn: error: " << message << "\n(try `" << help << "`)\n";
+  return kExitUsage;
+}
+
+/// `stn help` and `stn help COMMAND`, as `--help` would print them.
+int help(const CLI::App& app, int argc, char** argv) {
+  if (argc == 2) return std::cout << app.help(), 0;
+  const auto* command = find_command(app, argv[2]);
+  if (command == nullptr) {
+    std::cerr << "stn: error: unknown command " << stn::quote_name(argv[2])
+              << stn::did_you_mean(argv[2], subcommand_names(app)) << "\n(try `stn --help`)\n";
+    return kExitUsage;
+  }
+  std::cout << command->help("stn");
+  return 0;
+}
 
 }  // namespace
 
@@ -37,18 +102,12 @@ int main(int argc, char** argv) {
       "printed), 2 bad usage or malformed input, 3 internal error.");
   int status = 0;
   for (const auto setup : kCommands) setup(app, status);
+  if (argc >= 2 && std::string_view(argv[1]) == "help") return help(app, argc, argv);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);
-    const auto subcommands =
-        app.get_subcommands([&](const CLI::App* c) { return argc > 1 && c->check_name(argv[1]); });
-    const bool unknown_command = argc > 1 && argv[1][0] != '-' && subcommands.empty();
-    const std::string message = argc == 1         ? std::string("a command is required")
-                                : unknown_command ? "unknown command " + stn::quote_name(argv[1])
-                                                  : e.what();
-    std::cerr << "stn: error: " << message << "\n(try `stn --help`)\n";
-    return kExitUsage;
+    return usage_error(app, e, argc, argv);
   } catch (const stn::Error& e) {
     std::cerr << "stn: error: " << e.located() << "\n";
     return kExitUsage;

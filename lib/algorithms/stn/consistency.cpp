@@ -316,4 +316,21 @@ std::vector<Ticks> schedule_from_potentials(const std::vector<Ticks>& potential,
   return times;
 }
 
+std::optional<NegativeCycle> inverted_constraint(const Network& network) {
+  for (std::uint32_t i = 0; i < network.constraints.size(); ++i) {
+    const auto& c = network.constraints[i];
+    if (!c.lower || !c.upper || *c.lower <= *c.upper) continue;
+    const auto lower = negate(*c.lower);
+    return NegativeCycle{{{c.from, c.to, *c.upper, ArcSource::upper_of(i)},
+                          {c.to, c.from, lower, ArcSource::lower_of(i)}},
+                         add(*c.upper, lower)};
+  }
+  return std::nullopt;
+}
+
+Consistency check_network(const Network& network, const DistanceGraph& graph) {
+  if (auto cycle = inverted_constraint(network)) return {{}, std::move(cycle)};
+  return check_consistency(graph);
+}
+
 }  // namespace stn

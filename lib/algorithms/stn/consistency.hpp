@@ -55,6 +55,15 @@ struct SearchOptions {
 /// stn::Error when a path length leaves int64. The answer is in `graph`'s ids.
 [[nodiscard]] Consistency check_consistency(const DistanceGraph& graph, SearchOptions options = {});
 
+/// A constraint whose lower bound is above its upper one cannot be satisfied: its two arcs
+/// alone form a negative cycle (weight u - l < 0). The first such constraint's, or nothing.
+[[nodiscard]] std::optional<NegativeCycle> inverted_constraint(const Network& network);
+
+/// The consistency of `network` (whose distance graph is `graph`): an inverted constraint is
+/// the conflict when there is one (the evidence a user expects for `[5, 3]`), else
+/// check_consistency(graph).
+[[nodiscard]] Consistency check_network(const Network& network, const DistanceGraph& graph);
+
 /// A schedule from potentials: the potentials shifted so that `origin` (or the earliest
 /// timepoint, without one) is at 0. It satisfies every arc of the graph they came from.
 [[nodiscard]] std::vector<Ticks> schedule_from_potentials(const std::vector<Ticks>& potential,

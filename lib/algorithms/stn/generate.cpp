@@ -42,8 +42,11 @@ class Builder {
 void Builder::plant_cycle() {
   const auto n = static_cast<TimepointId>(time_.size());
   std::vector<std::vector<std::uint32_t>> out(n);
-  for (std::uint32_t c = 0; c < network_.constraints.size(); ++c)
-    out[network_.constraints[c].from].push_back(c);
+  // Along upper bounds only: a cycle planted before has none (reading it was the bug that
+  // made sums of INT64_MIN).
+  for (std::uint32_t c = 0; c < network_.constraints.size(); ++c) {
+    if (network_.constraints[c].upper) out[network_.constraints[c].from].push_back(c);
+  }
   for (int attempt = 0; attempt < 100; ++attempt) {
     const auto start = static_cast<TimepointId>(pick(0, n - 1));
     auto at = start;

@@ -46,7 +46,7 @@ void Table::add(std::string_view cell) {
   const auto start = cells_.size();
   append_printable(cells_, cell);
   auto& width = width_[ends_.size() % width_.size()];
-  width = std::max(width, cells_.size() - start);
+  if (!fixed_) width = std::max(width, cells_.size() - start);
   ends_.push_back(cells_.size());
 }
 
@@ -69,7 +69,8 @@ std::string Table::text(std::size_t indent, Widths widths) const {
     if (column == 0) out.append(indent, ' ');
     out.append(cells_, start, ends_[i] - start);
     const bool last = column + 1 == columns || i + 1 == ends_.size();
-    if (!last) out.append(width[column] - (ends_[i] - start) + 2, ' ');
+    const auto length = ends_[i] - start;
+    if (!last) out.append(width[column] > length ? width[column] - length + 2 : 2, ' ');
     start = ends_[i];
     if (last) {
       while (!out.empty() && out.back() == ' ') out.pop_back();
@@ -77,6 +78,18 @@ std::string Table::text(std::size_t indent, Widths widths) const {
     }
   }
   return out;
+}
+
+void Table::set_widths(std::vector<std::size_t> widths) {
+  width_ = std::move(widths);
+  fixed_ = true;
+}
+
+std::string Table::take_text(std::size_t indent) {
+  auto text = this->text(indent);
+  cells_.clear();
+  ends_.clear();
+  return text;
 }
 
 std::string counted(std::size_t count, const std::string& noun) {

@@ -23,9 +23,16 @@ class Table {
   /// the widest cell of the table), two spaces apart, each line indented by `indent` spaces;
   /// no trailing blanks.
   [[nodiscard]] std::string text(std::size_t indent = 0, Widths widths = Widths::per_column) const;
+  /// Columns of these widths from now on, whatever the cells: rows can then be taken as they
+  /// come (an answer of millions of rows needs no buffer for all of them).
+  void set_widths(std::vector<std::size_t> widths);
+  /// The rows added since the last take, laid out as text() does; the table keeps none.
+  /// REQUIRES: set_widths, and whole rows.
+  [[nodiscard]] std::string take_text(std::size_t indent = 0);
 
  private:
   std::vector<std::size_t> width_;
+  bool fixed_ = false;
   std::string cells_;              // the cells' printable text, one after another
   std::vector<std::size_t> ends_;  // where each cell ends in cells_
 };

@@ -17,20 +17,28 @@ void write_apsp_json(Output& out, const Network& input, const DistanceMatrix& d)
 
 void write_apsp_table(Output& out, const Network& input, const DistanceMatrix& d) {
   const auto n = d.size();
-  Table table(std::size_t{n} + 1, std::size_t{n} + 1);
+  const auto cell = [&](std::string& text, TimepointId i, TimepointId j) -> std::string& {
+    text.clear();
+    const auto distance = d.at(i, j);
+    return distance ? (append_ticks(text, *distance, input.decimals), text) : (text = "inf");
+  };
+  // Every column as wide as the widest cell: found first, so that rows go out as they come.
+  std::size_t width = 0;
+  std::string text;
+  for (TimepointId i = 0; i < n; ++i) {
+    width = std::max(width, printable(input.timepoints.name(i)).size());
+    for (TimepointId j = 0; j < n; ++j) width = std::max(width, cell(text, i, j).size());
+  }
+  Table table(std::size_t{n} + 1, 1);
+  table.set_widths(std::vector<std::size_t>(std::size_t{n} + 1, width));
   table.add("");
   for (TimepointId j = 0; j < n; ++j) table.add(input.timepoints.name(j));
-  std::string cell;
+  out << table.take_text();
   for (TimepointId i = 0; i < n; ++i) {
     table.add(input.timepoints.name(i));
-    for (TimepointId j = 0; j < n; ++j) {
-      const auto distance = d.at(i, j);
-      cell.clear();
-      distance ? append_ticks(cell, *distance, input.decimals) : void(cell = "inf");
-      table.add(cell);
-    }
+    for (TimepointId j = 0; j < n; ++j) table.add(cell(text, i, j));
+    out << table.take_text();
   }
-  out << table.text(0, Table::Widths::uniform);
 }
 
 }  // namespace stn

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "stn/suggest.hpp"
+
 #include "stn/distance_graph.hpp"
 #include "stn/input.hpp"
 
@@ -52,8 +54,6 @@ void JsonNetworkBuilder::add_constraint(PendingConstraint& p) {
   if (!p.has_bounds) fail(p.offset, which + " has no \"bounds\"");
   const auto ticks = to_ticks(network_, p.bounds);
   if (!ticks.why.empty()) fail(p.bound_offset[ticks.failed_upper ? 1 : 0], ticks.why);
-  if (const auto inverted = inverted_interval(network_, ticks.lower, ticks.upper))
-    fail(p.bounds_offset, which + ": " + *inverted);
   if (index >= kMaxConstraints)
     fail(p.offset, "too many constraints (at most " + std::to_string(kMaxConstraints) + ")");
   const Constraint c{use_timepoint(p.from, p.from_hash, p.from_offset),
@@ -76,6 +76,36 @@ void JsonNetworkBuilder::renumber_in_declared_order() {
   network_.timepoints = std::move(renumbered);
 }
 
+void JsonNetworkBuilder::see_top_key(const std::string& name, std::size_t at) {
+  if (name == "activities" || name == "relations")
+    fail(at, "this is a plan (" + quote_name(name) + "): compile it first with `stn compile`");
+  // Keys that only stn's own answers have: said at once, before their values mislead.
+  if (name == "schedule" || name == "windows")
+    fail(text_.find('{'),
+         "this is a schedule (what `stn schedule --format json` prints), not a network");
+  if (name == "consistent" || name == "negative_cycle")
+    fail(text_.find('{'), "this is an answer of `stn check --format json`, not a network");
+  constexpr std::size_t kKept = 64;
+  if (top_keys_.size() < kKept) top_keys_.push_back(name);
+}
+
+void JsonNetworkBuilder::not_a_network() const {
+  const auto has = [&](std::string_view key) {
+    return std::find(top_keys_.begin(), top_keys_.end(), key) != top_keys_.end();
+  };
+  std::string what;
+  if (has("nodes") && (has("links") || has("edges"))) {
+    what = "this is another tool's graph (\"nodes\" and \"" +
+           std::string(has("links") ? "links" : "edges") +
+           "\"), not STN JSON, whose constraints are under \"constraints\"";
+  } else {
+    what =
+        "no \"constraints\": is this an STN? (STN JSON has \"constraints\", possibly empty, "
+        "or \"stn\": 1)";
+  }
+  fail(text_.find('{'), what);
+}
+
 /// Unknown keys are warned about by name: a file that repeats one in each of a million
 /// constraints gets one warning, not a million.
 constexpr std::size_t kMaxUnknownKeys = 16;
@@ -92,8 +122,12 @@ std::vector<Error> JsonNetworkBuilder::unknown_key_warnings() const {
   std::vector<Error> warnings;
   PlaceCounter places(text_);  // first uses are in text order
   for (const auto& key : unknown_keys_) {
-    auto message =
-        "unknown key " + quote_name(key.name) + " ignored (keep extra data under \"meta\")";
+    static const std::vector<std::string> known{"stn",        "name",        "units",  "origin",
+                                                "timepoints", "constraints", "meta",   "id",
+                                                "from",       "to",          "bounds", "label"};
+    const auto suggestion = did_you_mean(key.name, known);
+    auto message = "unknown key " + quote_name(key.name) + " ignored" +
+                   (suggestion.empty() ? " (keep extra data under \"meta\")" : suggestion);
     if (key.count > 1) message += ", here and " + std::to_string(key.count - 1) + " more times";
     warnings.emplace_back(message, places.at(key.first));
   }
@@ -106,7 +140,19 @@ std::vector<Error> JsonNetworkBuilder::unknown_key_warnings() const {
 }
 
 ParseResult JsonNetworkBuilder::finish(std::optional<std::pair<std::string, std::size_t>> origin) {
-  if (origin) network_.origin = use_timepoint(origin->first, origin->second);
+  if (origin) {
+    if (!network_.timepoints.find(origin->first)) {
+      std::vector<std::string> names;
+      constexpr TimepointId kSuggested = 10000;  // enough for names typed by hand
+      for (TimepointId v = 0; v < std::min<std::size_t>(network_.timepoints.size(), kSuggested);
+           ++v)
+        names.push_back(network_.timepoints.name(v));
+      fail(origin->second, "origin " + quote_name(origin->first) +
+                               " is not a timepoint of the network" +
+                               did_you_mean(origin->first, names));
+    }
+    network_.origin = use_timepoint(origin->first, origin->second);
+  }
   if (has_timepoint_list_) {
     for (TimepointId v = 0; v < declared_.size(); ++v) {
       if (declared_[v] != 0) continue;

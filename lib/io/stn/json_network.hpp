@@ -45,6 +45,10 @@ class JsonNetworkBuilder {
   static void add_bound(PendingConstraint& pending, std::optional<Decimal> value, std::size_t at);
   /// Checks the constraint (names, bounds present, lower <= upper) and adds it.
   void add_constraint(PendingConstraint& pending);
+  /// A top-level key at `at`: a plan's key is an error that says to compile it first.
+  void see_top_key(const std::string& name, std::size_t at);
+  /// The document has neither "stn" nor "constraints": an error that says what it looks like.
+  [[noreturn]] void not_a_network() const;
   /// An unknown key at `at`: a warning, once per name (with a count), for the first few names.
   void ignore_unknown_key(const std::string& name, std::size_t at);
   /// The network's header fields, for the reader to fill in.
@@ -75,6 +79,7 @@ class JsonNetworkBuilder {
     std::size_t first = 0;  // offset of its first use
     std::size_t count = 0;
   };
+  std::vector<std::string> top_keys_;     // the first top-level keys, for not_a_network()
   std::vector<UnknownKey> unknown_keys_;  // the first kMaxUnknownKeys names, in order
   std::size_t other_unknown_keys_ = 0;    // uses of further names
   std::size_t other_unknown_first_ = 0;

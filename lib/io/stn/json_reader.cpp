@@ -54,12 +54,6 @@ Key top_key(std::string_view k) {
   return Key::unknown;
 }
 
-/// Top-level keys of documents that are not networks but become one with another command.
-const char* not_a_network(std::string_view k) {
-  if (k == "activities" || k == "relations") return "a plan";
-  return nullptr;
-}
-
 Key constraint_key(std::string_view k) {
   if (k == "id") return Key::id;
   if (k == "from") return Key::from;
@@ -361,10 +355,7 @@ bool Handler::key(string_t& key) {
   if (state_ == State::top) {
     key_ = top_key(key);
     if (key_ == Key::unknown && is_extension_key(key)) key_ = Key::extension;
-    if (const auto* what = not_a_network(key); what && key_ != Key::extension) {
-      fail(key_offset_, std::string("this is ") + what + " (" + quote_name(key) +
-                            "): compile it first with `stn compile`");
-    }
+    if (key_ != Key::extension) builder_.see_top_key(key, key_offset_);
     see_key(key_, top_seen_, key);
     state_ = State::top_value;
   } else {
@@ -432,6 +423,10 @@ ParseResult Handler::finish() {
   std::optional<std::pair<std::string, std::size_t>> origin;
   if ((top_seen_ & static_cast<std::uint16_t>(Key::origin)) != 0)
     origin.emplace(origin_name_, origin_offset_);
+  const bool network = (top_seen_ & static_cast<std::uint16_t>(Key::stn)) != 0 ||
+                       (top_seen_ & static_cast<std::uint16_t>(Key::constraints)) != 0 ||
+                       (extension_ != nullptr && !extension_->sections.empty());
+  if (!network) builder_.not_a_network();
   auto result = builder_.finish(std::move(origin));
   if (extension_ != nullptr) extension_->undeclared = builder_.take_undeclared();
   return result;

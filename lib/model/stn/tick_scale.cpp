@@ -63,10 +63,26 @@ IntervalTicks to_ticks(Network& network, const WrittenInterval& written) {
   return result;
 }
 
-std::optional<std::string> inverted_interval(const Network& network, Bound lower, Bound upper) {
-  if (!lower || !upper || *lower <= *upper) return std::nullopt;
-  return "lower bound " + network.decimal_text(*lower) + " exceeds upper bound " +
-         network.decimal_text(*upper);
+std::optional<std::string> sums_out_of_range(const Network& network) {
+  __extension__ using Wide = unsigned __int128;
+  // A path sum plus two potentials (themselves path sums) stays below 2^63.
+  constexpr Wide kLimit = Wide{1} << 61;
+  Wide total = 0;
+  Ticks largest = 0;
+  for (const auto& c : network.constraints) {
+    for (const auto bound : {c.lower, c.upper}) {
+      if (!bound) continue;
+      const auto magnitude = *bound < 0 ? -*bound : *bound;  // bounds are never INT64_MIN
+      total += static_cast<Wide>(magnitude);
+      largest = std::max(largest, magnitude);
+    }
+  }
+  if (std::min(total, static_cast<Wide>(largest) * network.timepoints.size()) <= kLimit)
+    return std::nullopt;
+  return "the bounds are too large to compute with exactly: with bounds up to " +
+         network.decimal_text(largest) + ", paths through " +
+         std::to_string(network.timepoints.size()) +
+         " timepoints can sum beyond int64 ticks (2^61 of them, with room for the algorithms)";
 }
 
 }  // namespace stn

@@ -1,7 +1,7 @@
 #pragma once
 /// A network's tick scale: the one rule by which written numbers (bounds in a file, a plan's
-/// durations and gaps, epsilon, observed times, delays) become its ticks, and the one check
-/// of an interval. Every caller gets the same wording; it adds the place.
+/// durations and gaps, epsilon, observed times, delays) become its ticks, and the one rule for
+/// sums that cannot be represented. Every caller gets the same wording; it adds the place.
 
 #include <optional>
 #include <string>
@@ -46,8 +46,11 @@ struct IntervalTicks {
 };
 [[nodiscard]] IntervalTicks to_ticks(Network& network, const WrittenInterval& written);
 
-/// The words for an interval whose lower bound is above its upper one, or nothing.
-[[nodiscard]] std::optional<std::string> inverted_interval(const Network& network, Bound lower,
-                                                           Bound upper);
+/// The one rule for sums that cannot be represented, applied before any algorithm runs, so
+/// that every command gives a network the same status: every sum an algorithm forms (path
+/// sums, and those plus two potentials) must fit in int64 ticks. A path of the distance graph
+/// sums to at most n times the largest magnitude of a bound, and to at most the sum of all
+/// magnitudes. Why not, or nothing.
+[[nodiscard]] std::optional<std::string> sums_out_of_range(const Network& network);
 
 }  // namespace stn

@@ -77,8 +77,6 @@ class PlanReader {
       fail(node, what + " needs two entries, [lower, upper]");
     const auto ticks = to_ticks(network_, {bound(node.children[0]), bound(node.children[1])});
     if (!ticks.why.empty()) fail(node.children[ticks.failed_upper ? 1 : 0], ticks.why);
-    if (const auto inverted = inverted_interval(network_, ticks.lower, ticks.upper))
-      fail(node, what + ": " + *inverted);
     return {ticks.lower, ticks.upper};
   }
 

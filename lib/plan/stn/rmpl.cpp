@@ -186,8 +186,6 @@ void Compiler::constrain(TimepointId from, TimepointId to, Bound lower, Bound up
 void Compiler::constrain(TimepointId from, TimepointId to, const Written& bound, Annotation a) {
   const auto ticks = to_ticks(network_, bound.bounds);
   if (!ticks.why.empty()) lexer_.fail(bound.number_offset[ticks.failed_upper ? 1 : 0], ticks.why);
-  if (const auto inverted = inverted_interval(network_, ticks.lower, ticks.upper))
-    lexer_.fail(bound.offset, *inverted);
   constrain(from, to, ticks.lower, ticks.upper, std::move(a));
 }
 

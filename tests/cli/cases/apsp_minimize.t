@@ -105,7 +105,7 @@ An n x n answer above --max-memory is refused before any work.
   [2]
 
   $ stn apsp --max-memory 100 data/lecture-abcd.json
-  stn: error: the 4 x 4 answer needs 0.0 GiB, more than --max-memory 100; raise --max-memory to allow it
+  stn: error: the 4 x 4 answer needs 128 bytes, more than --max-memory 100; raise --max-memory to allow it
   [2]
 
   $ stn apsp --max-memory lots data/lecture-abcd.json

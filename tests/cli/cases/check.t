@@ -101,3 +101,23 @@ The literature's networks.
   data/literature/dc-original.json 0
   data/literature/twentynode3-failed.json 0
   data/literature/twentynode3-passed.json 0
+
+A constraint whose lower bound is above its upper one cannot be satisfied: that is an answer
+(exit 1), the constraint alone is the conflict, and every command that needs a consistent
+network says so too:
+
+  $ printf '{"stn": 1, "constraints": [\n  {"id": "c3", "from": "a", "to": "b", "bounds": [5, -3]},\n  {"from": "b", "to": "c", "bounds": [0, 1]}]}' | stn check
+  inconsistent: 2 bounds conflict: their arcs form a cycle of weight -8 < 0
+    constraint  bound  requires     arc     weight
+    #0 "c3"     upper  b - a <= -3  a -> b  -3
+    #0 "c3"     lower  b - a >= 5   b -> a  -5
+  [1]
+  $ printf '{"stn": 1, "constraints": [{"id": "c3", "from": "a", "to": "b", "bounds": [5, -3]}]}' | stn check --format json
+  {"consistent": false, "negative_cycle": {"sum": -8, "arcs": [{"from": "a", "to": "b", "weight": -3, "constraint": 0, "id": "c3", "bound": "upper"}, {"from": "b", "to": "a", "weight": -5, "constraint": 0, "id": "c3", "bound": "lower"}]}}
+  [1]
+  $ echo '{"stn":1,"activities":[{"id":"A","duration":[5,2]}]}' | stn compile | stn schedule
+  inconsistent: 2 bounds conflict: their arcs form a cycle of weight -3 < 0
+    constraint  bound  requires              arc               weight
+    #0 "A" (A)  upper  A.end - A.start <= 2  A.start -> A.end  2
+    #0 "A" (A)  lower  A.end - A.start >= 5  A.end -> A.start  -5
+  [1]

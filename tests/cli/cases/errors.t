@@ -1,7 +1,7 @@
 Every kind of bad input: a clear message with its place, exit status 2, nothing written.
 
-  $ printf '{"stn": 1, "constraints": [\n  {"id": "c3", "from": "a", "to": "b", "bounds": [5, -3]}]}' > $SCRATCH/bad.json; stn check $SCRATCH/bad.json 2>&1 | sed "s|$SCRATCH|SCRATCH|"
-  stn: error: SCRATCH/bad.json:2:50: constraint "c3": lower bound 5 exceeds upper bound -3
+  $ printf '{"stn": 1, "constraints": [\n  {"id": "c3", "from": "a", "to": "b", "bounds": [5, "-3"]}]}' > $SCRATCH/bad.json; stn check $SCRATCH/bad.json 2>&1 | sed "s|$SCRATCH|SCRATCH|"
+  stn: error: SCRATCH/bad.json:2:54: expected a number or null, got a string
 
   $ printf '{"stn": 1, "timepoints": ["a"], "constraints": [{"from": "a", "to": "b", "bounds": [0, 1]}]}' | stn check
   stn: error: <stdin>:1:69: timepoint "b" is not declared in "timepoints"
@@ -71,7 +71,7 @@ Unknown keys are warnings, not errors.
 
   $ stn check --format yaml data/lecture-abcd.json
   stn: error: --format: yaml not in {text,json}
-  (try `stn --help`)
+  (try `stn check --help`)
   [2]
 
   $ stn frobnicate
@@ -136,3 +136,101 @@ a pipe, and exits 1:
   status 1
   0
   status 1
+
+Usage mistakes say what was meant, and where to read more:
+
+  $ stn check --fromat json data/lecture-abcd.json
+  stn: error: unknown option --fromat (did you mean --format?)
+  (try `stn check --help`)
+  [2]
+  $ stn chek data/lecture-abcd.json
+  stn: error: unknown command "chek" (did you mean check?)
+  (try `stn --help`)
+  [2]
+  $ stn check data/lecture-abcd.json data/lecture-abcd-late.json --witness
+  stn: error: --witness takes one file (each has its own schedule)
+  [2]
+  $ stn help dispatch | head -3
+  Execute the plan online, event by event, as real times are observed
+  Usage: stn dispatch [OPTIONS] [FILE]
+  
+  $ stn help frob
+  stn: error: unknown command "frob"
+  (try `stn --help`)
+  [2]
+  $ stn dispatch --delay C=+4,B=+1 data/lecture-abcd.json
+  0  A  window [0, 0]
+  4  C  window [0, 9]  (planned 0, delayed by 4)  ->  B [5, 5]
+  refused: B at 6: too late: B had to run by 5 (violates "CB" C -> B [1, 1])
+  [1]
+  $ stn dispatch --observe - --pick latest data/lecture-abcd.json < /dev/null
+  stn: error: --pick excludes --observe
+  (try `stn dispatch --help`)
+  [2]
+  $ stn dispatch --realtime --pick latest data/lecture-abcd.json
+  stn: error: --pick excludes --realtime
+  (try `stn dispatch --help`)
+  [2]
+  $ stn dispatch --time-scale 2 data/lecture-abcd.json
+  stn: error: --time-scale requires --realtime
+  (try `stn dispatch --help`)
+  [2]
+  $ stn dispatch --decimals -1 data/lecture-abcd.json
+  stn: error: --decimals: Value -1 not in range 0 to 18
+  (try `stn dispatch --help`)
+  [2]
+  $ stn schedule --pick latest data/lecture-abcd.json
+  stn: error: --pick applies to --policy greedy only
+  [2]
+  $ stn gen grid -n 50 --width 2 --length 2
+  stn: error: --timepoints does not apply to this family (see `stn gen --help`)
+  [2]
+  $ stn gen random --seed -1
+  stn: error: --seed: expected a number 0 or more, got -1
+  (try `stn gen --help`)
+  [2]
+  $ stn gen chains --width 1 --length 2 --format dimacs | head -2
+  p sp 2 2
+  a 1 2 6
+  $ echo '{"stn": 1, "orign": "a", "constraints": []}' | stn check
+  consistent: 0 timepoints, 0 constraints, 0 arcs
+  stn: warning: <stdin>:1:12: unknown key "orign" ignored (did you mean origin?)
+
+Several files, as grep: a line each, the worst status:
+
+  $ stn check data/lecture-abcd.json data/lecture-abcd-late.json data/rovers.rmpl
+  data/lecture-abcd.json: consistent: 4 timepoints, 4 constraints, 7 arcs
+  data/lecture-abcd-late.json: inconsistent: 3 bounds conflict: their arcs form a cycle of weight -0.5 < 0
+  stn: error: data/rovers.rmpl:1:1: this is an RMPL plan: compile it first with `stn compile`
+  [2]
+  $ stn check --format json data/lecture-abcd.json data/lecture-abcd-late.json | jq -c '.[] | [.file, .consistent]'
+  ["data/lecture-abcd.json",true]
+  ["data/lecture-abcd-late.json",false]
+
+Not an STN at all:
+
+  $ stn schedule --format json data/lecture-abcd.json | stn check
+  stn: error: <stdin>:1:1: this is a schedule (what `stn schedule --format json` prints), not a network
+  [2]
+  $ stn check --format json data/lecture-abcd.json | stn apsp
+  stn: error: <stdin>:1:1: this is an answer of `stn check --format json`, not a network
+  [2]
+  $ echo '{}' | stn check
+  stn: error: <stdin>:1:1: no "constraints": is this an STN? (STN JSON has "constraints", possibly empty, or "stn": 1)
+  [2]
+  $ echo '{"directed": true, "nodes": [{"id": "a"}, {"id": "b"}], "links": [{"source": "a", "target": "b", "weight": -1}]}' | stn check
+  stn: error: <stdin>:1:1: this is another tool's graph ("nodes" and "links"), not STN JSON, whose constraints are under "constraints"
+  [2]
+
+Sums that int64 ticks cannot hold get one status from every command:
+
+  $ printf '{"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [9223372036854775807, 9223372036854775807]}, {"from": "b", "to": "c", "bounds": [1, 1]}]}' > $SCRATCH/big.json; for command in check "check --witness" schedule minimize; do stn $command $SCRATCH/big.json 2>&1 | sed "s|$SCRATCH|SCRATCH|"; done
+  stn: error: SCRATCH/big.json: the bounds are too large to compute with exactly: with bounds up to 9223372036854775807, paths through 3 timepoints can sum beyond int64 ticks (2^61 of them, with room for the algorithms)
+  stn: error: SCRATCH/big.json: the bounds are too large to compute with exactly: with bounds up to 9223372036854775807, paths through 3 timepoints can sum beyond int64 ticks (2^61 of them, with room for the algorithms)
+  stn: error: SCRATCH/big.json: the bounds are too large to compute with exactly: with bounds up to 9223372036854775807, paths through 3 timepoints can sum beyond int64 ticks (2^61 of them, with room for the algorithms)
+  stn: error: SCRATCH/big.json: the bounds are too large to compute with exactly: with bounds up to 9223372036854775807, paths through 3 timepoints can sum beyond int64 ticks (2^61 of them, with room for the algorithms)
+
+Generated inconsistent networks are sane, for every seed:
+
+  $ for seed in 1 2 3 4 5 6 7 8; do stn gen random -n 30 -m 80 --inconsistent 2 --seed $seed | stn check -q; echo -n "$? "; done; echo
+  1 1 1 1 1 1 1 1 

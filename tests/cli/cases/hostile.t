@@ -89,7 +89,7 @@ pages it has passed back to the kernel (here 1.05 GB of 1 KB lines around a tiny
 A network too big for the n x n answer is refused up front, not after minutes of swapping:
 
   $ printf 'p sp 1000000 0\n' | stn apsp
-  stn: error: the 1000000 x 1000000 answer needs 7450.6 GiB, more than --max-memory 4G; raise --max-memory to allow it
+  stn: error: the 1000000 x 1000000 answer needs 7.3 TiB, more than --max-memory 4G; raise --max-memory to allow it
   [2]
 
 Killed in the middle of writing -o, the old file is intact:

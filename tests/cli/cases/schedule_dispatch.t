@@ -50,6 +50,7 @@ But once C has run at 2, B is fixed at 3. A refused observation changes nothing:
   refused: B at 3.1: too late: B had to run by 3 (violates "CB" C -> B [1, 1])
   3  B  window [3, 3]  ->  D [4, 4]
   enabled: D [4, 4]
+  stn: unfinished: the observations end with events not executed: D (--partial if that is meant)
   [1]
 
 B at 4 with C at 3 is fine; B at 100 is past every deadline (C by 9, B by 10):
@@ -63,6 +64,7 @@ B at 4 with C at 3 is fine; B at 100 is past every deadline (C by 9, B by 10):
   0  A  window [0, 0]
   enabled: C [0, 9]
   refused: C at 99: too late: C had to run by 9 (its window relative to the origin)
+  stn: unfinished: the observations end with events not executed: B, C, D (--partial if that is meant)
   [1]
 
   $ printf 'A 0\nB 100\n' | stn dispatch --observe - data/lecture-abcd.json
@@ -70,6 +72,7 @@ B at 4 with C at 3 is fine; B at 100 is past every deadline (C by 9, B by 10):
   0  A  window [0, 0]
   enabled: C [0, 9]
   refused: B at 100: it is not enabled: C must run first (violates "CB" C -> B [1, 1])
+  stn: unfinished: the observations end with events not executed: B, C, D (--partial if that is meant)
   [1]
 
 Events are enabled only after their predecessors over negative edges:
@@ -78,6 +81,7 @@ Events are enabled only after their predecessors over negative edges:
   {"enabled": {"A": [0, 0], "C": [0, 9]}}
   {"time": 0, "events": ["A"], "window": [0, 0], "updates": {}, "enabled": {"C": [0, 9]}}
   {"refused": "D", "time": 2, "reason": "it is not enabled: B must run first", "violates": ["\"BD\" B -> D [1, 1]"]}
+  stn: unfinished: the observations end with events not executed: B, C, D (--partial if that is meant)
   [1]
 
 Simulation, with a delay the plan absorbs and one it does not:
@@ -151,3 +155,30 @@ Noise explores the flexibility and never manufactures a failure: the origin is n
 nor any event past its window:
 
   $ for seed in 1 2 3 4 5 6 7 8 9 10; do stn dispatch --noise 0.5 --seed $seed data/lecture-abcd.json > /dev/null || echo "seed $seed: $?"; done
+
+Windows are shown from now on; an unfinished observation is a "no" unless it is meant:
+
+  $ echo '{"stn": 1, "origin": "O", "constraints": [{"from": "O", "to": "X", "bounds": [0, 10]}, {"from": "O", "to": "Y", "bounds": [0, 10]}]}' > $SCRATCH/xy.json; printf 'O 0\nX 5\n' | stn dispatch --observe - --partial $SCRATCH/xy.json
+  enabled: O [0, 0], X [0, 10], Y [0, 10]
+  0  O  window [0, 0]
+  enabled: X [0, 10], Y [0, 10]
+  5  X  window [0, 10]
+  enabled: Y [5, 10]
+  $ printf 'O 0\nX 5\n' | stn dispatch --observe - $SCRATCH/xy.json
+  enabled: O [0, 0], X [0, 10], Y [0, 10]
+  0  O  window [0, 0]
+  enabled: X [0, 10], Y [0, 10]
+  5  X  window [0, 10]
+  enabled: Y [5, 10]
+  stn: unfinished: the observations end with events not executed: Y (--partial if that is meant)
+  [1]
+  $ stn dispatch --realtime --time-scale 0.001 --format json data/lecture-abcd.json
+  {"time": 0, "event": "A"}
+  {"time": 0, "event": "C"}
+  {"time": 1, "event": "B"}
+  {"time": 2, "event": "D"}
+  $ stn dispatch -o $SCRATCH/trace.txt data/lecture-abcd.json; cat $SCRATCH/trace.txt
+  0  A  window [0, 0]
+  0  C  window [0, 9]  ->  B [1, 1]
+  1  B  window [1, 1]  ->  D [2, 2]
+  2  D  window [2, 2]
