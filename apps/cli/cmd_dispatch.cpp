@@ -73,6 +73,7 @@ class Trace {
   /// `NAME WINDOW, ...` or the JSON object of names to windows.
   [[nodiscard]] std::string windows_text(const std::vector<stn::TimepointId>& events) const;
   [[nodiscard]] std::string constraint_text(std::uint32_t c) const;
+  [[nodiscard]] std::string constraint_json(std::uint32_t c) const;
 
   const stn::DispatchableForm& form_;
   const stn::Dispatcher& dispatcher_;
@@ -97,6 +98,17 @@ std::string Trace::constraint_text(std::uint32_t c) const {
   const auto* a = net.annotation(c);
   const auto id = a != nullptr && !a->id.empty() ? stn::quote_name(a->id) + " " : std::string();
   return id + name(k.from) + " -> " + name(k.to) + " " + window_text(net, {k.lower, k.upper});
+}
+
+std::string Trace::constraint_json(std::uint32_t c) const {
+  const auto& net = form_.network;
+  const auto& k = net.constraints[c];
+  auto object = stn::JsonBuilder::object();
+  if (const auto* a = net.annotation(c); a != nullptr && !a->id.empty()) object.string("id", a->id);
+  return object.string("from", name(k.from))
+      .string("to", name(k.to))
+      .raw("bounds", window_json(net, {k.lower, k.upper}))
+      .text();
 }
 
 void Trace::enabled() {
@@ -139,7 +151,7 @@ void Trace::refused(const std::string& event, stn::Ticks time, const stn::Refusa
   const auto at = form_.network.decimal_text(time);
   if (json_) {
     auto violates = stn::JsonBuilder::array();
-    if (!constraints.empty()) violates.item(stn::json_quote(constraints));
+    for (const auto c : refusal.constraints) violates.item(constraint_json(c));
     return line(stn::JsonBuilder::object()
                     .string("refused", event)
                     .raw("time", at)

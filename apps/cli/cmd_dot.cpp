@@ -29,10 +29,14 @@ std::optional<stn::Drawing> consistent_stage(const stn::Network& network,
   const auto consistency = require_consistent(network, graph);
   if (!consistency) return std::nullopt;
   using Stage = DotOptions::Stage;
+  const stn::ScheduleInput input{graph, consistency->potential, network.origin};
+  const auto windows = stn::execution_windows(input);
+  const auto earliest = stn::earliest_schedule(input, windows);
+  if (options.stage == Stage::schedule) return stn::schedule_drawing(network, earliest, windows);
+  std::optional<stn::Drawing> drawing;
   if (options.stage == Stage::minimal) {
-    const auto minimal = stn::dispatchable_network(
-        network, stn::minimize_fast(graph, consistency->potential, options.threads));
-    return stn::minimal_drawing(minimal);
+    drawing = stn::minimal_drawing(stn::dispatchable_network(
+        network, stn::minimize_fast(graph, consistency->potential, options.threads)));
   }
   if (options.stage == Stage::apsp) {
     if (network.timepoints.size() > options.max_nodes) {
@@ -42,11 +46,24 @@ std::optional<stn::Drawing> consistent_stage(const stn::Network& network,
     }
     const auto distances =
         stn::apsp(graph, consistency->potential, stn::ApspAlgorithm::automatic, options.threads);
-    return stn::input_drawing(stn::pair_network(network, distances), std::nullopt, "apsp");
+    drawing = stn::input_drawing(stn::pair_network(network, distances), std::nullopt, "apsp");
   }
-  const stn::ScheduleInput input{graph, consistency->potential, network.origin};
-  const auto windows = stn::execution_windows(input);
-  return stn::schedule_drawing(network, stn::earliest_schedule(input, windows), windows);
+  drawing->ranks = stn::time_ranks(earliest);  // time flows left to right
+  return drawing;
+}
+
+/// The input or distance stage, drawn even when inconsistent (the cycle highlighted); in time
+/// order when consistent.
+stn::Drawing input_stage(const stn::Network& network, bool distance) {
+  const auto graph = stn::distance_graph(network);
+  const auto consistency = stn::check_network(network, graph);
+  auto drawing = distance ? stn::distance_drawing(network, consistency.cycle)
+                          : stn::input_drawing(network, consistency.cycle);
+  if (consistency.consistent()) {
+    const stn::ScheduleInput input{graph, consistency.potential, network.origin};
+    drawing.ranks = stn::time_ranks(stn::earliest_schedule(input, stn::execution_windows(input)));
+  }
+  return drawing;
 }
 
 int run_dot(const DotOptions& options) {
@@ -54,9 +71,7 @@ int run_dot(const DotOptions& options) {
   std::optional<stn::Drawing> drawing;
   using Stage = DotOptions::Stage;
   if (options.stage == Stage::input || options.stage == Stage::distance) {
-    const auto consistency = stn::check_network(network, stn::distance_graph(network));
-    drawing = options.stage == Stage::input ? stn::input_drawing(network, consistency.cycle)
-                                            : stn::distance_drawing(network, consistency.cycle);
+    drawing = input_stage(network, options.stage == Stage::distance);
   } else {
     drawing = consistent_stage(network, options);
     if (!drawing) return kExitNo;
@@ -81,7 +96,8 @@ void setup_dot(CLI::App& stn, int& status) {
       "Stages: input (one edge per constraint, [l, u]), distance (upper bounds as solid arcs,\n"
       "lower bounds dashed), apsp (the minimal network), minimal (the minimal dispatchable\n"
       "network; negative, ordering arcs dashed orange), schedule (timepoints left to right in\n"
-      "time order, with their time and window). Time flows left to right; the origin is a double\n"
+      "time order, with their time and window). Time flows left to right in every stage: events\n"
+      "are ranked by their earliest time (those at one time stacked); the origin is a double\n"
       "circle. An inconsistent network is drawn at the input and distance stages with its\n"
       "negative cycle in red; the other stages exit 1 with the conflict, as check does.\n\n"
       "Exit status: 0 success, 1 inconsistent (later stages), 2 bad usage or input, 3 internal "

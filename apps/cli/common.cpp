@@ -189,17 +189,7 @@ std::string conflict_json(const stn::Network& network, const stn::NegativeCycle&
 }
 
 void append_window_text(std::string& out, const stn::Network& network, const stn::Window& window) {
-  out += '[';
-  if (window.earliest)
-    stn::append_ticks(out, *window.earliest, network.decimals);
-  else
-    out += "-inf";
-  out += ", ";
-  if (window.latest)
-    stn::append_ticks(out, *window.latest, network.decimals);
-  else
-    out += "inf";
-  out += ']';
+  network.append_interval(out, window.earliest, window.latest);
 }
 
 std::string window_text(const stn::Network& network, const stn::Window& window) {

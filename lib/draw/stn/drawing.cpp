@@ -10,15 +10,6 @@ namespace stn {
 
 namespace {
 
-std::string bound_text(const Network& network, std::optional<Ticks> bound, const char* unbounded) {
-  return bound ? network.decimal_text(*bound) : unbounded;
-}
-
-std::string interval(const Network& network, std::optional<Ticks> lower,
-                     std::optional<Ticks> upper) {
-  return "[" + bound_text(network, lower, "-∞") + ", " + bound_text(network, upper, "∞") + "]";
-}
-
 std::string counts(const Network& network, const std::string& stage, std::size_t edges,
                    const std::string& noun) {
   const auto name = network.name.empty() ? std::string("stn") : network.name;
@@ -63,8 +54,8 @@ Drawing input_drawing(const Network& network, const std::optional<NegativeCycle>
     const bool used = in_cycle.count(ArcSource::upper_of(i).packed) +
                           in_cycle.count(ArcSource::lower_of(i).packed) >
                       0;
-    d.edges.push_back({c.from, c.to, interval(network, c.lower, c.upper), tooltip_of(network, i),
-                       EdgeKind::constraint, used});
+    d.edges.push_back({c.from, c.to, network.interval_text(c.lower, c.upper),
+                       tooltip_of(network, i), EdgeKind::constraint, used});
   }
   if (cycle) d.title += "; inconsistent: the red cycle sums to " + network.decimal_text(cycle->sum);
   return d;
@@ -108,24 +99,30 @@ Drawing minimal_drawing(const Network& minimal) {
   return d;
 }
 
+std::vector<std::vector<TimepointId>> time_ranks(const std::vector<Ticks>& times) {
+  std::map<Ticks, std::vector<TimepointId>> by_time;
+  for (TimepointId v = 0; v < times.size(); ++v) by_time[times[v]].push_back(v);
+  std::vector<std::vector<TimepointId>> ranks;
+  for (auto& [time, members] : by_time) ranks.push_back(std::move(members));
+  return ranks;
+}
+
 Drawing schedule_drawing(const Network& network, const std::vector<Ticks>& times,
                          const std::vector<Window>& windows) {
   Drawing d{counts(network, "schedule", network.constraints.size(), "constraints"),
             nodes_of(network),
             {},
             {}};
-  std::map<Ticks, std::vector<TimepointId>> by_time;
+  d.ranks = time_ranks(times);
   for (TimepointId v = 0; v < times.size(); ++v) {
-    by_time[times[v]].push_back(v);
     d.nodes[v].label = network.timepoints.name(v) + "\nt = " + network.decimal_text(times[v]) +
-                       "\n" + interval(network, windows[v].earliest, windows[v].latest);
-    d.nodes[v].tooltip = "window " + interval(network, windows[v].earliest, windows[v].latest);
+                       "\n" + network.interval_text(windows[v].earliest, windows[v].latest);
+    d.nodes[v].tooltip = "window " + network.interval_text(windows[v].earliest, windows[v].latest);
   }
-  for (auto& [time, members] : by_time) d.ranks.push_back(std::move(members));
   for (std::uint32_t i = 0; i < network.constraints.size(); ++i) {
     const auto& c = network.constraints[i];
-    d.edges.push_back({c.from, c.to, interval(network, c.lower, c.upper), tooltip_of(network, i),
-                       EdgeKind::constraint, false});
+    d.edges.push_back({c.from, c.to, network.interval_text(c.lower, c.upper),
+                       tooltip_of(network, i), EdgeKind::constraint, false});
   }
   return d;
 }

@@ -33,7 +33,7 @@ struct Drawing {
   std::string title;
   std::vector<DrawingNode> nodes;  ///< one per timepoint, by id
   std::vector<DrawingEdge> edges;
-  std::vector<std::vector<TimepointId>> ranks;  ///< left to right, for the schedule stage
+  std::vector<std::vector<TimepointId>> ranks;  ///< left to right: timepoints by time
 };
 
 /// One edge per constraint, labelled [l, u]; the cycle's constraints highlighted.
@@ -49,6 +49,9 @@ struct Drawing {
 /// A minimal dispatchable network as its arcs: non-negative ones solid, negative (ordering)
 /// ones distinguished.
 [[nodiscard]] Drawing minimal_drawing(const Network& minimal);
+
+/// Timepoints grouped by time, earliest first: the ranks that make a drawing read as a timeline.
+[[nodiscard]] std::vector<std::vector<TimepointId>> time_ranks(const std::vector<Ticks>& times);
 
 /// Timepoints left to right in time order, each labelled with its time and window.
 [[nodiscard]] Drawing schedule_drawing(const Network& network, const std::vector<Ticks>& times,

@@ -271,9 +271,13 @@ void name_nodes(DimacsState& state, std::deque<std::string> numbers) {
             last.begin(), last.end(),
             std::pair<TimepointId, std::string>{static_cast<TimepointId>(k - 1), ""},
             [](const auto& a, const auto& b) { return a.first < b.first; });
-    if (!named.emplace(name, node).second || number_of_other) {
-      throw Error("two nodes are named " + quote_name(name) + " (node " + std::to_string(node + 1) +
-                  " and another)");
+    const auto [it, first] = named.emplace(name, node);
+    if (!first || number_of_other) {
+      // The other is the node named so before, or the node whose number this name is.
+      const auto other = !first ? std::uint64_t{it->second} + 1 : k;
+      throw Error("two nodes are named " + quote_name(name) + ": node " +
+                  std::to_string(std::min<std::uint64_t>(other, node + 1)) + " and node " +
+                  std::to_string(std::max<std::uint64_t>(other, node + 1)));
     }
   }
   for (auto& [node, name] : last) numbers[node] = std::move(name);

@@ -126,6 +126,23 @@ std::string Network::describe(std::size_t index, std::string_view id, std::strin
   return text;
 }
 
+void Network::append_interval(std::string& out, std::optional<Ticks> lower,
+                              std::optional<Ticks> upper) const {
+  if (lower) {
+    out += '[';
+    append_ticks(out, *lower, decimals);
+  } else {
+    out += "(-∞";
+  }
+  out += ", ";
+  if (upper) {
+    append_ticks(out, *upper, decimals);
+    out += ']';
+  } else {
+    out += "∞)";
+  }
+}
+
 std::optional<std::size_t> Network::rescale(int new_decimals) {
   const int extra = new_decimals - decimals;
   const auto scaled = [extra](std::optional<Ticks> bound) -> std::optional<std::optional<Ticks>> {

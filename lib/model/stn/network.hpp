@@ -136,6 +136,15 @@ struct Network {
                                             std::string_view from, std::string_view to);
   /// A tick count in the file's units, as text.
   [[nodiscard]] std::string decimal_text(Ticks ticks) const { return ticks_text(ticks, decimals); }
+  /// An interval in the file's units as text: `[0, 9]`, open at infinity `[0, ∞)`, `(-∞, 10]`.
+  void append_interval(std::string& out, std::optional<Ticks> lower,
+                       std::optional<Ticks> upper) const;
+  [[nodiscard]] std::string interval_text(std::optional<Ticks> lower,
+                                          std::optional<Ticks> upper) const {
+    std::string out;
+    append_interval(out, lower, upper);
+    return out;
+  }
   /// Rescales every bound to `decimals` (>= the current) places, all or nothing. Returns the
   /// first constraint whose bound would leave int64 (then nothing changed), or nothing.
   [[nodiscard]] std::optional<std::size_t> rescale(int new_decimals);

@@ -80,7 +80,7 @@ Events are enabled only after their predecessors over negative edges:
   $ printf 'A 0\nD 2\n' | stn dispatch --observe - --format json data/lecture-abcd.json
   {"enabled": {"A": [0, 0], "C": [0, 9]}}
   {"time": 0, "events": ["A"], "window": [0, 0], "updates": {}, "enabled": {"C": [0, 9]}}
-  {"refused": "D", "time": 2, "reason": "it is not enabled: B must run first", "violates": ["\"BD\" B -> D [1, 1]"]}
+  {"refused": "D", "time": 2, "reason": "it is not enabled: B must run first", "violates": [{"id": "BD", "from": "B", "to": "D", "bounds": [1, 1]}]}
   stn: unfinished: the observations end with events not executed: B, C, D (--partial if that is meant)
   [1]
 
@@ -147,9 +147,9 @@ Without an origin, a virtual one precedes every timepoint:
 
   $ printf '{"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [2, 5]}, {"from": "c", "to": "b", "bounds": [1, null]}]}' | stn schedule
   timepoint  time  window
-  a          0     [0, inf]
-  c          0     [0, inf]
-  b          2     [2, inf]
+  a          0     [0, ∞)
+  c          0     [0, ∞)
+  b          2     [2, ∞)
 
 Noise explores the flexibility and never manufactures a failure: the origin is never delayed,
 nor any event past its window:
