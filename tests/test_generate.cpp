@@ -68,3 +68,26 @@ TEST_CASE("generate::planted cycles have sane bounds, for every seed") {
     CHECK_FALSE(check_consistency(distance_graph(network)).consistent());
   }
 }
+
+TEST_CASE("generate::the same seed gives the same file whatever the compiler") {
+  // Pinned values: they once depended on the order a compiler evaluated two random draws.
+  GenerateOptions chains;
+  chains.family = Family::chains;
+  chains.width = 1;
+  chains.length = 2;
+  chains.permute = false;
+  const auto chain = generate(chains);
+  REQUIRE(chain.constraints.size() == 1);
+  CHECK(*chain.constraints[0].lower == -6);
+  CHECK(*chain.constraints[0].upper == 22);
+  GenerateOptions random;
+  random.timepoints = 3;
+  random.constraints = 2;
+  random.permute = false;
+  const auto network = generate(random);
+  REQUIRE(network.constraints.size() == 2);
+  CHECK(*network.constraints[0].lower == 2060);
+  CHECK(*network.constraints[0].upper == 3443);
+  CHECK(*network.constraints[1].lower == 2442);
+  CHECK(*network.constraints[1].upper == 3166);
+}

@@ -27,7 +27,15 @@ class Builder {
     const auto gap = time_[to] - time_[from];
     network_.constraints.push_back({from, to, gap - lo_slack, gap + hi_slack});
   }
-  void loose(TimepointId from, TimepointId to) { interval(from, to, pick(0, 1000), pick(0, 1000)); }
+  /// An interval with random slacks up to `lo_max` below and `hi_max` above the hidden gap.
+  /// The upper slack is drawn first: the order in which GCC evaluated the two draws as
+  /// arguments (clang evaluated them the other way, so files differed between compilers).
+  void slack(TimepointId from, TimepointId to, Ticks lo_max, Ticks hi_max) {
+    const auto hi = pick(0, hi_max);
+    const auto lo = pick(0, lo_max);
+    interval(from, to, lo, hi);
+  }
+  void loose(TimepointId from, TimepointId to) { slack(from, to, 1000, 1000); }
 
   Network finish(std::uint32_t cycles, bool permute);
 
@@ -97,7 +105,7 @@ Network chains_family(const GenerateOptions& o, bool jobshop) {
       const auto v = chain * per + k;
       b.time(v) = t;
       t += b.pick(1, 100);
-      if (k > 0) b.interval(v - 1, v, b.pick(0, 20), b.pick(0, 20));
+      if (k > 0) b.slack(v - 1, v, 20, 20);
     }
   }
   const auto n = o.width * per;
@@ -121,10 +129,8 @@ Network grid_family(const GenerateOptions& o) {
   }
   for (std::uint32_t column = 0; column < o.length; ++column) {
     for (std::uint32_t row = 0; row < o.width; ++row) {
-      if (column + 1 < o.length)
-        b.interval(id(row, column), id(row, column + 1), b.pick(0, 10), b.pick(0, 1000));
-      if (row + 1 < o.width)
-        b.interval(id(row, column), id(row + 1, column), b.pick(0, 200), b.pick(0, 200));
+      if (column + 1 < o.length) b.slack(id(row, column), id(row, column + 1), 10, 1000);
+      if (row + 1 < o.width) b.slack(id(row, column), id(row + 1, column), 200, 200);
       if (column + 1 < o.length && o.width > 1)
         b.loose(id(row, column),
                 id(static_cast<std::uint32_t>(b.pick(0, o.width - 1)), column + 1));
