@@ -45,8 +45,20 @@ Table::Table(std::size_t columns, std::size_t rows) : width_(columns, 0) {
 void Table::add(std::string_view cell) {
   const auto start = cells_.size();
   append_printable(cells_, cell);
-  auto& width = width_[ends_.size() % width_.size()];
-  if (!fixed_) width = std::max(width, cells_.size() - start);
+  end_cell(start);
+}
+
+void Table::add_printable(std::string_view cell) {
+  const auto start = cells_.size();
+  cells_.append(cell);
+  end_cell(start);
+}
+
+void Table::end_cell(std::size_t start) {
+  if (!fixed_) {
+    auto& width = width_[ends_.size() % width_.size()];
+    width = std::max(width, cells_.size() - start);
+  }
   ends_.push_back(cells_.size());
 }
 
@@ -64,18 +76,19 @@ std::string Table::text(std::size_t indent, Widths widths) const {
   std::string out;
   reserve_huge(out, (ends_.size() + columns - 1) / columns * line_width);
   std::size_t start = 0;
-  for (std::size_t i = 0; i < ends_.size(); ++i) {
-    const auto column = i % columns;
-    if (column == 0) out.append(indent, ' ');
-    out.append(cells_, start, ends_[i] - start);
-    const bool last = column + 1 == columns || i + 1 == ends_.size();
-    const auto length = ends_[i] - start;
-    if (!last) out.append(width[column] > length ? width[column] - length + 2 : 2, ' ');
-    start = ends_[i];
-    if (last) {
-      while (!out.empty() && out.back() == ' ') out.pop_back();
-      out += '\n';
+  for (std::size_t row = 0; row < ends_.size(); row += columns) {
+    out.append(indent, ' ');
+    const auto cells = std::min(columns, ends_.size() - row);
+    for (std::size_t column = 0; column < cells; ++column) {
+      const auto end = ends_[row + column];
+      const auto length = end - start;
+      out.append(cells_, start, length);
+      if (column + 1 < cells)
+        out.append(width[column] > length ? width[column] - length + 2 : 2, ' ');
+      start = end;
     }
+    while (!out.empty() && out.back() == ' ') out.pop_back();
+    out += '\n';
   }
   return out;
 }

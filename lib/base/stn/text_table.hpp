@@ -16,6 +16,8 @@ class Table {
   explicit Table(std::size_t columns, std::size_t rows = 0);
   /// The next cell; a row ends after `columns` of them.
   void add(std::string_view cell);
+  /// The same for a cell known to be printable, such as a number: it is not scanned.
+  void add_printable(std::string_view cell);
   /// A whole row. REQUIRES: `columns` cells, at the start of a row.
   void add_row(std::initializer_list<std::string_view> cells);
   enum class Widths { per_column, uniform };
@@ -31,6 +33,8 @@ class Table {
   [[nodiscard]] std::string take_text(std::size_t indent = 0);
 
  private:
+  void end_cell(std::size_t start);
+
   std::vector<std::size_t> width_;
   bool fixed_ = false;
   std::string cells_;              // the cells' printable text, one after another

@@ -36,7 +36,7 @@ void write_apsp_table(Output& out, const Network& input, const DistanceMatrix& d
   out << table.take_text();
   for (TimepointId i = 0; i < n; ++i) {
     table.add(input.timepoints.name(i));
-    for (TimepointId j = 0; j < n; ++j) table.add(cell(text, i, j));
+    for (TimepointId j = 0; j < n; ++j) table.add_printable(cell(text, i, j));
     out << table.take_text();
   }
 }
