@@ -48,10 +48,14 @@ TimepointId JsonNetworkBuilder::use_timepoint(const std::string& name, std::uint
 
 void JsonNetworkBuilder::add_constraint(PendingConstraint& p) {
   const auto index = network_.constraints.size();
-  const auto which = "constraint " + Network::describe(index, p.annotation.id, p.from, p.to);
-  if (!p.has_from) fail(p.offset, which + " has no \"from\"");
-  if (!p.has_to) fail(p.offset, which + " has no \"to\"");
-  if (!p.has_bounds) fail(p.offset, which + " has no \"bounds\"");
+  // Named only when something is missing: most files have millions of good constraints.
+  const auto missing = [&](const char* key) {
+    fail(p.offset, "constraint " + Network::describe(index, p.annotation.id, p.from, p.to) +
+                       " has no \"" + key + "\"");
+  };
+  if (!p.has_from) missing("from");
+  if (!p.has_to) missing("to");
+  if (!p.has_bounds) missing("bounds");
   const auto ticks = to_ticks(network_, p.bounds);
   if (!ticks.why.empty()) fail(p.bound_offset[ticks.failed_upper ? 1 : 0], ticks.why);
   if (index >= kMaxConstraints)

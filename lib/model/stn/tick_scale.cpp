@@ -52,13 +52,14 @@ IntervalTicks to_ticks(Network& network, const WrittenInterval& written) {
   for (const bool upper : {false, true}) {
     const auto& side = upper ? written.upper : written.lower;
     if (!side) continue;
-    auto ticks = ticks_at_scale(network, *side);
-    if (!ticks.ticks) {
-      result.why = std::move(ticks.why);
+    // The reader's inner loop: the words are made only when the number does not fit.
+    const auto scaled = checked_scale(side->mantissa, network.decimals - side->places);
+    if (!scaled || *scaled == INT64_MIN) {
+      result.why = ticks_at_scale(network, *side).why;
       result.failed_upper = upper;
       return result;
     }
-    (upper ? result.upper : result.lower) = *ticks.ticks;
+    (upper ? result.upper : result.lower) = *scaled;
   }
   return result;
 }
