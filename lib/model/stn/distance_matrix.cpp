@@ -6,10 +6,8 @@ namespace stn {
 
 DistanceMatrix::DistanceMatrix(std::uint32_t n) : n_(n), cells_(std::size_t{n} * n, kUnbounded) {}
 
-void DistanceMatrix::set(TimepointId i, TimepointId j, Ticks d) {
-  if (d == kUnbounded)
-    throw Error("arithmetic overflow: a distance reaches the int64 limit of ticks");
-  cells_[index(i, j)] = d;
+void DistanceMatrix::throw_unrepresentable() {
+  throw Error("arithmetic overflow: a distance reaches the int64 limit of ticks");
 }
 
 }  // namespace stn

@@ -21,7 +21,12 @@ class DistanceMatrix {
     return d == kUnbounded ? std::nullopt : std::optional<Ticks>(d);
   }
   /// Stores a finite distance; throws stn::Error when it is too large to tell from "unbounded".
-  void set(TimepointId i, TimepointId j, Ticks d);
+  /// Inline: Johnson's algorithm calls it for every pair.
+  void set(TimepointId i, TimepointId j, Ticks d) {
+    if (d == kUnbounded) [[unlikely]]
+      throw_unrepresentable();
+    cells_[index(i, j)] = d;
+  }
   /// The cells row by row, kUnbounded where unbounded, for algorithms that fill them whole.
   [[nodiscard]] std::vector<Ticks>& cells() { return cells_; }
   [[nodiscard]] std::size_t index(TimepointId i, TimepointId j) const {
@@ -33,6 +38,7 @@ class DistanceMatrix {
   static constexpr Ticks kUnbounded = INT64_MAX;
 
  private:
+  [[noreturn]] static void throw_unrepresentable();
   std::uint32_t n_;
   std::vector<Ticks> cells_;
 };

@@ -4,14 +4,6 @@
 
 namespace stn {
 
-namespace {
-
-std::optional<Ticks> negated(std::optional<Ticks> bound) {
-  return bound ? std::optional<Ticks>(negate(*bound)) : std::nullopt;
-}
-
-}  // namespace
-
 PairNaming::PairNaming(const Network& input)
     : input_(input), begin_(input.timepoints.size() + 1, 0) {
   for (const auto& c : input.constraints) ++begin_[c.from + 1], ++begin_[c.to + 1];
@@ -33,16 +25,6 @@ std::optional<std::uint32_t> PairNaming::first(TimepointId a, TimepointId b) con
   const auto it = std::lower_bound(neighbours_.begin() + begin_[a], end,
                                    std::pair<TimepointId, std::uint32_t>{b, 0});
   return it != end && it->first == b ? std::optional<std::uint32_t>(it->second) : std::nullopt;
-}
-
-std::pair<Constraint, const Annotation*> PairNaming::named(TimepointId a, TimepointId b,
-                                                           std::optional<Ticks> forward,
-                                                           std::optional<Ticks> backward) const {
-  const auto index = first(a, b);
-  const auto* annotation = index ? input_.annotation(*index) : nullptr;
-  if (index && input_.constraints[*index].from == b && a != b)
-    return {{b, a, negated(forward), backward}, annotation};
-  return {{a, b, negated(backward), forward}, annotation};
 }
 
 Network with_header_of(const Network& input) {

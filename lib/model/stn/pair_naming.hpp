@@ -23,12 +23,22 @@ class PairNaming {
   /// `t(b) - t(a) <= forward` and `t(a) - t(b) <= backward` as one constraint: a -> b with
   /// bounds [-backward, forward], or b -> a when the input orients the pair that way; with the
   /// annotation of the input's first constraint on {a, b}, if any.
-  [[nodiscard]] std::pair<Constraint, const Annotation*> named(TimepointId a, TimepointId b,
-                                                               std::optional<Ticks> forward,
-                                                               std::optional<Ticks> backward) const;
+  /// Inline: the APSP writer calls it for every pair.
+  [[nodiscard]] std::pair<Constraint, const Annotation*> named(
+      TimepointId a, TimepointId b, std::optional<Ticks> forward,
+      std::optional<Ticks> backward) const {
+    const auto index = first(a, b);
+    const auto* annotation = index ? input_.annotation(*index) : nullptr;
+    if (index && input_.constraints[*index].from == b && a != b)
+      return {{b, a, negated(forward), backward}, annotation};
+    return {{a, b, negated(backward), forward}, annotation};
+  }
 
  private:
   [[nodiscard]] std::optional<std::uint32_t> first(TimepointId a, TimepointId b) const;
+  [[nodiscard]] static std::optional<Ticks> negated(std::optional<Ticks> bound) {
+    return bound ? std::optional<Ticks>(negate(*bound)) : std::nullopt;
+  }
   const Network& input_;
   /// Per timepoint, its neighbours in the input with the first constraint to each, sorted by
   /// neighbour: a lookup is a binary search in one short list.
