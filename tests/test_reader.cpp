@@ -35,3 +35,17 @@ TEST_CASE("reader::read_network names the input in errors and warnings") {
   CHECK_THROWS_WITH((void)read_network(Input::from_text("r.rmpl", "p() {Sequence a(); }")),
                     "this is an RMPL plan: compile it first with `stn compile`");
 }
+
+TEST_CASE("reader::files of other tools say what they are") {
+  CHECK_THROWS_WITH((void)detect_format("<?xml version=\"1.0\"?>\n<graphml>"),
+                    "this is GraphML (the CSTNU Tool's format), which this stn does not read yet: "
+                    "expected STN JSON or DIMACS");
+  CHECK_THROWS_WITH((void)detect_format("<tpns><tpn>"),
+                    "this is MIT TPN XML, which this stn does not read yet: expected STN JSON or "
+                    "DIMACS");
+  CHECK_THROWS_WITH((void)detect_format("# KIND OF NETWORK\nSTN\n"),
+                    "this is the plain-text format of the CSTNU Tool's generators, which this stn "
+                    "does not read yet: expected STN JSON or DIMACS");
+  CHECK_THROWS_WITH((void)detect_format("<garbage"),
+                    "unrecognized input: expected STN JSON ('{') or DIMACS ('c', 'p' lines)");
+}

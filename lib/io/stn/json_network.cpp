@@ -50,6 +50,12 @@ void JsonNetworkBuilder::add_constraint(PendingConstraint& p) {
   const auto index = network_.constraints.size();
   // Named only when something is missing: most files have millions of good constraints.
   const auto missing = [&](const char* key) {
+    const auto heatlab = [](const UnknownKey& k) { return k.name == "first_node"; };
+    if (std::any_of(unknown_keys_.begin(), unknown_keys_.end(), heatlab)) {
+      fail(p.offset,
+           "this is HEATlab JSON (\"first_node\", \"second_node\"), which this stn does not "
+           "read yet: STN JSON constraints have \"from\" and \"to\"");
+    }
     fail(p.offset, "constraint " + Network::describe(index, p.annotation.id, p.from, p.to) +
                        " has no \"" + key + "\"");
   };

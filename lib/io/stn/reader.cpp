@@ -1,9 +1,30 @@
 #include "stn/reader.hpp"
 
+#include <optional>
+#include <string>
+
 #include "stn/dimacs_reader.hpp"
 #include "stn/json_reader.hpp"
 
 namespace stn {
+
+namespace {
+
+/// What a file of another tool is, from how it starts, for formats stn does not read yet.
+std::optional<std::string> foreign_format(std::string_view start) {
+  const auto head = start.substr(0, 4096);
+  const auto has = [&](std::string_view word) { return head.find(word) != std::string_view::npos; };
+  if (start.starts_with("<")) {
+    if (has("<graphml")) return "GraphML (the CSTNU Tool's format)";
+    if (has("<tpn")) return "MIT TPN XML";
+    if (start.starts_with("<?xml")) return "XML";
+  }
+  if (start.starts_with("#") && (has("KIND OF NETWORK") || has("Time-Point Names")))
+    return "the plain-text format of the CSTNU Tool's generators";
+  return std::nullopt;
+}
+
+}  // namespace
 
 FileFormat detect_format(std::string_view text) {
   text.remove_prefix(byte_order_mark(text));
@@ -30,6 +51,11 @@ FileFormat detect_format(std::string_view text) {
   if (rest[0] == '[' || rest.starts_with("//") || rest.starts_with("/*") ||
       (!word.empty() && next == '('))
     return FileFormat::rmpl;
+  if (const auto foreign = foreign_format(rest)) {
+    throw Error(
+        "this is " + *foreign + ", which this stn does not read yet: expected STN JSON or DIMACS",
+        place_at(text, first));
+  }
   throw Error("unrecognized input: expected STN JSON ('{') or DIMACS ('c', 'p' lines)",
               place_at(text, first));
 }

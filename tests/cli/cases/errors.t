@@ -234,3 +234,15 @@ Generated inconsistent networks are sane, for every seed:
 
   $ for seed in 1 2 3 4 5 6 7 8; do stn gen random -n 30 -m 80 --inconsistent 2 --seed $seed | stn check -q; echo -n "$? "; done; echo
   1 1 1 1 1 1 1 1 
+
+Files of other tools that stn does not read yet say what they are:
+
+  $ printf '<?xml version="1.0"?>\n<graphml xmlns="http://graphml.graphdrawing.org/xmlns/graphml">\n' | stn check
+  stn: error: <stdin>:1:1: this is GraphML (the CSTNU Tool's format), which this stn does not read yet: expected STN JSON or DIMACS
+  [2]
+  $ printf '# KIND OF NETWORK\nSTNU\n# Num Time-Points\n2\n' | stn check
+  stn: error: <stdin>:1:1: this is the plain-text format of the CSTNU Tool's generators, which this stn does not read yet: expected STN JSON or DIMACS
+  [2]
+  $ echo '{"nodes": [{"node_id": 1}], "constraints": [{"first_node": 1, "second_node": 2, "type": "stc", "min_duration": 1, "max_duration": 2}]}' | stn check
+  stn: error: <stdin>:1:45: this is HEATlab JSON ("first_node", "second_node"), which this stn does not read yet: STN JSON constraints have "from" and "to"
+  [2]
