@@ -25,6 +25,7 @@ add_executable(stn_tests
   test_output.cpp
   test_pair_naming.cpp
   test_json_tree.cpp
+  test_suggest.cpp
   test_dot_writer.cpp
   test_plan.cpp
   test_rmpl.cpp
