@@ -75,7 +75,10 @@ TEST_CASE("ticks::format_ticks reads back") {
     const auto text = ticks_text(ticks, decimals);
     CAPTURE(ticks);
     CAPTURE(decimals);
-    CHECK(parse_ticks(text, decimals).value == ticks);
+    const auto parsed = parse_decimal(text);
+    REQUIRE(parsed.value.has_value());
+    CHECK(parsed.value->places <= decimals);
+    CHECK(checked_scale(parsed.value->mantissa, decimals - parsed.value->places) == ticks);
     std::string appended = "100";
     append_ticks(appended, ticks, decimals);
     CHECK(appended == "100" + text);

@@ -107,17 +107,6 @@ DecimalParse parse_decimal(std::string_view text) {
   return {Decimal{value, static_cast<int>(form.places)}, {}};
 }
 
-TicksParse parse_ticks(std::string_view text, int decimals) {
-  const auto parsed = parse_decimal(text);
-  if (!parsed.value) return {std::nullopt, parsed.error};
-  if (parsed.value->places > decimals) {
-    return {std::nullopt, "more decimal places than the network's " + std::to_string(decimals)};
-  }
-  const auto ticks = checked_scale(parsed.value->mantissa, decimals - parsed.value->places);
-  if (!ticks || *ticks == INT64_MIN) return {std::nullopt, "out of range"};
-  return {ticks, {}};
-}
-
 std::string ticks_text(Ticks ticks, int decimals) {
   std::string text;
   append_ticks(text, ticks, decimals);

@@ -54,14 +54,6 @@ struct DecimalParse {
 };
 [[nodiscard]] DecimalParse parse_decimal(std::string_view text);
 
-/// `text` in file units as ticks of 10^-decimals, or the reason it cannot be (not a number,
-/// out of range, more decimal places than the file uses).
-struct TicksParse {
-  std::optional<Ticks> value;
-  std::string error;
-};
-[[nodiscard]] TicksParse parse_ticks(std::string_view text, int decimals);
-
 /// Ticks back to file units: 1250 with 3 decimals is "1.25"; no trailing zeros.
 [[nodiscard]] std::string ticks_text(Ticks ticks, int decimals);
 /// The same, appended to `out` (writers of millions of bounds: no string per number).
