@@ -68,7 +68,8 @@ class Trace {
     auto w = dispatcher_.window(v);
     if (const auto now = dispatcher_.now(); now && (!w.earliest || *w.earliest < *now))
       w.earliest = now;
-    return json_ ? window_json(form_.network, w) : window_text(form_.network, w);
+    return json_ ? window_json(form_.network, w)
+                 : form_.network.interval_text(w.earliest, w.latest);
   }
   /// `NAME WINDOW, ...` or the JSON object of names to windows.
   [[nodiscard]] std::string windows_text(const std::vector<stn::TimepointId>& events) const;
@@ -83,13 +84,14 @@ class Trace {
 };
 
 std::string Trace::windows_text(const std::vector<stn::TimepointId>& events) const {
-  auto object = stn::JsonBuilder::object();
-  std::string text;
-  for (const auto v : events) {
-    object.raw(name(v), window_of(v));
-    text += (text.empty() ? "" : ", ") + name(v) + " " + window_of(v);
+  if (json_) {
+    auto object = stn::JsonBuilder::object();
+    for (const auto v : events) object.raw(name(v), window_of(v));
+    return object.text();
   }
-  return json_ ? object.text() : text;
+  std::string text;
+  for (const auto v : events) text += (text.empty() ? "" : ", ") + name(v) + " " + window_of(v);
+  return text;
 }
 
 std::string Trace::constraint_text(std::uint32_t c) const {
@@ -97,7 +99,7 @@ std::string Trace::constraint_text(std::uint32_t c) const {
   const auto& k = net.constraints[c];
   const auto* a = net.annotation(c);
   const auto id = a != nullptr && !a->id.empty() ? stn::quote_name(a->id) + " " : std::string();
-  return id + name(k.from) + " -> " + name(k.to) + " " + window_text(net, {k.lower, k.upper});
+  return id + name(k.from) + " -> " + name(k.to) + " " + net.interval_text(k.lower, k.upper);
 }
 
 std::string Trace::constraint_json(std::uint32_t c) const {
@@ -138,16 +140,13 @@ void Trace::step(stn::TimepointId event, const stn::Window& window, const std::s
   std::string members;
   for (const auto m : unit) members += (members.empty() ? "" : "+") + name(m);
   const auto updates = windows_text(changed);
-  line(time + "  " + members + "  window " + window_text(net, window) +
+  line(time + "  " + members + "  window " + net.interval_text(window.earliest, window.latest) +
        (note.empty() ? "" : "  (" + note + ")") + (updates.empty() ? "" : "  ->  " + updates));
   if (with_enabled && dispatcher_.finished()) return line("enabled: (all executed)");
   if (with_enabled) enabled();
 }
 
 void Trace::refused(const std::string& event, stn::Ticks time, const stn::Refusal& refusal) {
-  std::string constraints;
-  for (const auto c : refusal.constraints)
-    constraints += (constraints.empty() ? "" : "; ") + constraint_text(c);
   const auto at = form_.network.decimal_text(time);
   if (json_) {
     auto violates = stn::JsonBuilder::array();
@@ -159,6 +158,9 @@ void Trace::refused(const std::string& event, stn::Ticks time, const stn::Refusa
                     .raw("violates", violates.text())
                     .text());
   }
+  std::string constraints;
+  for (const auto c : refusal.constraints)
+    constraints += (constraints.empty() ? "" : "; ") + constraint_text(c);
   line("refused: " + event + " at " + at + ": " + refusal.reason +
        (constraints.empty() ? "" : " (violates " + constraints + ")"));
 }
@@ -174,7 +176,7 @@ void Trace::due(stn::TimepointId event, stn::Ticks time) {
 stn::SimulationOptions simulation_options(const DispatchOptions& options,
                                           const stn::Network& network) {
   stn::SimulationOptions simulation;
-  simulation.pick = options.realtime ? stn::Pick::earliest : options.pick.pick;
+  simulation.pick = options.pick.pick;  // earliest with --realtime, which refuses --pick
   simulation.seed = options.pick.seed;
   for (const auto& text : options.delays) {
     const auto [event, delay] = stn::parse_delay(text, network);

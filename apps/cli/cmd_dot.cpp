@@ -21,6 +21,11 @@ struct DotOptions {
   unsigned threads = 0;
 };
 
+/// The earliest time of every timepoint of a consistent network: what ranks a drawing.
+std::vector<stn::Ticks> earliest_times(const stn::ScheduleInput& input) {
+  return stn::earliest_schedule(input, stn::execution_windows(input));
+}
+
 /// The drawing of a stage that needs a consistent network; nothing when it is not (after
 /// printing the conflict, as check does).
 std::optional<stn::Drawing> consistent_stage(const stn::Network& network,
@@ -30,25 +35,24 @@ std::optional<stn::Drawing> consistent_stage(const stn::Network& network,
   if (!consistency) return std::nullopt;
   using Stage = DotOptions::Stage;
   const stn::ScheduleInput input{graph, consistency->potential, network.origin};
-  const auto windows = stn::execution_windows(input);
-  const auto earliest = stn::earliest_schedule(input, windows);
-  if (options.stage == Stage::schedule) return stn::schedule_drawing(network, earliest, windows);
-  std::optional<stn::Drawing> drawing;
-  if (options.stage == Stage::minimal) {
-    drawing = stn::minimal_drawing(stn::dispatchable_network(
-        network, stn::minimize_fast(graph, consistency->potential, options.threads)));
+  if (options.stage == Stage::schedule) {
+    const auto windows = stn::execution_windows(input);
+    return stn::schedule_drawing(network, stn::earliest_schedule(input, windows), windows);
   }
-  if (options.stage == Stage::apsp) {
-    if (network.timepoints.size() > options.max_nodes) {
-      throw stn::Error("the all-pairs drawing of " + std::to_string(network.timepoints.size()) +
-                       " timepoints would be unreadable (more than --max-nodes " +
-                       std::to_string(options.max_nodes) + ")");
-    }
-    const auto distances =
-        stn::apsp(graph, consistency->potential, stn::ApspAlgorithm::automatic, options.threads);
-    drawing = stn::input_drawing(stn::pair_network(network, distances), std::nullopt, "apsp");
+  if (options.stage == Stage::apsp && network.timepoints.size() > options.max_nodes) {
+    throw stn::Error("the all-pairs drawing of " + std::to_string(network.timepoints.size()) +
+                     " timepoints would be unreadable (more than --max-nodes " +
+                     std::to_string(options.max_nodes) + ")");
   }
-  drawing->ranks = stn::time_ranks(earliest);  // time flows left to right
+  auto drawing =
+      options.stage == Stage::minimal
+          ? stn::minimal_drawing(stn::dispatchable_network(
+                network, stn::minimize_fast(graph, consistency->potential, options.threads)))
+          : stn::input_drawing(stn::pair_network(network, stn::apsp(graph, consistency->potential,
+                                                                    stn::ApspAlgorithm::automatic,
+                                                                    options.threads)),
+                               std::nullopt, "apsp");
+  drawing.ranks = stn::time_ranks(earliest_times(input));  // time flows left to right
   return drawing;
 }
 
@@ -59,10 +63,8 @@ stn::Drawing input_stage(const stn::Network& network, bool distance) {
   const auto consistency = stn::check_network(network, graph);
   auto drawing = distance ? stn::distance_drawing(network, consistency.cycle)
                           : stn::input_drawing(network, consistency.cycle);
-  if (consistency.consistent()) {
-    const stn::ScheduleInput input{graph, consistency.potential, network.origin};
-    drawing.ranks = stn::time_ranks(stn::earliest_schedule(input, stn::execution_windows(input)));
-  }
+  if (consistency.consistent())
+    drawing.ranks = stn::time_ranks(earliest_times({graph, consistency.potential, network.origin}));
   return drawing;
 }
 

@@ -45,7 +45,7 @@ std::string schedule_text(const stn::Network& network, const std::vector<stn::Ti
     time.clear();
     stn::append_ticks(time, times[v], network.decimals);
     window.clear();
-    append_window_text(window, network, windows[v]);
+    network.append_interval(window, windows[v].earliest, windows[v].latest);
     table.add_row({network.timepoints.name(v), time, window});
   }
   return table.text();

@@ -188,16 +188,6 @@ std::string conflict_json(const stn::Network& network, const stn::NegativeCycle&
       .text();
 }
 
-void append_window_text(std::string& out, const stn::Network& network, const stn::Window& window) {
-  network.append_interval(out, window.earliest, window.latest);
-}
-
-std::string window_text(const stn::Network& network, const stn::Window& window) {
-  std::string out;
-  append_window_text(out, network, window);
-  return out;
-}
-
 std::string window_json(const stn::Network& network, const stn::Window& window) {
   return "[" + stn::json_bound(network, window.earliest) + ", " +
          stn::json_bound(network, window.latest) + "]";

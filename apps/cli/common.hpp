@@ -104,10 +104,7 @@ enum class Use { compute, convert };
 [[nodiscard]] std::optional<stn::Consistency> require_consistent(const stn::Network& network,
                                                                  const stn::DistanceGraph& graph);
 
-/// A window as `[lo, hi]`, with `-inf`/`inf` for unbounded sides, or as a JSON pair with nulls.
-[[nodiscard]] std::string window_text(const stn::Network& network, const stn::Window& window);
-/// The same, appended to `out`.
-void append_window_text(std::string& out, const stn::Network& network, const stn::Window& window);
+/// A window as a JSON pair, `null` for an unbounded side (as text: Network::interval_text).
 [[nodiscard]] std::string window_json(const stn::Network& network, const stn::Window& window);
 
 /// Adds `--pick` and `--seed`, shared by schedule and dispatch.

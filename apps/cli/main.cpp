@@ -60,11 +60,12 @@ int usage_error(const CLI::App& app, const CLI::ParseError& e, int argc, char** 
   }
   std::string message = e.what();
   if (command != nullptr && dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr) {
-    for (const auto& extra : command->remaining()) {
+    const auto extras = command->remaining();
+    if (!extras.empty()) {
+      const auto& extra = extras.front();
       message = extra.starts_with("-")
                     ? "unknown option " + extra + stn::did_you_mean(extra, option_names(*command))
                     : "unexpected argument " + stn::quote_name(extra);
-      break;
     }
   }
   const auto help = command != nullptr ? "stn " + command->get_name() + " --help" : "stn --help";

@@ -65,10 +65,12 @@ std::vector<Ticks> greedy_schedule(const Network& network, Pick pick, std::uint6
                                    unsigned threads) {
   const auto form = dispatchable_form(network, threads);
   Dispatcher dispatcher(form.network, form.windows);
-  std::mt19937_64 rng(seed);
-  while (!dispatcher.finished()) {
-    const auto step = next_step(dispatcher, pick, rng);
-    if (!step || dispatcher.execute(step->event, step->time))
+  SimulationOptions options;
+  options.pick = pick;
+  options.seed = seed;
+  Simulation simulation(dispatcher, form.network, form.origin, std::move(options));
+  while (const auto step = simulation.next()) {
+    if (dispatcher.execute(step->planned.event, step->time))
       throw std::logic_error("the dispatcher got stuck");
   }
   std::vector<Ticks> times(network.timepoints.size());

@@ -11,6 +11,15 @@ std::string named(std::string_view what, Decimal value) {
   return what.empty() ? text : std::string(what) + " " + text;
 }
 
+/// `value` at the network's scale, or nothing when it has more places or leaves int64. Bounds
+/// are negated to become arcs, so INT64_MIN is out of range too.
+std::optional<Ticks> scaled(const Network& network, Decimal value) {
+  if (value.places > network.decimals) return std::nullopt;
+  const auto ticks = checked_scale(value.mantissa, network.decimals - value.places);
+  if (!ticks || *ticks == INT64_MIN) return std::nullopt;
+  return ticks;
+}
+
 }  // namespace
 
 std::optional<std::string> raise_decimals(Network& network, int places) {
@@ -23,17 +32,13 @@ std::optional<std::string> raise_decimals(Network& network, int places) {
 }
 
 TicksOrWhy ticks_at_scale(const Network& network, Decimal value, std::string_view what) {
+  if (const auto ticks = scaled(network, value)) return {ticks, {}};
   if (value.places > network.decimals) {
     return {std::nullopt, named(what, value) + " has more decimal places than the network's " +
                               std::to_string(network.decimals)};
   }
-  const auto scaled = checked_scale(value.mantissa, network.decimals - value.places);
-  // Bounds are negated to become arcs, so INT64_MIN is out of range too.
-  if (!scaled || *scaled == INT64_MIN) {
-    return {std::nullopt, named(what, value) + " does not fit in int64 ticks at " +
-                              std::to_string(network.decimals) + " decimal places"};
-  }
-  return {scaled, {}};
+  return {std::nullopt, named(what, value) + " does not fit in int64 ticks at " +
+                            std::to_string(network.decimals) + " decimal places"};
 }
 
 TicksOrWhy to_ticks(Network& network, Decimal value, std::string_view what) {
@@ -53,13 +58,13 @@ IntervalTicks to_ticks(Network& network, const WrittenInterval& written) {
     const auto& side = upper ? written.upper : written.lower;
     if (!side) continue;
     // The reader's inner loop: the words are made only when the number does not fit.
-    const auto scaled = checked_scale(side->mantissa, network.decimals - side->places);
-    if (!scaled || *scaled == INT64_MIN) {
+    const auto ticks = scaled(network, *side);
+    if (!ticks) {
       result.why = ticks_at_scale(network, *side).why;
       result.failed_upper = upper;
       return result;
     }
-    (upper ? result.upper : result.lower) = *scaled;
+    (upper ? result.upper : result.lower) = *ticks;
   }
   return result;
 }
