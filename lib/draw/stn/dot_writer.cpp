@@ -80,7 +80,9 @@ void write_dot(Output& out, const Drawing& drawing) {
     nodes.push_back(node);
   }
   for (std::size_t r = 0; r < drawing.ranks.size(); ++r) {
-    auto* rank = agsubg(g, text("rank" + std::to_string(r)), 1);
+    // Anonymous: cgraph writes named subgraphs in the order of their names' addresses, which
+    // changed with the input's path; anonymous ones go out in the order they were made.
+    auto* rank = agsubg(g, nullptr, 1);
     set(rank, "rank", "same");
     for (const auto v : drawing.ranks[r]) agsubnode(rank, nodes[v], 1);
     if (r == 0) continue;  // an invisible edge from the previous time keeps the order

@@ -48,3 +48,12 @@ Drawings of the all-pairs network past --max-nodes are refused:
   $ stn dot --stage apsp --max-nodes 3 data/lecture-abcd.json
   stn: error: the all-pairs drawing of 4 timepoints would be unreadable (more than --max-nodes 3)
   [2]
+
+The same network gives the same bytes, from a file or a pipe (ranks are written in time
+order, not in an order that memory decides):
+
+  $ stn compile data/rovers.rmpl > $SCRATCH/r.json; for s in input apsp minimal schedule; do cmp <(stn dot --stage $s $SCRATCH/r.json) <(cat $SCRATCH/r.json | stn dot --stage $s) && echo "$s same"; done
+  input same
+  apsp same
+  minimal same
+  schedule same
