@@ -22,6 +22,7 @@ stn_layer(io
   SOURCES io/stn/json_cursor.cpp io/stn/json_network.cpp io/stn/json_reader.cpp
           io/stn/json_tree.cpp io/stn/dimacs_reader.cpp io/stn/reader.cpp io/stn/json_writer.cpp
           io/stn/dimacs_writer.cpp io/stn/apsp_writer.cpp io/stn/observations.cpp
+          io/stn/constraint_source.cpp
   LINKS stn_model
   PRIVATE_LINKS nlohmann_json::nlohmann_json)
 stn_layer(algorithms

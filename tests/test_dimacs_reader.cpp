@@ -61,9 +61,11 @@ TEST_CASE("dimacs_reader::errors") {
   CHECK(error_of("p sp 2 1\na 1 2 3 4\n") == "2:9: unexpected \"4\" at the end of the line");
   CHECK(error_of("p sp 2 5\na 1 2 3\n") == "1:1: the p line declares 5 arcs, the file has 1");
   CHECK(error_of("p sp 2 0\nx 1\n") == "2:1: unknown line type \"x\" (expected c, p, n or a)");
-  CHECK(error_of("p sp 2 0\nn 1 a\nn 2 a\n") == "two nodes are named \"a\": node 1 and node 2");
+  CHECK(error_of("p sp 2 0\nn 1 a\nn 2 a\n") ==
+        "3:1: two nodes are named \"a\": node 1 (line 2) and node 2 (line 3)");
   CHECK(error_of("c only a comment\n") == "2:1: no \"p sp NODES ARCS\" line");
-  CHECK(error_of("p sp 3 0\nn 1 2\n") == "two nodes are named \"2\": node 1 and node 2");
+  CHECK(error_of("p sp 3 0\nn 1 2\n") ==
+        "2:1: two nodes are named \"2\": node 2 (by its number) and node 1 (line 2)");
   CHECK(error_of("p sp 3 0\nn 1 2\nn 2 x\n") == "no error");  // node 2 is named x: "2" is free
   CHECK(error_of("p sp 2000000 0\n") ==
         "1:14: the p line declares 2000000 nodes for 0 arcs: past 1048576 nodes, stn wants at "

@@ -126,7 +126,7 @@ TEST_CASE("json_reader::errors") {
                  "\"to\": \"bb\", \"bounds\": [0, 1]}]}") ==
         "2:37: timepoint \"bb\" is not declared in \"timepoints\"");
   CHECK(error_of(R"({"stn": 1, "timepoints": ["a", "b", "a"]})") ==
-        "1:37: duplicate timepoint \"a\"");
+        "1:37: duplicate timepoint \"a\" (listed first at 1:27)");
   CHECK(error_of(R"({"stn": 2})") ==
         "1:9: unsupported \"stn\" version 2 (this stn reads version 1)");
   CHECK(error_of(R"({"stn": 1, "name": 5})") ==

@@ -1,5 +1,6 @@
 #include "cli/common.hpp"
 
+#include <algorithm>
 #include <iostream>
 
 #include "stn/apsp.hpp"
@@ -152,16 +153,31 @@ std::string constraint_column(const stn::Network& network, std::uint32_t constra
   return text;
 }
 
+/// Where each arc's constraint is written (`FILE:LINE`), empty strings when not known.
+std::vector<std::string> cycle_places(const stn::Network& network,
+                                      const stn::NegativeCycle& cycle) {
+  if (!network.source) return std::vector<std::string>(cycle.arcs.size());
+  std::vector<std::uint32_t> constraints;
+  for (const auto& arc : cycle.arcs) constraints.push_back(arc.source.constraint());
+  return network.source->where(constraints);
+}
+
 }  // namespace
 
 std::string conflict_text(const stn::Network& network, const stn::NegativeCycle& cycle) {
-  stn::Table table(5);
-  table.add_row({"constraint", "bound", "requires", "arc", "weight"});
-  for (const auto& arc : cycle.arcs) {
-    table.add_row({constraint_column(network, arc.source.constraint()),
-                   arc.source.is_lower() ? "lower" : "upper", arc_meaning(network, arc),
-                   network.timepoints.name(arc.from) + " -> " + network.timepoints.name(arc.to),
-                   network.decimal_text(arc.weight)});
+  const auto places = cycle_places(network, cycle);
+  const bool placed = std::any_of(places.begin(), places.end(), [](auto& p) { return !p.empty(); });
+  stn::Table table(placed ? 6 : 5);
+  for (const auto* head : {"constraint", "bound", "requires", "arc", "weight"}) table.add(head);
+  if (placed) table.add("written at");
+  for (std::size_t i = 0; i < cycle.arcs.size(); ++i) {
+    const auto& arc = cycle.arcs[i];
+    table.add(constraint_column(network, arc.source.constraint()));
+    table.add(arc.source.is_lower() ? "lower" : "upper");
+    table.add(arc_meaning(network, arc));
+    table.add(network.timepoints.name(arc.from) + " -> " + network.timepoints.name(arc.to));
+    table.add(network.decimal_text(arc.weight));
+    if (placed) table.add(places[i]);
   }
   const auto count = cycle.arcs.size();
   return "inconsistent: " + std::to_string(count) +
@@ -171,8 +187,10 @@ std::string conflict_text(const stn::Network& network, const stn::NegativeCycle&
 }
 
 std::string conflict_json(const stn::Network& network, const stn::NegativeCycle& cycle) {
+  const auto places = cycle_places(network, cycle);
   auto arcs = stn::JsonBuilder::array();
-  for (const auto& arc : cycle.arcs) {
+  for (std::size_t i = 0; i < cycle.arcs.size(); ++i) {
+    const auto& arc = cycle.arcs[i];
     const auto* annotation = network.annotation(arc.source.constraint());
     auto object = stn::JsonBuilder::object();
     object.string("from", network.timepoints.name(arc.from))
@@ -180,7 +198,9 @@ std::string conflict_json(const stn::Network& network, const stn::NegativeCycle&
         .raw("weight", network.decimal_text(arc.weight))
         .raw("constraint", std::to_string(arc.source.constraint()));
     if (annotation != nullptr && !annotation->id.empty()) object.string("id", annotation->id);
-    arcs.item(object.string("bound", arc.source.is_lower() ? "lower" : "upper").text());
+    object.string("bound", arc.source.is_lower() ? "lower" : "upper");
+    if (!places[i].empty()) object.raw("line", places[i].substr(places[i].rfind(':') + 1));
+    arcs.item(object.text());
   }
   return stn::JsonBuilder::object()
       .raw("sum", network.decimal_text(cycle.sum))

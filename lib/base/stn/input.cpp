@@ -84,6 +84,7 @@ Input Input::map(std::string name, int fd, std::size_t size) {
   input.text_ = std::string_view(static_cast<const char*>(mapped), size);
   input.storage_ = std::shared_ptr<const void>(
       mapped, [size](const void* p) { ::munmap(const_cast<void*>(p), size); });
+  input.mapped_ = true;
   if (large) input.release_.base_ = input.text_.data();
   return input;
 }

@@ -41,6 +41,8 @@ class Input {
 
   [[nodiscard]] const std::string& name() const { return name_; }
   [[nodiscard]] std::string_view text() const { return text_; }
+  /// Whether the text is a mapped file (keeping it costs no memory), not a copy in memory.
+  [[nodiscard]] bool mapped() const { return mapped_; }
   /// For readers: releases what they have read when the input is mapped and large.
   [[nodiscard]] const PageRelease& page_release() const { return release_; }
 
@@ -50,6 +52,7 @@ class Input {
   std::string name_;
   std::string_view text_;
   PageRelease release_;
+  bool mapped_ = false;
   std::shared_ptr<const void> storage_;  // owns the bytes behind text_
 };
 

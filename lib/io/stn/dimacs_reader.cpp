@@ -89,7 +89,12 @@ struct DimacsState {
   std::uint64_t arcs_declared = 0;
   std::uint64_t problem_line = 0;
   std::size_t text_size = 0;
-  std::vector<std::pair<TimepointId, std::string>> names;  // from `n` lines; the last one wins
+  struct NodeName {
+    TimepointId node;
+    std::string name;
+    std::uint64_t line;
+  };
+  std::vector<NodeName> names;  // from `n` lines; the last one wins
   std::string origin_name;
   Network network;
 };
@@ -165,7 +170,7 @@ void read_line(LineReader& line, DimacsState& state, std::uint64_t line_number) 
     const auto node = node_field(line, state.nodes);
     const auto name = line.rest();
     if (name.empty()) line.fail("expected a name after the node number");
-    state.names.emplace_back(node, name);
+    state.names.push_back({node, std::string(name), line_number});
     return;
   }
   const auto constraint = arc_constraint(line, state.nodes);
@@ -255,32 +260,39 @@ std::deque<std::string> numbered_names(std::uint64_t nodes) {
 /// (`numbers` holds them all). Only the given names need a duplicate check: against each other
 /// and against the numbers of others.
 void name_nodes(DimacsState& state, std::deque<std::string> numbers) {
-  std::stable_sort(state.names.begin(), state.names.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<std::pair<TimepointId, std::string>> last;  // one per named node, the last given
+  const auto by_node = [](const auto& a, const auto& b) { return a.node < b.node; };
+  std::stable_sort(state.names.begin(), state.names.end(), by_node);
+  std::vector<DimacsState::NodeName> last;  // one per named node, the last given
   for (auto& entry : state.names) {
-    if (!last.empty() && last.back().first == entry.first) last.pop_back();
+    if (!last.empty() && last.back().node == entry.node) last.pop_back();
     last.push_back(std::move(entry));
   }
-  std::unordered_map<std::string_view, TimepointId> named;
-  for (const auto& [node, name] : last) {
-    const auto k = node_number(name);
-    const bool number_of_other =
-        k >= 1 && k <= state.nodes && k - 1 != node &&
-        !std::binary_search(
-            last.begin(), last.end(),
-            std::pair<TimepointId, std::string>{static_cast<TimepointId>(k - 1), ""},
-            [](const auto& a, const auto& b) { return a.first < b.first; });
-    const auto [it, first] = named.emplace(name, node);
-    if (!first || number_of_other) {
-      // The other is the node named so before, or the node whose number this name is.
-      const auto other = !first ? std::uint64_t{it->second} + 1 : k;
-      throw Error("two nodes are named " + quote_name(name) + ": node " +
-                  std::to_string(std::min<std::uint64_t>(other, node + 1)) + " and node " +
-                  std::to_string(std::max<std::uint64_t>(other, node + 1)));
+  std::unordered_map<std::string_view, const DimacsState::NodeName*> named;
+  const auto node_text = [](const DimacsState::NodeName& n) {
+    return "node " + std::to_string(std::uint64_t{n.node} + 1) + " (line " +
+           std::to_string(n.line) + ")";
+  };
+  for (const auto& entry : last) {
+    const auto [it, first] = named.emplace(entry.name, &entry);
+    if (!first) {
+      const auto& [earlier, later] =
+          std::minmax(*it->second, entry, [](auto& a, auto& b) { return a.line < b.line; });
+      throw Error("two nodes are named " + quote_name(entry.name) + ": " + node_text(earlier) +
+                      " and " + node_text(later),
+                  Place{later.line, 1});
+    }
+    // A name that is the number of another node without a name of its own is that node's.
+    const auto k = node_number(entry.name);
+    if (k >= 1 && k <= state.nodes && k - 1 != entry.node &&
+        !std::binary_search(last.begin(), last.end(),
+                            DimacsState::NodeName{static_cast<TimepointId>(k - 1), {}, 0},
+                            by_node)) {
+      throw Error("two nodes are named " + quote_name(entry.name) + ": node " + std::to_string(k) +
+                      " (by its number) and " + node_text(entry),
+                  Place{entry.line, 1});
     }
   }
-  for (auto& [node, name] : last) numbers[node] = std::move(name);
+  for (auto& entry : last) numbers[entry.node] = std::move(entry.name);
   state.network.timepoints = Timepoints(std::move(numbers));
   if (!state.origin_name.empty()) {
     state.network.origin = state.network.timepoints.find(state.origin_name);

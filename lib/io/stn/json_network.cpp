@@ -30,8 +30,12 @@ void JsonNetworkBuilder::add_bound(PendingConstraint& pending, std::optional<Dec
 void JsonNetworkBuilder::declare_timepoint(const std::string& name, std::size_t start) {
   const auto id = network_.timepoints.intern(name);
   if (id == first_use_.size()) first_use_.push_back(start), declared_.push_back(0);
-  if (declared_[id] != 0) fail(start, "duplicate timepoint " + quote_name(name));
-  declared_[id] = 1;
+  if (declared_[id] != 0) {
+    const auto first = place_at(text_, declared_[id] - 1);
+    fail(start, "duplicate timepoint " + quote_name(name) + " (listed first at " +
+                    std::to_string(first.line) + ":" + std::to_string(first.column) + ")");
+  }
+  declared_[id] = start + 1;
   declared_order_.push_back(id);
 }
 

@@ -70,7 +70,7 @@ class JsonNetworkBuilder {
   Network network_;
   bool has_timepoint_list_ = false;
   std::vector<std::size_t> first_use_;       // per timepoint: offset of its first use
-  std::vector<char> declared_;               // per timepoint: listed in "timepoints"
+  std::vector<std::size_t> declared_;        // per timepoint: 1 + its offset in "timepoints", or 0
   std::vector<TimepointId> declared_order_;  // ids in the order "timepoints" lists them
   bool undeclared_allowed_;
   std::vector<std::pair<TimepointId, std::size_t>> undeclared_;

@@ -1,5 +1,7 @@
 #include "stn/reader.hpp"
 
+#include "stn/constraint_source.hpp"
+
 #include <optional>
 #include <string>
 
@@ -68,6 +70,7 @@ ParseResult read_network(const Input& input, FileFormat format) {
     auto result = format == FileFormat::json ? read_json(input) : read_dimacs(input);
     for (auto& warning : result.warnings)
       warning = Error(warning.message(), warning.place(), input.name());
+    result.network.source = constraint_source(input, format);
     return result;
   } catch (const Error& e) {
     throw Error(e.message(), e.place(), input.name());

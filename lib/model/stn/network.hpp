@@ -3,7 +3,9 @@
 
 #include <cstdint>
 #include <deque>
+#include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -115,6 +117,19 @@ struct Annotation {
   std::string meta;  ///< compact JSON text of its "meta" value, or empty
 };
 
+/// Where a network's constraints are written, looked up only when a message needs it: a
+/// reader records nothing per constraint, so the answer costs a scan of the text then.
+class ConstraintSource {
+ public:
+  ConstraintSource() = default;
+  ConstraintSource(const ConstraintSource&) = delete;
+  ConstraintSource& operator=(const ConstraintSource&) = delete;
+  virtual ~ConstraintSource() = default;
+  /// `FILE:LINE` of each of `constraints` (indices), or an empty string where not known.
+  [[nodiscard]] virtual std::vector<std::string> where(
+      std::span<const std::uint32_t> constraints) const = 0;
+};
+
 struct Network {
   std::string name;
   std::string units;
@@ -124,6 +139,9 @@ struct Network {
   std::vector<Constraint> constraints;
   std::vector<Annotation> annotations;  ///< empty, or one per constraint
   std::string meta;                     ///< compact JSON text of the top-level "meta", or empty
+  /// Set by the readers; a network made otherwise (compiled, derived) has none. Whatever
+  /// renumbers the constraints must drop it.
+  std::shared_ptr<const ConstraintSource> source;
 
   [[nodiscard]] const Annotation* annotation(std::size_t constraint) const {
     return annotations.empty() ? nullptr : &annotations[constraint];

@@ -21,14 +21,14 @@ A deadline that the rigid chain cannot meet: the conflicting constraints, with t
 
   $ stn check data/lecture-abcd-late.json
   inconsistent: 3 bounds conflict: their arcs form a cycle of weight -0.5 < 0
-    constraint                         bound  requires      arc     weight
-    #2 "BD"                            lower  D - B >= 1    D -> B  -1
-    #0 "AB"                            lower  B - A >= 1    B -> A  -1
-    #4 "deadline" (D within 1.5 of A)  upper  D - A <= 1.5  A -> D  1.5
+    constraint                         bound  requires      arc     weight  written at
+    #2 "BD"                            lower  D - B >= 1    D -> B  -1      data/lecture-abcd-late.json:9
+    #0 "AB"                            lower  B - A >= 1    B -> A  -1      data/lecture-abcd-late.json:7
+    #4 "deadline" (D within 1.5 of A)  upper  D - A <= 1.5  A -> D  1.5     data/lecture-abcd-late.json:11
   [1]
 
   $ stn check --format json data/lecture-abcd-late.json
-  {"consistent": false, "negative_cycle": {"sum": -0.5, "arcs": [{"from": "D", "to": "B", "weight": -1, "constraint": 2, "id": "BD", "bound": "lower"}, {"from": "B", "to": "A", "weight": -1, "constraint": 0, "id": "AB", "bound": "lower"}, {"from": "A", "to": "D", "weight": 1.5, "constraint": 4, "id": "deadline", "bound": "upper"}]}}
+  {"consistent": false, "negative_cycle": {"sum": -0.5, "arcs": [{"from": "D", "to": "B", "weight": -1, "constraint": 2, "id": "BD", "bound": "lower", "line": 9}, {"from": "B", "to": "A", "weight": -1, "constraint": 0, "id": "AB", "bound": "lower", "line": 7}, {"from": "A", "to": "D", "weight": 1.5, "constraint": 4, "id": "deadline", "bound": "upper", "line": 11}]}}
   [1]
 
   $ stn check -q data/lecture-abcd-late.json
@@ -38,10 +38,10 @@ Standard input, DIMACS, and a round trip through convert.
 
   $ stn convert --to dimacs data/lecture-abcd-late.json | stn check -
   inconsistent: 3 bounds conflict: their arcs form a cycle of weight -0.5 < 0
-    constraint  bound  requires      arc     weight
-    #7          upper  B - D <= -1   D -> B  -1
-    #2          upper  A - B <= -1   B -> A  -1
-    #1          upper  D - A <= 1.5  A -> D  1.5
+    constraint  bound  requires      arc     weight  written at
+    #7          upper  B - D <= -1   D -> B  -1      <stdin>:16
+    #2          upper  A - B <= -1   B -> A  -1      <stdin>:11
+    #1          upper  D - A <= 1.5  A -> D  1.5     <stdin>:10
   [1]
 
   $ stn convert --to dimacs data/lecture-abcd.json
@@ -108,16 +108,28 @@ network says so too:
 
   $ printf '{"stn": 1, "constraints": [\n  {"id": "c3", "from": "a", "to": "b", "bounds": [5, -3]},\n  {"from": "b", "to": "c", "bounds": [0, 1]}]}' | stn check
   inconsistent: 2 bounds conflict: their arcs form a cycle of weight -8 < 0
-    constraint  bound  requires     arc     weight
-    #0 "c3"     upper  b - a <= -3  a -> b  -3
-    #0 "c3"     lower  b - a >= 5   b -> a  -5
+    constraint  bound  requires     arc     weight  written at
+    #0 "c3"     upper  b - a <= -3  a -> b  -3      <stdin>:2
+    #0 "c3"     lower  b - a >= 5   b -> a  -5      <stdin>:2
   [1]
   $ printf '{"stn": 1, "constraints": [{"id": "c3", "from": "a", "to": "b", "bounds": [5, -3]}]}' | stn check --format json
-  {"consistent": false, "negative_cycle": {"sum": -8, "arcs": [{"from": "a", "to": "b", "weight": -3, "constraint": 0, "id": "c3", "bound": "upper"}, {"from": "b", "to": "a", "weight": -5, "constraint": 0, "id": "c3", "bound": "lower"}]}}
+  {"consistent": false, "negative_cycle": {"sum": -8, "arcs": [{"from": "a", "to": "b", "weight": -3, "constraint": 0, "id": "c3", "bound": "upper", "line": 1}, {"from": "b", "to": "a", "weight": -5, "constraint": 0, "id": "c3", "bound": "lower", "line": 1}]}}
   [1]
   $ echo '{"stn":1,"activities":[{"id":"A","duration":[5,2]}]}' | stn compile | stn schedule
   inconsistent: 2 bounds conflict: their arcs form a cycle of weight -3 < 0
-    constraint  bound  requires              arc               weight
-    #0 "A" (A)  upper  A.end - A.start <= 2  A.start -> A.end  2
-    #0 "A" (A)  lower  A.end - A.start >= 5  A.end -> A.start  -5
+    constraint  bound  requires              arc               weight  written at
+    #0 "A" (A)  upper  A.end - A.start <= 2  A.start -> A.end  2       <stdin>:5
+    #0 "A" (A)  lower  A.end - A.start >= 5  A.end -> A.start  -5      <stdin>:5
   [1]
+
+A conflict in a DIMACS file names the lines of its arcs.
+
+  $ printf 'c a cycle\np sp 3 3\na 1 2 4\nc between\na 2 3 -2\na 3 1 -3\n' | stn check
+  inconsistent: 3 bounds conflict: their arcs form a cycle of weight -1 < 0
+    constraint  bound  requires     arc     weight  written at
+    #1          upper  3 - 2 <= -2  2 -> 3  -2      <stdin>:5
+    #2          upper  1 - 3 <= -3  3 -> 1  -3      <stdin>:6
+    #0          upper  2 - 1 <= 4   1 -> 2  4       <stdin>:3
+  [1]
+  $ printf 'p sp 2 2\na 1 2 -1\na 2 1 0\n' | stn check --format json | jq -c '[.negative_cycle.arcs[].line]'
+  [2,3]

@@ -8,7 +8,7 @@ Every kind of bad input: a clear message with its place, exit status 2, nothing 
   [2]
 
   $ printf '{"stn": 1, "timepoints": ["a", "a"]}' | stn check
-  stn: error: <stdin>:1:32: duplicate timepoint "a"
+  stn: error: <stdin>:1:32: duplicate timepoint "a" (listed first at 1:27)
   [2]
 
   $ printf '{"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [0, "x"]}]}' | stn check
@@ -245,4 +245,10 @@ Files of other tools that stn does not read yet say what they are:
   [2]
   $ echo '{"nodes": [{"node_id": 1}], "constraints": [{"first_node": 1, "second_node": 2, "type": "stc", "min_duration": 1, "max_duration": 2}]}' | stn check
   stn: error: <stdin>:1:45: this is HEATlab JSON ("first_node", "second_node"), which this stn does not read yet: STN JSON constraints have "from" and "to"
+  [2]
+
+Two DIMACS nodes with one name: both are named where they are written.
+
+  $ printf 'p sp 3 1\nn 1 x\nn 3 x\na 1 2 5\n' | stn check
+  stn: error: <stdin>:3:1: two nodes are named "x": node 1 (line 2) and node 3 (line 3)
   [2]

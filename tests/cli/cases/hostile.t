@@ -39,8 +39,8 @@ Duplicate keys, a UTF-8 byte order mark, a name with control characters:
 
   $ printf '{"stn": 1, "constraints": [{"from": "a\\u0007b", "to": "a\\u0007b", "bounds": [1, 2]}]}' | stn check
   inconsistent: 1 bound conflicts: their arcs form a cycle of weight -1 < 0
-    constraint  bound  requires              arc               weight
-    #0          lower  a\x07b - a\x07b >= 1  a\x07b -> a\x07b  -1
+    constraint  bound  requires              arc               weight  written at
+    #0          lower  a\x07b - a\x07b >= 1  a\x07b -> a\x07b  -1      <stdin>:1
   [1]
 
 Names that DIMACS lines cannot hold are refused, not written half-right:
