@@ -36,6 +36,13 @@ TEST_CASE("input::Input") {
   const auto mapped = Input::open(path);
   CHECK(mapped.name() == path);
   CHECK(mapped.text() == "mapped bytes");
+  CHECK(mapped.mapped());
+  // Kept without its pages, and read again from the descriptor even once the path is gone.
+  const auto kept = mapped.kept();
+  CHECK(kept.text().empty());
   std::remove(path);
+  CHECK(kept.reread().text() == "mapped bytes");
+  CHECK(kept.reread().name() == path);
+  CHECK(held.kept().reread().text() == "text");
   CHECK_THROWS_AS((void)Input::open(path), Error);
 }

@@ -85,8 +85,31 @@ Input Input::map(std::string name, int fd, std::size_t size) {
   input.storage_ = std::shared_ptr<const void>(
       mapped, [size](const void* p) { ::munmap(const_cast<void*>(p), size); });
   input.mapped_ = true;
+  input.size_ = size;
+  if (const int copy = ::fcntl(fd, F_DUPFD_CLOEXEC, 0); copy >= 0) {
+    input.descriptor_ = std::shared_ptr<const int>(new int(copy), [](const int* p) {
+      ::close(*p);
+      delete p;
+    });
+  }
   if (large) input.release_.base_ = input.text_.data();
   return input;
+}
+
+Input Input::kept() const {
+  if (!mapped_ || !descriptor_) return *this;
+  Input input;
+  input.name_ = name_;
+  input.mapped_ = true;
+  input.size_ = size_;
+  input.descriptor_ = descriptor_;
+  return input;
+}
+
+Input Input::reread() const {
+  if (storage_ || !descriptor_) return *this;
+  auto input = map(name_, *descriptor_, size_);
+  return input.storage_ ? input : *this;
 }
 
 std::size_t byte_order_mark(std::string_view text) {

@@ -43,6 +43,11 @@ class Input {
   [[nodiscard]] std::string_view text() const { return text_; }
   /// Whether the text is a mapped file (keeping it costs no memory), not a copy in memory.
   [[nodiscard]] bool mapped() const { return mapped_; }
+  /// What it takes to read this input again later without holding its bytes meanwhile: a
+  /// mapped file keeps only its descriptor (no pages), a text in memory is kept.
+  [[nodiscard]] Input kept() const;
+  /// The text of an input from kept() again (a file mapped anew); any other input as it is.
+  [[nodiscard]] Input reread() const;
   /// For readers: releases what they have read when the input is mapped and large.
   [[nodiscard]] const PageRelease& page_release() const { return release_; }
 
@@ -53,7 +58,9 @@ class Input {
   std::string_view text_;
   PageRelease release_;
   bool mapped_ = false;
-  std::shared_ptr<const void> storage_;  // owns the bytes behind text_
+  std::size_t size_ = 0;                   // of a mapped file
+  std::shared_ptr<const int> descriptor_;  // a mapped file's, kept open for reread()
+  std::shared_ptr<const void> storage_;    // owns the bytes behind text_
 };
 
 /// The length of the UTF-8 byte-order mark that `text` starts with: 3, or 0 without one.

@@ -62,10 +62,11 @@ class JsonSkipper {
 
 class FileSource final : public ConstraintSource {
  public:
-  FileSource(Input input, FileFormat format) : input_(std::move(input)), format_(format) {}
+  FileSource(const Input& input, FileFormat format) : input_(input.kept()), format_(format) {}
 
   std::vector<std::string> where(std::span<const std::uint32_t> constraints) const override {
-    const auto text = input_.text();
+    const auto input = input_.reread();
+    const auto text = input.text();
     const auto offsets =
         format_ == FileFormat::json ? json_constraint_offsets(text) : dimacs_arc_offsets(text);
     // Places are counted in increasing order of offset: each byte once.
@@ -77,7 +78,7 @@ class FileSource final : public ConstraintSource {
     PlaceCounter counter(text);
     for (const auto i : order) {
       if (constraints[i] >= offsets.size()) continue;
-      found[i] = input_.name() + ":" + std::to_string(counter.at(offsets[constraints[i]]).line);
+      found[i] = input.name() + ":" + std::to_string(counter.at(offsets[constraints[i]]).line);
     }
     return found;
   }

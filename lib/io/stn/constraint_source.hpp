@@ -8,8 +8,8 @@
 namespace stn {
 
 /// The source of the constraints that `read_network` read from `input` in `format` (json or
-/// dimacs): it keeps the input (a mapped file costs no memory; a piped text larger than 64 MiB
-/// is not kept, and then nothing is returned) and scans it again when asked.
+/// dimacs): it keeps the input (a mapped file only as its descriptor, no pages; a piped text
+/// larger than 64 MiB is not kept, and then nothing is returned) and scans it again when asked.
 [[nodiscard]] std::shared_ptr<const ConstraintSource> constraint_source(const Input& input,
                                                                         FileFormat format);
 
