@@ -65,7 +65,9 @@ int usage_error(const CLI::App& app, const CLI::ParseError& e, int argc, char** 
       const auto& extra = extras.front();
       message = extra.starts_with("-")
                     ? "unknown option " + extra + stn::did_you_mean(extra, option_names(*command))
-                    : "unexpected argument " + stn::quote_name(extra);
+                    : "unexpected argument " + stn::quote_name(extra) +
+                          " (the command reads one FILE; an option takes one value each "
+                          "time: repeat it, or join the values with commas)";
     }
   }
   const auto help = command != nullptr ? "stn " + command->get_name() + " --help" : "stn --help";

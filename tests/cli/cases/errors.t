@@ -252,3 +252,10 @@ Two DIMACS nodes with one name: both are named where they are written.
   $ printf 'p sp 3 1\nn 1 x\nn 3 x\na 1 2 5\n' | stn check
   stn: error: <stdin>:3:1: two nodes are named "x": node 1 (line 2) and node 3 (line 3)
   [2]
+
+An option given two values in one go does not swallow the file, and says how to give two.
+
+  $ stn dispatch --delay C=+4 B=+1 data/lecture-abcd.json
+  stn: error: unexpected argument "data/lecture-abcd.json" (the command reads one FILE; an option takes one value each time: repeat it, or join the values with commas)
+  (try `stn dispatch --help`)
+  [2]
