@@ -36,6 +36,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CGRAPH REQUIRED IMPORTED_TARGET libcgraph)
+pkg_check_modules(PUGIXML REQUIRED IMPORTED_TARGET pugixml)
 
 add_subdirectory(lib)
 add_subdirectory(apps)

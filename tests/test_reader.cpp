@@ -17,7 +17,8 @@ TEST_CASE("reader::detect_format") {
   CHECK(detect_format("// a plan\n{Sequence a(); }") == FileFormat::rmpl);
   CHECK_THROWS_WITH((void)detect_format("  \n"), "empty input: expected an STN (JSON or DIMACS)");
   CHECK_THROWS_WITH((void)detect_format("hello world"),
-                    "unrecognized input: expected STN JSON ('{') or DIMACS ('c', 'p' lines)");
+                    "unrecognized input: expected STN JSON or HEATlab JSON ('{'), DIMACS ('c', 'p' "
+                    "lines), the CSTNU Tool's plain text ('#') or GraphML ('<')");
 }
 
 TEST_CASE("reader::read_network names the input in errors and warnings") {
@@ -36,16 +37,15 @@ TEST_CASE("reader::read_network names the input in errors and warnings") {
                     "this is an RMPL plan: compile it first with `stn compile`");
 }
 
-TEST_CASE("reader::files of other tools say what they are") {
-  CHECK_THROWS_WITH((void)detect_format("<?xml version=\"1.0\"?>\n<graphml>"),
-                    "this is GraphML (the CSTNU Tool's format), which this stn does not read yet: "
-                    "expected STN JSON or DIMACS");
+TEST_CASE("reader::detects the formats of other tools") {
+  CHECK(detect_format("<?xml version=\"1.0\"?>\n<graphml>") == FileFormat::graphml);
+  CHECK(detect_format("# KIND OF NETWORK\nSTN\n") == FileFormat::plain);
+  CHECK(detect_format("# a comment first\n# KIND OF NETWORK\n") == FileFormat::plain);
+  CHECK(detect_format(R"({"nodes": [], "constraints": [{"first_node": 1}]})") ==
+        FileFormat::heatlab);
+  CHECK(detect_format(R"({"constraints": [{"from": "a", "first_node": 1}]})") == FileFormat::json);
   CHECK_THROWS_WITH((void)detect_format("<tpns><tpn>"),
-                    "this is MIT TPN XML, which this stn does not read yet: expected STN JSON or "
-                    "DIMACS");
-  CHECK_THROWS_WITH((void)detect_format("# KIND OF NETWORK\nSTN\n"),
-                    "this is the plain-text format of the CSTNU Tool's generators, which this stn "
-                    "does not read yet: expected STN JSON or DIMACS");
+                    "this is MIT TPN XML, which this stn does not read yet");
   CHECK_THROWS_WITH((void)detect_format("<garbage"),
-                    "unrecognized input: expected STN JSON ('{') or DIMACS ('c', 'p' lines)");
+                    "this is XML, but neither GraphML (<graphml>) nor MIT TPN (<tpns>)");
 }

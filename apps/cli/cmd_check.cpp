@@ -12,6 +12,7 @@ namespace {
 struct CheckOptions {
   std::vector<std::string> files;
   stn::FileFormat from = stn::FileFormat::automatic;
+  stn::ForeignOptions foreign;
   OutputFormat format = OutputFormat::text;
   std::string output;
   bool quiet = false;
@@ -84,7 +85,7 @@ int check_each(const CheckOptions& options, std::string& out) {
   for (const auto& file : options.files) {
     Answer answer;
     try {
-      answer = check_one({file, options.from}, options);
+      answer = check_one({file, options.from, options.foreign}, options);
     } catch (const stn::Error& e) {
       std::cerr << "stn: error: " << e.located() << "\n";
       answer = {kExitUsage, stn::JsonBuilder::object().string("error", e.located()).text()};
@@ -112,7 +113,7 @@ int run_check(const CheckOptions& options) {
     status = check_each(options, report);
   } else {
     const auto file = options.files.empty() ? std::string("-") : options.files[0];
-    auto answer = check_one({file, options.from}, options);
+    auto answer = check_one({file, options.from, options.foreign}, options);
     report = std::move(answer.report);
     status = answer.status;
   }
@@ -138,6 +139,7 @@ void setup_check(CLI::App& stn, int& status) {
                       "networks (STN JSON or DIMACS); - or absent: standard input; several: a "
                       "line each, and the exit status of the worst");
   add_from_option(*command, options->from);
+  add_foreign_options(*command, options->foreign);
   add_format_option(*command, options->format,
                     {{"text", OutputFormat::text}, {"json", OutputFormat::json}});
   add_output_option(*command, options->output);

@@ -7,7 +7,7 @@ namespace {
 
 struct ConvertOptions {
   InputOptions input;
-  OutputFormat to = OutputFormat::json;
+  stn::FileFormat to = stn::FileFormat::json;
   std::string output;
 };
 

@@ -11,7 +11,7 @@ namespace {
 struct GenOptions {
   stn::GenerateOptions generate;
   bool keep_order = false;
-  OutputFormat to = OutputFormat::json;
+  stn::FileFormat to = stn::FileFormat::json;
   std::string output;
   const CLI::Option* timepoints = nullptr;  ///< the sizes, to refuse those a family ignores
   const CLI::Option* constraints = nullptr;

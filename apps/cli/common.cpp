@@ -4,25 +4,43 @@
 #include <iostream>
 
 #include "stn/apsp.hpp"
-#include "stn/dimacs_writer.hpp"
 #include "stn/json_writer.hpp"
 #include "stn/reader.hpp"
 #include "stn/text_table.hpp"
 #include "stn/tick_scale.hpp"
+#include "stn/writer.hpp"
 
 namespace stn_cli {
 
 void add_input_options(CLI::App& command, InputOptions& options) {
   command.add_option("FILE", options.file,
-                     "input network (STN JSON or DIMACS); - or absent: standard input");
+                     "input network (any format of `stn convert --help`); - or absent: "
+                     "standard input");
   add_from_option(command, options.from);
+  add_foreign_options(command, options.foreign);
 }
 
+void add_foreign_options(CLI::App& command, stn::ForeignOptions& options) {
+  command.add_flag("--edges-only", options.edges_only,
+                   "GraphML and plain text: read the edges alone (by default, as the CSTNU "
+                   "Tool does, every timepoint is at or after the one named Z)");
+}
+
+namespace {
+
+Choices<stn::FileFormat> network_format_choices() {
+  Choices<stn::FileFormat> choices;
+  for (const auto& format : stn::network_formats())
+    choices.emplace_back(format.name, format.format);
+  return choices;
+}
+
+}  // namespace
+
 void add_from_option(CLI::App& command, stn::FileFormat& from) {
-  add_choice(command, "--from", from,
-             {{"auto", stn::FileFormat::automatic},
-              {"json", stn::FileFormat::json},
-              {"dimacs", stn::FileFormat::dimacs}},
+  auto choices = network_format_choices();
+  choices.insert(choices.begin(), {"auto", stn::FileFormat::automatic});
+  add_choice(command, "--from", from, choices,
              "input format, detected from the content by default");
 }
 
@@ -49,30 +67,43 @@ void add_format_option(CLI::App& command, OutputFormat& format,
   add_choice(command, "--format", format, choices, "output format");
 }
 
-void write_network(const stn::Network& network, OutputFormat format, const std::string& path) {
+void write_network(const stn::Network& network, stn::FileFormat format, const std::string& path) {
   stn::Output out(path);
-  if (format == OutputFormat::dimacs) {
-    stn::write_dimacs(out, network);
-  } else {
-    stn::write_json(out, network);
-  }
+  const auto dropped = stn::write_network(out, network, format);
   out.commit();
+  for (const auto& what : dropped)
+    std::cerr << "stn: note: not written (" << format_name(format) << " cannot hold it): " << what
+              << "\n";
 }
 
-void add_to_option(CLI::App& command, OutputFormat& format) {
-  format = OutputFormat::json;
-  add_choice(command, "--format,--to", format,
-             {{"json", OutputFormat::json}, {"dimacs", OutputFormat::dimacs}}, "output format");
+const char* format_name(stn::FileFormat format) {
+  for (const auto& f : stn::network_formats()) {
+    if (f.format == format) return f.name;
+  }
+  return "auto";
+}
+
+void add_to_option(CLI::App& command, stn::FileFormat& format) {
+  format = stn::FileFormat::json;
+  add_choice(command, "--format,--to", format, network_format_choices(), "output format");
 }
 
 stn::Network load_network(const InputOptions& options, Use use) {
   const auto input = stn::Input::open(options.file);
-  auto parsed = stn::read_network(input, options.from);
+  auto parsed = stn::read_network(input, options.from, options.foreign);
   for (const auto& warning : parsed.warnings)
     std::cerr << "stn: warning: " << warning.located() << "\n";
   if (use == Use::compute) {
     if (const auto why = stn::sums_out_of_range(parsed.network))
       throw stn::Error(*why, {}, input.name());
+    if (const auto links = parsed.network.contingent_count(); links > 0) {
+      std::cerr << "stn: note: " << input.name() << ": "
+                << (links == 1
+                        ? "1 contingent link is read as a plain constraint"
+                        : std::to_string(links) + " contingent links are read as plain constraints")
+                << " (every duration in the bounds is the executive's choice): this stn does "
+                   "not decide controllability yet\n";
+    }
   }
   return std::move(parsed.network);
 }

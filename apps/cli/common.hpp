@@ -53,13 +53,16 @@ void add_threads_option(CLI::App& command, unsigned& threads, const std::string&
 struct InputOptions {
   std::string file = "-";
   stn::FileFormat from = stn::FileFormat::automatic;
+  stn::ForeignOptions foreign;
 };
 
 /// What a command prints: `--format`, or the network format of `--to`.
-enum class OutputFormat { text, json, table, dimacs };
+enum class OutputFormat { text, json, table };
 
-/// Adds `[FILE]` and `--from`.
+/// Adds `[FILE]`, `--from` and `--edges-only`.
 void add_input_options(CLI::App& command, InputOptions& options);
+/// Adds `--edges-only`.
+void add_foreign_options(CLI::App& command, stn::ForeignOptions& options);
 /// Adds `--from`.
 void add_from_option(CLI::App& command, stn::FileFormat& from);
 /// Adds `-o,--output FILE`.
@@ -80,10 +83,13 @@ void add_resource_options(CLI::App& command, ResourceOptions& options);
 /// Refuses, before any work, an n x n answer above --max-memory (exit 2 with the bound to raise).
 void require_matrix_fits(const stn::Network& network, const ResourceOptions& options);
 
-/// Writes `network` as STN JSON or DIMACS (`format`) to `path` (standard output when empty).
-void write_network(const stn::Network& network, OutputFormat format, const std::string& path);
-/// Adds `--format json|dimacs` (also spelt `--to`).
-void add_to_option(CLI::App& command, OutputFormat& format);
+/// Writes `network` in `format` to `path` (standard output when empty); what the format
+/// cannot hold is named on standard error.
+void write_network(const stn::Network& network, stn::FileFormat format, const std::string& path);
+/// The option name of a network format ("json", "plain", ...).
+[[nodiscard]] const char* format_name(stn::FileFormat format);
+/// Adds `--format FORMAT` (also spelt `--to`) for the network formats.
+void add_to_option(CLI::App& command, stn::FileFormat& format);
 
 /// What a command does with a network: compute with it (then its sums must be representable,
 /// the one rule of stn::sums_out_of_range, so that every command gives it the same status),

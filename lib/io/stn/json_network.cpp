@@ -57,8 +57,8 @@ void JsonNetworkBuilder::add_constraint(PendingConstraint& p) {
     const auto heatlab = [](const UnknownKey& k) { return k.name == "first_node"; };
     if (std::any_of(unknown_keys_.begin(), unknown_keys_.end(), heatlab)) {
       fail(p.offset,
-           "this is HEATlab JSON (\"first_node\", \"second_node\"), which this stn does not "
-           "read yet: STN JSON constraints have \"from\" and \"to\"");
+           "this is HEATlab JSON (\"first_node\", \"second_node\"): read it as such, without "
+           "`--from json` (STN JSON constraints have \"from\" and \"to\")");
     }
     fail(p.offset, "constraint " + Network::describe(index, p.annotation.id, p.from, p.to) +
                        " has no \"" + key + "\"");
@@ -72,6 +72,10 @@ void JsonNetworkBuilder::add_constraint(PendingConstraint& p) {
     fail(p.offset, "too many constraints (at most " + std::to_string(kMaxConstraints) + ")");
   const Constraint c{use_timepoint(p.from, p.from_hash, p.from_offset),
                      use_timepoint(p.to, p.to_hash, p.to_offset), ticks.lower, ticks.upper};
+  if (p.annotation.contingent) {
+    if (const auto why = contingent_link_problem(network_, c)) fail(p.offset, *why);
+    contingent_offsets_.push_back(p.offset);
+  }
   network_.add(c, std::move(p.annotation));
 }
 
@@ -136,9 +140,9 @@ std::vector<Error> JsonNetworkBuilder::unknown_key_warnings() const {
   std::vector<Error> warnings;
   PlaceCounter places(text_);  // first uses are in text order
   for (const auto& key : unknown_keys_) {
-    static const std::vector<std::string> known{"stn",        "name",        "units",  "origin",
-                                                "timepoints", "constraints", "meta",   "id",
-                                                "from",       "to",          "bounds", "label"};
+    static const std::vector<std::string> known{
+        "stn", "name", "units", "origin", "timepoints", "constraints", "meta",
+        "id",  "from", "to",    "bounds", "label",      "contingent"};
     const auto suggestion = did_you_mean(key.name, known);
     auto message = "unknown key " + quote_name(key.name) + " ignored" +
                    (suggestion.empty() ? " (keep extra data under \"meta\")" : suggestion);
@@ -177,6 +181,12 @@ ParseResult JsonNetworkBuilder::finish(std::optional<std::pair<std::string, std:
       undeclared_.emplace_back(v, first_use_[v]);
     }
     if (undeclared_.empty()) renumber_in_declared_order();
+  }
+  if (const auto shared = shared_contingent_end(network_)) {
+    // The later link's place: contingent links are numbered in file order.
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < shared->later; ++i) k += network_.is_contingent(i) ? 1 : 0;
+    fail(contingent_offsets_[k], shared->message);
   }
   return {std::move(network_), unknown_key_warnings()};
 }

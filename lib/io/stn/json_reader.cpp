@@ -41,6 +41,7 @@ enum class Key : std::uint16_t {
   label = 1 << 11,
   unknown = 1 << 12,
   extension = 1 << 13,  ///< a key that a JsonExtension reads
+  contingent = 1 << 14,
 };
 
 Key top_key(std::string_view k) {
@@ -61,6 +62,7 @@ Key constraint_key(std::string_view k) {
   if (k == "bounds") return Key::bounds;
   if (k == "label") return Key::label;
   if (k == "meta") return Key::meta;
+  if (k == "contingent") return Key::contingent;
   return Key::unknown;
 }
 
@@ -77,7 +79,7 @@ class Handler : public nlohmann::json_sax<nlohmann::json> {
   ParseResult finish();
 
   bool null() override;
-  bool boolean(bool b) override { return scalar("a boolean", offset() - (b ? 4 : 5)); }
+  bool boolean(bool b) override;
   bool number_integer(number_integer_t value) override { return number(std::to_string(value)); }
   bool number_unsigned(number_unsigned_t value) override { return number(std::to_string(value)); }
   bool number_float(number_float_t, const string_t& text) override { return number(text); }
@@ -158,6 +160,7 @@ void Handler::unexpected(const char* got, std::size_t at) const {
       break;
     case State::constraint_value:
       if (key_ == Key::bounds) what = "an array [lower, upper]";
+      if (key_ == Key::contingent) what = "true or false";
       break;
     default:
       break;
@@ -237,6 +240,16 @@ void Handler::value_done() {
 bool Handler::scalar(const char* what, std::size_t start) {
   if (skipping_scalar(start)) return true;
   unexpected(what, start);
+}
+
+bool Handler::boolean(bool b) {
+  const auto start = offset() - (b ? 4 : 5);
+  if (state_ == State::constraint_value && key_ == Key::contingent && skip_depth_ == 0) {
+    pending_.annotation.contingent = b;
+    value_done();
+    return true;
+  }
+  return scalar("a boolean", start);
 }
 
 bool Handler::null() {

@@ -121,6 +121,7 @@ void JsonNetworkWriter::constraint(const Constraint& c, const Annotation* annota
     line_ += ", \"label\": ";
     append_quoted(line_, annotation->label);
   }
+  if (annotation != nullptr && annotation->contingent) line_ += ", \"contingent\": true";
   if (annotation != nullptr && !annotation->meta.empty())
     line_ += ", \"meta\": " + annotation->meta;
   line_ += '}';

@@ -6,24 +6,31 @@
 #include <string>
 
 #include "stn/dimacs_reader.hpp"
+#include "stn/graphml.hpp"
+#include "stn/heatlab.hpp"
 #include "stn/json_reader.hpp"
+#include "stn/plain_text.hpp"
 
 namespace stn {
 
+const std::vector<FormatName>& network_formats() {
+  static const std::vector<FormatName> formats{
+      {"json", FileFormat::json, "STN JSON"},
+      {"dimacs", FileFormat::dimacs, "DIMACS shortest-path text"},
+      {"plain", FileFormat::plain, "the plain text of the CSTNU Tool's generators"},
+      {"graphml", FileFormat::graphml, "the CSTNU Tool's GraphML"},
+      {"heatlab", FileFormat::heatlab, "HEATlab JSON"},
+  };
+  return formats;
+}
+
 namespace {
 
-/// What a file of another tool is, from how it starts, for formats stn does not read yet.
-std::optional<std::string> foreign_format(std::string_view start) {
-  const auto head = start.substr(0, 4096);
-  const auto has = [&](std::string_view word) { return head.find(word) != std::string_view::npos; };
-  if (start.starts_with("<")) {
-    if (has("<graphml")) return "GraphML (the CSTNU Tool's format)";
-    if (has("<tpn")) return "MIT TPN XML";
-    if (start.starts_with("<?xml")) return "XML";
-  }
-  if (start.starts_with("#") && (has("KIND OF NETWORK") || has("Time-Point Names")))
-    return "the plain-text format of the CSTNU Tool's generators";
-  return std::nullopt;
+/// HEATlab JSON: constraints between numbered nodes ("first_node", "second_node").
+bool is_heatlab(std::string_view json) {
+  const auto head = json.substr(0, 1 << 16);
+  return head.find("\"first_node\"") != std::string_view::npos &&
+         head.find("\"from\"") == std::string_view::npos;
 }
 
 }  // namespace
@@ -45,32 +52,59 @@ FileFormat detect_format(std::string_view text) {
     const bool block = first_inner != std::string_view::npos &&
                        (rest.substr(first_inner).starts_with("Sequence") ||
                         rest.substr(first_inner).starts_with("Parallel"));
-    return block ? FileFormat::rmpl : FileFormat::json;
+    return block ? FileFormat::rmpl : is_heatlab(rest) ? FileFormat::heatlab : FileFormat::json;
   }
+  if (rest[0] == '<') {
+    const auto head = rest.substr(0, 4096);
+    if (head.find("<graphml") != std::string_view::npos) return FileFormat::graphml;
+    if (head.find("<tpn") != std::string_view::npos)
+      throw Error("this is MIT TPN XML, which this stn does not read yet", place_at(text, first));
+    throw Error("this is XML, but neither GraphML (<graphml>) nor MIT TPN (<tpns>)",
+                place_at(text, first));
+  }
+  if (rest[0] == '#') return FileFormat::plain;
   if (word.size() == 1 && std::string_view("cpan").find(word[0]) != std::string_view::npos &&
       (rest.size() == 1 || blank(rest[1])))
     return FileFormat::dimacs;
   if (rest[0] == '[' || rest.starts_with("//") || rest.starts_with("/*") ||
       (!word.empty() && next == '('))
     return FileFormat::rmpl;
-  if (const auto foreign = foreign_format(rest)) {
-    throw Error(
-        "this is " + *foreign + ", which this stn does not read yet: expected STN JSON or DIMACS",
-        place_at(text, first));
-  }
-  throw Error("unrecognized input: expected STN JSON ('{') or DIMACS ('c', 'p' lines)",
-              place_at(text, first));
+  throw Error(
+      "unrecognized input: expected STN JSON or HEATlab JSON ('{'), DIMACS ('c', 'p' lines), "
+      "the CSTNU Tool's plain text ('#') or GraphML ('<')",
+      place_at(text, first));
 }
 
-ParseResult read_network(const Input& input, FileFormat format) {
+namespace {
+
+ParseResult read_format(const Input& input, FileFormat format, const ForeignOptions& options) {
+  switch (format) {
+    case FileFormat::json:
+      return read_json(input);
+    case FileFormat::dimacs:
+      return read_dimacs(input);
+    case FileFormat::plain:
+      return read_plain_text(input, options);
+    case FileFormat::graphml:
+      return read_graphml(input, options);
+    case FileFormat::heatlab:
+      return read_heatlab(input);
+    case FileFormat::automatic:
+    case FileFormat::rmpl:
+      break;
+  }
+  throw Error("this is an RMPL plan: compile it first with `stn compile`", Place{1, 1});
+}
+
+}  // namespace
+
+ParseResult read_network(const Input& input, FileFormat format, const ForeignOptions& options) {
   try {
     if (format == FileFormat::automatic) format = detect_format(input.text());
-    if (format == FileFormat::rmpl)
-      throw Error("this is an RMPL plan: compile it first with `stn compile`", Place{1, 1});
-    auto result = format == FileFormat::json ? read_json(input) : read_dimacs(input);
+    auto result = read_format(input, format, options);
     for (auto& warning : result.warnings)
       warning = Error(warning.message(), warning.place(), input.name());
-    result.network.source = constraint_source(input, format);
+    if (!result.network.source) result.network.source = constraint_source(input, format);
     return result;
   } catch (const Error& e) {
     throw Error(e.message(), e.place(), input.name());

@@ -6,14 +6,24 @@
 #include <vector>
 
 #include "stn/error.hpp"
+#include "stn/foreign.hpp"
 #include "stn/input.hpp"
 #include "stn/network.hpp"
 
 namespace stn {
 
 /// The formats stn detects. RMPL plans are detected so that a command can say what to do
-/// with one; only `stn compile` reads them.
-enum class FileFormat { automatic, json, dimacs, rmpl };
+/// with one; only `stn compile` reads them. The others are networks: STN JSON, DIMACS, and
+/// those of other tools (the CSTNU Tool's plain text and GraphML, HEATlab JSON).
+enum class FileFormat { automatic, json, dimacs, rmpl, plain, graphml, heatlab };
+
+/// The name of each network format as options spell it ("json", "plain", ...), and what it is.
+struct FormatName {
+  const char* name;
+  FileFormat format;
+  const char* what;
+};
+[[nodiscard]] const std::vector<FormatName>& network_formats();
 
 /// A network and the warnings met while reading it (unknown keys, ...), each with its place.
 struct ParseResult {
@@ -26,6 +36,7 @@ struct ParseResult {
 
 /// Parses `input` in `format`; errors and warnings carry the input's name and the place.
 [[nodiscard]] ParseResult read_network(const Input& input,
-                                       FileFormat format = FileFormat::automatic);
+                                       FileFormat format = FileFormat::automatic,
+                                       const ForeignOptions& options = {});
 
 }  // namespace stn

@@ -1,5 +1,8 @@
 #include "stn/network.hpp"
 
+#include <algorithm>
+#include <unordered_map>
+
 #include "stn/error.hpp"
 #include "stn/huge_pages.hpp"
 
@@ -160,13 +163,44 @@ std::optional<std::size_t> Network::rescale(int new_decimals) {
 }
 
 void Network::add(const Constraint& constraint, Annotation annotation) {
-  const bool annotated =
-      !annotation.id.empty() || !annotation.label.empty() || !annotation.meta.empty();
+  const bool annotated = !annotation.id.empty() || !annotation.label.empty() ||
+                         !annotation.meta.empty() || annotation.contingent;
   if (annotated || !annotations.empty()) {
     annotations.resize(constraints.size());
     annotations.push_back(std::move(annotation));
   }
   constraints.push_back(constraint);
+}
+
+std::size_t Network::contingent_count() const {
+  return static_cast<std::size_t>(
+      std::count_if(annotations.begin(), annotations.end(), [](auto& a) { return a.contingent; }));
+}
+
+std::optional<std::string> contingent_link_problem(const Network& network, const Constraint& c) {
+  const auto bounds = network.interval_text(c.lower, c.upper);
+  if (c.from == c.to) return "a contingent link joins two timepoints, not one to itself";
+  if (!c.lower || !c.upper)
+    return "a contingent link has two finite bounds 0 <= l <= u, not " + bounds;
+  if (*c.lower < 0 || *c.lower > *c.upper)
+    return "a contingent link has bounds 0 <= l <= u, not " + bounds;
+  return std::nullopt;
+}
+
+std::optional<SharedContingentEnd> shared_contingent_end(const Network& network) {
+  std::unordered_map<TimepointId, std::size_t> ends;
+  for (std::size_t i = 0; i < network.annotations.size(); ++i) {
+    if (!network.annotations[i].contingent) continue;
+    const auto end = network.constraints[i].to;
+    const auto [it, first] = ends.emplace(end, i);
+    if (first) continue;
+    return SharedContingentEnd{it->second, i,
+                               "timepoint " + quote_name(network.timepoints.name(end)) +
+                                   " ends two contingent links, " + network.describe(it->second) +
+                                   " and " + network.describe(i) +
+                                   ": nature cannot choose it twice"};
+  }
+  return std::nullopt;
 }
 
 }  // namespace stn

@@ -114,7 +114,8 @@ void reserve_constraints(std::vector<Constraint>& constraints, std::size_t n);
 struct Annotation {
   std::string id;
   std::string label;
-  std::string meta;  ///< compact JSON text of its "meta" value, or empty
+  std::string meta;         ///< compact JSON text of its "meta" value, or empty
+  bool contingent = false;  ///< a contingent link: nature picks t(to) - t(from) in the bounds
 };
 
 /// Where a network's constraints are written, looked up only when a message needs it: a
@@ -168,6 +169,24 @@ struct Network {
   [[nodiscard]] std::optional<std::size_t> rescale(int new_decimals);
   /// Adds a constraint with its annotation (kept only when some constraint has one).
   void add(const Constraint& constraint, Annotation annotation = {});
+  [[nodiscard]] bool is_contingent(std::size_t constraint) const {
+    return !annotations.empty() && annotations[constraint].contingent;
+  }
+  [[nodiscard]] std::size_t contingent_count() const;
 };
+
+/// Why `c` cannot be a contingent link (its bounds must be 0 <= l <= u < inf, between two
+/// timepoints), or nothing.
+[[nodiscard]] std::optional<std::string> contingent_link_problem(const Network& network,
+                                                                 const Constraint& c);
+
+/// The first two contingent links that end at the same timepoint (a timepoint is the end of at
+/// most one), as (earlier, later) constraint indices, and the message; or nothing.
+struct SharedContingentEnd {
+  std::size_t earlier;
+  std::size_t later;
+  std::string message;
+};
+[[nodiscard]] std::optional<SharedContingentEnd> shared_contingent_end(const Network& network);
 
 }  // namespace stn

@@ -46,7 +46,7 @@ Unknown keys are warnings, not errors.
   [2]
 
   $ printf '\x01\x02\xff binary' | stn check
-  stn: error: <stdin>:1:1: unrecognized input: expected STN JSON ('{') or DIMACS ('c', 'p' lines)
+  stn: error: <stdin>:1:1: unrecognized input: expected STN JSON or HEATlab JSON ('{'), DIMACS ('c', 'p' lines), the CSTNU Tool's plain text ('#') or GraphML ('<')
   [2]
 
   $ printf 'p sp 3 2\na 1 2 5\na 2 4 1\n' | stn check
@@ -238,13 +238,13 @@ Generated inconsistent networks are sane, for every seed:
 Files of other tools that stn does not read yet say what they are:
 
   $ printf '<?xml version="1.0"?>\n<graphml xmlns="http://graphml.graphdrawing.org/xmlns/graphml">\n' | stn check
-  stn: error: <stdin>:1:1: this is GraphML (the CSTNU Tool's format), which this stn does not read yet: expected STN JSON or DIMACS
+  stn: error: <stdin>:2:64: XML: Start-end tags mismatch
   [2]
   $ printf '# KIND OF NETWORK\nSTNU\n# Num Time-Points\n2\n' | stn check
-  stn: error: <stdin>:1:1: this is the plain-text format of the CSTNU Tool's generators, which this stn does not read yet: expected STN JSON or DIMACS
+  stn: error: <stdin>:4:1: the file declares 2 time-points, it has 0
   [2]
   $ echo '{"nodes": [{"node_id": 1}], "constraints": [{"first_node": 1, "second_node": 2, "type": "stc", "min_duration": 1, "max_duration": 2}]}' | stn check
-  stn: error: <stdin>:1:45: this is HEATlab JSON ("first_node", "second_node"), which this stn does not read yet: STN JSON constraints have "from" and "to"
+  stn: error: <stdin>:1:78: timepoint "2" is not declared
   [2]
 
 Two DIMACS nodes with one name: both are named where they are written.

@@ -1,0 +1,106 @@
+#include "stn/foreign.hpp"
+
+#include <algorithm>
+
+#include "stn/suggest.hpp"
+
+namespace stn {
+
+namespace {
+
+class RecordedLines final : public ConstraintSource {
+ public:
+  RecordedLines(std::string name, std::vector<std::uint64_t> lines)
+      : name_(std::move(name)), lines_(std::move(lines)) {}
+
+  std::vector<std::string> where(std::span<const std::uint32_t> constraints) const override {
+    std::vector<std::string> found;
+    for (const auto c : constraints) {
+      const bool known = c < lines_.size() && lines_[c] != 0;
+      found.push_back(known ? name_ + ":" + std::to_string(lines_[c]) : std::string());
+    }
+    return found;
+  }
+
+ private:
+  std::string name_;
+  std::vector<std::uint64_t> lines_;
+};
+
+}  // namespace
+
+void apply_z_rule(Network& network, const ForeignOptions& options) {
+  const auto z = network.timepoints.find("Z");
+  if (!z) return;
+  network.origin = *z;
+  if (options.edges_only) return;
+  Annotation rule;
+  rule.label = "at or after Z (the CSTNU Tool's rule)";
+  for (TimepointId v = 0; v < network.timepoints.size(); ++v) {
+    if (v == *z) continue;
+    network.add({*z, v, Ticks{0}, std::nullopt}, rule);
+  }
+}
+
+std::shared_ptr<const ConstraintSource> recorded_lines(std::string name,
+                                                       std::vector<std::uint64_t> lines) {
+  return std::make_shared<RecordedLines>(std::move(name), std::move(lines));
+}
+
+TimepointId DeclaredNames::declare(Network& network, const std::string& name, Place place) {
+  const auto [it, first] = lines_.emplace(name, place.line);
+  if (!first) {
+    throw Error("timepoint " + quote_name(name) + " is declared twice (first on line " +
+                    std::to_string(it->second) + ")",
+                place);
+  }
+  return network.timepoints.intern(name);
+}
+
+TimepointId DeclaredNames::find(const Network& network, const std::string& name, Place place) {
+  if (const auto id = network.timepoints.find(name)) return *id;
+  std::vector<std::string> names;
+  for (TimepointId v = 0; v < std::min<std::size_t>(network.timepoints.size(), 10000); ++v)
+    names.push_back(network.timepoints.name(v));
+  throw Error("timepoint " + quote_name(name) + " is not declared" + did_you_mean(name, names),
+              place);
+}
+
+Dropped dropped_annotations(const Network& network, Holds holds) {
+  std::size_t ids = 0, labels = 0, metas = 0;
+  for (const auto& a : network.annotations) {
+    ids += a.id.empty() ? 0 : 1;
+    labels += a.label.empty() ? 0 : 1;
+    metas += a.meta.empty() ? 0 : 1;
+  }
+  Dropped dropped;
+  const auto count = [&](std::size_t n, const char* what) {
+    if (n > 0)
+      dropped.push_back(std::string(what) + " of " + std::to_string(n) +
+                        (n == 1 ? " constraint" : " constraints"));
+  };
+  count(ids, "the ids");
+  count(labels, "the labels");
+  count(metas, "the meta");
+  if (!holds.contingent) count(network.contingent_count(), "the contingent marks");
+  if (!holds.name && !network.name.empty()) dropped.emplace_back("the network's name");
+  if (!holds.units && !network.units.empty())
+    dropped.emplace_back("the units " + quote_name(network.units));
+  if (!network.meta.empty()) dropped.emplace_back("the network's meta");
+  return dropped;
+}
+
+void note_integer_ticks(const Network& network, Dropped& dropped) {
+  if (network.decimals == 0) return;
+  dropped.push_back("the scale: bounds are written as integer ticks of 10^-" +
+                    std::to_string(network.decimals) + " units (the format holds integers)");
+}
+
+void note_origin_not(const Network& network, const std::string& root, Dropped& dropped) {
+  if (network.origin && network.timepoints.name(*network.origin) != root) {
+    dropped.push_back("the origin " + quote_name(network.timepoints.name(*network.origin)) +
+                      " (the format's origin is a timepoint named " + root + ")");
+  }
+}
+
+}  // namespace stn

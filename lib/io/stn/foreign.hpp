@@ -1,0 +1,74 @@
+#pragma once
+/// What the readers and writers of other tools' formats (plain text, GraphML, HEATlab, TPN)
+/// share: their options, the CSTNU Tool's origin rule, places recorded per constraint, and
+/// what a format that holds less than STN JSON leaves out.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "stn/error.hpp"
+#include "stn/network.hpp"
+
+namespace stn {
+
+/// The annotation of a constraint read from a format that has only the contingent mark.
+[[nodiscard]] inline Annotation contingent_mark(bool contingent) {
+  Annotation annotation;
+  annotation.contingent = contingent;
+  return annotation;
+}
+
+/// How a foreign file is read.
+struct ForeignOptions {
+  /// GraphML and plain text: the edges alone, without the CSTNU Tool's rule that every
+  /// timepoint is at or after `Z`.
+  bool edges_only = false;
+};
+
+/// The CSTNU Tool's rule: a timepoint named `Z` is the origin and every other timepoint is at
+/// or after it (a constraint `Z -> v [0, ∞)` each, labelled so, unless `edges_only`).
+/// Nothing without a `Z`.
+void apply_z_rule(Network& network, const ForeignOptions& options);
+
+/// Places recorded while reading a small file: one line per constraint (0: not in the file).
+[[nodiscard]] std::shared_ptr<const ConstraintSource> recorded_lines(
+    std::string name, std::vector<std::uint64_t> lines);
+
+/// Timepoint names as a foreign file declares them, each once, with its line.
+class DeclaredNames {
+ public:
+  /// Declares `name` (at `place`); a name declared twice is an error naming both lines.
+  TimepointId declare(Network& network, const std::string& name, Place place);
+  /// The timepoint named `name`, or an error (with a did-you-mean) at `place`.
+  [[nodiscard]] static TimepointId find(const Network& network, const std::string& name,
+                                        Place place);
+
+ private:
+  std::unordered_map<std::string, std::uint64_t> lines_;
+};
+
+/// What writing a network in a format that holds less than STN JSON left out, as phrases for
+/// the user ("the ids of 3 constraints").
+using Dropped = std::vector<std::string>;
+
+/// What of a network a format holds besides its timepoints and bounds.
+struct Holds {
+  bool contingent = false;
+  bool name = false;
+  bool units = false;
+};
+/// The annotations (ids, labels, meta), the network's meta and what else `holds` does not
+/// say that a format leaves out.
+[[nodiscard]] Dropped dropped_annotations(const Network& network, Holds holds);
+
+/// Formats of the CSTNU Tool hold integers: bounds are written as tick counts, and when the
+/// network has decimal places, `dropped` says so.
+void note_integer_ticks(const Network& network, Dropped& dropped);
+/// A format whose origin is the timepoint named `root` (the CSTNU Tool's `Z`, HEATlab's `0`):
+/// another origin is noted as dropped.
+void note_origin_not(const Network& network, const std::string& root, Dropped& dropped);
+
+}  // namespace stn

@@ -1,0 +1,14 @@
+#pragma once
+/// Writing a network in any network format stn knows.
+
+#include "stn/foreign.hpp"
+#include "stn/output.hpp"
+#include "stn/reader.hpp"
+
+namespace stn {
+
+/// Writes `network` in `format` (a network format of `network_formats()`). Returns what the
+/// format cannot hold and was left out, for the user to hear of; STN JSON holds everything.
+[[nodiscard]] Dropped write_network(Output& out, const Network& network, FileFormat format);
+
+}  // namespace stn
