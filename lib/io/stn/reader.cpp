@@ -26,11 +26,11 @@ const std::vector<FormatName>& network_formats() {
 
 namespace {
 
-/// HEATlab JSON: constraints between numbered nodes ("first_node", "second_node").
+/// HEATlab JSON: numbered nodes ("node_id"), constraints between them ("first_node").
 bool is_heatlab(std::string_view json) {
   const auto head = json.substr(0, 1 << 16);
-  return head.find("\"first_node\"") != std::string_view::npos &&
-         head.find("\"from\"") == std::string_view::npos;
+  const auto has = [&](std::string_view key) { return head.find(key) != std::string_view::npos; };
+  return (has("\"first_node\"") || has("\"node_id\"")) && !has("\"from\"");
 }
 
 }  // namespace

@@ -1,0 +1,214 @@
+#include <doctest/doctest.h>
+
+#include <set>
+#include <tuple>
+
+#include "oracle.hpp"
+#include "stn/reader.hpp"
+#include "stn/writer.hpp"
+
+using namespace stn;
+
+namespace {
+
+/// Marks some constraints of `network` as contingent links where the rules allow.
+void add_contingent_links(Network& network, std::mt19937_64& rng) {
+  network.annotations.resize(network.constraints.size());
+  std::set<TimepointId> ends;
+  for (std::size_t i = 0; i < network.constraints.size(); ++i) {
+    auto& c = network.constraints[i];
+    if (rng() % 3 != 0 || c.from == c.to || ends.count(c.to) > 0) continue;
+    const auto a = static_cast<Ticks>(rng() % 20), b = static_cast<Ticks>(rng() % 20);
+    c.lower = std::min(a, b), c.upper = std::max(a, b);
+    network.annotations[i].contingent = true;
+    ends.insert(c.to);
+  }
+}
+
+using Link = std::tuple<std::string, std::string, Ticks, Ticks>;
+
+std::set<Link> links_of(const Network& network, const std::string& prefix = "") {
+  std::set<Link> links;
+  for (std::size_t i = 0; i < network.constraints.size(); ++i) {
+    if (!network.is_contingent(i)) continue;
+    const auto& c = network.constraints[i];
+    links.emplace(prefix + network.timepoints.name(c.from), prefix + network.timepoints.name(c.to),
+                  *c.lower, *c.upper);
+  }
+  return links;
+}
+
+ParseResult written_and_read(const Network& network, FileFormat format, Dropped& dropped) {
+  const auto text =
+      test::written([&](Output& out) { dropped = write_network(out, network, format); });
+  return read_network(Input::from_text("back", text), FileFormat::automatic, {.edges_only = true});
+}
+
+/// HEATlab numbers nodes from 1 and its loader adds a root 0 before each: the network that
+/// reading back must give.
+Network with_heatlab_root(const Network& network) {
+  Network expected;
+  expected.decimals = network.decimals;
+  expected.timepoints.intern("0");
+  for (TimepointId v = 0; v < network.timepoints.size(); ++v)
+    expected.timepoints.intern(std::to_string(v + 1));
+  for (const auto& c : network.constraints)
+    expected.constraints.push_back({c.from + 1, c.to + 1, c.lower, c.upper});
+  for (TimepointId v = 1; v < expected.timepoints.size(); ++v)
+    expected.constraints.push_back({0, v, Ticks{0}, std::nullopt});
+  return expected;
+}
+
+/// Equal distances once both networks are at the same scale.
+bool same_distances_at_one_scale(Network a, Network b) {
+  const int decimals = std::max(a.decimals, b.decimals);
+  REQUIRE_FALSE(a.rescale(decimals));
+  REQUIRE_FALSE(b.rescale(decimals));
+  return test::same_distances(test::floyd_warshall(a), test::floyd_warshall(b));
+}
+
+std::string json_text(const Network& network) {
+  return test::written([&](Output& out) { (void)write_network(out, network, FileFormat::json); });
+}
+
+}  // namespace
+
+TEST_CASE("foreign: random networks through every writer and back") {
+  std::mt19937_64 rng(11);
+  for (int round = 0; round < 200; ++round) {
+    auto network = test::random_network(
+        rng, {.max_timepoints = 7, .consistent = round % 2 == 0, .decimals = round % 3 == 0});
+    add_contingent_links(network, rng);
+    const auto distances = test::floyd_warshall(network);
+    for (const auto& format : network_formats()) {
+      CAPTURE(format.name);
+      CAPTURE(round);
+      Dropped dropped;
+      const auto back = written_and_read(network, format.format, dropped).network;
+      if (format.format == FileFormat::heatlab) {
+        CHECK(same_distances_at_one_scale(with_heatlab_root(network), back));
+        std::set<Link> renamed;
+        for (const auto& [from, to, l, u] : links_of(network)) {
+          renamed.emplace(std::to_string(std::stoi(from.substr(1)) + 1),
+                          std::to_string(std::stoi(to.substr(1)) + 1), l, u);
+        }
+        CHECK(links_of(back) == renamed);
+        continue;
+      }
+      CHECK(back.timepoints.size() == network.timepoints.size());
+      CHECK(test::same_distances(distances, test::floyd_warshall(back)));
+      if (format.format == FileFormat::dimacs) {
+        CHECK(links_of(back).empty());
+        const bool said = std::any_of(dropped.begin(), dropped.end(), [](auto& d) {
+          return d.find("contingent") != std::string::npos;
+        });
+        CHECK(said == (network.contingent_count() > 0));
+      } else {
+        CHECK(links_of(back) == links_of(network));
+      }
+      if (format.format == FileFormat::json) CHECK(json_text(back) == json_text(network));
+    }
+  }
+}
+
+namespace {
+
+std::string error_of(const std::string& text, FileFormat format = FileFormat::automatic) {
+  try {
+    (void)read_network(Input::from_text("f", text), format);
+  } catch (const Error& e) {
+    return e.located();
+  }
+  return "no error";
+}
+
+const char* const kPlainHead =
+    "# KIND OF NETWORK\nSTNU\n# Num Time-Points\n3\n# Num Ordinary Edges\n1\n"
+    "# Num Contingent Links\n1\n# Time-Point Names\n'Z' 'A' 'C'\n";
+
+}  // namespace
+
+TEST_CASE("foreign: plain text as the generators write it") {
+  const auto read = read_network(
+      Input::from_text("f", std::string(kPlainHead) +
+                                "# Ordinary Edges\n'C' 10 'Z'\n# Contingent Links\n'A' 2 5 'C'\n"
+                                "# Oracles\n'O' --> 'C'\n"));
+  const auto& n = read.network;
+  REQUIRE(n.origin);
+  CHECK(n.timepoints.name(*n.origin) == "Z");
+  CHECK(n.constraints.size() == 2 + 2);  // an edge, a link, and A, C at or after Z
+  CHECK(n.constraints[0].upper == 10);
+  CHECK(n.is_contingent(1));
+  CHECK(n.constraints[1].lower == 2);
+  CHECK(n.constraints[1].upper == 5);
+  REQUIRE(read.warnings.size() == 1);
+  CHECK(read.warnings[0].located() == "f:16:1: section \"Oracles\" is not part of an STN: skipped");
+  CHECK(n.source->where(std::vector<std::uint32_t>{0, 1, 2}) ==
+        std::vector<std::string>{"f:12", "f:14", ""});
+}
+
+TEST_CASE("foreign: plain text errors") {
+  const std::string head = kPlainHead;
+  CHECK(error_of(head + "# Ordinary Edges\n'C' 10 'Q'\n# Contingent Links\n'A' 2 5 'C'\n") ==
+        "f:12:8: timepoint \"Q\" is not declared");
+  CHECK(error_of(head + "# Ordinary Edges\n# Contingent Links\n'A' 2 5 'C'\n") ==
+        "f:6:1: the file declares 1 ordinary edges, it has 0");
+  CHECK(error_of(head + "# Ordinary Edges\n'C' 1 'Z'\n# Contingent Links\n'A' 5 2 'C'\n") ==
+        "f:14:1: a contingent link has bounds 0 <= l <= u, not [5, 2]");
+  CHECK(error_of(head + "# Ordinary Edges\n'C' x 'Z'\n") == "f:12:5: expected a number, got \"x\"");
+  CHECK(error_of("# KIND OF NETWORK\nCSTN\n") ==
+        "f:2:1: this is a network of kind \"CSTN\", not an STN or STNU (conditional networks "
+        "are not read)");
+  CHECK(error_of("# KIND OF NETWORK\nSTN\n# Time-Point Names\n'A' 'B\n") ==
+        "f:4:5: a quoted name is not closed");
+  CHECK(error_of("# KIND OF NETWORK\nSTN\n# Time-Point Names\nA B\nA\n") ==
+        "f:5:1: timepoint \"A\" is declared twice (first on line 4)");
+}
+
+TEST_CASE("foreign: GraphML, labelled and plain contingent links") {
+  const std::string head =
+      "<graphml><key id=\"Type\" for=\"edge\"><default>requirement</default></key>"
+      "<graph edgedefault=\"directed\"><node id=\"A\"/><node id=\"C\"/>\n";
+  const auto labelled = read_network(Input::from_text(
+      "f", head + "<edge source=\"A\" target=\"C\"><data key=\"Type\">contingent</data>"
+                  "<data key=\"LabeledValue\">LC(C):2</data></edge>\n"
+                  "<edge source=\"C\" target=\"A\"><data key=\"Type\">contingent</data>"
+                  "<data key=\"LabeledValue\">UC(C):-5</data></edge></graph></graphml>"));
+  REQUIRE(labelled.network.constraints.size() == 1);
+  CHECK(links_of(labelled.network) == std::set<Link>{{"A", "C", 2, 5}});
+  const auto plain = read_network(Input::from_text(
+      "f", head + "<edge source=\"C\" target=\"A\"><data key=\"Type\">contingent</data>"
+                  "<data key=\"Value\">-2</data></edge>\n"
+                  "<edge source=\"A\" target=\"C\"><data key=\"Type\">contingent</data>"
+                  "<data key=\"Value\">5</data></edge></graph></graphml>"));
+  CHECK(links_of(plain.network) == std::set<Link>{{"A", "C", 2, 5}});
+  CHECK(error_of(head + "<edge source=\"A\" target=\"C\"><data key=\"Type\">contingent</data>"
+                        "<data key=\"LabeledValue\">LC(C):2</data></edge></graph></graphml>") ==
+        "f:2:1: contingent link A -> C has only its lower bound (LC and UC edges come in pairs)");
+  CHECK(error_of(head + "<edge source=\"A\" target=\"B\"><data key=\"Value\">1</data></edge>"
+                        "</graph></graphml>") == "f:2:2: timepoint \"B\" is not declared");
+  CHECK(error_of(head + "<edge source=\"A\" target=\"C\">") ==
+        "f:2:28: XML: Start-end tags mismatch");
+  CHECK(error_of("<graphml><graph><data key=\"NetworkType\">CSTN</data></graph></graphml>") ==
+        "f:1:18: this is a network of type \"CSTN\", not an STN or STNU (conditional networks "
+        "are not read)");
+}
+
+TEST_CASE("foreign: HEATlab, with its root and its spellings of infinity") {
+  const auto read = read_network(
+      Input::from_text("f", R"({"nodes": [{"node_id": 1, "max_domain": Infinity}, {"node_id": 2}],
+        "constraints": [{"first_node": 1, "second_node": 2, "type": "stcu",
+                         "min_duration": 0.26666666666666666, "max_duration": 20.0}]})"));
+  const auto& n = read.network;
+  REQUIRE(n.timepoints.size() == 3);
+  CHECK(n.timepoints.name(*n.origin) == "0");
+  CHECK(n.decimals == 17);
+  CHECK(n.decimal_text(*n.constraints[2].lower) == "0.26666666666666666");
+  CHECK(n.is_contingent(2));
+  CHECK_FALSE(n.constraints[0].upper.has_value());
+  CHECK(error_of(R"({"nodes": [], "constraints": [{"first_node": 1, "second_node": 2}]})") ==
+        "f:1:46: timepoint \"1\" is not declared");
+  CHECK(error_of(R"({"nodes": [{"node_id": 1}], "constraints": [{"first_node": 1,
+    "second_node": 1, "type": "stcx"}]})") ==
+        "f:2:31: unknown constraint type \"stcx\" (expected stc or stcu)");
+}
