@@ -135,9 +135,10 @@ void setup_check(CLI::App& stn, int& status) {
       "check prints the input constraints whose bounds conflict: each with the bound used, the\n"
       "inequality it stands for and its weight; the weights sum below zero.\n\n"
       "Exit status: 0 consistent, 1 inconsistent, 2 bad usage or input, 3 internal error.");
-  command->add_option("FILE", options->files,
-                      "networks (STN JSON or DIMACS); - or absent: standard input; several: a "
-                      "line each, and the exit status of the worst");
+  command->add_option(
+      "FILE", options->files,
+      "networks (any format of `stn convert --help`); - or absent: standard input; several: a "
+      "line each, and the exit status of the worst");
   add_from_option(*command, options->from);
   add_foreign_options(*command, options->foreign);
   add_format_option(*command, options->format,

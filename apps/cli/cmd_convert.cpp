@@ -22,8 +22,28 @@ void setup_convert(CLI::App& stn, int& status) {
   auto options = std::make_shared<ConvertOptions>();
   auto* command = stn.add_subcommand("convert", "Write the same network in another format");
   command->footer(
-      "DIMACS output is the distance graph: one `a U V W` line per bound (t(V) - t(U) <= W),\n"
-      "with names in `n ID NAME` lines and the tick scale in a `c decimals K` line.\n\n"
+      "Formats (read from the content, or --from; written with --to):\n"
+      "  json     STN JSON: {\"stn\": 1, \"constraints\": [\n"
+      "             {\"from\": \"A\", \"to\": \"B\", \"bounds\": [1, 10], \"contingent\": true}]}\n"
+      "  dimacs   the distance graph: p sp 2 2\n"
+      "                                a 1 2 10      (t(2) - t(1) <= 10)\n"
+      "                                a 2 1 -1      names in `n ID NAME`, scale in `c decimals "
+      "K`\n"
+      "  plain    the CSTNU Tool's plain text: # Time-Point Names / 'A' 'B'\n"
+      "                                         # Ordinary Edges / 'A' 10 'B'   (t(B) - t(A) <= "
+      "10)\n"
+      "                                         # Contingent Links / 'A' 1 10 'B'\n"
+      "  graphml  the CSTNU Tool's GraphML: <graphml><graph><node id=\"A\"/><node id=\"B\"/>\n"
+      "             <edge source=\"A\" target=\"B\"><data key=\"Value\">10</data></edge>\n"
+      "             </graph></graphml>    contingent links as LC(B):l / UC(B):-u pairs\n"
+      "  heatlab  HEATlab JSON: {\"nodes\": [{\"node_id\": 1}, {\"node_id\": 2}], "
+      "\"constraints\":\n"
+      "             [{\"first_node\": 1, \"second_node\": 2, \"type\": \"stcu\",\n"
+      "               \"min_duration\": 1, \"max_duration\": 10}]}\n"
+      "In plain and GraphML a timepoint named Z is the origin and every timepoint is read as at\n"
+      "or after it, as the CSTNU Tool does (--edges-only: the edges alone); they hold integers,\n"
+      "so decimal bounds are written in ticks. HEATlab's loader adds a root 0 before every node;\n"
+      "so does stn. What a format cannot hold is named on standard error.\n\n"
       "Exit status: 0 success, 2 bad usage or input, 3 internal error.");
   add_input_options(*command, options->input);
   add_to_option(*command, options->to);

@@ -98,9 +98,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("stn ") + STN_VERSION);
   app.require_subcommand(1);
   app.footer(
-      "Every command reads FILE (STN JSON or DIMACS, detected), or standard input when FILE is -\n"
-      "or absent, and writes to standard output, so stages chain. `stn COMMAND --help` for "
-      "more.\n\n"
+      "Every command reads FILE (STN JSON, DIMACS, the CSTNU Tool's plain text or GraphML, or\n"
+      "HEATlab JSON, detected: see `stn convert --help`), or standard input when FILE is - or\n"
+      "absent, and writes to standard output, so stages chain. `stn COMMAND --help` for more.\n\n"
       "Exit status: 0 success (consistent), 1 the answer is no (inconsistent; the evidence is\n"
       "printed), 2 bad usage or malformed input, 3 internal error.");
   int status = 0;

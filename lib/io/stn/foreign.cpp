@@ -29,13 +29,24 @@ class RecordedLines final : public ConstraintSource {
 
 }  // namespace
 
+namespace {
+constexpr std::string_view kZRule = "at or after Z (the CSTNU Tool's rule)";
+}  // namespace
+
+bool made_by_z_rule(const Network& network, std::size_t i) {
+  const auto* annotation = network.annotation(i);
+  const auto& c = network.constraints[i];
+  return annotation != nullptr && annotation->label == kZRule && c.lower == 0 && !c.upper &&
+         network.timepoints.name(c.from) == "Z";
+}
+
 void apply_z_rule(Network& network, const ForeignOptions& options) {
   const auto z = network.timepoints.find("Z");
   if (!z) return;
   network.origin = *z;
   if (options.edges_only) return;
   Annotation rule;
-  rule.label = "at or after Z (the CSTNU Tool's rule)";
+  rule.label = kZRule;
   for (TimepointId v = 0; v < network.timepoints.size(); ++v) {
     if (v == *z) continue;
     network.add({*z, v, Ticks{0}, std::nullopt}, rule);
@@ -68,9 +79,10 @@ TimepointId DeclaredNames::find(const Network& network, const std::string& name,
 
 Dropped dropped_annotations(const Network& network, Holds holds) {
   std::size_t ids = 0, labels = 0, metas = 0;
-  for (const auto& a : network.annotations) {
+  for (std::size_t i = 0; i < network.annotations.size(); ++i) {
+    const auto& a = network.annotations[i];
     ids += a.id.empty() ? 0 : 1;
-    labels += a.label.empty() ? 0 : 1;
+    labels += a.label.empty() || (holds.z_rule && made_by_z_rule(network, i)) ? 0 : 1;
     metas += a.meta.empty() ? 0 : 1;
   }
   Dropped dropped;

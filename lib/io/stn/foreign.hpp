@@ -32,6 +32,9 @@ struct ForeignOptions {
 /// or after it (a constraint `Z -> v [0, ∞)` each, labelled so, unless `edges_only`).
 /// Nothing without a `Z`.
 void apply_z_rule(Network& network, const ForeignOptions& options);
+/// Whether constraint `i` is one that rule added: the CSTNU Tool's formats leave it out, as
+/// reading them adds it again.
+[[nodiscard]] bool made_by_z_rule(const Network& network, std::size_t i);
 
 /// Places recorded while reading a small file: one line per constraint (0: not in the file).
 [[nodiscard]] std::shared_ptr<const ConstraintSource> recorded_lines(
@@ -59,6 +62,7 @@ struct Holds {
   bool contingent = false;
   bool name = false;
   bool units = false;
+  bool z_rule = false;  ///< the CSTNU Tool's rule: its constraints are left out, not dropped
 };
 /// The annotations (ids, labels, meta), the network's meta and what else `holds` does not
 /// say that a format leaves out.

@@ -295,7 +295,8 @@ ParseResult read_graphml(const Input& input, const ForeignOptions& options) {
 }
 
 Dropped write_graphml(Output& out, const Network& network) {
-  auto dropped = dropped_annotations(network, Holds{.contingent = true, .name = true});
+  auto dropped =
+      dropped_annotations(network, Holds{.contingent = true, .name = true, .z_rule = true});
   note_integer_ticks(network, dropped);
   note_origin_not(network, "Z", dropped);
   pugi::xml_document doc;
@@ -318,7 +319,10 @@ Dropped write_graphml(Output& out, const Network& network) {
   graph.append_attribute("edgedefault") = "directed";
   const auto links = network.contingent_count();
   std::size_t edges = 0;
-  for (const auto& c : network.constraints) edges += (c.lower ? 1 : 0) + (c.upper ? 1 : 0);
+  for (std::size_t i = 0; i < network.constraints.size(); ++i) {
+    const auto& c = network.constraints[i];
+    if (!made_by_z_rule(network, i)) edges += (c.lower ? 1 : 0) + (c.upper ? 1 : 0);
+  }
   add_data(graph, "nContingent", std::to_string(links));
   add_data(graph, "NetworkType", links > 0 ? "STNU" : "STN");
   add_data(graph, "nEdges", std::to_string(edges));
@@ -337,6 +341,7 @@ Dropped write_graphml(Output& out, const Network& network) {
   };
   for (std::size_t i = 0; i < network.constraints.size(); ++i) {
     const auto& c = network.constraints[i];
+    if (made_by_z_rule(network, i)) continue;
     if (network.is_contingent(i)) {
       const auto& name = network.timepoints.name(c.to);
       auto forward = edge(c.from, c.to, "contingent");

@@ -239,13 +239,14 @@ ParseResult read_plain_text(const Input& input, const ForeignOptions& options) {
 }
 
 Dropped write_plain_text(Output& out, const Network& network) {
-  auto dropped = dropped_annotations(network, Holds{.contingent = true});
+  auto dropped = dropped_annotations(network, Holds{.contingent = true, .z_rule = true});
   note_integer_ticks(network, dropped);
   note_origin_not(network, "Z", dropped);
   std::string edges, links;
   std::size_t edge_count = 0, link_count = 0;
   for (std::size_t i = 0; i < network.constraints.size(); ++i) {
     const auto& c = network.constraints[i];
+    if (made_by_z_rule(network, i)) continue;
     if (network.is_contingent(i)) {
       links += quoted(network, c.from) + " " + std::to_string(*c.lower) + " " +
                std::to_string(*c.upper) + " " + quoted(network, c.to) + "\n";

@@ -102,7 +102,6 @@ Every writer, and back: the same answer, and what a format cannot hold is said o
   stn: note: not written (heatlab cannot hold it): the timepoint names (HEATlab numbers its nodes: 1 is "A", in order)
   $ stn convert --to graphml data/formats/rovers.stnu | stn convert --to plain --edges-only | stn convert --edges-only 2>&1 | grep -c contingent
   1
-  stn: note: not written (graphml cannot hold it): the labels of 3 constraints
   $ stn convert --to plain data/store.plan.json
   stn: error: data/store.plan.json:7:3: this is a plan ("activities"): compile it first with `stn compile`
   [2]
