@@ -212,3 +212,35 @@ TEST_CASE("foreign: HEATlab, with its root and its spellings of infinity") {
     "second_node": 1, "type": "stcx"}]})") ==
         "f:2:31: unknown constraint type \"stcx\" (expected stc or stcu)");
 }
+
+TEST_CASE("foreign: TPN XML, episodes and uncertain durations") {
+  const std::string head =
+      "<tpns xmlns=\"http://mers.csail.mit.edu/tpn\"><tpn><start-event>a</start-event>\n"
+      "<events><event><id>a</id></event><event><id>b</id></event></events>\n";
+  const auto constraint = [](const std::string& inner) {
+    return "<temporal-constraints><temporal-constraint><from-event>a</from-event>"
+           "<to-event>b</to-event>" +
+           inner + "</temporal-constraint></temporal-constraints></tpn></tpns>";
+  };
+  const auto read = read_network(Input::from_text(
+      "f", head + constraint("<duration><set-bounded-uncertain-duration><lower-bound>2.5"
+                             "</lower-bound><upper-bound>7</upper-bound>"
+                             "</set-bounded-uncertain-duration></duration>")));
+  CHECK(read.network.timepoints.name(*read.network.origin) == "a");
+  CHECK(links_of(read.network) == std::set<Link>{{"a", "b", 25, 70}});
+  const auto open = read_network(Input::from_text(
+      "f", head + constraint("<duration><bounded-duration><lower-bound>-INF</lower-bound>"
+                             "<upper-bound>Infinity</upper-bound></bounded-duration></duration>")));
+  CHECK_FALSE(open.network.constraints[0].lower.has_value());
+  CHECK_FALSE(open.network.constraints[0].upper.has_value());
+  CHECK(
+      error_of(head + constraint("<duration><bounded-duration/></duration><guard><or/></guard>")) ==
+      "f:3:133: a guard other than true: this is a conditional network (a TPN with choices), "
+      "not an STN");
+  CHECK(error_of(head + constraint("<duration><probabilistic-uncertain-duration/></duration>")) ==
+        "f:3:93: a duration other than bounded or set-bounded uncertain (a probabilistic TPN is "
+        "not an STN)");
+  CHECK(error_of(head + constraint("<duration><bounded-duration><lower-bound>INF</lower-bound>"
+                                   "</bounded-duration></duration>")) ==
+        "f:3:121: a lower bound cannot be INF");
+}

@@ -18,7 +18,7 @@ TEST_CASE("reader::detect_format") {
   CHECK_THROWS_WITH((void)detect_format("  \n"), "empty input: expected an STN (JSON or DIMACS)");
   CHECK_THROWS_WITH((void)detect_format("hello world"),
                     "unrecognized input: expected STN JSON or HEATlab JSON ('{'), DIMACS ('c', 'p' "
-                    "lines), the CSTNU Tool's plain text ('#') or GraphML ('<')");
+                    "lines), the CSTNU Tool's plain text ('#') or GraphML, or MIT TPN XML ('<')");
 }
 
 TEST_CASE("reader::read_network names the input in errors and warnings") {
@@ -44,8 +44,7 @@ TEST_CASE("reader::detects the formats of other tools") {
   CHECK(detect_format(R"({"nodes": [], "constraints": [{"first_node": 1}]})") ==
         FileFormat::heatlab);
   CHECK(detect_format(R"({"constraints": [{"from": "a", "first_node": 1}]})") == FileFormat::json);
-  CHECK_THROWS_WITH((void)detect_format("<tpns><tpn>"),
-                    "this is MIT TPN XML, which this stn does not read yet");
+  CHECK(detect_format("<tpns><tpn>") == FileFormat::tpn);
   CHECK_THROWS_WITH((void)detect_format("<garbage"),
                     "this is XML, but neither GraphML (<graphml>) nor MIT TPN (<tpns>)");
 }

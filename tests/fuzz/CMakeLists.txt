@@ -1,5 +1,5 @@
 # libFuzzer targets (clang): configure with -DSTN_FUZZ=ON and CXX=clang++; scripts/fuzz runs them.
-foreach(format automatic json dimacs plain graphml heatlab)
+foreach(format automatic json dimacs plain graphml heatlab tpn)
   add_executable(fuzz_reader_${format} fuzz_reader.cpp)
   target_compile_definitions(fuzz_reader_${format} PRIVATE STN_FUZZ_FORMAT=${format})
   target_link_libraries(fuzz_reader_${format} PRIVATE stn_core)

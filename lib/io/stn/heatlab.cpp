@@ -87,8 +87,8 @@ class HeatlabReader {
                           t == "-Infinity" || t == "-" + std::string(kStandIn);
     if (infinite) {
       if ((t[0] == '-') == upper)
-        fail(value, std::string("an ") + (upper ? "upper" : "lower") + " bound of " +
-                        (upper ? "-" : "+") + "infinity");
+        fail(value, upper ? "an upper bound cannot be -infinity"
+                          : "a lower bound cannot be +infinity");
       return std::nullopt;
     }
     if (value.kind != JsonNode::Kind::number)

@@ -10,6 +10,7 @@
 #include "stn/heatlab.hpp"
 #include "stn/json_reader.hpp"
 #include "stn/plain_text.hpp"
+#include "stn/tpn.hpp"
 
 namespace stn {
 
@@ -20,6 +21,7 @@ const std::vector<FormatName>& network_formats() {
       {"plain", FileFormat::plain, "the plain text of the CSTNU Tool's generators"},
       {"graphml", FileFormat::graphml, "the CSTNU Tool's GraphML"},
       {"heatlab", FileFormat::heatlab, "HEATlab JSON"},
+      {"tpn", FileFormat::tpn, "MIT TPN XML"},
   };
   return formats;
 }
@@ -57,8 +59,7 @@ FileFormat detect_format(std::string_view text) {
   if (rest[0] == '<') {
     const auto head = rest.substr(0, 4096);
     if (head.find("<graphml") != std::string_view::npos) return FileFormat::graphml;
-    if (head.find("<tpn") != std::string_view::npos)
-      throw Error("this is MIT TPN XML, which this stn does not read yet", place_at(text, first));
+    if (head.find("<tpn") != std::string_view::npos) return FileFormat::tpn;
     throw Error("this is XML, but neither GraphML (<graphml>) nor MIT TPN (<tpns>)",
                 place_at(text, first));
   }
@@ -71,7 +72,7 @@ FileFormat detect_format(std::string_view text) {
     return FileFormat::rmpl;
   throw Error(
       "unrecognized input: expected STN JSON or HEATlab JSON ('{'), DIMACS ('c', 'p' lines), "
-      "the CSTNU Tool's plain text ('#') or GraphML ('<')",
+      "the CSTNU Tool's plain text ('#') or GraphML, or MIT TPN XML ('<')",
       place_at(text, first));
 }
 
@@ -89,6 +90,8 @@ ParseResult read_format(const Input& input, FileFormat format, const ForeignOpti
       return read_graphml(input, options);
     case FileFormat::heatlab:
       return read_heatlab(input);
+    case FileFormat::tpn:
+      return read_tpn(input);
     case FileFormat::automatic:
     case FileFormat::rmpl:
       break;

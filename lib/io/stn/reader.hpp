@@ -14,8 +14,8 @@ namespace stn {
 
 /// The formats stn detects. RMPL plans are detected so that a command can say what to do
 /// with one; only `stn compile` reads them. The others are networks: STN JSON, DIMACS, and
-/// those of other tools (the CSTNU Tool's plain text and GraphML, HEATlab JSON).
-enum class FileFormat { automatic, json, dimacs, rmpl, plain, graphml, heatlab };
+/// those of other tools (the CSTNU Tool's plain text and GraphML, HEATlab JSON, MIT TPN XML).
+enum class FileFormat { automatic, json, dimacs, rmpl, plain, graphml, heatlab, tpn };
 
 /// The name of each network format as options spell it ("json", "plain", ...), and what it is.
 struct FormatName {

@@ -5,6 +5,7 @@
 #include "stn/heatlab.hpp"
 #include "stn/json_writer.hpp"
 #include "stn/plain_text.hpp"
+#include "stn/tpn.hpp"
 
 namespace stn {
 
@@ -19,6 +20,8 @@ Dropped write_network(Output& out, const Network& network, FileFormat format) {
       return write_graphml(out, network);
     case FileFormat::heatlab:
       return write_heatlab(out, network);
+    case FileFormat::tpn:
+      return write_tpn(out, network);
     case FileFormat::json:
     case FileFormat::automatic:
     case FileFormat::rmpl:

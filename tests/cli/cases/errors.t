@@ -46,7 +46,7 @@ Unknown keys are warnings, not errors.
   [2]
 
   $ printf '\x01\x02\xff binary' | stn check
-  stn: error: <stdin>:1:1: unrecognized input: expected STN JSON or HEATlab JSON ('{'), DIMACS ('c', 'p' lines), the CSTNU Tool's plain text ('#') or GraphML ('<')
+  stn: error: <stdin>:1:1: unrecognized input: expected STN JSON or HEATlab JSON ('{'), DIMACS ('c', 'p' lines), the CSTNU Tool's plain text ('#') or GraphML, or MIT TPN XML ('<')
   [2]
 
   $ printf 'p sp 3 2\na 1 2 5\na 2 4 1\n' | stn check

@@ -123,3 +123,27 @@ Forced with --from, and the mistakes people make:
   $ printf '{"constraints": [{"from": "a", "to": "b", "bounds": [1, null], "contingent": true}]}' | stn check
   stn: error: <stdin>:1:18: a contingent link has two finite bounds 0 <= l <= u, not [1, ∞)
   [2]
+
+MIT TPN XML: episodes are constraints (their dispatch a label), an uncertain duration is a
+contingent link, the start event the origin:
+
+  $ stn schedule data/formats/drive.tpn 2>/dev/null
+  timepoint  time  window
+  e1         0     [0, 0]
+  e2         20    [20, 40]
+  e3         20    [20, 55]
+  e4         25    [25, 60]
+  $ stn convert data/formats/drive.tpn 2>/dev/null | jq -c '.constraints[]'
+  {"id":"drive","from":"e1","to":"e2","bounds":[20,40],"contingent":true}
+  {"id":"wait","from":"e2","to":"e3","bounds":[0,null]}
+  {"id":"deadline","from":"e1","to":"e4","bounds":[null,60]}
+  {"id":"charge","from":"e3","to":"e4","bounds":[5,10],"label":"(charge rover1)"}
+  $ stn convert --to tpn data/formats/drive.tpn 2>/dev/null | stn convert --to graphml | stn convert --to tpn | stn schedule 2>/dev/null
+  timepoint  time  window
+  e1         0     [0, 0]
+  e2         20    [20, 40]
+  e3         20    [20, 55]
+  e4         25    [25, 60]
+  stn: note: not written (graphml cannot hold it): the ids of 4 constraints
+  stn: note: not written (graphml cannot hold it): the labels of 1 constraint
+  stn: note: not written (graphml cannot hold it): the origin "e1" (the format's origin is a timepoint named Z)

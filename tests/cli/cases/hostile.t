@@ -72,7 +72,7 @@ Standard input redirected from a file is mapped like a file, from where the shel
   consistent: 4 timepoints, 4 constraints, 7 arcs
 
   $ { read -r first; stn check; } < data/lecture-abcd.json
-  stn: error: <stdin>:1:3: unrecognized input: expected STN JSON or HEATlab JSON ('{'), DIMACS ('c', 'p' lines), the CSTNU Tool's plain text ('#') or GraphML ('<')
+  stn: error: <stdin>:1:3: unrecognized input: expected STN JSON or HEATlab JSON ('{'), DIMACS ('c', 'p' lines), the CSTNU Tool's plain text ('#') or GraphML, or MIT TPN XML ('<')
   [2]
 
 Files over 1 GB are read in memory for the network, not for the text: the reader gives the

@@ -1,0 +1,219 @@
+#include "stn/tpn.hpp"
+
+#include <pugixml.hpp>
+#include <sstream>
+
+#include "stn/tick_scale.hpp"
+
+namespace stn {
+
+namespace {
+
+/// An element's name without its namespace prefix.
+std::string_view local_name(const pugi::xml_node& node) {
+  const std::string_view name = node.name();
+  const auto colon = name.find(':');
+  return colon == std::string_view::npos ? name : name.substr(colon + 1);
+}
+
+pugi::xml_node child(const pugi::xml_node& node, std::string_view name) {
+  for (const auto& c : node.children()) {
+    if (c.type() == pugi::node_element && local_name(c) == name) return c;
+  }
+  return {};
+}
+
+std::string text_of(const pugi::xml_node& node) {
+  std::string_view s = node.text().get();
+  const auto first = s.find_first_not_of(" \t\r\n");
+  if (first == std::string_view::npos) return {};
+  return std::string(s.substr(first, s.find_last_not_of(" \t\r\n") - first + 1));
+}
+
+class TpnReader {
+ public:
+  explicit TpnReader(const Input& input) : input_(input), places_(input.text()) {}
+
+  ParseResult read() {
+    const auto text = input_.text();
+    const auto parsed =
+        doc_.load_buffer(text.data(), text.size(), pugi::parse_default, pugi::encoding_utf8);
+    if (!parsed) {
+      throw Error(
+          std::string("XML: ") + parsed.description(),
+          place_at(text, static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, parsed.offset))));
+    }
+    auto root = doc_.document_element();
+    if (local_name(root) != "tpns" && local_name(root) != "tpn")
+      throw Error("no <tpns> element", Place{1, 1});
+    const auto tpn = local_name(root) == "tpn" ? root : child(root, "tpn");
+    if (!tpn) throw Error("no <tpn> in <tpns>", place(root));
+    if (const auto name = child(tpn, "name")) network_.name = text_of(name);
+    for (const auto& event : child(tpn, "events").children()) read_event(event);
+    for (const auto& c : child(tpn, "temporal-constraints").children()) read_constraint(c);
+    for (const auto& e : child(tpn, "episodes").children()) read_constraint(e);
+    if (const auto start = child(tpn, "start-event"))
+      network_.origin = DeclaredNames::find(network_, text_of(start), place(start));
+    if (const auto shared = shared_contingent_end(network_))
+      throw Error(shared->message, Place{lines_[shared->later], 1});
+    network_.source = recorded_lines(input_.name(), std::move(lines_));
+    return {std::move(network_), {}};
+  }
+
+ private:
+  Place place(const pugi::xml_node& node) {
+    const auto offset = node.offset_debug();
+    return offset < 0 ? Place{} : places_.at(static_cast<std::size_t>(offset));
+  }
+
+  /// A guard other than `true` makes the plan conditional.
+  void require_unconditional(const pugi::xml_node& element) {
+    const auto guard = child(element, "guard");
+    if (!guard) return;
+    const auto constant = child(guard, "boolean-constant");
+    if (!constant || text_of(constant) != "true") {
+      throw Error(
+          "a guard other than true: this is a conditional network (a TPN with choices), "
+          "not an STN",
+          place(guard));
+    }
+  }
+
+  void read_event(const pugi::xml_node& event) {
+    if (event.type() != pugi::node_element) return;
+    require_unconditional(event);
+    const auto id = child(event, "id");
+    if (!id || text_of(id).empty()) throw Error("an event without an <id>", place(event));
+    names_.declare(network_, text_of(id), place(id));
+  }
+
+  /// A bound: a number, or INF / Infinity (nothing).
+  std::optional<Decimal> bound(const pugi::xml_node& node, bool upper) {
+    auto text = text_of(node);
+    const bool negative = text.starts_with("-");
+    const auto magnitude = negative ? text.substr(1) : text;
+    if (magnitude == "INF" || magnitude == "Infinity" || magnitude == "inf") {
+      if (negative == upper)
+        throw Error(
+            std::string(upper ? "an upper bound cannot be " : "a lower bound cannot be ") + text,
+            place(node));
+      return std::nullopt;
+    }
+    const auto parsed = parse_decimal(text);
+    if (!parsed.value)
+      throw Error("expected a number or INF, got " + quote_name(text), place(node));
+    return parsed.value;
+  }
+
+  void read_constraint(const pugi::xml_node& element) {
+    if (element.type() != pugi::node_element) return;
+    const auto at = place(element);
+    require_unconditional(element);
+    const auto endpoint = [&](const char* tag) {
+      const auto node = child(element, tag);
+      if (!node) throw Error(std::string("no <") + tag + ">", at);
+      return DeclaredNames::find(network_, text_of(node), place(node));
+    };
+    const auto from = endpoint("from-event");
+    const auto to = endpoint("to-event");
+    const auto duration = child(element, "duration");
+    if (!duration) throw Error("no <duration>", at);
+    auto kind = child(duration, "bounded-duration");
+    const bool contingent = !kind;
+    if (!kind) kind = child(duration, "set-bounded-uncertain-duration");
+    if (!kind) {
+      throw Error(
+          "a duration other than bounded or set-bounded uncertain (a probabilistic "
+          "TPN is not an STN)",
+          place(duration));
+    }
+    const auto lower = child(kind, "lower-bound");
+    const auto upper = child(kind, "upper-bound");
+    const WrittenInterval written{lower ? bound(lower, false) : std::nullopt,
+                                  upper ? bound(upper, true) : std::nullopt};
+    const auto ticks = to_ticks(network_, written);
+    if (!ticks.why.empty()) throw Error(ticks.why, place(kind));
+    const Constraint c{from, to, ticks.lower, ticks.upper};
+    if (contingent) {
+      if (const auto why = contingent_link_problem(network_, c)) throw Error(*why, at);
+    }
+    Annotation annotation = contingent_mark(contingent);
+    if (const auto id = child(element, "id")) annotation.id = text_of(id);
+    const auto dispatch = child(element, "dispatch");
+    const auto name = child(element, "name");
+    annotation.label = dispatch ? text_of(dispatch) : name ? text_of(name) : "";
+    network_.add(c, std::move(annotation));
+    lines_.push_back(at.line);
+  }
+
+  const Input& input_;
+  pugi::xml_document doc_;
+  PlaceCounter places_;
+  Network network_;
+  DeclaredNames names_;
+  std::vector<std::uint64_t> lines_;
+};
+
+void add_text(pugi::xml_node& parent, const char* tag, const std::string& text) {
+  parent.append_child(tag).text() = text.c_str();
+}
+
+}  // namespace
+
+ParseResult read_tpn(const Input& input) {
+  return TpnReader(input).read();
+}
+
+Dropped write_tpn(Output& out, const Network& network) {
+  std::size_t metas = 0;
+  for (const auto& a : network.annotations) metas += a.meta.empty() ? 0 : 1;
+  Dropped dropped;
+  if (metas > 0) dropped.push_back("the meta of " + std::to_string(metas) + " constraints");
+  if (!network.units.empty()) dropped.push_back("the units " + quote_name(network.units));
+  if (!network.meta.empty()) dropped.emplace_back("the network's meta");
+  pugi::xml_document doc;
+  auto declaration = doc.append_child(pugi::node_declaration);
+  declaration.append_attribute("version") = "1.0";
+  declaration.append_attribute("encoding") = "UTF-8";
+  auto root = doc.append_child("tpns");
+  root.append_attribute("xmlns") = "http://mers.csail.mit.edu/tpn";
+  auto tpn = root.append_child("tpn");
+  add_text(tpn, "id", network.name.empty() ? "stn" : network.name);
+  add_text(tpn, "name", network.name);
+  if (network.timepoints.size() > 0) {
+    add_text(tpn, "start-event",
+             network.timepoints.name(network.origin ? *network.origin : TimepointId{0}));
+  }
+  auto events = tpn.append_child("events");
+  for (TimepointId v = 0; v < network.timepoints.size(); ++v) {
+    auto event = events.append_child("event");
+    add_text(event, "id", network.timepoints.name(v));
+    add_text(event, "name", network.timepoints.name(v));
+  }
+  auto constraints = tpn.append_child("temporal-constraints");
+  for (std::size_t i = 0; i < network.constraints.size(); ++i) {
+    const auto& c = network.constraints[i];
+    const auto* annotation = network.annotation(i);
+    auto element = constraints.append_child("temporal-constraint");
+    add_text(element, "id",
+             annotation != nullptr && !annotation->id.empty() ? annotation->id
+                                                              : "c" + std::to_string(i));
+    if (annotation != nullptr && !annotation->label.empty())
+      add_text(element, "name", annotation->label);
+    add_text(element, "from-event", network.timepoints.name(c.from));
+    add_text(element, "to-event", network.timepoints.name(c.to));
+    auto kind = element.append_child("duration")
+                    .append_child(network.is_contingent(i) ? "set-bounded-uncertain-duration"
+                                                           : "bounded-duration");
+    add_text(kind, "lower-bound", c.lower ? network.decimal_text(*c.lower) : "-INF");
+    add_text(kind, "upper-bound", c.upper ? network.decimal_text(*c.upper) : "INF");
+    auto guard = element.append_child("guard");
+    add_text(guard, "boolean-constant", "true");
+  }
+  std::ostringstream text;
+  doc.save(text, "  ", pugi::format_default, pugi::encoding_utf8);
+  out << text.str();
+  return dropped;
+}
+
+}  // namespace stn
