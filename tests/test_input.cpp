@@ -1,5 +1,7 @@
 #include <doctest/doctest.h>
 
+#include <random>
+
 #include <unistd.h>
 
 #include <cstdio>
@@ -21,6 +23,21 @@ TEST_CASE("input::places") {
   CHECK(counter.at(7).column == 1);
   CHECK(byte_order_mark("\xEF\xBB\xBF{}") == 3);
   CHECK(byte_order_mark("{}") == 0);
+}
+
+TEST_CASE("input::PlaceCounter asked in any order agrees with place_at") {
+  std::mt19937_64 rng(5);
+  for (int round = 0; round < 200; ++round) {
+    std::string text;
+    for (int i = 0; i < 40; ++i) text += rng() % 4 == 0 ? '\n' : 'x';
+    PlaceCounter counter(text);
+    for (int ask = 0; ask < 30; ++ask) {
+      const auto offset = static_cast<std::size_t>(rng() % (text.size() + 1));
+      const auto got = counter.at(offset), expected = place_at(text, offset);
+      CHECK(got.line == expected.line);
+      CHECK(got.column == expected.column);
+    }
+  }
 }
 
 TEST_CASE("input::Input") {

@@ -122,11 +122,30 @@ Place place_at(std::string_view text, std::size_t offset) {
 
 Place PlaceCounter::at(std::size_t offset) {
   offset = std::min(offset, text_.size());
-  if (offset < counted_) *this = PlaceCounter(text_);
-  for (auto newline = text_.find('\n', counted_); newline < offset;
-       newline = text_.find('\n', newline + 1)) {
+  const char* base = text_.data();
+  if (offset < counted_) {
+    // Back: uncount the line breaks passed, so that going to and fro costs the distance.
+    if (offset < line_start_) {
+      for (std::size_t i = offset; i < line_start_;) {
+        const auto* newline =
+            static_cast<const char*>(std::memchr(base + i, '\n', line_start_ - i));
+        if (newline == nullptr) break;
+        --line_;
+        i = static_cast<std::size_t>(newline - base) + 1;
+      }
+      const auto* before = static_cast<const char*>(::memrchr(base, '\n', offset));
+      line_start_ = before == nullptr ? 0 : static_cast<std::size_t>(before - base) + 1;
+    }
+    counted_ = offset;
+    return {line_, offset - line_start_ + 1};
+  }
+  // Only [counted_, offset) is searched: a long line after it costs nothing.
+  for (std::size_t i = counted_; i < offset;) {
+    const auto* newline = static_cast<const char*>(std::memchr(base + i, '\n', offset - i));
+    if (newline == nullptr) break;
     ++line_;
-    line_start_ = newline + 1;
+    line_start_ = static_cast<std::size_t>(newline - base) + 1;
+    i = line_start_;
   }
   counted_ = offset;
   return {line_, offset - line_start_ + 1};

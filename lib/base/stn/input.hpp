@@ -69,7 +69,8 @@ class Input {
 /// Line and column (from 1, in bytes) of `offset` in `text`.
 [[nodiscard]] Place place_at(std::string_view text, std::size_t offset);
 
-/// Places of many offsets in one text: asked in increasing order, each byte is counted once.
+/// Places of many offsets in one text: asked in increasing order, each byte is counted once;
+/// a step back costs the bytes stepped over (and the line it lands in).
 class PlaceCounter {
  public:
   explicit PlaceCounter(std::string_view text) : text_(text) {}
