@@ -2,6 +2,7 @@ add_executable(stn
   cli/main.cpp
   cli/common.cpp
   cli/cmd_check.cpp
+  cli/cmd_explain.cpp
   cli/cmd_apsp.cpp
   cli/cmd_minimize.cpp
   cli/cmd_schedule.cpp

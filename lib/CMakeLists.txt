@@ -30,6 +30,7 @@ stn_layer(algorithms
   SOURCES algorithms/stn/consistency.cpp algorithms/stn/dijkstra.cpp algorithms/stn/apsp.cpp
           algorithms/stn/rigid.cpp algorithms/stn/minimize.cpp algorithms/stn/schedule.cpp
           algorithms/stn/dispatcher.cpp algorithms/stn/executive.cpp algorithms/stn/generate.cpp
+          algorithms/stn/explain.cpp
   LINKS stn_model)
 stn_layer(plan
   SOURCES plan/stn/plan.cpp plan/stn/rmpl.cpp

@@ -22,6 +22,7 @@ add_executable(stn_tests
   test_reader.cpp
   test_constraint_source.cpp
   test_foreign.cpp
+  test_explain.cpp
   test_text_table.cpp
   test_input.cpp
   test_output.cpp

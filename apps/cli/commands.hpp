@@ -14,5 +14,6 @@ void setup_schedule(CLI::App& stn, int& status);
 void setup_dispatch(CLI::App& stn, int& status);
 void setup_dot(CLI::App& stn, int& status);
 void setup_compile(CLI::App& stn, int& status);
+void setup_explain(CLI::App& stn, int& status);
 
 }  // namespace stn_cli

@@ -175,6 +175,17 @@ std::string arc_meaning(const stn::Network& network, const stn::CycleArc& arc) {
                                : difference + " <= " + network.decimal_text(*c.upper);
 }
 
+/// Where each arc's constraint is written (`FILE:LINE`), empty strings when not known.
+std::vector<std::string> arc_places(const stn::Network& network,
+                                    const std::vector<stn::CycleArc>& arcs) {
+  if (!network.source) return std::vector<std::string>(arcs.size());
+  std::vector<std::uint32_t> constraints;
+  for (const auto& arc : arcs) constraints.push_back(arc.source.constraint());
+  return network.source->where(constraints);
+}
+
+}  // namespace
+
 std::string constraint_column(const stn::Network& network, std::uint32_t constraint) {
   const auto* annotation = network.annotation(constraint);
   std::string text = "#" + std::to_string(constraint);
@@ -184,44 +195,34 @@ std::string constraint_column(const stn::Network& network, std::uint32_t constra
   return text;
 }
 
-/// Where each arc's constraint is written (`FILE:LINE`), empty strings when not known.
-std::vector<std::string> cycle_places(const stn::Network& network,
-                                      const stn::NegativeCycle& cycle) {
-  if (!network.source) return std::vector<std::string>(cycle.arcs.size());
-  std::vector<std::uint32_t> constraints;
-  for (const auto& arc : cycle.arcs) constraints.push_back(arc.source.constraint());
-  return network.source->where(constraints);
-}
-
-}  // namespace
-
-std::string conflict_text(const stn::Network& network, const stn::NegativeCycle& cycle) {
-  const auto places = cycle_places(network, cycle);
+std::string arcs_text(const stn::Network& network, const std::vector<stn::CycleArc>& arcs,
+                      bool running_sum) {
+  const auto places = arc_places(network, arcs);
   const bool placed = std::any_of(places.begin(), places.end(), [](auto& p) { return !p.empty(); });
-  stn::Table table(placed ? 6 : 5);
+  stn::Table table(5 + (running_sum ? 1 : 0) + (placed ? 1 : 0));
   for (const auto* head : {"constraint", "bound", "requires", "arc", "weight"}) table.add(head);
+  if (running_sum) table.add("sum");
   if (placed) table.add("written at");
-  for (std::size_t i = 0; i < cycle.arcs.size(); ++i) {
-    const auto& arc = cycle.arcs[i];
+  stn::Ticks sum = 0;
+  for (std::size_t i = 0; i < arcs.size(); ++i) {
+    const auto& arc = arcs[i];
     table.add(constraint_column(network, arc.source.constraint()));
     table.add(arc.source.is_lower() ? "lower" : "upper");
     table.add(arc_meaning(network, arc));
     table.add(network.timepoints.name(arc.from) + " -> " + network.timepoints.name(arc.to));
     table.add(network.decimal_text(arc.weight));
+    sum += arc.weight;  // a prefix of a shortest path: its sum is representable
+    if (running_sum) table.add(network.decimal_text(sum));
     if (placed) table.add(places[i]);
   }
-  const auto count = cycle.arcs.size();
-  return "inconsistent: " + std::to_string(count) +
-         (count == 1 ? " bound conflicts" : " bounds conflict") +
-         ": their arcs form a cycle of weight " + network.decimal_text(cycle.sum) + " < 0\n" +
-         table.text(2);
+  return table.text(2);
 }
 
-std::string conflict_json(const stn::Network& network, const stn::NegativeCycle& cycle) {
-  const auto places = cycle_places(network, cycle);
-  auto arcs = stn::JsonBuilder::array();
-  for (std::size_t i = 0; i < cycle.arcs.size(); ++i) {
-    const auto& arc = cycle.arcs[i];
+std::string arcs_json(const stn::Network& network, const std::vector<stn::CycleArc>& arcs) {
+  const auto places = arc_places(network, arcs);
+  auto list = stn::JsonBuilder::array();
+  for (std::size_t i = 0; i < arcs.size(); ++i) {
+    const auto& arc = arcs[i];
     const auto* annotation = network.annotation(arc.source.constraint());
     auto object = stn::JsonBuilder::object();
     object.string("from", network.timepoints.name(arc.from))
@@ -231,11 +232,23 @@ std::string conflict_json(const stn::Network& network, const stn::NegativeCycle&
     if (annotation != nullptr && !annotation->id.empty()) object.string("id", annotation->id);
     object.string("bound", arc.source.is_lower() ? "lower" : "upper");
     if (!places[i].empty()) object.raw("line", places[i].substr(places[i].rfind(':') + 1));
-    arcs.item(object.text());
+    list.item(object.text());
   }
+  return list.text();
+}
+
+std::string conflict_text(const stn::Network& network, const stn::NegativeCycle& cycle) {
+  const auto count = cycle.arcs.size();
+  return "inconsistent: " + std::to_string(count) +
+         (count == 1 ? " bound conflicts" : " bounds conflict") +
+         ": their arcs form a cycle of weight " + network.decimal_text(cycle.sum) + " < 0\n" +
+         arcs_text(network, cycle.arcs, false);
+}
+
+std::string conflict_json(const stn::Network& network, const stn::NegativeCycle& cycle) {
   return stn::JsonBuilder::object()
       .raw("sum", network.decimal_text(cycle.sum))
-      .raw("arcs", arcs.text())
+      .raw("arcs", arcs_json(network, cycle.arcs))
       .text();
 }
 

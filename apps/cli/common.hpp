@@ -99,6 +99,17 @@ enum class Use { compute, convert };
 /// Reads the network; warnings go to standard error, errors are thrown as stn::Error.
 [[nodiscard]] stn::Network load_network(const InputOptions& options, Use use = Use::compute);
 
+/// How the conflict tables name a constraint: `#3 "id" (label)`.
+[[nodiscard]] std::string constraint_column(const stn::Network& network, std::uint32_t constraint);
+/// Arcs as a table (constraint, bound, the inequality, the arc, its weight, the running sum
+/// when asked, and where the constraint is written), indented by two.
+[[nodiscard]] std::string arcs_text(const stn::Network& network,
+                                    const std::vector<stn::CycleArc>& arcs, bool running_sum);
+/// The same as a JSON array of arcs ({"from", "to", "weight", "constraint", "id", "bound",
+/// "line"}).
+[[nodiscard]] std::string arcs_json(const stn::Network& network,
+                                    const std::vector<stn::CycleArc>& arcs);
+
 /// The conflict evidence of `stn check`: text lines or the JSON `negative_cycle` object.
 [[nodiscard]] std::string conflict_text(const stn::Network& network,
                                         const stn::NegativeCycle& cycle);

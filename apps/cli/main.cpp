@@ -17,9 +17,9 @@ constexpr int kExitInternal = 3;
 
 using Setup = void (*)(CLI::App&, int&);
 constexpr Setup kCommands[] = {
-    stn_cli::setup_check,    stn_cli::setup_apsp,     stn_cli::setup_minimize,
-    stn_cli::setup_schedule, stn_cli::setup_dispatch, stn_cli::setup_dot,
-    stn_cli::setup_compile,  stn_cli::setup_convert,  stn_cli::setup_gen,
+    stn_cli::setup_check,    stn_cli::setup_apsp, stn_cli::setup_minimize, stn_cli::setup_schedule,
+    stn_cli::setup_dispatch, stn_cli::setup_dot,  stn_cli::setup_explain,  stn_cli::setup_compile,
+    stn_cli::setup_convert,  stn_cli::setup_gen,
 };
 
 /// The subcommand called `name`, or nullptr.

@@ -1,0 +1,179 @@
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
+#include "stn/explain.hpp"
+#include "stn/json_writer.hpp"
+#include "stn/suggest.hpp"
+#include "stn/text_table.hpp"
+
+namespace stn_cli {
+
+namespace {
+
+struct ExplainOptions {
+  std::vector<std::string> arguments;  // FILE [A [B]]
+  stn::FileFormat from = stn::FileFormat::automatic;
+  stn::ForeignOptions foreign;
+  OutputFormat format = OutputFormat::text;
+  std::string output;
+};
+
+stn::TimepointId named(const stn::Network& network, const std::string& name) {
+  if (const auto id = network.timepoints.find(name)) return *id;
+  std::vector<std::string> names;
+  for (stn::TimepointId v = 0; v < std::min<std::size_t>(network.timepoints.size(), 10000); ++v)
+    names.push_back(network.timepoints.name(v));
+  throw stn::Error("no timepoint " + stn::quote_name(name) + stn::did_you_mean(name, names));
+}
+
+/// A bound's value as the constraint writes it, for an arc of weight `weight`.
+stn::Ticks bound_value(const stn::CycleArc& arc, stn::Ticks weight) {
+  return arc.source.is_lower() ? -weight : weight;
+}
+
+std::string repairs_text(const stn::Network& network, const std::vector<stn::Repair>& repairs) {
+  stn::Table table(5);
+  for (const auto* head : {"constraint", "bound", "now", "change to", "by"}) table.add(head);
+  for (const auto& r : repairs) {
+    table.add(constraint_column(network, r.arc.source.constraint()));
+    table.add(r.arc.source.is_lower() ? "lower" : "upper");
+    table.add(network.decimal_text(bound_value(r.arc, r.arc.weight)));
+    if (!r.weight) {
+      table.add("(removing it is not enough)");
+      table.add("");
+      continue;
+    }
+    table.add(network.decimal_text(bound_value(r.arc, *r.weight)));
+    table.add(network.decimal_text(*r.weight - r.arc.weight));
+  }
+  return table.text(2);
+}
+
+std::string repairs_json(const stn::Network& network, const std::vector<stn::Repair>& repairs) {
+  auto list = stn::JsonBuilder::array();
+  for (const auto& r : repairs) {
+    const auto c = r.arc.source.constraint();
+    const auto* annotation = network.annotation(c);
+    auto object = stn::JsonBuilder::object();
+    object.raw("constraint", std::to_string(c));
+    if (annotation != nullptr && !annotation->id.empty()) object.string("id", annotation->id);
+    object.string("bound", r.arc.source.is_lower() ? "lower" : "upper")
+        .raw("now", network.decimal_text(bound_value(r.arc, r.arc.weight)))
+        .raw("to", r.weight ? network.decimal_text(bound_value(r.arc, *r.weight)) : "null")
+        .raw("by", r.weight ? network.decimal_text(*r.weight - r.arc.weight) : "null");
+    list.item(object.text());
+  }
+  return list.text();
+}
+
+/// Why t(to) - t(from) is bounded above (`upper`) or below, in text.
+std::string chain_text(const stn::Network& network, stn::TimepointId from, stn::TimepointId to,
+                       const std::optional<stn::Chain>& chain, bool upper) {
+  const auto& a = network.timepoints.name(upper ? from : to);
+  const auto& b = network.timepoints.name(upper ? to : from);
+  const auto difference =
+      "t(" + network.timepoints.name(to) + ") - t(" + network.timepoints.name(from) + ")";
+  if (!chain) {
+    return difference + " has no " + (upper ? "upper" : "lower") +
+           " bound: no chain of constraints leads from " + a + " to " + b + "\n";
+  }
+  if (chain->arcs.empty()) return difference + " = 0: the same timepoint\n";
+  const auto bound = upper ? chain->bound : -chain->bound;
+  return difference + (upper ? " <= " : " >= ") + network.decimal_text(bound) +
+         ", the sum of the chain from " + a + " to " + b + (upper ? "" : ", negated") + ":\n" +
+         arcs_text(network, chain->arcs, true);
+}
+
+std::string chain_json(const stn::Network& network, const std::optional<stn::Chain>& chain,
+                       bool upper) {
+  if (!chain) return "null";
+  return stn::JsonBuilder::object()
+      .raw("bound", network.decimal_text(upper ? chain->bound : -chain->bound))
+      .raw("chain", arcs_json(network, chain->arcs))
+      .text();
+}
+
+int run_explain(const ExplainOptions& options) {
+  if (options.arguments.size() > 3)
+    throw stn::Error("expected FILE and at most two timepoints, got " +
+                     std::to_string(options.arguments.size()) + " arguments");
+  InputOptions input{options.arguments.empty() ? "-" : options.arguments[0], options.from,
+                     options.foreign};
+  const auto network = load_network(input);
+  const auto graph = stn::distance_graph(network);
+  auto consistency = stn::check_network(network, graph);
+  const bool json = options.format == OutputFormat::json;
+  std::string answer;
+  int status = kExitOk;
+  if (!consistency.consistent()) {
+    const auto fixes = stn::repairs(graph, *consistency.cycle);
+    answer = json ? stn::JsonBuilder::object()
+                            .raw("consistent", "false")
+                            .raw("negative_cycle", conflict_json(network, *consistency.cycle))
+                            .raw("repairs", repairs_json(network, fixes))
+                            .text() +
+                        "\n"
+                  : conflict_text(network, *consistency.cycle) +
+                        "\nrepairs: each changes one bound, the least that restores consistency "
+                        "with every other bound as it is\n" +
+                        repairs_text(network, fixes);
+    status = kExitNo;
+  } else if (options.arguments.size() <= 1) {
+    answer = json ? "{\"consistent\": true}\n"
+                  : "consistent: nothing to repair (name two timepoints to see why a bound "
+                    "holds, or one for its window)\n";
+  } else {
+    const auto two = options.arguments.size() == 3;
+    if (!two && !network.origin) {
+      throw stn::Error("the network has no origin to measure " +
+                       stn::quote_name(options.arguments[1]) +
+                       " from: name two timepoints, `stn explain FILE A B`");
+    }
+    const auto from = two ? named(network, options.arguments[1]) : *network.origin;
+    const auto to = named(network, options.arguments[two ? 2 : 1]);
+    stn::ChainFinder chains(graph, std::move(consistency.potential));
+    const auto upper = chains.shortest(from, to);
+    const auto lower = chains.shortest(to, from);
+    answer = json ? stn::JsonBuilder::object()
+                            .string("from", network.timepoints.name(from))
+                            .string("to", network.timepoints.name(to))
+                            .raw("upper", chain_json(network, upper, true))
+                            .raw("lower", chain_json(network, lower, false))
+                            .text() +
+                        "\n"
+                  : chain_text(network, from, to, upper, true) +
+                        (from == to ? "" : chain_text(network, from, to, lower, false));
+  }
+  stn::Output out(options.output);
+  out << answer;
+  out.commit();
+  return status;
+}
+
+}  // namespace
+
+void setup_explain(CLI::App& stn, int& status) {
+  auto options = std::make_shared<ExplainOptions>();
+  auto* command = stn.add_subcommand(
+      "explain", "Why a bound or a window holds, and what to relax when nothing works");
+  command->footer(
+      "stn explain FILE A B   the tightest bounds on t(B) - t(A), each with the chain of input\n"
+      "                       constraints that implies it (a shortest path of the distance\n"
+      "                       graph, with the running sum)\n"
+      "stn explain FILE B     the same from the origin: why B's window is what it is\n"
+      "stn explain FILE       on an inconsistent network, the conflict (as `check`) and, for\n"
+      "                       each bound on it, the least change to that bound alone that\n"
+      "                       restores consistency, smallest first\n"
+      "On an inconsistent network every form answers with the conflict and its repairs.\n\n"
+      "Exit status: 0 consistent, 1 inconsistent, 2 bad usage or input, 3 internal error.");
+  command->add_option("FILE A B", options->arguments,
+                      "the network (any format of `stn convert --help`; - for standard input), "
+                      "then none, one or two timepoints");
+  add_from_option(*command, options->from);
+  add_foreign_options(*command, options->foreign);
+  add_format_option(*command, options->format,
+                    {{"text", OutputFormat::text}, {"json", OutputFormat::json}});
+  add_output_option(*command, options->output);
+  on_run(*command, options, status, run_explain);
+}
+
+}  // namespace stn_cli

@@ -1,0 +1,48 @@
+#pragma once
+/// Why a bound holds and what to relax when nothing works: shortest paths with the arcs that
+/// make them, and the least change to one bound of a conflict that restores consistency.
+
+#include <optional>
+#include <vector>
+
+#include "stn/consistency.hpp"
+
+namespace stn {
+
+/// A chain of arcs from one timepoint to another whose weights sum to `bound`: together the
+/// constraints they come from imply t(last) - t(first) <= bound.
+struct Chain {
+  Ticks bound = 0;
+  std::vector<CycleArc> arcs;  ///< in path order; empty for a timepoint to itself
+};
+
+/// Shortest chains in a consistent network, by Dijkstra over Johnson-reweighted arcs: each
+/// costs one single-source search and a walk back along tight arcs.
+class ChainFinder {
+ public:
+  /// REQUIRES: `potential` feasible for `graph` (check_consistency's).
+  ChainFinder(const DistanceGraph& graph, std::vector<Ticks> potential);
+
+  /// The tightest bound on t(to) - t(from) with its chain, or nothing when unbounded.
+  [[nodiscard]] std::optional<Chain> shortest(TimepointId from, TimepointId to);
+
+ private:
+  const DistanceGraph& graph_;
+  DistanceGraph into_;  // the same arcs grouped by head
+  std::vector<Ticks> potential_;
+  std::vector<Ticks> reduced_;
+};
+
+/// The least change to one bound of a conflict that makes the network consistent: that bound's
+/// arc given weight `weight` (with every other bound as it is), or nothing when other
+/// conflicts remain even without that bound.
+struct Repair {
+  CycleArc arc;
+  std::optional<Ticks> weight;
+};
+
+/// A repair for each bound on `cycle` (each once), sorted by the size of the change, those
+/// that do not suffice last. Costs one consistency check and one search per bound.
+[[nodiscard]] std::vector<Repair> repairs(const DistanceGraph& graph, const NegativeCycle& cycle);
+
+}  // namespace stn

@@ -1,0 +1,92 @@
+stn explain: why a bound holds, why a window, and what to relax.
+
+The chains behind the bounds on t(D) - t(A), and behind D's window from the origin:
+
+  $ stn explain data/lecture-abcd.json A D
+  t(D) - t(A) <= 11, the sum of the chain from A to D:
+    constraint  bound  requires     arc     weight  sum  written at
+    #0 "AB"     upper  B - A <= 10  A -> B  10      10   data/lecture-abcd.json:7
+    #2 "BD"     upper  D - B <= 1   B -> D  1       11   data/lecture-abcd.json:9
+  t(D) - t(A) >= 2, the sum of the chain from D to A, negated:
+    constraint  bound  requires    arc     weight  sum  written at
+    #2 "BD"     lower  D - B >= 1  D -> B  -1      -1   data/lecture-abcd.json:9
+    #0 "AB"     lower  B - A >= 1  B -> A  -1      -2   data/lecture-abcd.json:7
+  $ stn explain data/lecture-abcd.json C
+  t(C) - t(A) <= 9, the sum of the chain from A to C:
+    constraint  bound  requires     arc     weight  sum  written at
+    #0 "AB"     upper  B - A <= 10  A -> B  10      10   data/lecture-abcd.json:7
+    #1 "CB"     lower  B - C >= 1   B -> C  -1      9    data/lecture-abcd.json:8
+  t(C) - t(A) >= 0, the sum of the chain from C to A, negated:
+    constraint  bound  requires    arc     weight  sum  written at
+    #3 "AC"     lower  C - A >= 0  C -> A  0       0    data/lecture-abcd.json:10
+  $ stn explain --format json data/lecture-abcd.json A D | jq -c '[.upper.bound, .lower.bound, [.upper.chain[].id]]'
+  [11,2,["AB","BD"]]
+
+A direction without a bound, and a timepoint against itself:
+
+  $ stn explain data/lecture-abcd.json C A
+  t(A) - t(C) <= 0, the sum of the chain from C to A:
+    constraint  bound  requires    arc     weight  sum  written at
+    #3 "AC"     lower  C - A >= 0  C -> A  0       0    data/lecture-abcd.json:10
+  t(A) - t(C) >= -9, the sum of the chain from A to C, negated:
+    constraint  bound  requires     arc     weight  sum  written at
+    #0 "AB"     upper  B - A <= 10  A -> B  10      10   data/lecture-abcd.json:7
+    #1 "CB"     lower  B - C >= 1   B -> C  -1      9    data/lecture-abcd.json:8
+  $ stn explain data/lecture-abcd.json B B
+  t(B) - t(B) = 0: the same timepoint
+  $ stn explain --format json data/lecture-abcd.json A C | jq -c .upper
+  {"bound":9,"chain":[{"from":"A","to":"B","weight":10,"constraint":0,"id":"AB","bound":"upper","line":7},{"from":"B","to":"C","weight":-1,"constraint":1,"id":"CB","bound":"lower","line":8}]}
+
+An inconsistent plan: the conflict, then the least change to each bound alone:
+
+  $ stn explain data/lecture-abcd-late.json
+  inconsistent: 3 bounds conflict: their arcs form a cycle of weight -0.5 < 0
+    constraint                         bound  requires      arc     weight  written at
+    #2 "BD"                            lower  D - B >= 1    D -> B  -1      data/lecture-abcd-late.json:9
+    #0 "AB"                            lower  B - A >= 1    B -> A  -1      data/lecture-abcd-late.json:7
+    #4 "deadline" (D within 1.5 of A)  upper  D - A <= 1.5  A -> D  1.5     data/lecture-abcd-late.json:11
+  
+  repairs: each changes one bound, the least that restores consistency with every other bound as it is
+    constraint                         bound  now  change to                    by
+    #2 "BD"                            lower  1    0.5                          0.5
+    #4 "deadline" (D within 1.5 of A)  upper  1.5  2                            0.5
+    #0 "AB"                            lower  1    (removing it is not enough)
+  [1]
+  $ stn explain --format json data/lecture-abcd-late.json | jq -c '.repairs[]'
+  {"constraint":2,"id":"BD","bound":"lower","now":1,"to":0.5,"by":0.5}
+  {"constraint":4,"id":"deadline","bound":"upper","now":1.5,"to":2,"by":0.5}
+  {"constraint":0,"id":"AB","bound":"lower","now":1,"to":null,"by":null}
+  $ stn explain data/formats/two-cycle.graphml
+  inconsistent: 2 bounds conflict: their arcs form a cycle of weight -2 < 0
+    constraint  bound  requires     arc     weight  written at
+    #1          upper  A - B <= -5  B -> A  -5      data/formats/two-cycle.graphml:15
+    #0          upper  B - A <= 3   A -> B  3       data/formats/two-cycle.graphml:12
+  
+  repairs: each changes one bound, the least that restores consistency with every other bound as it is
+    constraint  bound  now  change to  by
+    #1          upper  -5   -3         2
+    #0          upper  3    5          2
+  [1]
+
+Any format; the mistakes people make:
+
+  $ stn explain data/formats/drive.tpn e4 2>/dev/null
+  t(e4) - t(e1) <= 60, the sum of the chain from e1 to e4:
+    constraint     bound  requires       arc       weight  sum  written at
+    #2 "deadline"  upper  e4 - e1 <= 60  e1 -> e4  60      60   data/formats/drive.tpn:34
+  t(e4) - t(e1) >= 25, the sum of the chain from e4 to e1, negated:
+    constraint                     bound  requires       arc       weight  sum  written at
+    #3 "charge" ((charge rover1))  lower  e4 - e3 >= 5   e4 -> e3  -5      -5   data/formats/drive.tpn:44
+    #1 "wait"                      lower  e3 - e2 >= 0   e3 -> e2  0       -5   data/formats/drive.tpn:26
+    #0 "drive"                     lower  e2 - e1 >= 20  e2 -> e1  -20     -25  data/formats/drive.tpn:17
+  $ stn explain data/lecture-abcd.json
+  consistent: nothing to repair (name two timepoints to see why a bound holds, or one for its window)
+  $ stn explain data/lecture-abcd.json A X
+  stn: error: no timepoint "X"
+  [2]
+  $ stn explain data/lecture-abcd.json A B C
+  stn: error: expected FILE and at most two timepoints, got 4 arguments
+  [2]
+  $ stn gen random -n 20 -m 40 --seed 2 | stn explain - 5
+  stn: error: the network has no origin to measure "5" from: name two timepoints, `stn explain FILE A B`
+  [2]

@@ -1,0 +1,97 @@
+#include <doctest/doctest.h>
+
+#include "oracle.hpp"
+#include "stn/explain.hpp"
+
+using namespace stn;
+
+namespace {
+
+/// The weight the network gives the arc of `source`.
+Ticks weight_of(const Network& network, ArcSource source) {
+  const auto& c = network.constraints[source.constraint()];
+  return source.is_lower() ? -*c.lower : *c.upper;
+}
+
+/// `network` with the bound of `source` set to the arc weight `weight` (or removed).
+Network with_bound(Network network, ArcSource source, std::optional<Ticks> weight) {
+  auto& c = network.constraints[source.constraint()];
+  if (source.is_lower()) {
+    c.lower = weight ? std::optional<Ticks>(-*weight) : std::nullopt;
+  } else {
+    c.upper = weight;
+  }
+  return network;
+}
+
+bool consistent(const Network& network) {
+  return !test::floyd_warshall(network).negative_cycle;
+}
+
+}  // namespace
+
+TEST_CASE("explain: every chain is a shortest path of the network's own bounds") {
+  std::mt19937_64 rng(21);
+  for (int round = 0; round < 300; ++round) {
+    const auto network = test::random_network(
+        rng, test::consistent_options(round, 5, 3, 1 + static_cast<int>(rng() % 9)));
+    const auto graph = distance_graph(network);
+    auto consistency = check_consistency(graph);
+    REQUIRE(consistency.consistent());
+    const auto oracle = test::floyd_warshall(network);
+    ChainFinder chains(graph, std::move(consistency.potential));
+    for (TimepointId a = 0; a < network.timepoints.size(); ++a) {
+      for (TimepointId b = 0; b < network.timepoints.size(); ++b) {
+        const auto chain = chains.shortest(a, b);
+        REQUIRE(chain.has_value() == oracle.d[a][b].has_value());
+        if (!chain) continue;
+        CHECK(test::Wide{chain->bound} == *oracle.d[a][b]);
+        Ticks sum = 0;
+        auto at = a;
+        for (const auto& arc : chain->arcs) {
+          CHECK(arc.from == at);
+          CHECK(arc.weight == weight_of(network, arc.source));
+          sum += arc.weight;
+          at = arc.to;
+        }
+        CHECK(at == b);
+        CHECK(sum == chain->bound);
+      }
+    }
+  }
+}
+
+TEST_CASE("explain: each repair restores consistency, and no smaller change would") {
+  std::mt19937_64 rng(22);
+  int repaired = 0, not_enough = 0;
+  for (int round = 0; round < 400; ++round) {
+    const auto network =
+        test::random_network(rng, {.max_timepoints = 2 + static_cast<int>(rng() % 7)});
+    const auto graph = distance_graph(network);
+    const auto consistency = check_consistency(graph);
+    if (consistency.consistent()) continue;
+    const auto found = repairs(graph, *consistency.cycle);
+    REQUIRE_FALSE(found.empty());
+    std::optional<Ticks> last_change;
+    bool seen_not_enough = false;
+    for (const auto& r : found) {
+      CHECK(r.arc.weight == weight_of(network, r.arc.source));
+      if (!r.weight) {
+        ++not_enough;
+        seen_not_enough = true;
+        CHECK_FALSE(consistent(with_bound(network, r.arc.source, std::nullopt)));
+        continue;
+      }
+      ++repaired;
+      CHECK_FALSE(seen_not_enough);
+      CHECK(*r.weight > r.arc.weight);
+      CHECK(consistent(with_bound(network, r.arc.source, *r.weight)));
+      CHECK_FALSE(consistent(with_bound(network, r.arc.source, *r.weight - 1)));
+      // Sorted by the size of the change, those that suffice first.
+      if (last_change) CHECK(*last_change <= *r.weight - r.arc.weight);
+      last_change = *r.weight - r.arc.weight;
+    }
+  }
+  CHECK(repaired > 50);
+  CHECK(not_enough > 5);
+}
