@@ -113,7 +113,7 @@ int run_explain(const ExplainOptions& options) {
                             .text() +
                         "\n"
                   : conflict_text(network, *consistency.cycle) +
-                        "\nrepairs: each changes one bound, the least that restores consistency "
+                        "repairs: each changes one bound, the least that restores consistency "
                         "with every other bound as it is\n" +
                         repairs_text(network, fixes);
     status = kExitNo;

@@ -45,7 +45,6 @@ An inconsistent plan: the conflict, then the least change to each bound alone:
     #2 "BD"                            lower  D - B >= 1    D -> B  -1      data/lecture-abcd-late.json:9
     #0 "AB"                            lower  B - A >= 1    B -> A  -1      data/lecture-abcd-late.json:7
     #4 "deadline" (D within 1.5 of A)  upper  D - A <= 1.5  A -> D  1.5     data/lecture-abcd-late.json:11
-  
   repairs: each changes one bound, the least that restores consistency with every other bound as it is
     constraint                         bound  now  change to                    by
     #2 "BD"                            lower  1    0.5                          0.5
@@ -61,7 +60,6 @@ An inconsistent plan: the conflict, then the least change to each bound alone:
     constraint  bound  requires     arc     weight  written at
     #1          upper  A - B <= -5  B -> A  -5      data/formats/two-cycle.graphml:15
     #0          upper  B - A <= 3   A -> B  3       data/formats/two-cycle.graphml:12
-  
   repairs: each changes one bound, the least that restores consistency with every other bound as it is
     constraint  bound  now  change to  by
     #1          upper  -5   -3         2
