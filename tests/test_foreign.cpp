@@ -44,8 +44,8 @@ ParseResult written_and_read(const Network& network, FileFormat format, Dropped&
   return read_network(Input::from_text("back", text), FileFormat::automatic, {.edges_only = true});
 }
 
-/// HEATlab numbers nodes from 1 and its loader adds a root 0 before each: the network that
-/// reading back must give.
+/// HEATlab numbers nodes from 1 and its loader adds a root 0 (constraining nothing, as the
+/// writer gives every node an unbounded domain): the network that reading back must give.
 Network with_heatlab_root(const Network& network) {
   Network expected;
   expected.decimals = network.decimals;
@@ -54,8 +54,6 @@ Network with_heatlab_root(const Network& network) {
     expected.timepoints.intern(std::to_string(v + 1));
   for (const auto& c : network.constraints)
     expected.constraints.push_back({c.from + 1, c.to + 1, c.lower, c.upper});
-  for (TimepointId v = 1; v < expected.timepoints.size(); ++v)
-    expected.constraints.push_back({0, v, Ticks{0}, std::nullopt});
   return expected;
 }
 

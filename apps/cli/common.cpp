@@ -72,8 +72,7 @@ void write_network(const stn::Network& network, stn::FileFormat format, const st
   const auto dropped = stn::write_network(out, network, format);
   out.commit();
   for (const auto& what : dropped)
-    std::cerr << "stn: note: not written (" << format_name(format) << " cannot hold it): " << what
-              << "\n";
+    std::cerr << "stn: note: " << format_name(format) << ": " << what << "\n";
 }
 
 const char* format_name(stn::FileFormat format) {

@@ -88,30 +88,49 @@ Dropped dropped_annotations(const Network& network, Holds holds) {
   Dropped dropped;
   const auto count = [&](std::size_t n, const char* what) {
     if (n > 0)
-      dropped.push_back(std::string(what) + " of " + std::to_string(n) +
-                        (n == 1 ? " constraint" : " constraints"));
+      left_out(dropped, std::string(what) + " of " + std::to_string(n) +
+                            (n == 1 ? " constraint" : " constraints"));
   };
-  count(ids, "the ids");
-  count(labels, "the labels");
+  if (!holds.ids) count(ids, "the ids");
+  if (!holds.labels) count(labels, "the labels");
   count(metas, "the meta");
   if (!holds.contingent) count(network.contingent_count(), "the contingent marks");
-  if (!holds.name && !network.name.empty()) dropped.emplace_back("the network's name");
+  if (!holds.name && !network.name.empty()) left_out(dropped, "the network's name");
   if (!holds.units && !network.units.empty())
-    dropped.emplace_back("the units " + quote_name(network.units));
-  if (!network.meta.empty()) dropped.emplace_back("the network's meta");
+    left_out(dropped, "the units " + quote_name(network.units));
+  if (!network.meta.empty()) left_out(dropped, "the network's meta");
   return dropped;
+}
+
+void left_out(Dropped& dropped, const std::string& what) {
+  dropped.push_back("not written (the format cannot hold it): " + what);
+}
+
+void note_z_rule(const Network& network, Dropped& dropped) {
+  const auto z = network.timepoints.find("Z");
+  if (!z) return;
+  std::vector<char> ruled(network.timepoints.size(), 0);
+  for (std::size_t i = 0; i < network.constraints.size(); ++i) {
+    if (made_by_z_rule(network, i)) ruled[network.constraints[i].to] = 1;
+  }
+  const auto free = static_cast<std::size_t>(std::count(ruled.begin(), ruled.end(), 0)) - 1;
+  if (free == 0) return;
+  dropped.push_back("read back as the CSTNU Tool reads it, " + std::to_string(free) +
+                    (free == 1 ? " timepoint is" : " timepoints are") +
+                    " put at or after Z, which this network does not say (read it back with "
+                    "--edges-only to keep the network as it is)");
 }
 
 void note_integer_ticks(const Network& network, Dropped& dropped) {
   if (network.decimals == 0) return;
-  dropped.push_back("the scale: bounds are written as integer ticks of 10^-" +
-                    std::to_string(network.decimals) + " units (the format holds integers)");
+  left_out(dropped, "the scale: bounds are written as integer ticks of 10^-" +
+                        std::to_string(network.decimals) + " units (the format holds integers)");
 }
 
 void note_origin_not(const Network& network, const std::string& root, Dropped& dropped) {
   if (network.origin && network.timepoints.name(*network.origin) != root) {
-    dropped.push_back("the origin " + quote_name(network.timepoints.name(*network.origin)) +
-                      " (the format's origin is a timepoint named " + root + ")");
+    left_out(dropped, "the origin " + quote_name(network.timepoints.name(*network.origin)) +
+                          " (the format's origin is a timepoint named " + root + ")");
   }
 }
 

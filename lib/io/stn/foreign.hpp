@@ -53,15 +53,22 @@ class DeclaredNames {
   std::unordered_map<std::string, std::uint64_t> lines_;
 };
 
-/// What writing a network in a format that holds less than STN JSON left out, as phrases for
-/// the user ("the ids of 3 constraints").
+/// What writing a network in a format that holds less than STN JSON left out or changed, as
+/// sentences for the user ("not written (the format cannot hold it): the ids of 3 constraints").
 using Dropped = std::vector<std::string>;
+/// Adds that `what` is left out.
+void left_out(Dropped& dropped, const std::string& what);
+/// A network with a timepoint `Z` whose other timepoints are not all at or after it: read
+/// back by the CSTNU Tool's rule, it would say more than it does now.
+void note_z_rule(const Network& network, Dropped& dropped);
 
 /// What of a network a format holds besides its timepoints and bounds.
 struct Holds {
   bool contingent = false;
   bool name = false;
   bool units = false;
+  bool ids = false;
+  bool labels = false;
   bool z_rule = false;  ///< the CSTNU Tool's rule: its constraints are left out, not dropped
 };
 /// The annotations (ids, labels, meta), the network's meta and what else `holds` does not

@@ -299,6 +299,7 @@ Dropped write_graphml(Output& out, const Network& network) {
       dropped_annotations(network, Holds{.contingent = true, .name = true, .z_rule = true});
   note_integer_ticks(network, dropped);
   note_origin_not(network, "Z", dropped);
+  note_z_rule(network, dropped);
   pugi::xml_document doc;
   auto declaration = doc.append_child(pugi::node_declaration);
   declaration.append_attribute("version") = "1.0";

@@ -87,8 +87,8 @@ class HeatlabReader {
                           t == "-Infinity" || t == "-" + std::string(kStandIn);
     if (infinite) {
       if ((t[0] == '-') == upper)
-        fail(value, upper ? "an upper bound cannot be -infinity"
-                          : "a lower bound cannot be +infinity");
+        fail(value,
+             upper ? "an upper bound cannot be -infinity" : "a lower bound cannot be +infinity");
       return std::nullopt;
     }
     if (value.kind != JsonNode::Kind::number)
@@ -122,7 +122,7 @@ class HeatlabReader {
     WrittenInterval domain{Decimal{0, 0}, std::nullopt};
     if (low != nullptr) domain.lower = bound(*low, false);
     if (high != nullptr) domain.upper = bound(*high, true);
-    add(root_, v, domain, node, false);
+    if (domain.lower || domain.upper) add(root_, v, domain, node, false);
   }
 
   void read_constraint(const JsonNode& c) {
@@ -156,7 +156,8 @@ class HeatlabReader {
   std::vector<std::uint64_t> lines_;
 };
 
-/// The node numbers: the names when every name is a number written without leading zeros.
+/// The node numbers: the names when every name is a number from 1 written without leading
+/// zeros (0 is the loader's root).
 std::vector<std::string> node_numbers(const Network& network, Dropped& dropped) {
   std::vector<std::string> numbers;
   bool all = true;
@@ -164,13 +165,13 @@ std::vector<std::string> node_numbers(const Network& network, Dropped& dropped) 
     const auto& name = network.timepoints.name(v);
     std::uint64_t k = 0;
     const auto [end, ec] = std::from_chars(name.data(), name.data() + name.size(), k);
-    all = ec == std::errc{} && end == name.data() + name.size() && (name[0] != '0' || k == 0);
+    all = ec == std::errc{} && end == name.data() + name.size() && name[0] != '0';
   }
   for (TimepointId v = 0; v < network.timepoints.size(); ++v)
     numbers.push_back(all ? network.timepoints.name(v) : std::to_string(v + 1));
   if (!all && network.timepoints.size() > 0)
-    dropped.emplace_back("the timepoint names (HEATlab numbers its nodes: 1 is " +
-                         quote_name(network.timepoints.name(0)) + ", in order)");
+    left_out(dropped, "the timepoint names (HEATlab numbers its nodes: 1 is " +
+                          quote_name(network.timepoints.name(0)) + ", in order)");
   return numbers;
 }
 
@@ -182,11 +183,14 @@ ParseResult read_heatlab(const Input& input) {
 
 Dropped write_heatlab(Output& out, const Network& network) {
   auto dropped = dropped_annotations(network, Holds{.contingent = true});
-  note_origin_not(network, "0", dropped);
+  if (network.origin) left_out(dropped, "the origin (HEATlab's loader adds its own root 0)");
   const auto numbers = node_numbers(network, dropped);
+  // Each node's domain is unbounded: the root that the loader adds then constrains nothing.
   std::string text = "{\"nodes\": [";
-  for (TimepointId v = 0; v < network.timepoints.size(); ++v)
-    text += (v > 0 ? ", " : "") + std::string("{\"node_id\": ") + numbers[v] + "}";
+  for (TimepointId v = 0; v < network.timepoints.size(); ++v) {
+    text += (v > 0 ? ", " : "") + std::string("{\"node_id\": ") + numbers[v] +
+            ", \"min_domain\": \"-inf\"}";
+  }
   text += "], \"constraints\": [";
   for (std::size_t i = 0; i < network.constraints.size(); ++i) {
     const auto& c = network.constraints[i];

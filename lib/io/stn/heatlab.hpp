@@ -20,8 +20,9 @@ namespace stn {
 /// stn::Error with the place (no file name).
 [[nodiscard]] ParseResult read_heatlab(const Input& input);
 
-/// Writes `network` as HEATlab JSON, nodes numbered from 1 (their names when all are
-/// numbers). Returns what the format cannot hold.
+/// Writes `network` as HEATlab JSON, nodes numbered from 1 (their names when all are such
+/// numbers), each with an unbounded domain so that the loader's root constrains nothing.
+/// Returns what the format cannot hold.
 [[nodiscard]] Dropped write_heatlab(Output& out, const Network& network);
 
 }  // namespace stn

@@ -242,6 +242,7 @@ Dropped write_plain_text(Output& out, const Network& network) {
   auto dropped = dropped_annotations(network, Holds{.contingent = true, .z_rule = true});
   note_integer_ticks(network, dropped);
   note_origin_not(network, "Z", dropped);
+  note_z_rule(network, dropped);
   std::string edges, links;
   std::size_t edge_count = 0, link_count = 0;
   for (std::size_t i = 0; i < network.constraints.size(); ++i) {

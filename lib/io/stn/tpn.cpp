@@ -165,12 +165,8 @@ ParseResult read_tpn(const Input& input) {
 }
 
 Dropped write_tpn(Output& out, const Network& network) {
-  std::size_t metas = 0;
-  for (const auto& a : network.annotations) metas += a.meta.empty() ? 0 : 1;
-  Dropped dropped;
-  if (metas > 0) dropped.push_back("the meta of " + std::to_string(metas) + " constraints");
-  if (!network.units.empty()) dropped.push_back("the units " + quote_name(network.units));
-  if (!network.meta.empty()) dropped.emplace_back("the network's meta");
+  const auto dropped =
+      dropped_annotations(network, {.contingent = true, .name = true, .ids = true, .labels = true});
   pugi::xml_document doc;
   auto declaration = doc.append_child(pugi::node_declaration);
   declaration.append_attribute("version") = "1.0";

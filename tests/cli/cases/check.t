@@ -42,8 +42,8 @@ Standard input, DIMACS, and a round trip through convert.
     #7          upper  B - D <= -1   D -> B  -1      <stdin>:16
     #2          upper  A - B <= -1   B -> A  -1      <stdin>:11
     #1          upper  D - A <= 1.5  A -> D  1.5     <stdin>:10
-  stn: note: not written (dimacs cannot hold it): the ids of 5 constraints
-  stn: note: not written (dimacs cannot hold it): the labels of 1 constraint
+  stn: note: dimacs: not written (the format cannot hold it): the ids of 5 constraints
+  stn: note: dimacs: not written (the format cannot hold it): the labels of 1 constraint
   [1]
 
   $ stn convert --to dimacs data/lecture-abcd.json
@@ -61,7 +61,7 @@ Standard input, DIMACS, and a round trip through convert.
   a 3 2 1
   a 3 1 0
   a 4 2 -1
-  stn: note: not written (dimacs cannot hold it): the ids of 4 constraints
+  stn: note: dimacs: not written (the format cannot hold it): the ids of 4 constraints
 
   $ stn convert --to dimacs data/lecture-abcd.json | stn convert --from dimacs
   {
@@ -79,7 +79,7 @@ Standard input, DIMACS, and a round trip through convert.
       {"from": "D", "to": "B", "bounds": [null, -1]}
     ]
   }
-  stn: note: not written (dimacs cannot hold it): the ids of 4 constraints
+  stn: note: dimacs: not written (the format cannot hold it): the ids of 4 constraints
 
 The literature's networks.
 

@@ -84,24 +84,25 @@ Every writer, and back: the same answer, and what a format cannot hold is said o
   plain: 1
   graphml: 1
   heatlab: 1
-  stn: note: not written (dimacs cannot hold it): the ids of 5 constraints
-  stn: note: not written (dimacs cannot hold it): the labels of 1 constraint
-  stn: note: not written (plain cannot hold it): the ids of 5 constraints
-  stn: note: not written (plain cannot hold it): the labels of 1 constraint
-  stn: note: not written (plain cannot hold it): the network's name
-  stn: note: not written (plain cannot hold it): the scale: bounds are written as integer ticks of 10^-1 units (the format holds integers)
-  stn: note: not written (plain cannot hold it): the origin "A" (the format's origin is a timepoint named Z)
-  stn: note: not written (graphml cannot hold it): the ids of 5 constraints
-  stn: note: not written (graphml cannot hold it): the labels of 1 constraint
-  stn: note: not written (graphml cannot hold it): the scale: bounds are written as integer ticks of 10^-1 units (the format holds integers)
-  stn: note: not written (graphml cannot hold it): the origin "A" (the format's origin is a timepoint named Z)
-  stn: note: not written (heatlab cannot hold it): the ids of 5 constraints
-  stn: note: not written (heatlab cannot hold it): the labels of 1 constraint
-  stn: note: not written (heatlab cannot hold it): the network's name
-  stn: note: not written (heatlab cannot hold it): the origin "A" (the format's origin is a timepoint named 0)
-  stn: note: not written (heatlab cannot hold it): the timepoint names (HEATlab numbers its nodes: 1 is "A", in order)
+  stn: note: dimacs: not written (the format cannot hold it): the ids of 5 constraints
+  stn: note: dimacs: not written (the format cannot hold it): the labels of 1 constraint
+  stn: note: plain: not written (the format cannot hold it): the ids of 5 constraints
+  stn: note: plain: not written (the format cannot hold it): the labels of 1 constraint
+  stn: note: plain: not written (the format cannot hold it): the network's name
+  stn: note: plain: not written (the format cannot hold it): the scale: bounds are written as integer ticks of 10^-1 units (the format holds integers)
+  stn: note: plain: not written (the format cannot hold it): the origin "A" (the format's origin is a timepoint named Z)
+  stn: note: graphml: not written (the format cannot hold it): the ids of 5 constraints
+  stn: note: graphml: not written (the format cannot hold it): the labels of 1 constraint
+  stn: note: graphml: not written (the format cannot hold it): the scale: bounds are written as integer ticks of 10^-1 units (the format holds integers)
+  stn: note: graphml: not written (the format cannot hold it): the origin "A" (the format's origin is a timepoint named Z)
+  stn: note: heatlab: not written (the format cannot hold it): the ids of 5 constraints
+  stn: note: heatlab: not written (the format cannot hold it): the labels of 1 constraint
+  stn: note: heatlab: not written (the format cannot hold it): the network's name
+  stn: note: heatlab: not written (the format cannot hold it): the origin (HEATlab's loader adds its own root 0)
+  stn: note: heatlab: not written (the format cannot hold it): the timepoint names (HEATlab numbers its nodes: 1 is "A", in order)
   $ stn convert --to graphml data/formats/rovers.stnu | stn convert --to plain --edges-only | stn convert --edges-only 2>&1 | grep -c contingent
   1
+  stn: note: plain: read back as the CSTNU Tool reads it, 3 timepoints are put at or after Z, which this network does not say (read it back with --edges-only to keep the network as it is)
   $ stn convert --to plain data/store.plan.json
   stn: error: data/store.plan.json:7:3: this is a plan ("activities"): compile it first with `stn compile`
   [2]
@@ -144,6 +145,6 @@ contingent link, the start event the origin:
   e2         20    [20, 40]
   e3         20    [20, 55]
   e4         25    [25, 60]
-  stn: note: not written (graphml cannot hold it): the ids of 4 constraints
-  stn: note: not written (graphml cannot hold it): the labels of 1 constraint
-  stn: note: not written (graphml cannot hold it): the origin "e1" (the format's origin is a timepoint named Z)
+  stn: note: graphml: not written (the format cannot hold it): the ids of 4 constraints
+  stn: note: graphml: not written (the format cannot hold it): the labels of 1 constraint
+  stn: note: graphml: not written (the format cannot hold it): the origin "e1" (the format's origin is a timepoint named Z)
