@@ -148,3 +148,11 @@ contingent link, the start event the origin:
   stn: note: graphml: not written (the format cannot hold it): the ids of 4 constraints
   stn: note: graphml: not written (the format cannot hold it): the labels of 1 constraint
   stn: note: graphml: not written (the format cannot hold it): the origin "e1" (the format's origin is a timepoint named Z)
+
+Every literature network gives the same answer through every writer and back (the CSTNU
+formats read back with --edges-only, as the network does not say that all is after Z):
+
+  $ for f in data/literature/*.json; do a=$(stn check --quiet $f; echo $?); for to in dimacs plain graphml heatlab tpn; do b=$(stn convert --to $to $f 2>/dev/null | stn check --quiet --edges-only - 2>/dev/null; echo $?); [ "$a" = "$b" ] || echo "$f as $to: $a, then $b"; done; done; echo compared
+  compared
+  $ stn convert --to plain data/literature/cstnu_testGraphML.json 2>&1 >/dev/null | grep 'read back'
+  stn: note: plain: read back as the CSTNU Tool reads it, 7 timepoints are put at or after Z, which this network does not say (read it back with --edges-only to keep the network as it is)
