@@ -1,27 +1,13 @@
 #include "stn/graphml.hpp"
 
 #include <map>
-#include <pugixml.hpp>
-#include <sstream>
 
 #include "stn/tick_scale.hpp"
+#include "stn/xml.hpp"
 
 namespace stn {
 
 namespace {
-
-/// Places of XML nodes, asked in document order.
-class XmlPlaces {
- public:
-  explicit XmlPlaces(std::string_view text) : counter_(text) {}
-  Place of(const pugi::xml_node& node) {
-    const auto offset = node.offset_debug();
-    return offset < 0 ? Place{} : counter_.at(static_cast<std::size_t>(offset));
-  }
-
- private:
-  PlaceCounter counter_;
-};
 
 std::string_view trimmed(std::string_view s) {
   const auto first = s.find_first_not_of(" \t\r\n");
@@ -41,15 +27,7 @@ class GraphmlReader {
       : input_(input), options_(options), places_(input.text()) {}
 
   ParseResult read() {
-    const auto text = input_.text();
-    const auto parsed =
-        doc_.load_buffer(text.data(), text.size(),
-                         pugi::parse_default | pugi::parse_ws_pcdata_single, pugi::encoding_utf8);
-    if (!parsed) {
-      throw Error(
-          std::string("XML: ") + parsed.description(),
-          place_at(text, static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, parsed.offset))));
-    }
+    load_xml(doc_, input_.text(), pugi::parse_default | pugi::parse_ws_pcdata_single);
     const auto root = doc_.child("graphml");
     if (!root) throw Error("no <graphml> element", Place{1, 1});
     read_keys(root);
@@ -301,11 +279,7 @@ Dropped write_graphml(Output& out, const Network& network) {
   note_origin_not(network, "Z", dropped);
   note_z_rule(network, dropped);
   pugi::xml_document doc;
-  auto declaration = doc.append_child(pugi::node_declaration);
-  declaration.append_attribute("version") = "1.0";
-  declaration.append_attribute("encoding") = "UTF-8";
-  auto root = doc.append_child("graphml");
-  root.append_attribute("xmlns") = "http://graphml.graphdrawing.org/xmlns/graphml";
+  auto root = new_xml_document(doc, "graphml", "http://graphml.graphdrawing.org/xmlns/graphml");
   add_key(root, "nContingent", "graph", "Number of contingents in the graph", "0");
   add_key(root, "NetworkType", "graph", "Network Type", "STN");
   add_key(root, "nEdges", "graph", "Number of edges in the graph", "0");
@@ -360,9 +334,7 @@ Dropped write_graphml(Output& out, const Network& network) {
       add_data(e, "Value", std::to_string(-*c.lower));
     }
   }
-  std::ostringstream text;
-  doc.save(text, "  ", pugi::format_default, pugi::encoding_utf8);
-  out << text.str();
+  save_xml(out, doc);
   return dropped;
 }
 

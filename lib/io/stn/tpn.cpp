@@ -1,9 +1,7 @@
 #include "stn/tpn.hpp"
 
-#include <pugixml.hpp>
-#include <sstream>
-
 #include "stn/tick_scale.hpp"
+#include "stn/xml.hpp"
 
 namespace stn {
 
@@ -35,14 +33,7 @@ class TpnReader {
   explicit TpnReader(const Input& input) : input_(input), places_(input.text()) {}
 
   ParseResult read() {
-    const auto text = input_.text();
-    const auto parsed =
-        doc_.load_buffer(text.data(), text.size(), pugi::parse_default, pugi::encoding_utf8);
-    if (!parsed) {
-      throw Error(
-          std::string("XML: ") + parsed.description(),
-          place_at(text, static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, parsed.offset))));
-    }
+    load_xml(doc_, input_.text(), pugi::parse_default);
     auto root = doc_.document_element();
     if (local_name(root) != "tpns" && local_name(root) != "tpn")
       throw Error("no <tpns> element", Place{1, 1});
@@ -61,10 +52,7 @@ class TpnReader {
   }
 
  private:
-  Place place(const pugi::xml_node& node) {
-    const auto offset = node.offset_debug();
-    return offset < 0 ? Place{} : places_.at(static_cast<std::size_t>(offset));
-  }
+  Place place(const pugi::xml_node& node) { return places_.of(node); }
 
   /// A guard other than `true` makes the plan conditional.
   void require_unconditional(const pugi::xml_node& element) {
@@ -148,7 +136,7 @@ class TpnReader {
 
   const Input& input_;
   pugi::xml_document doc_;
-  PlaceCounter places_;
+  XmlPlaces places_;
   Network network_;
   DeclaredNames names_;
   std::vector<std::uint64_t> lines_;
@@ -168,11 +156,7 @@ Dropped write_tpn(Output& out, const Network& network) {
   const auto dropped =
       dropped_annotations(network, {.contingent = true, .name = true, .ids = true, .labels = true});
   pugi::xml_document doc;
-  auto declaration = doc.append_child(pugi::node_declaration);
-  declaration.append_attribute("version") = "1.0";
-  declaration.append_attribute("encoding") = "UTF-8";
-  auto root = doc.append_child("tpns");
-  root.append_attribute("xmlns") = "http://mers.csail.mit.edu/tpn";
+  auto root = new_xml_document(doc, "tpns", "http://mers.csail.mit.edu/tpn");
   auto tpn = root.append_child("tpn");
   add_text(tpn, "id", network.name.empty() ? "stn" : network.name);
   add_text(tpn, "name", network.name);
@@ -206,9 +190,7 @@ Dropped write_tpn(Output& out, const Network& network) {
     auto guard = element.append_child("guard");
     add_text(guard, "boolean-constant", "true");
   }
-  std::ostringstream text;
-  doc.save(text, "  ", pugi::format_default, pugi::encoding_utf8);
-  out << text.str();
+  save_xml(out, doc);
   return dropped;
 }
 
