@@ -40,6 +40,12 @@ bool made_by_z_rule(const Network& network, std::size_t i) {
          network.timepoints.name(c.from) == "Z";
 }
 
+std::string_view trimmed(std::string_view text) {
+  const auto first = text.find_first_not_of(" \t\r\n");
+  if (first == std::string_view::npos) return {};
+  return text.substr(first, text.find_last_not_of(" \t\r\n") - first + 1);
+}
+
 void apply_z_rule(Network& network, const ForeignOptions& options) {
   const auto z = network.timepoints.find("Z");
   if (!z) return;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -20,6 +21,9 @@ namespace stn {
   annotation.contingent = contingent;
   return annotation;
 }
+
+/// `text` without the blanks (spaces, tabs, line breaks) at its ends.
+[[nodiscard]] std::string_view trimmed(std::string_view text);
 
 /// How a foreign file is read.
 struct ForeignOptions {

@@ -9,12 +9,6 @@ namespace stn {
 
 namespace {
 
-std::string_view trimmed(std::string_view s) {
-  const auto first = s.find_first_not_of(" \t\r\n");
-  if (first == std::string_view::npos) return {};
-  return s.substr(first, s.find_last_not_of(" \t\r\n") - first + 1);
-}
-
 /// A contingent link's parts as its edges give them.
 struct LinkParts {
   std::optional<Decimal> lower, upper;

@@ -21,12 +21,6 @@ Section section_of(std::string_view title) {
   return Section::unknown;
 }
 
-std::string_view trimmed(std::string_view s) {
-  const auto first = s.find_first_not_of(" \t\r");
-  if (first == std::string_view::npos) return {};
-  return s.substr(first, s.find_last_not_of(" \t\r") - first + 1);
-}
-
 /// The words of one line; a word in single quotes may hold blanks.
 struct Word {
   std::string_view text;

@@ -22,10 +22,7 @@ pugi::xml_node child(const pugi::xml_node& node, std::string_view name) {
 }
 
 std::string text_of(const pugi::xml_node& node) {
-  std::string_view s = node.text().get();
-  const auto first = s.find_first_not_of(" \t\r\n");
-  if (first == std::string_view::npos) return {};
-  return std::string(s.substr(first, s.find_last_not_of(" \t\r\n") - first + 1));
+  return std::string(trimmed(node.text().get()));
 }
 
 class TpnReader {
