@@ -15,7 +15,29 @@ struct ExplainOptions {
   stn::ForeignOptions foreign;
   OutputFormat format = OutputFormat::text;
   std::string output;
+  bool all = false;
+  std::size_t limit = 10;
 };
+
+/// Every conflict up to the limit, after the first: text, or the JSON members.
+std::string more_conflicts(const stn::Network& network, const stn::Conflicts& conflicts,
+                           bool json) {
+  if (json) {
+    auto list = stn::JsonBuilder::array();
+    for (const auto& cycle : conflicts.cycles) list.item(conflict_json(network, cycle));
+    return ", \"conflicts\": " + list.text() +
+           ", \"complete\": " + (conflicts.complete ? "true" : "false");
+  }
+  std::string text;
+  for (std::size_t k = 1; k < conflicts.cycles.size(); ++k)
+    text +=
+        "conflict " + std::to_string(k + 1) + ": " + conflict_text(network, conflicts.cycles[k]);
+  const auto n = conflicts.cycles.size();
+  text += conflicts.complete ? stn::counted(n, "conflict") + " in all\n"
+                             : "the first " + stn::counted(n, "conflict") +
+                                   " (there may be more: raise --limit)\n";
+  return text;
+}
 
 stn::TimepointId named(const stn::Network& network, const std::string& name) {
   if (const auto id = network.timepoints.find(name)) return *id;
@@ -106,13 +128,20 @@ int run_explain(const ExplainOptions& options) {
   int status = kExitOk;
   if (!consistency.consistent()) {
     const auto fixes = stn::repairs(graph, *consistency.cycle);
-    answer = json ? stn::JsonBuilder::object()
-                            .raw("consistent", "false")
-                            .raw("negative_cycle", conflict_json(network, *consistency.cycle))
-                            .raw("repairs", repairs_json(network, fixes))
-                            .text() +
-                        "\n"
-                  : conflict_text(network, *consistency.cycle) +
+    const auto more =
+        options.all
+            ? more_conflicts(network, stn::all_conflicts(graph, *consistency.cycle, options.limit),
+                             json)
+            : std::string();
+    auto object = stn::JsonBuilder::object()
+                      .raw("consistent", "false")
+                      .raw("negative_cycle", conflict_json(network, *consistency.cycle))
+                      .raw("repairs", repairs_json(network, fixes))
+                      .text();
+    if (json) object.insert(object.size() - 1, more);
+    answer = json ? object + "\n"
+                  : (options.all ? "conflict 1: " : "") +
+                        conflict_text(network, *consistency.cycle) + more +
                         "repairs: each changes one bound, the least that restores consistency "
                         "with every other bound as it is\n" +
                         repairs_text(network, fixes);
@@ -173,6 +202,12 @@ void setup_explain(CLI::App& stn, int& status) {
   add_format_option(*command, options->format,
                     {{"text", OutputFormat::text}, {"json", OutputFormat::json}});
   add_output_option(*command, options->output);
+  command->add_flag("--all", options->all,
+                    "on an inconsistent network, every minimal conflict (each a different "
+                    "negative cycle), up to --limit");
+  command->add_option("--limit", options->limit, "how many conflicts --all lists at most")
+      ->check(non_negative())
+      ->capture_default_str();
   on_run(*command, options, status, run_explain);
 }
 

@@ -45,4 +45,15 @@ struct Repair {
 /// that do not suffice last. Costs one consistency check and one search per bound.
 [[nodiscard]] std::vector<Repair> repairs(const DistanceGraph& graph, const NegativeCycle& cycle);
 
+/// Every minimal conflict (a simple negative cycle: no proper part of its bounds conflicts) up to
+/// `limit`, `first` first, by Reiter's hitting-set tree: each node checks the network without
+/// the bounds on its path and branches on the bounds of the conflict found. Complete when fewer
+/// than `limit` come back and `complete` is set; at most `limit` * 16 checks.
+struct Conflicts {
+  std::vector<NegativeCycle> cycles;
+  bool complete = false;
+};
+[[nodiscard]] Conflicts all_conflicts(const DistanceGraph& graph, const NegativeCycle& first,
+                                      std::size_t limit);
+
 }  // namespace stn

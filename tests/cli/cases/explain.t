@@ -88,3 +88,27 @@ Any format; the mistakes people make:
   $ stn gen random -n 20 -m 40 --seed 2 | stn explain - 5
   stn: error: the network has no origin to measure "5" from: name two timepoints, `stn explain FILE A B`
   [2]
+
+Every minimal conflict, not one at a time:
+
+  $ stn explain --all data/lecture-abcd-late.json
+  conflict 1: inconsistent: 3 bounds conflict: their arcs form a cycle of weight -0.5 < 0
+    constraint                         bound  requires      arc     weight  written at
+    #2 "BD"                            lower  D - B >= 1    D -> B  -1      data/lecture-abcd-late.json:9
+    #0 "AB"                            lower  B - A >= 1    B -> A  -1      data/lecture-abcd-late.json:7
+    #4 "deadline" (D within 1.5 of A)  upper  D - A <= 1.5  A -> D  1.5     data/lecture-abcd-late.json:11
+  conflict 2: inconsistent: 4 bounds conflict: their arcs form a cycle of weight -0.5 < 0
+    constraint                         bound  requires      arc     weight  written at
+    #2 "BD"                            lower  D - B >= 1    D -> B  -1      data/lecture-abcd-late.json:9
+    #1 "CB"                            lower  B - C >= 1    B -> C  -1      data/lecture-abcd-late.json:8
+    #3 "AC"                            lower  C - A >= 0    C -> A  0       data/lecture-abcd-late.json:10
+    #4 "deadline" (D within 1.5 of A)  upper  D - A <= 1.5  A -> D  1.5     data/lecture-abcd-late.json:11
+  2 conflicts in all
+  repairs: each changes one bound, the least that restores consistency with every other bound as it is
+    constraint                         bound  now  change to                    by
+    #2 "BD"                            lower  1    0.5                          0.5
+    #4 "deadline" (D within 1.5 of A)  upper  1.5  2                            0.5
+    #0 "AB"                            lower  1    (removing it is not enough)
+  [1]
+  $ stn explain --all --limit 1 --format json data/lecture-abcd-late.json | jq -c '[.complete, (.conflicts | length)]'
+  [false,1]
