@@ -93,7 +93,7 @@ int help(const CLI::App& app, int argc, char** argv) {
 int main(int argc, char** argv) {
   CLI::App app{
       "stn: Simple Temporal Networks from the shell: check, apsp, minimize, schedule, dispatch, "
-      "dot."};
+      "dot, explain."};
   app.name("stn");
   app.set_version_flag("--version", std::string("stn ") + STN_VERSION);
   app.require_subcommand(1);
