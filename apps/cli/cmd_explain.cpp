@@ -2,7 +2,6 @@
 #include "cli/common.hpp"
 #include "stn/explain.hpp"
 #include "stn/json_writer.hpp"
-#include "stn/suggest.hpp"
 #include "stn/text_table.hpp"
 
 namespace stn_cli {
@@ -19,15 +18,16 @@ struct ExplainOptions {
   std::size_t limit = 10;
 };
 
-/// Every conflict up to the limit, after the first: text, or the JSON members.
-std::string more_conflicts(const stn::Network& network, const stn::Conflicts& conflicts,
-                           bool json) {
-  if (json) {
-    auto list = stn::JsonBuilder::array();
-    for (const auto& cycle : conflicts.cycles) list.item(conflict_json(network, cycle));
-    return ", \"conflicts\": " + list.text() +
-           ", \"complete\": " + (conflicts.complete ? "true" : "false");
-  }
+/// Every conflict up to the limit as JSON members of `answer`.
+void add_conflicts(stn::JsonBuilder& answer, const stn::Network& network,
+                   const stn::Conflicts& conflicts) {
+  auto list = stn::JsonBuilder::array();
+  for (const auto& cycle : conflicts.cycles) list.item(conflict_json(network, cycle));
+  answer.raw("conflicts", list.text()).raw("complete", conflicts.complete ? "true" : "false");
+}
+
+/// The conflicts after the first, as text, and how many there are.
+std::string more_conflicts(const stn::Network& network, const stn::Conflicts& conflicts) {
   std::string text;
   for (std::size_t k = 1; k < conflicts.cycles.size(); ++k)
     text +=
@@ -41,10 +41,7 @@ std::string more_conflicts(const stn::Network& network, const stn::Conflicts& co
 
 stn::TimepointId named(const stn::Network& network, const std::string& name) {
   if (const auto id = network.timepoints.find(name)) return *id;
-  std::vector<std::string> names;
-  for (stn::TimepointId v = 0; v < std::min<std::size_t>(network.timepoints.size(), 10000); ++v)
-    names.push_back(network.timepoints.name(v));
-  throw stn::Error("no timepoint " + stn::quote_name(name) + stn::did_you_mean(name, names));
+  throw stn::Error("no timepoint " + stn::quote_name(name) + network.timepoints.did_you_mean(name));
 }
 
 /// A bound's value as the constraint writes it, for an arc of weight `weight`.
@@ -128,23 +125,22 @@ int run_explain(const ExplainOptions& options) {
   int status = kExitOk;
   if (!consistency.consistent()) {
     const auto fixes = stn::repairs(graph, *consistency.cycle);
-    const auto more =
-        options.all
-            ? more_conflicts(network, stn::all_conflicts(graph, *consistency.cycle, options.limit),
-                             json)
-            : std::string();
-    auto object = stn::JsonBuilder::object()
-                      .raw("consistent", "false")
-                      .raw("negative_cycle", conflict_json(network, *consistency.cycle))
-                      .raw("repairs", repairs_json(network, fixes))
-                      .text();
-    if (json) object.insert(object.size() - 1, more);
-    answer = json ? object + "\n"
-                  : (options.all ? "conflict 1: " : "") +
-                        conflict_text(network, *consistency.cycle) + more +
-                        "repairs: each changes one bound, the least that restores consistency "
-                        "with every other bound as it is\n" +
-                        repairs_text(network, fixes);
+    std::optional<stn::Conflicts> conflicts;
+    if (options.all) conflicts = stn::all_conflicts(graph, *consistency.cycle, options.limit);
+    if (json) {
+      auto object = stn::JsonBuilder::object();
+      object.raw("consistent", "false")
+          .raw("negative_cycle", conflict_json(network, *consistency.cycle))
+          .raw("repairs", repairs_json(network, fixes));
+      if (conflicts) add_conflicts(object, network, *conflicts);
+      answer = object.text() + "\n";
+    } else {
+      answer = (conflicts ? "conflict 1: " : "") + conflict_text(network, *consistency.cycle) +
+               (conflicts ? more_conflicts(network, *conflicts) : "") +
+               "repairs: each changes one bound, the least that restores consistency with every "
+               "other bound as it is\n" +
+               repairs_text(network, fixes);
+    }
     status = kExitNo;
   } else if (options.arguments.size() <= 1) {
     answer = json ? "{\"consistent\": true}\n"

@@ -4,7 +4,6 @@
 #include <deque>
 #include <set>
 
-#include "stn/dijkstra.hpp"
 #include "stn/error.hpp"
 
 namespace stn {
@@ -13,25 +12,26 @@ ChainFinder::ChainFinder(const DistanceGraph& graph, std::vector<Ticks> potentia
     : graph_(graph),
       into_(reversed(graph)),
       potential_(std::move(potential)),
-      reduced_(reduced_weights(graph, potential_)) {}
+      reduced_(reduced_weights(graph, potential_)),
+      search_(graph.size()),
+      rank_(graph.size(), UINT32_MAX) {}
 
 std::optional<Chain> ChainFinder::shortest(TimepointId from, TimepointId to) {
-  Dijkstra search(graph_.size());
-  search.run(graph_, reduced_, from);
-  if (!search.reached(to)) return std::nullopt;
+  for (const auto v : search_.settled()) rank_[v] = UINT32_MAX;  // the last search's
+  search_.run(graph_, reduced_, from);
+  if (!search_.reached(to)) return std::nullopt;
   // Walk back from `to` along tight arcs, each from a timepoint settled earlier: Dijkstra's
   // own tree has such an arc into every reached timepoint, so the walk ends at `from`.
-  std::vector<std::uint32_t> rank(graph_.size(), UINT32_MAX);
-  const auto& settled = search.settled();
-  for (std::uint32_t k = 0; k < settled.size(); ++k) rank[settled[k]] = k;
+  const auto& settled = search_.settled();
+  for (std::uint32_t k = 0; k < settled.size(); ++k) rank_[settled[k]] = k;
   Chain chain;
   for (auto v = to; v != from;) {
     const Arc* parent = nullptr;
     for (const auto& arc : into_.out(v)) {
       const auto u = arc.head;  // the arc's tail
-      if (rank[u] >= rank[v]) continue;
+      if (rank_[u] >= rank_[v]) continue;
       const auto reduced = arc.weight + potential_[u] - potential_[v];
-      if (search.distance(u) + reduced == search.distance(v)) {
+      if (search_.distance(u) + reduced == search_.distance(v)) {
         parent = &arc;
         break;
       }
@@ -41,7 +41,7 @@ std::optional<Chain> ChainFinder::shortest(TimepointId from, TimepointId to) {
     v = parent->head;
   }
   std::reverse(chain.arcs.begin(), chain.arcs.end());
-  chain.bound = search.distance(to) - potential_[from] + potential_[to];
+  chain.bound = search_.distance(to) - potential_[from] + potential_[to];
   return chain;
 }
 

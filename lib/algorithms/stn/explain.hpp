@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "stn/consistency.hpp"
+#include "stn/dijkstra.hpp"
 
 namespace stn {
 
@@ -31,6 +32,8 @@ class ChainFinder {
   DistanceGraph into_;  // the same arcs grouped by head
   std::vector<Ticks> potential_;
   std::vector<Ticks> reduced_;
+  Dijkstra search_;                  // its scratch serves every search
+  std::vector<std::uint32_t> rank_;  // settling order of the last search; UINT32_MAX: not reached
 };
 
 /// The least change to one bound of a conflict that makes the network consistent: that bound's

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 
-#include "stn/suggest.hpp"
-
 namespace stn {
 
 namespace {
@@ -76,11 +74,9 @@ TimepointId DeclaredNames::declare(Network& network, const std::string& name, Pl
 
 TimepointId DeclaredNames::find(const Network& network, const std::string& name, Place place) {
   if (const auto id = network.timepoints.find(name)) return *id;
-  std::vector<std::string> names;
-  for (TimepointId v = 0; v < std::min<std::size_t>(network.timepoints.size(), 10000); ++v)
-    names.push_back(network.timepoints.name(v));
-  throw Error("timepoint " + quote_name(name) + " is not declared" + did_you_mean(name, names),
-              place);
+  throw Error(
+      "timepoint " + quote_name(name) + " is not declared" + network.timepoints.did_you_mean(name),
+      place);
 }
 
 Dropped dropped_annotations(const Network& network, Holds holds) {

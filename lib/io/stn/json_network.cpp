@@ -160,14 +160,9 @@ std::vector<Error> JsonNetworkBuilder::unknown_key_warnings() const {
 ParseResult JsonNetworkBuilder::finish(std::optional<std::pair<std::string, std::size_t>> origin) {
   if (origin) {
     if (!network_.timepoints.find(origin->first)) {
-      std::vector<std::string> names;
-      constexpr TimepointId kSuggested = 10000;  // enough for names typed by hand
-      for (TimepointId v = 0; v < std::min<std::size_t>(network_.timepoints.size(), kSuggested);
-           ++v)
-        names.push_back(network_.timepoints.name(v));
       fail(origin->second, "origin " + quote_name(origin->first) +
                                " is not a timepoint of the network" +
-                               did_you_mean(origin->first, names));
+                               network_.timepoints.did_you_mean(origin->first));
     }
     network_.origin = use_timepoint(origin->first, origin->second);
   }

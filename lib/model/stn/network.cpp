@@ -5,8 +5,16 @@
 
 #include "stn/error.hpp"
 #include "stn/huge_pages.hpp"
+#include "stn/suggest.hpp"
 
 namespace stn {
+
+std::string Timepoints::did_you_mean(std::string_view name) const {
+  constexpr std::size_t kSuggested = 10000;
+  std::vector<std::string> names;
+  for (TimepointId v = 0; v < std::min(size(), kSuggested); ++v) names.push_back(this->name(v));
+  return stn::did_you_mean(name, names);
+}
 
 void Bound::throw_unnegatable() {
   throw Error("the bound " + std::to_string(kAbsent) + " cannot be negated");

@@ -31,6 +31,9 @@ class Timepoints {
   Timepoints& operator=(Timepoints&&) noexcept = default;
   ~Timepoints() = default;
 
+  /// " (did you mean \"x\"?)" for a name that is no timepoint, among the first 10,000 (enough
+  /// for names typed by hand), or empty.
+  [[nodiscard]] std::string did_you_mean(std::string_view name) const;
   /// The id of `name`, adding it when new.
   TimepointId intern(std::string_view name);
   /// The same, with `hash` from prefetch(name).
