@@ -38,6 +38,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CGRAPH REQUIRED IMPORTED_TARGET libcgraph)
 pkg_check_modules(PUGIXML REQUIRED IMPORTED_TARGET pugixml)
 
+# Everything that holds ticks is built once per width (lib/base/stn/tick_width.hpp).
+set(STN_TICK_WIDTHS 64 128)
 add_subdirectory(lib)
 add_subdirectory(apps)
 

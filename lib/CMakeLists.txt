@@ -1,45 +1,79 @@
 # The core library, one target per layer. Each layer sees its own headers and those of the
 # layers it links, nothing else: an include that goes the wrong way does not compile.
 #
-#   base  <-  model  <-  io  <-  plan
-#                    <-  algorithms  <-  draw
+#   base  <-  ticks  <-  model  <-  io  <-  plan
+#                               <-  algorithms  <-  draw
+#
+# Every layer from `ticks` up holds or computes ticks, and is built once per tick width
+# (stn/tick_width.hpp): stn_model64 with int64 ticks, stn_model128 with 128-bit ticks, and so
+# on. `base` knows no ticks and is built once.
+# stn_layer(NAME [TICKED] SOURCES ... [LINKS ...] [TICKED_LINKS ...] [PRIVATE_LINKS ...]):
+# TICKED_LINKS name other ticked layers without their width, linked in the same width.
 function(stn_layer name)
-  cmake_parse_arguments(LAYER "" "" "SOURCES;LINKS;PRIVATE_LINKS" ${ARGN})
-  add_library(stn_${name} STATIC ${LAYER_SOURCES})
-  target_include_directories(stn_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${name})
-  target_link_libraries(stn_${name} PUBLIC stn_options ${LAYER_LINKS} PRIVATE ${LAYER_PRIVATE_LINKS})
+  cmake_parse_arguments(LAYER "TICKED" "FOLDER" "SOURCES;LINKS;TICKED_LINKS;PRIVATE_LINKS"
+                        ${ARGN})
+  if(NOT LAYER_FOLDER)
+    set(LAYER_FOLDER ${name})
+  endif()
+  set(widths none)
+  if(LAYER_TICKED)
+    set(widths ${STN_TICK_WIDTHS})
+  endif()
+  foreach(width IN LISTS widths)
+    if(width STREQUAL "none")
+      set(width "")
+    endif()
+    set(target stn_${name}${width})
+    add_library(${target} STATIC ${LAYER_SOURCES})
+    target_include_directories(${target} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${LAYER_FOLDER})
+    set(ticked_links ${LAYER_TICKED_LINKS})
+    list(TRANSFORM ticked_links PREPEND stn_)
+    list(TRANSFORM ticked_links APPEND "${width}")
+    target_link_libraries(${target} PUBLIC stn_options ${LAYER_LINKS} ${ticked_links}
+                          PRIVATE ${LAYER_PRIVATE_LINKS})
+    if(width STREQUAL "128")
+      target_compile_definitions(${target} PRIVATE STN_WIDE_TICKS)
+    endif()
+  endforeach()
 endfunction()
 
 stn_layer(base
-  SOURCES base/stn/error.cpp base/stn/ticks.cpp base/stn/input.cpp base/stn/output.cpp
-          base/stn/huge_pages.cpp base/stn/text_table.cpp base/stn/suggest.cpp
+  SOURCES base/stn/error.cpp base/stn/input.cpp base/stn/output.cpp base/stn/huge_pages.cpp
+          base/stn/text_table.cpp base/stn/suggest.cpp
   LINKS Threads::Threads)
-stn_layer(model
+stn_layer(ticks TICKED FOLDER base
+  SOURCES base/stn/ticks.cpp
+  LINKS stn_base)
+stn_layer(model TICKED
   SOURCES model/stn/network.cpp model/stn/distance_graph.cpp model/stn/distance_matrix.cpp
           model/stn/pair_naming.cpp model/stn/tick_scale.cpp
-  LINKS stn_base)
-stn_layer(io
+  TICKED_LINKS ticks)
+stn_layer(io TICKED
   SOURCES io/stn/json_cursor.cpp io/stn/json_network.cpp io/stn/json_reader.cpp
           io/stn/json_tree.cpp io/stn/dimacs_reader.cpp io/stn/reader.cpp io/stn/json_writer.cpp
           io/stn/dimacs_writer.cpp io/stn/apsp_writer.cpp io/stn/observations.cpp
           io/stn/constraint_source.cpp io/stn/foreign.cpp io/stn/plain_text.cpp
           io/stn/graphml.cpp io/stn/heatlab.cpp io/stn/tpn.cpp io/stn/xml.cpp io/stn/writer.cpp
-  LINKS stn_model
+  TICKED_LINKS model
   PRIVATE_LINKS nlohmann_json::nlohmann_json PkgConfig::PUGIXML)
-stn_layer(algorithms
+stn_layer(algorithms TICKED
   SOURCES algorithms/stn/consistency.cpp algorithms/stn/dijkstra.cpp algorithms/stn/apsp.cpp
           algorithms/stn/rigid.cpp algorithms/stn/minimize.cpp algorithms/stn/schedule.cpp
           algorithms/stn/dispatcher.cpp algorithms/stn/executive.cpp algorithms/stn/generate.cpp
           algorithms/stn/explain.cpp
-  LINKS stn_model)
-stn_layer(plan
+  TICKED_LINKS model)
+stn_layer(plan TICKED
   SOURCES plan/stn/plan.cpp plan/stn/rmpl.cpp
-  LINKS stn_io)
-stn_layer(draw
+  TICKED_LINKS io)
+stn_layer(draw TICKED
   SOURCES draw/stn/drawing.cpp draw/stn/dot_writer.cpp
-  LINKS stn_algorithms
+  TICKED_LINKS algorithms
   PRIVATE_LINKS PkgConfig::CGRAPH)
 
-# Everything, for the binary, the tests and the fuzz targets.
-add_library(stn_core INTERFACE)
-target_link_libraries(stn_core INTERFACE stn_plan stn_draw)
+# Everything in one width, for the binary, the tests and the fuzz targets: stn_core64 and
+# stn_core128. A target that links one compiles its own ticked sources in the same width
+# (STN_WIDE_TICKS for 128).
+foreach(width ${STN_TICK_WIDTHS})
+  add_library(stn_core${width} INTERFACE)
+  target_link_libraries(stn_core${width} INTERFACE stn_plan${width} stn_draw${width})
+endforeach()

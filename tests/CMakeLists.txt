@@ -1,7 +1,9 @@
 find_package(doctest REQUIRED)
 
-add_executable(stn_tests
-  main.cpp
+# Tests of what knows no ticks (base) run once; the rest run in both tick widths
+# (lib/base/stn/tick_width.hpp): stn_tests with int64 ticks, stn_tests_wide with 128-bit ones,
+# where the random networks of the property tests also carry bounds as programs print doubles.
+set(STN_TICKED_TESTS
   oracle.cpp
   test_ticks.cpp
   test_network.cpp
@@ -23,22 +25,32 @@ add_executable(stn_tests
   test_constraint_source.cpp
   test_foreign.cpp
   test_explain.cpp
-  test_text_table.cpp
-  test_input.cpp
-  test_output.cpp
   test_pair_naming.cpp
   test_json_tree.cpp
-  test_suggest.cpp
   test_dot_writer.cpp
   test_plan.cpp
   test_rmpl.cpp
   test_generate.cpp
 )
-target_compile_definitions(stn_tests PRIVATE STN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(stn_tests PRIVATE stn_core stn_options doctest::doctest PkgConfig::CGRAPH)
-add_test(NAME unit COMMAND stn_tests)
+add_executable(stn_tests main.cpp test_input.cpp test_output.cpp test_text_table.cpp test_suggest.cpp ${STN_TICKED_TESTS})
+add_executable(stn_tests_wide main.cpp ${STN_TICKED_TESTS})
+target_compile_definitions(stn_tests_wide PRIVATE STN_WIDE_TICKS)
+foreach(width 64 128)
+  set(tests stn_tests)
+  if(width STREQUAL "128")
+    set(tests stn_tests_wide)
+  endif()
+  target_compile_definitions(${tests} PRIVATE STN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(${tests} PRIVATE stn_core${width} stn_options doctest::doctest
+                        PkgConfig::CGRAPH)
+  add_test(NAME unit${width} COMMAND ${tests})
+endforeach()
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME cli
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/run.py $<TARGET_FILE:stn>
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# The same cases with 128-bit ticks from the start: the same answers.
+add_test(NAME cli_wide
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/run.py $<TARGET_FILE:stn> --wide
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-namespace stn::test {
+namespace stn::inline STN_TICKS::test {
 
 Oracle floyd_warshall(const Network& network) {
   const auto n = network.timepoints.size();
@@ -48,9 +48,28 @@ Network random_network(std::mt19937_64& rng, const RandomOptions& options) {
   const int n = pick(1, options.max_timepoints);
   for (int v = 0; v < n; ++v) network.timepoints.intern("t" + std::to_string(v));
   network.decimals = options.decimals && pick(0, 1) == 1 ? 1 : 0;
+#ifdef STN_WIDE_TICKS
+  const bool doubles = network.decimals == 1 && pick(0, 1) == 1;
+  if (doubles) network.decimals = 17;
+#else
+  constexpr bool doubles = false;
+#endif
   const int scale = network.decimals == 1 ? 10 : 1;
+  // A number in ticks: an integer of [lo, hi] file units at the network's scale, or (doubles)
+  // one as programs print doubles: 15-17 significant digits, below 10^7 in magnitude, of the
+  // sign of lo or hi.
+  const auto number = [&](int lo, int hi) -> Ticks {
+    if (!doubles) return pick(lo * scale, hi * scale);
+    const int digits = pick(15, 17);
+    const int places = pick(digits - 7, 17);  // value = mantissa * 10^-places < 10^7
+    Ticks unit = 1, mantissa_limit = 1;
+    for (int k = 0; k < 17 - places; ++k) unit *= 10;
+    for (int k = 0; k < digits; ++k) mantissa_limit *= 10;
+    const auto magnitude = uniform_ticks(rng, 0, mantissa_limit - 1) * unit;
+    return lo < 0 && pick(0, 1) == 1 ? -magnitude : magnitude;
+  };
   std::vector<Ticks> hidden(n);
-  for (auto& t : hidden) t = pick(0, 30 * scale);
+  for (auto& t : hidden) t = number(0, 30);
   const int m = pick(0, 3 * n);
   for (int i = 0; i < m; ++i) {
     Constraint c{
@@ -58,10 +77,10 @@ Network random_network(std::mt19937_64& rng, const RandomOptions& options) {
     if (options.consistent) {
       const Ticks gap = hidden[c.to] - hidden[c.from];
       const bool equal = options.rigid && pick(0, 2) == 0;
-      if (equal || pick(0, 3) > 0) c.lower = gap - (equal ? 0 : pick(0, 5 * scale));
-      if (equal || pick(0, 3) > 0) c.upper = gap + (equal ? 0 : pick(0, 5 * scale));
+      if (equal || pick(0, 3) > 0) c.lower = gap - (equal ? 0 : number(0, 5));
+      if (equal || pick(0, 3) > 0) c.upper = gap + (equal ? 0 : number(0, 5));
     } else {
-      const Ticks a = pick(-20 * scale, 20 * scale), b = pick(-20 * scale, 20 * scale);
+      const Ticks a = number(-20, 20), b = number(-20, 20);
       if (pick(0, 3) > 0) c.lower = std::min(a, b);
       if (pick(0, 3) > 0) c.upper = std::max(a, b);
     }
@@ -259,7 +278,10 @@ Network make_network(const std::vector<std::vector<std::string>>& rows, int deci
   for (const auto& row : rows) {
     const auto bound = [](const std::string& text) -> std::optional<Ticks> {
       if (text == "-") return std::nullopt;
-      return std::stoll(text);
+      const auto parsed = parse_decimal(text);  // tick counts, as integers
+      const auto ticks = parsed.value ? checked_scale(parsed.value->mantissa, 0) : std::nullopt;
+      if (!ticks || parsed.value->places != 0) throw std::invalid_argument("bad ticks: " + text);
+      return *ticks;
     };
     network.add(Constraint{network.timepoints.intern(row[0]), network.timepoints.intern(row[1]),
                            bound(row[2]), bound(row[3])});
@@ -267,4 +289,4 @@ Network make_network(const std::vector<std::vector<std::string>>& rows, int deci
   return network;
 }
 
-}  // namespace stn::test
+}  // namespace stn::inline STN_TICKS::test

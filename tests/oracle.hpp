@@ -11,8 +11,9 @@
 #include "stn/json_reader.hpp"
 #include "stn/network.hpp"
 #include "stn/output.hpp"
+#include "stn/tick_width.hpp"
 
-namespace stn::test {
+namespace stn::inline STN_TICKS::test {
 
 /// The readers take an Input; tests hand them text.
 inline ParseResult read_json_text(std::string text) {
@@ -35,8 +36,10 @@ struct Oracle {
 struct RandomOptions {
   int max_timepoints = 8;
   bool consistent = false;  ///< bounds around a hidden schedule
-  bool decimals = false;    ///< sometimes one decimal place
-  bool rigid = false;       ///< many equality constraints
+  /// Sometimes one decimal place; in the 128-bit build, sometimes bounds as programs print
+  /// doubles instead: 15-17 significant digits, magnitudes up to 10^7, at 17 decimals.
+  bool decimals = false;
+  bool rigid = false;  ///< many equality constraints
 };
 
 /// Options for the `round`-th consistent network of a property test: rigid components every
@@ -69,4 +72,4 @@ struct RandomOptions {
 [[nodiscard]] Network make_network(const std::vector<std::vector<std::string>>& rows,
                                    int decimals = 0);
 
-}  // namespace stn::test
+}  // namespace stn::inline STN_TICKS::test

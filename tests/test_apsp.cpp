@@ -53,7 +53,7 @@ TEST_CASE("apsp::choose_apsp_algorithm") {
 
 TEST_CASE("apsp::overflow is an error") {
   const auto network = test::make_network(
-      {{"a", "b", "-", "9223372036854775806"}, {"b", "c", "-", "9223372036854775806"}});
+      {{"a", "b", "-", integer_text(kTicksMax - 1)}, {"b", "c", "-", integer_text(kTicksMax - 1)}});
   const auto graph = distance_graph(network);
   const auto consistency = check_consistency(graph);
   CHECK_THROWS_AS((void)apsp_johnson(graph, consistency.potential), Error);

@@ -115,9 +115,9 @@ TEST_CASE("consistency::special cases") {
     CHECK(result.cycle->arcs.size() == 2001);
     check_cycle_evidence(network, *result.cycle);
   }
-  SUBCASE("path lengths beyond int64 are an error, not a wrap") {
+  SUBCASE("path lengths beyond the ticks are an error, not a wrap") {
     const auto network = test::make_network(
-        {{"a", "b", "-", "-9223372036854775807"}, {"b", "c", "-", "-9223372036854775807"}});
+        {{"a", "b", "-", integer_text(-kTicksMax)}, {"b", "c", "-", integer_text(-kTicksMax)}});
     CHECK_THROWS_AS((void)check_consistency(distance_graph(network)), Error);
   }
 }

@@ -47,12 +47,12 @@ TEST_CASE("dijkstra::Dijkstra against the oracle") {
   }
 }
 
-TEST_CASE("dijkstra::a path of length INT64_MAX is an overflow") {
-  // INT64_MAX marks "unreached": a distance that reaches it must not pass for one.
+TEST_CASE("dijkstra::a path of length kTicksMax is an overflow") {
+  // kTicksMax marks "unreached": a distance that reaches it must not pass for one.
   Network network;
   network.timepoints.intern("a");
   network.timepoints.intern("b");
-  network.add(Constraint{0, 1, std::nullopt, INT64_MAX});
+  network.add(Constraint{0, 1, std::nullopt, kTicksMax});
   const auto graph = distance_graph(network);
   const auto reduced = reduced_weights(graph, std::vector<Ticks>(2, 0));
   Dijkstra dijkstra(2);

@@ -56,8 +56,14 @@ TEST_CASE("dimacs_reader::errors") {
   CHECK(error_of("p sp 3\n") == "1:7: expected the number of arcs, got end of line");
   CHECK(error_of("p sp 2 1\na 1 2 x\n") == "2:7: expected an integer weight, got \"x\"");
   CHECK(error_of("p sp 2 1\na 1 2 1.5\n") == "2:7: expected an integer weight, got \"1.5\"");
-  CHECK(error_of("p sp 2 1\na 1 2 99999999999999999999\n") ==
-        "2:7: weight 99999999999999999999 does not fit in int64 ticks");
+#ifdef STN_WIDE_TICKS
+  CHECK(error_of("p sp 2 1\na 1 2 99999999999999999999\n") == "no error");
+  CHECK(error_of("p sp 2 1\na 1 2 " + std::string(39, '9') + "\n") ==
+        "2:7: weight " + std::string(39, '9') + " does not fit in 128-bit ticks");
+#else
+  CHECK_THROWS_AS((void)error_of("p sp 2 1\na 1 2 99999999999999999999\n"), WiderTicksNeeded);
+  CHECK_THROWS_AS((void)error_of("p sp 2 1\na 1 2 -9223372036854775808\n"), WiderTicksNeeded);
+#endif
   CHECK(error_of("p sp 2 1\na 1 2 3 4\n") == "2:9: unexpected \"4\" at the end of the line");
   CHECK(error_of("p sp 2 5\na 1 2 3\n") == "1:1: the p line declares 5 arcs, the file has 1");
   CHECK(error_of("p sp 2 0\nx 1\n") == "2:1: unknown line type \"x\" (expected c, p, n or a)");
@@ -98,7 +104,7 @@ TEST_CASE("dimacs_reader::a file large enough for two threads reads as it is wri
       const auto weight = static_cast<Ticks>(rng() % 2'000'001) - 1'000'000;
       arcs.push_back(Constraint{from, to, std::nullopt, weight});
       text += "a " + std::to_string(from + 1) + " " + std::to_string(to + 1) + " " +
-              std::to_string(weight) + "\n";
+              integer_text(weight) + "\n";
     }
     REQUIRE(text.size() > (std::size_t{5} << 20));
     CAPTURE(round);

@@ -22,8 +22,8 @@ std::vector<std::string> snapshot(const Dispatcher& d, std::size_t n) {
   std::vector<std::string> state;
   for (TimepointId v = 0; v < n; ++v) {
     const auto w = d.window(v);
-    state.push_back(std::to_string(d.executed(v)) + ":" + std::to_string(w.earliest.value_or(-1)) +
-                    ":" + std::to_string(w.latest.value_or(-1)));
+    state.push_back(std::to_string(d.executed(v)) + ":" + integer_text(w.earliest.value_or(-1)) +
+                    ":" + integer_text(w.latest.value_or(-1)));
   }
   for (const auto v : d.enabled()) state.push_back("e" + std::to_string(v));
   return state;

@@ -94,7 +94,13 @@ TEST_CASE("foreign: random networks through every writer and back") {
         continue;
       }
       CHECK(back.timepoints.size() == network.timepoints.size());
-      CHECK(test::same_distances(distances, test::floyd_warshall(back)));
+      // The integer formats hold ticks; the others hold decimals, read back at the fewest
+      // places that hold them.
+      const bool integers = format.format == FileFormat::dimacs ||
+                            format.format == FileFormat::plain ||
+                            format.format == FileFormat::graphml;
+      CHECK((integers ? test::same_distances(distances, test::floyd_warshall(back))
+                      : same_distances_at_one_scale(network, back)));
       if (format.format == FileFormat::dimacs) {
         CHECK(links_of(back).empty());
         const bool said = std::any_of(dropped.begin(), dropped.end(), [](auto& d) {

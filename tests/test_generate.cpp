@@ -62,7 +62,7 @@ TEST_CASE("generate::planted cycles have sane bounds, for every seed") {
     const auto network = generate(o);
     for (const auto& c : network.constraints) {
       for (const auto bound : {c.lower, c.upper}) {
-        if (bound) CHECK(std::abs(*bound) < (Ticks{1} << 40));
+        if (bound) CHECK((*bound < 0 ? -*bound : *bound) < (Ticks{1} << 40));
       }
     }
     CHECK_FALSE(check_consistency(distance_graph(network)).consistent());

@@ -148,18 +148,31 @@ TEST_CASE("json_reader::errors") {
       "1:67: number 1e400 is out of range");
   CHECK(
       error_of(
-          R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [0, 12345678901234567890123]}]})") ==
-      "1:67: bound 12345678901234567890123 is out of range");
+          R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [0, 1234567890123456789012345678901234567890]}]})") ==
+      "1:67: bound 1234567890123456789012345678901234567890 is out of range");
+#ifdef STN_WIDE_TICKS
   CHECK(
       error_of(
-          R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [0, 9223372036854775807]},
+          R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [0, 90000000000000000000000000000000000000]},
     {"from": "a", "to": "b", "bounds": [0.5, 1]}]})") ==
-      "2:41: with 1 decimal places, a bound of constraint #0 (a -> b) no longer fits in int64 "
+      "2:41: with 1 decimal places, a bound of constraint #0 (a -> b) no longer fits in 128-bit "
       "ticks");
-  CHECK(
-      error_of(
-          R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [-9223372036854775808, 0]}]})") ==
-      "1:64: bound -9223372036854775808 does not fit in int64 ticks at 0 decimal places");
+#else
+  // Beyond int64 ticks, the reader hands the text to the 128-bit build.
+  CHECK_THROWS_AS(
+      (void)error_of(
+          R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [0, 9223372036854775807]},
+    {"from": "a", "to": "b", "bounds": [0.5, 1]}]})"),
+      WiderTicksNeeded);
+  CHECK_THROWS_AS(
+      (void)error_of(
+          R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [-9223372036854775808, 0]}]})"),
+      WiderTicksNeeded);
+  CHECK_THROWS_AS(
+      (void)error_of(
+          R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [0, 12345678901234567890123]}]})"),
+      WiderTicksNeeded);
+#endif
   CHECK(
       error_of(R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [NaN, 1]}]})") ==
       "1:64: JSON syntax error while parsing value - invalid literal; last read: '\"bounds\": [N'");

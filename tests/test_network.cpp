@@ -100,8 +100,9 @@ TEST_CASE("network::Bound reads like std::optional<Ticks>") {
     CHECK((bound == Bound(std::nullopt)) == !optional.has_value());
   }
   CHECK_FALSE(Bound().has_value());
-  CHECK(Bound(INT64_MAX).has_value());
-  CHECK(Bound(INT64_MIN + 1) == INT64_MIN + 1);
-  CHECK_THROWS_AS(Bound(INT64_MIN), Error);
-  CHECK(sizeof(Constraint) == 24);
+  CHECK(Bound(kTicksMax).has_value());
+  CHECK(Bound(kTicksMin + 1) == kTicksMin + 1);
+  CHECK_THROWS_AS((void)Bound(kTicksMin), Error);
+  CHECK(sizeof(Bound) == sizeof(Ticks));
+  CHECK(sizeof(Constraint) == (sizeof(Ticks) == 8 ? 24 : 48));
 }

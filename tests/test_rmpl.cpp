@@ -140,7 +140,7 @@ TEST_CASE("rmpl::bounds of mixed decimal places compile to exactly what is writt
   // A random number of up to 4 places: its text, and its value in units of 10^-4.
   const auto decimal = [&] {
     const int places = std::uniform_int_distribution<int>(0, 4)(rng);
-    const auto mantissa = std::uniform_int_distribution<Ticks>(0, 99999)(rng);
+    const auto mantissa = uniform_ticks(rng, 0, 99999);
     return std::pair{ticks_text(mantissa, places), mantissa * pow10(4 - places)};
   };
   for (int round = 0; round < 200; ++round) {

@@ -31,13 +31,31 @@ TEST_CASE("tick_scale::to_ticks") {
     CHECK(*network.constraints[0].upper == 10000);
   }
   SUBCASE("one wording for every caller") {
-    auto network = test::make_network({{"a", "b", "0", "9223372036854775807"}});
+    const auto largest = integer_text(kTicksMax);
+    auto network = test::make_network({{"a", "b", "0", largest}});
+#ifdef STN_WIDE_TICKS
     const auto ticks = to_ticks(network, WrittenInterval{std::nullopt, decimal("0.5")});
     CHECK(ticks.failed_upper);
     CHECK(ticks.why ==
-          "with 1 decimal places, a bound of constraint #0 (a -> b) no longer fits in int64 ticks");
-    CHECK(to_ticks(network, decimal("-9223372036854775808")).why ==
-          "bound -9223372036854775808 does not fit in int64 ticks at 0 decimal places");
+          "with 1 decimal places, a bound of constraint #0 (a -> b) no longer fits in 128-bit "
+          "ticks");
+    CHECK(to_ticks(network, decimal("12345678901234567890123456789012345678")).why == "");
+    network.decimals = 1;
+    CHECK(to_ticks(network, decimal("-150000000000000000000000000000000000000")).why ==
+          "bound -150000000000000000000000000000000000000 does not fit in 128-bit ticks at 1 "
+          "decimal places");
+    network.decimals = 0;
+#else
+    // Beyond int64, a network being built is handed to the 128-bit build.
+    CHECK_THROWS_AS((void)to_ticks(network, WrittenInterval{std::nullopt, decimal("0.5")}),
+                    WiderTicksNeeded);
+    CHECK_THROWS_AS((void)to_ticks(network, decimal("-9223372036854775808")), WiderTicksNeeded);
+    CHECK(sums_out_of_range(test::make_network({{"a", "b", "0", "1"}})) == std::nullopt);
+    CHECK_THROWS_AS((void)sums_out_of_range(network), WiderTicksNeeded);
+    // A number that is no bound (a time observed while executing) gets the words.
+    CHECK(ticks_at_scale(network, decimal("-9223372036854775808"), "time").why ==
+          "time -9223372036854775808 does not fit in int64 ticks at 0 decimal places");
+#endif
     CHECK(ticks_at_scale(network, decimal("1.5"), "time").why ==
           "time 1.5 has more decimal places than the network's 0");
     CHECK(ticks_at_scale(network, decimal("1.5"), "").why ==
@@ -51,7 +69,7 @@ TEST_CASE("tick_scale::numbers of any places in any order keep their exact value
     Network network;
     std::vector<std::pair<Decimal, std::size_t>> written;  // value, constraint
     for (int k = 0; k < 6; ++k) {
-      const Decimal lower{std::uniform_int_distribution<Ticks>(-99999, 99999)(rng),
+      const Decimal lower{uniform_ticks(rng, -99999, 99999),
                           std::uniform_int_distribution<int>(0, 5)(rng)};
       const auto ticks = to_ticks(network, WrittenInterval{lower, std::nullopt});
       REQUIRE(ticks.why.empty());

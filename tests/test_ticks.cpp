@@ -8,12 +8,12 @@
 using namespace stn;
 
 namespace {
-Decimal decimal(const char* text) {
+Decimal decimal(const std::string& text) {
   const auto parsed = parse_decimal(text);
   REQUIRE_MESSAGE(parsed.value, text << ": " << parsed.error);
   return *parsed.value;
 }
-std::string error_of(const char* text) {
+std::string error_of(const std::string& text) {
   return parse_decimal(text).error;
 }
 }  // namespace
@@ -36,10 +36,21 @@ TEST_CASE("ticks::parse_decimal") {
     CHECK(decimal("2.5e+1").mantissa == 25);
     CHECK(decimal("0e999999999").mantissa == 0);
   }
-  SUBCASE("the int64 range is exact at both ends") {
+  SUBCASE("128 bits are exact, whatever the tick width") {
     CHECK(decimal("9223372036854775807").mantissa == INT64_MAX);
     CHECK(decimal("-9223372036854775808").mantissa == INT64_MIN);
-    CHECK(error_of("9223372036854775808") == "out of range");
+    CHECK(decimal("9223372036854775808").mantissa == Int128{INT64_MAX} + 1);
+    const std::string nines(38, '9');
+    Int128 largest = 0;
+    for (int k = 0; k < 38; ++k) largest = largest * 10 + 9;
+    CHECK(decimal(nines).mantissa == largest);
+    CHECK(decimal("-" + nines + "e-5").mantissa == -largest);
+    const Int128 min128 = Int128{1} << 127;
+    CHECK(decimal("-170141183460469231731687303715884105728").mantissa == min128);
+    CHECK(decimal("170141183460469231731687303715884105727").mantissa == -(min128 + 1));
+    CHECK(error_of("170141183460469231731687303715884105728") == "out of range");
+    CHECK(error_of("1" + std::string(39, '0')) == "out of range");
+    CHECK(error_of("1e39") == "out of range");
     CHECK(error_of("1234567890123456789012345678901234567890") == "out of range");
     CHECK(error_of("1e400") == "out of range");
     CHECK(error_of("0.0000000000000000001") == "more than 18 decimal places");
@@ -59,6 +70,10 @@ TEST_CASE("ticks::format_ticks") {
   CHECK(ticks_text(7, 3) == "0.007");
   CHECK(ticks_text(INT64_MIN, 0) == "-9223372036854775808");
   CHECK(ticks_text(INT64_MIN, 18) == "-9.223372036854775808");
+#ifdef STN_WIDE_TICKS
+  CHECK(ticks_text(kTicksMin, 0) == "-170141183460469231731687303715884105728");
+  CHECK(ticks_text(kTicksMax, 17) == "1701411834604692317316.87303715884105727");
+#endif
 }
 
 TEST_CASE("ticks::format_ticks reads back") {
@@ -87,10 +102,11 @@ TEST_CASE("ticks::format_ticks reads back") {
 
 TEST_CASE("ticks::checked arithmetic") {
   CHECK(add(2, 3) == 5);
-  CHECK_THROWS_AS((void)add(INT64_MAX, 1), Error);
-  CHECK_THROWS_AS((void)add(INT64_MIN, -1), Error);
-  CHECK_THROWS_AS((void)negate(INT64_MIN), Error);
+  CHECK_THROWS_AS((void)add(kTicksMax, 1), Error);
+  CHECK_THROWS_AS((void)add(kTicksMin, -1), Error);
+  CHECK_THROWS_AS((void)negate(kTicksMin), Error);
   CHECK(checked_scale(5, 3) == 5000);
-  CHECK_FALSE(checked_scale(INT64_MAX / 5, 1).has_value());
-  CHECK_FALSE(checked_add(INT64_MAX, 1).has_value());
+  CHECK_FALSE(checked_scale(kTicksMax / 5, 1).has_value());
+  CHECK(checked_scale(Int128{1} << 100, 0).has_value() == (sizeof(Ticks) == 16));
+  CHECK_FALSE(checked_add(kTicksMax, 1).has_value());
 }

@@ -4,7 +4,7 @@
 #include "cli/common.hpp"
 #include "stn/apsp_writer.hpp"
 
-namespace stn_cli {
+namespace stn_cli::inline STN_TICKS {
 
 namespace {
 
@@ -61,4 +61,4 @@ void setup_apsp(CLI::App& stn, int& status) {
   on_run(*command, options, status, run_apsp);
 }
 
-}  // namespace stn_cli
+}  // namespace stn_cli::inline STN_TICKS

@@ -5,7 +5,7 @@
 #include "stn/json_writer.hpp"
 #include "stn/text_table.hpp"
 
-namespace stn_cli {
+namespace stn_cli::inline STN_TICKS {
 
 namespace {
 
@@ -151,4 +151,4 @@ void setup_check(CLI::App& stn, int& status) {
   on_run(*command, options, status, run_check);
 }
 
-}  // namespace stn_cli
+}  // namespace stn_cli::inline STN_TICKS

@@ -8,7 +8,7 @@
 #include "stn/reader.hpp"
 #include "stn/rmpl.hpp"
 
-namespace stn_cli {
+namespace stn_cli::inline STN_TICKS {
 
 namespace {
 
@@ -86,4 +86,4 @@ void setup_compile(CLI::App& stn, int& status) {
   on_run(*command, options, status, run_compile);
 }
 
-}  // namespace stn_cli
+}  // namespace stn_cli::inline STN_TICKS

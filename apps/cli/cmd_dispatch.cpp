@@ -13,7 +13,7 @@
 #include "stn/text_table.hpp"
 #include "stn/tick_scale.hpp"
 
-namespace stn_cli {
+namespace stn_cli::inline STN_TICKS {
 
 namespace {
 
@@ -326,4 +326,4 @@ void setup_dispatch(CLI::App& stn, int& status) {
   on_run(*command, options, status, run_dispatch);
 }
 
-}  // namespace stn_cli
+}  // namespace stn_cli::inline STN_TICKS

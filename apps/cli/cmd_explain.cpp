@@ -4,7 +4,7 @@
 #include "stn/json_writer.hpp"
 #include "stn/text_table.hpp"
 
-namespace stn_cli {
+namespace stn_cli::inline STN_TICKS {
 
 namespace {
 
@@ -207,4 +207,4 @@ void setup_explain(CLI::App& stn, int& status) {
   on_run(*command, options, status, run_explain);
 }
 
-}  // namespace stn_cli
+}  // namespace stn_cli::inline STN_TICKS

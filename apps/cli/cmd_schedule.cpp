@@ -11,7 +11,7 @@
 #include "stn/json_writer.hpp"
 #include "stn/text_table.hpp"
 
-namespace stn_cli {
+namespace stn_cli::inline STN_TICKS {
 
 namespace {
 
@@ -136,4 +136,4 @@ void setup_schedule(CLI::App& stn, int& status) {
   on_run(*command, options, status, run_schedule);
 }
 
-}  // namespace stn_cli
+}  // namespace stn_cli::inline STN_TICKS

@@ -3,7 +3,9 @@
 
 #include <CLI/CLI.hpp>
 
-namespace stn_cli {
+#include "stn/tick_width.hpp"
+
+namespace stn_cli::inline STN_TICKS {
 
 void setup_check(CLI::App& stn, int& status);
 void setup_convert(CLI::App& stn, int& status);
@@ -16,4 +18,4 @@ void setup_dot(CLI::App& stn, int& status);
 void setup_compile(CLI::App& stn, int& status);
 void setup_explain(CLI::App& stn, int& status);
 
-}  // namespace stn_cli
+}  // namespace stn_cli::inline STN_TICKS

@@ -10,7 +10,7 @@
 #include "stn/tick_scale.hpp"
 #include "stn/writer.hpp"
 
-namespace stn_cli {
+namespace stn_cli::inline STN_TICKS {
 
 void add_input_options(CLI::App& command, InputOptions& options) {
   command.add_option("FILE", options.file,
@@ -90,11 +90,14 @@ void add_to_option(CLI::App& command, stn::FileFormat& format) {
 stn::Network load_network(const InputOptions& options, Use use) {
   const auto input = stn::Input::open(options.file);
   auto parsed = stn::read_network(input, options.from, options.foreign);
-  for (const auto& warning : parsed.warnings)
-    std::cerr << "stn: warning: " << warning.located() << "\n";
   if (use == Use::compute) {
     if (const auto why = stn::sums_out_of_range(parsed.network))
       throw stn::Error(*why, {}, input.name());
+  }
+  stn::Input::forget_standard_input();  // read in the ticks it needs: not again
+  for (const auto& warning : parsed.warnings)
+    std::cerr << "stn: warning: " << warning.located() << "\n";
+  if (use == Use::compute) {
     if (const auto links = parsed.network.contingent_count(); links > 0) {
       std::cerr << "stn: note: " << input.name() << ": "
                 << (links == 1
@@ -277,4 +280,4 @@ std::optional<stn::Consistency> require_consistent(const stn::Network& network,
   return std::nullopt;
 }
 
-}  // namespace stn_cli
+}  // namespace stn_cli::inline STN_TICKS

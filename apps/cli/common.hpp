@@ -10,8 +10,9 @@
 #include "stn/output.hpp"
 #include "stn/reader.hpp"
 #include "stn/schedule.hpp"
+#include "stn/tick_width.hpp"
 
-namespace stn_cli {
+namespace stn_cli::inline STN_TICKS {
 
 /// Exit statuses, as diff and grep use them.
 inline constexpr int kExitOk = 0;
@@ -137,4 +138,4 @@ void on_run(CLI::App& command, std::shared_ptr<Options> options, int& status, Ru
   command.callback([options, &status, run] { status = run(*options); });
 }
 
-}  // namespace stn_cli
+}  // namespace stn_cli::inline STN_TICKS

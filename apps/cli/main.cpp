@@ -1,125 +1,21 @@
-/// stn: a command-line toolkit for Simple Temporal Networks. main() is the one place where
-/// errors are caught, printed and turned into exit statuses.
+/// stn: a command-line toolkit for Simple Temporal Networks. Every command runs with int64
+/// ticks, and again with 128-bit ticks when its input does not fit them (stn/tick_width.hpp).
+/// STN_TICKS=128 in the environment runs the 128-bit build from the start (for tests: every
+/// answer must be the same in both).
 
-#include <CLI/CLI.hpp>
-#include <iostream>
-#include <new>
+#include <cstdlib>
+#include <string_view>
 
-#include "cli/commands.hpp"
-#include "cli/common.hpp"
-#include "stn/error.hpp"
-#include "stn/suggest.hpp"
-
-namespace {
-
-using stn_cli::kExitUsage;
-constexpr int kExitInternal = 3;
-
-using Setup = void (*)(CLI::App&, int&);
-constexpr Setup kCommands[] = {
-    stn_cli::setup_check,    stn_cli::setup_apsp, stn_cli::setup_minimize, stn_cli::setup_schedule,
-    stn_cli::setup_dispatch, stn_cli::setup_dot,  stn_cli::setup_explain,  stn_cli::setup_compile,
-    stn_cli::setup_convert,  stn_cli::setup_gen,
-};
-
-/// The subcommand called `name`, or nullptr.
-const CLI::App* find_command(const CLI::App& app, const std::string& name) {
-  const auto found =
-      app.get_subcommands([&](const CLI::App* command) { return command->check_name(name); });
-  return found.empty() ? nullptr : found.front();
-}
-
-/// The names of `app`'s subcommands, or of a command's options (`--format`, `-o`).
-std::vector<std::string> subcommand_names(const CLI::App& app) {
-  std::vector<std::string> names;
-  for (const auto* command : app.get_subcommands([](const CLI::App*) { return true; }))
-    names.push_back(command->get_name());
-  return names;
-}
-
-std::vector<std::string> option_names(const CLI::App& command) {
-  std::vector<std::string> names;
-  for (const auto* option : command.get_options()) {
-    for (const auto& name : option->get_lnames()) names.push_back("--" + name);
-    for (const auto& name : option->get_snames()) names.push_back("-" + name);
-  }
-  return names;
-}
-
-/// What went wrong on the command line, in words a person can act on, and where to look.
-int usage_error(const CLI::App& app, const CLI::ParseError& e, int argc, char** argv) {
-  if (argc == 1) {
-    std::cerr << "stn: error: a command is required\n(try `stn --help`)\n";
-    return kExitUsage;
-  }
-  const auto* command = argv[1][0] == '-' ? nullptr : find_command(app, argv[1]);
-  if (argv[1][0] != '-' && command == nullptr) {
-    std::cerr << "stn: error: unknown command " << stn::quote_name(argv[1])
-              << stn::did_you_mean(argv[1], subcommand_names(app)) << "\n(try `stn --help`)\n";
-    return kExitUsage;
-  }
-  std::string message = e.what();
-  if (command != nullptr && dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr) {
-    const auto extras = command->remaining();
-    if (!extras.empty()) {
-      const auto& extra = extras.front();
-      message = extra.starts_with("-")
-                    ? "unknown option " + extra + stn::did_you_mean(extra, option_names(*command))
-                    : "unexpected argument " + stn::quote_name(extra) +
-                          " (the command reads one FILE; an option takes one value each "
-                          "time: repeat it, or join the values with commas)";
-    }
-  }
-  const auto help = command != nullptr ? "stn " + command->get_name() + " --help" : "stn --help";
-  std::cerr << "stn: error: " << message << "\n(try `" << help << "`)\n";
-  return kExitUsage;
-}
-
-/// `stn help` and `stn help COMMAND`, as `--help` would print them.
-int help(const CLI::App& app, int argc, char** argv) {
-  if (argc == 2) return std::cout << app.help(), 0;
-  const auto* command = find_command(app, argv[2]);
-  if (command == nullptr) {
-    std::cerr << "stn: error: unknown command " << stn::quote_name(argv[2])
-              << stn::did_you_mean(argv[2], subcommand_names(app)) << "\n(try `stn --help`)\n";
-    return kExitUsage;
-  }
-  std::cout << command->help("stn");
-  return 0;
-}
-
-}  // namespace
+#include "cli/app.hpp"
+#include "stn/tick_width.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{
-      "stn: Simple Temporal Networks from the shell: check, apsp, minimize, schedule, dispatch, "
-      "dot, explain."};
-  app.name("stn");
-  app.set_version_flag("--version", std::string("stn ") + STN_VERSION);
-  app.require_subcommand(1);
-  app.footer(
-      "Every command reads FILE (STN JSON, DIMACS, the CSTNU Tool's plain text or GraphML, or\n"
-      "HEATlab JSON, detected: see `stn convert --help`), or standard input when FILE is - or\n"
-      "absent, and writes to standard output, so stages chain. `stn COMMAND --help` for more.\n\n"
-      "Exit status: 0 success (consistent), 1 the answer is no (inconsistent; the evidence is\n"
-      "printed), 2 bad usage or malformed input, 3 internal error.");
-  int status = 0;
-  for (const auto setup : kCommands) setup(app, status);
-  if (argc >= 2 && std::string_view(argv[1]) == "help") return help(app, argc, argv);
+  const char* forced = std::getenv("STN_TICKS");
+  if (forced != nullptr && std::string_view(forced) == "128")
+    return stn_cli::run_ticks128(argc, argv);
   try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    return usage_error(app, e, argc, argv);
-  } catch (const stn::Error& e) {
-    std::cerr << "stn: error: " << e.located() << "\n";
-    return kExitUsage;
-  } catch (const std::bad_alloc&) {
-    std::cerr << "stn: error: out of memory\n";
-    return kExitInternal;
-  } catch (const std::exception& e) {
-    std::cerr << "stn: internal error: " << e.what() << "\n";
-    return kExitInternal;
+    return stn_cli::run_ticks64(argc, argv);
+  } catch (const stn::WiderTicksNeeded&) {
+    return stn_cli::run_ticks128(argc, argv);
   }
-  return status;
 }

@@ -6,6 +6,9 @@ by its expected standard output and standard error, merged (lines indented by tw
 and `  [N]` when the exit status N is not 0. Other lines are comments. Commands run with bash
 in the repository root, with `stn` on PATH. `--update` rewrites the expected output. The
 README's examples (`    $ ...`, indented four spaces) are checked the same way.
+
+`--wide` runs every command with 128-bit ticks from the start (STN_TICKS=128): the answers
+must be the same, but for the blocks whose comment says `[int64 ticks]` (memory sizes).
 """
 import difflib
 import os
@@ -77,8 +80,11 @@ def check_readme(root, env):
 def main():
     stn = Path(sys.argv[1]).resolve()
     update = "--update" in sys.argv
+    wide = "--wide" in sys.argv
     root = Path(__file__).resolve().parents[2]
     env = dict(os.environ, PATH=f"{stn.parent}:{os.environ['PATH']}", LC_ALL="C")
+    if wide:
+        env["STN_TICKS"] = "128"
     failures = 0
     with tempfile.TemporaryDirectory() as scratch:
         env["SCRATCH"] = scratch
@@ -86,6 +92,8 @@ def main():
             blocks, trailing = parse(case)
             out = []
             for prose, command, expected in blocks:
+                if wide and any("[int64 ticks]" in line for line in prose):
+                    continue
                 actual = run(command, env, root)
                 if actual != expected:
                     if not update:

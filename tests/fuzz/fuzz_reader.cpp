@@ -1,21 +1,27 @@
-// libFuzzer target for the network readers (STN_FUZZ_FORMAT picks JSON, DIMACS or both by
+// Fuzz target for the network readers (STN_FUZZ_FORMAT picks a format, or `automatic` for
 // detection): any input must read into a network or fail with stn::Error; what reads is
 // then checked, so the algorithms see every network a reader can produce.
-#include <cstddef>
-#include <cstdint>
 #include <string>
 
+#include "entry.hpp"
 #include "stn/consistency.hpp"
 #include "stn/reader.hpp"
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const auto input =
-      stn::Input::from_text("fuzz", std::string(reinterpret_cast<const char*>(data), size));
+namespace stn_fuzz {
+
+#ifdef STN_WIDE_TICKS
+void one_ticks128(std::string_view text) {
+#else
+void one_ticks64(std::string_view text) {
+#endif
+  const auto input = stn::Input::from_text("fuzz", std::string(text));
   try {
     const auto parsed = stn::read_network(input, stn::FileFormat::STN_FUZZ_FORMAT);
-    (void)stn::check_consistency(stn::distance_graph(parsed.network));
+    if (!stn::sums_out_of_range(parsed.network))
+      (void)stn::check_consistency(stn::distance_graph(parsed.network));
   } catch (const stn::Error&) {
     // a clear error is the right answer to bad input
   }
-  return 0;
 }
+
+}  // namespace stn_fuzz

@@ -6,7 +6,7 @@
 #include "stn/error.hpp"
 #include "stn/parallel.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 DistanceMatrix apsp_johnson(const DistanceGraph& graph, const std::vector<Ticks>& potential,
                             unsigned threads) {
@@ -31,9 +31,12 @@ namespace {
 
 constexpr std::uint32_t kBlock = 256;
 
-/// A plain "unbounded" that no sum reaches when every |distance| stays below 2^60: then the
-/// kernel may add without checks, and vectorizes.
-constexpr Ticks kFastUnbounded = Ticks{1} << 62;
+/// Bits of Ticks: int64 or 128-bit.
+constexpr int kTickBits = static_cast<int>(sizeof(Ticks)) * 8;
+
+/// A plain "unbounded" that no sum reaches when every |distance| stays below 2^(bits - 4)
+/// (2^60 for int64 ticks): then the kernel may add without checks, and vectorizes.
+constexpr Ticks kFastUnbounded = Ticks{1} << (kTickBits - 2);
 
 /// One block of cells, rows [i0, i1) and columns [j0, j0 + width) of the n x n matrix `d`,
 /// relaxed through the intermediates [k0, k1): d[i][j] = min(d[i][j], d[i][k] + d[k][j]).
@@ -72,7 +75,7 @@ void relax_block_checked(const BlockRelax& b) {
         Ticks through = 0;
         if (__builtin_add_overflow(dik, row_k[j], &through) ||
             through == DistanceMatrix::kUnbounded) {
-          throw Error("arithmetic overflow: a path length leaves the int64 range of ticks");
+          throw_sum_overflow();
         }
         row_i[j] = std::min(row_i[j], through);
       }
@@ -123,19 +126,22 @@ DistanceMatrix apsp_floyd_warshall(const DistanceGraph& graph, unsigned threads)
   const auto n = graph.size();
   DistanceMatrix matrix(n);
   auto& d = matrix.cells();
-  // No path is longer than n times the largest |weight|: below 2^60, the fast kernel is exact.
-  std::uint64_t largest = 0;
-  for (const auto& arc : graph.arcs)
-    largest = std::max<std::uint64_t>(
-        largest, arc.weight < 0 ? -static_cast<std::uint64_t>(arc.weight) : arc.weight);
-  const bool fast = n == 0 || largest < (std::uint64_t{1} << 60) / n;
+  // No path is longer than n times the largest |weight|: below 2^(bits - 4), the fast kernel
+  // is exact.
+  UnsignedTicks largest = 0;
+  for (const auto& arc : graph.arcs) {
+    const auto weight = static_cast<UnsignedTicks>(arc.weight);
+    largest = std::max(largest, arc.weight < 0 ? UnsignedTicks{0} - weight : weight);
+  }
+  const bool fast = n == 0 || largest < (UnsignedTicks{1} << (kTickBits - 4)) / n;
   if (fast) std::fill(d.begin(), d.end(), kFastUnbounded);
   for (TimepointId u = 0; u < n; ++u) {
     d[matrix.index(u, u)] = std::min<Ticks>(d[matrix.index(u, u)], 0);
     for (const auto& arc : graph.out(u)) {
       auto& cell = d[matrix.index(u, arc.head)];
       if (arc.weight == DistanceMatrix::kUnbounded)
-        throw Error("arithmetic overflow: a bound reaches the int64 limit");
+        throw Error(std::string("arithmetic overflow: a bound reaches the ") + kTicksName +
+                    " limit");
       cell = std::min(cell, arc.weight);
     }
   }
@@ -159,4 +165,4 @@ DistanceMatrix apsp(const DistanceGraph& graph, const std::vector<Ticks>& potent
                                              : apsp_floyd_warshall(graph, threads);
 }
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

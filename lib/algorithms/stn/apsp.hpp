@@ -6,8 +6,9 @@
 
 #include "stn/distance_graph.hpp"
 #include "stn/distance_matrix.hpp"
+#include "stn/tick_width.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 enum class ApspAlgorithm { automatic, johnson, floyd_warshall };
 
@@ -28,4 +29,4 @@ enum class ApspAlgorithm { automatic, johnson, floyd_warshall };
 [[nodiscard]] DistanceMatrix apsp(const DistanceGraph& graph, const std::vector<Ticks>& potential,
                                   ApspAlgorithm algorithm, unsigned threads = 0);
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

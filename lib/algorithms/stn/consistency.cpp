@@ -4,7 +4,7 @@
 
 #include "stn/huge_pages.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 namespace {
 
@@ -333,4 +333,4 @@ Consistency check_network(const Network& network, const DistanceGraph& graph) {
   return check_consistency(graph);
 }
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -7,8 +7,9 @@
 #include <vector>
 
 #include "stn/distance_graph.hpp"
+#include "stn/tick_width.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 /// One arc of a negative cycle: `t(to) - t(from) <= weight`, from the bound `source`.
 struct CycleArc {
@@ -69,4 +70,4 @@ struct SearchOptions {
 [[nodiscard]] std::vector<Ticks> schedule_from_potentials(const std::vector<Ticks>& potential,
                                                           std::optional<TimepointId> origin);
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -4,7 +4,7 @@
 
 #include "stn/huge_pages.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 std::vector<Ticks> reduced_weights(const DistanceGraph& graph,
                                    const std::vector<Ticks>& potential) {
@@ -39,7 +39,7 @@ void Dijkstra::run(const DistanceGraph& graph, const std::vector<Ticks>& reduced
     queued_ = 0;
     std::fill(distance_.begin(), distance_.end(), kUnreached);
   }
-  last_ = UINT64_MAX;
+  last_ = ~UnsignedTicks{0};
   for (const auto& [source, distance] : sources) last_ = std::min(last_, as_key(distance));
   for (const auto& [source, distance] : sources) improve(source, distance);
   while (queued_ > 0) {
@@ -60,7 +60,7 @@ Dijkstra::Entry Dijkstra::pop() {
     std::size_t i = 1;
     while (buckets_[i].empty()) ++i;
     auto& spread = buckets_[i];
-    last_ = UINT64_MAX;
+    last_ = ~UnsignedTicks{0};
     for (const auto& entry : spread) last_ = std::min(last_, entry.key);
     for (const auto& entry : spread) buckets_[bucket_of(entry.key)].push_back(entry);
     spread.clear();
@@ -71,4 +71,4 @@ Dijkstra::Entry Dijkstra::pop() {
   return entry;
 }
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -5,8 +5,9 @@
 #include <vector>
 
 #include "stn/distance_graph.hpp"
+#include "stn/tick_width.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 /// Johnson's reweighting: weight + potential[tail] - potential[head] >= 0 for every arc, by
 /// arc index. REQUIRES: `potential` feasible (from check_consistency).
@@ -30,19 +31,20 @@ class Dijkstra {
   [[nodiscard]] Ticks distance(TimepointId v) const { return distance_[v]; }
 
  private:
-  /// No distance reaches INT64_MAX (improve() calls that an overflow), so it marks "unreached".
-  static constexpr Ticks kUnreached = INT64_MAX;
+  /// No distance reaches kTicksMax (improve() calls that an overflow), so it marks "unreached".
+  static constexpr Ticks kUnreached = kTicksMax;
   /// A radix heap (Ahuja, Mehlhorn, Orlin & Tarjan 1990): Dijkstra's keys never go below the
   /// last one taken, so an entry sits in the bucket of the highest bit where it differs from
   /// that key. Pushing is appending; an improved node is pushed again and its stale entry
   /// skipped when it comes out. Improvements are strict, so one entry of a node has its
   /// final distance as key, and it is the first of them out.
+  static constexpr std::size_t kKeyBits = sizeof(UnsignedTicks) * 8;
   struct Entry {
-    std::uint64_t key;  // the distance with its sign bit flipped: unsigned order = signed order
+    UnsignedTicks key;  // the distance with its sign bit flipped: unsigned order = signed order
     TimepointId node;
   };
-  static std::uint64_t as_key(Ticks d) {
-    return static_cast<std::uint64_t>(d) ^ (std::uint64_t{1} << 63);
+  static UnsignedTicks as_key(Ticks d) {
+    return static_cast<UnsignedTicks>(d) ^ (UnsignedTicks{1} << (kKeyBits - 1));
   }
   /// A settled node is never improved: its distance is at most every key still queued, and
   /// the weights are non-negative.
@@ -57,15 +59,26 @@ class Dijkstra {
     ++queued_;
   }
   Entry pop();
-  [[nodiscard]] std::size_t bucket_of(std::uint64_t key) const {
-    return key == last_ ? 0 : 64 - static_cast<std::size_t>(__builtin_clzll(key ^ last_));
+  [[nodiscard]] std::size_t bucket_of(UnsignedTicks key) const {
+    return key == last_ ? 0 : kKeyBits - leading_zeros(key ^ last_);
+  }
+  /// REQUIRES: x != 0.
+  static std::size_t leading_zeros(UnsignedTicks x) {
+    if constexpr (kKeyBits == 64) {
+      return static_cast<std::size_t>(__builtin_clzll(static_cast<std::uint64_t>(x)));
+    } else {
+      const auto high = static_cast<std::uint64_t>(x >> 32 >> 32);
+      return high != 0
+                 ? static_cast<std::size_t>(__builtin_clzll(high))
+                 : 64 + static_cast<std::size_t>(__builtin_clzll(static_cast<std::uint64_t>(x)));
+    }
   }
 
   std::vector<Ticks> distance_;  // kUnreached but for the nodes the last run reached
-  std::vector<Entry> buckets_[65];
+  std::vector<Entry> buckets_[kKeyBits + 1];
   std::size_t queued_ = 0;
-  std::uint64_t last_ = 0;  // the key taken last
+  UnsignedTicks last_ = 0;  // the key taken last
   std::vector<TimepointId> settled_;
 };
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 namespace {
 
@@ -138,4 +138,4 @@ void Dispatcher::propagate(TimepointId v, Ticks t) {
   }
 }
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -10,8 +10,9 @@
 
 #include "stn/network.hpp"
 #include "stn/schedule.hpp"
+#include "stn/tick_width.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 /// A window bound and where it came from: the executed event and the network edge.
 struct BoundCause {
@@ -76,4 +77,4 @@ class Dispatcher {
   std::size_t executed_count_ = 0;
 };
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

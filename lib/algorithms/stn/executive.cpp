@@ -8,7 +8,7 @@
 #include "stn/minimize.hpp"
 #include "stn/schedule.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 DispatchableForm dispatchable_form(const Network& input, unsigned threads) {
   DispatchableForm form;
@@ -56,8 +56,7 @@ std::optional<Step> next_step(const Dispatcher& dispatcher, Pick pick, std::mt19
   if (!best || !best_bounded || pick == Pick::earliest) return best;
   if (pick == Pick::latest) best->time = best_end;
   if (pick == Pick::middle) best->time = add(best_start, add(best_end, negate(best_start)) / 2);
-  if (pick == Pick::random)
-    best->time = std::uniform_int_distribution<Ticks>(best_start, best_end)(rng);
+  if (pick == Pick::random) best->time = uniform_ticks(rng, best_start, best_end);
   return best;
 }
 
@@ -103,7 +102,7 @@ std::optional<SimulatedStep> Simulation::next() {
     for (const auto& latest : {step->window.latest, deadline}) {
       if (latest) room = std::min(room, std::max<Ticks>(0, add(*latest, negate(step->time))));
     }
-    result.time = add(result.time, std::uniform_int_distribution<Ticks>(0, room)(rng_));
+    result.time = add(result.time, uniform_ticks(rng_, 0, room));
   }
   if (result.time != step->time && result.note.empty())
     result.note = "planned " + network_.decimal_text(step->time);
@@ -115,4 +114,4 @@ std::optional<SimulatedStep> Simulation::next() {
   return result;
 }
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -10,8 +10,9 @@
 
 #include "stn/dispatcher.hpp"
 #include "stn/network.hpp"
+#include "stn/tick_width.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 /// The minimal dispatchable network of a consistent plan, with the plan's origin or, when it
 /// has none, a virtual origin added before every timepoint (the last timepoint then).
@@ -81,4 +82,4 @@ class Simulation {
   std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
 };
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -6,7 +6,7 @@
 
 #include "stn/error.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 ChainFinder::ChainFinder(const DistanceGraph& graph, std::vector<Ticks> potential)
     : graph_(graph),
@@ -131,4 +131,4 @@ std::vector<Repair> repairs(const DistanceGraph& graph, const NegativeCycle& cyc
   return found;
 }
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

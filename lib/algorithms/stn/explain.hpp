@@ -7,8 +7,9 @@
 
 #include "stn/consistency.hpp"
 #include "stn/dijkstra.hpp"
+#include "stn/tick_width.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 /// A chain of arcs from one timepoint to another whose weights sum to `bound`: together the
 /// constraints they come from imply t(last) - t(first) <= bound.
@@ -59,4 +60,4 @@ struct Conflicts {
 [[nodiscard]] Conflicts all_conflicts(const DistanceGraph& graph, const NegativeCycle& first,
                                       std::size_t limit);
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -6,7 +6,7 @@
 
 #include "stn/error.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 namespace {
 
@@ -18,7 +18,7 @@ class Builder {
   Builder(std::uint32_t n, std::uint64_t seed) : rng_(seed), time_(n) {
     for (auto& t : time_) t = pick(0, kHorizon);
   }
-  Ticks pick(Ticks lo, Ticks hi) { return std::uniform_int_distribution<Ticks>(lo, hi)(rng_); }
+  Ticks pick(Ticks lo, Ticks hi) { return uniform_ticks(rng_, lo, hi); }
   std::mt19937_64& rng() { return rng_; }
   Ticks& time(TimepointId v) { return time_[v]; }
 
@@ -210,4 +210,4 @@ Network generate(const GenerateOptions& options) {
   return {};
 }
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -5,8 +5,9 @@
 #include <string>
 
 #include "stn/network.hpp"
+#include "stn/tick_width.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 enum class Family { random, chains, jobshop, grid, scalefree, chordal };
 
@@ -27,4 +28,4 @@ struct GenerateOptions {
 /// planted negative cycles. Timepoints are named 1..n (permuted unless told otherwise).
 [[nodiscard]] Network generate(const GenerateOptions& options);
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

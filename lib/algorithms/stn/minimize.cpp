@@ -7,7 +7,7 @@
 #include "stn/pair_naming.hpp"
 #include "stn/parallel.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 namespace {
 
@@ -204,4 +204,4 @@ Network dispatchable_network(const Network& input, const DispatchableArcs& minim
   return result;
 }
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -9,8 +9,9 @@
 #include "stn/distance_graph.hpp"
 #include "stn/network.hpp"
 #include "stn/rigid.hpp"
+#include "stn/tick_width.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 /// A kept arc: `t(to) - t(from) <= weight`, where weight is the APSP distance.
 struct KeptArc {
@@ -41,4 +42,4 @@ struct DispatchableArcs {
 /// pair, in the order of `arcs`.
 [[nodiscard]] Network dispatchable_network(const Network& input, const DispatchableArcs& arcs);
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -4,7 +4,7 @@
 
 #include "stn/dijkstra.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 namespace {
 
@@ -110,4 +110,4 @@ RigidComponents rigid_components(const DistanceMatrix& d) {
   return from_classes(component, [&](TimepointId v) { return time[v]; });
 }
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

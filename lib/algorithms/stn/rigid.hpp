@@ -6,8 +6,9 @@
 
 #include "stn/apsp.hpp"
 #include "stn/distance_graph.hpp"
+#include "stn/tick_width.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 /// Every timepoint's component, named by its representative: the earliest member (the
 /// smallest id among simultaneous ones). A timepoint alone is its own representative.
@@ -29,4 +30,4 @@ struct RigidComponents {
 /// From the distance matrix, in O(n^2): i and j are rigid when d(i,j) + d(j,i) = 0.
 [[nodiscard]] RigidComponents rigid_components(const DistanceMatrix& distances);
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

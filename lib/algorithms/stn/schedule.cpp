@@ -7,7 +7,7 @@
 #include "stn/dijkstra.hpp"
 #include "stn/error.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 namespace {
 
@@ -138,4 +138,4 @@ bool satisfies(const Network& network, const std::vector<Ticks>& times) {
   });
 }
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -7,8 +7,9 @@
 
 #include "stn/distance_graph.hpp"
 #include "stn/network.hpp"
+#include "stn/tick_width.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 /// `[earliest, latest]` relative to the origin; absent sides are unbounded.
 struct Window {
@@ -47,4 +48,4 @@ struct ScheduleInput {
                                                  const std::vector<Window>& windows,
                                                  const std::vector<Ticks>& earliest);
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

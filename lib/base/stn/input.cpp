@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <optional>
 
 namespace stn {
 
@@ -52,8 +53,23 @@ void PageRelease::release(std::size_t offset) const {
   released_ = end;
 }
 
+namespace {
+
+/// Standard input as read from a pipe, for Input::open to give again.
+std::optional<Input>& standard_input_text() {
+  static std::optional<Input> text;
+  return text;
+}
+
+}  // namespace
+
+void Input::forget_standard_input() {
+  standard_input_text().reset();
+}
+
 Input Input::open(const std::string& path) {
   const bool standard_input = path.empty() || path == "-";
+  if (standard_input && standard_input_text()) return *standard_input_text();
   const auto name = standard_input ? std::string("<stdin>") : path;
   const int fd = standard_input ? STDIN_FILENO : ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) throw Error(std::string("cannot open: ") + std::strerror(errno), {}, path);
@@ -65,7 +81,11 @@ Input Input::open(const std::string& path) {
   // Only a whole regular file maps; a pipe, or standard input already partly read, is read.
   const bool whole_file =
       S_ISREG(info.st_mode) && info.st_size > 0 && ::lseek(fd, 0, SEEK_CUR) == 0;
-  if (!whole_file) return from_text(name, read_all(fd, name));
+  if (!whole_file) {
+    auto input = from_text(name, read_all(fd, name));
+    if (standard_input) standard_input_text() = input;
+    return input;
+  }
   auto input = map(name, fd, static_cast<std::size_t>(info.st_size));
   return input.storage_ ? std::move(input) : from_text(name, read_all(fd, name));
 }

@@ -35,7 +35,11 @@ class PageRelease {
 class Input {
  public:
   /// Reads `path`, or standard input when it is "-" or empty. Throws stn::Error when unreadable.
+  /// Standard input read from a pipe is kept, so that opening it again gives the same text
+  /// (a command that runs again with wider ticks reads it again), until forget_standard_input.
   static Input open(const std::string& path);
+  /// Lets the text of standard input go once nothing will read it again.
+  static void forget_standard_input();
   /// An input held in memory (tests, compiled plans).
   static Input from_text(std::string name, std::string text);
 

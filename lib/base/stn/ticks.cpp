@@ -1,15 +1,19 @@
 #include "stn/ticks.hpp"
 
+#include <algorithm>
 #include <charconv>
+#include <cstring>
 #include <string>
 
 #include "stn/error.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 namespace {
 
 constexpr int kMaxExponentDigits = 6;
+/// The most significant digits a number may have in 128 bits (2^127 has 39).
+constexpr long long kMaxDigits = 39;
 
 bool is_digit(char c) {
   return c >= '0' && c <= '9';
@@ -56,18 +60,22 @@ bool split_number(std::string_view text, bool& negative, DigitForm& form) {
 }  // namespace
 
 void throw_sum_overflow() {
-  throw Error("arithmetic overflow: a sum of bounds leaves the int64 range of ticks");
+  throw Error(std::string("arithmetic overflow: a sum of bounds leaves the ") + kTicksName +
+              " range of ticks");
 }
 
 void throw_negation_overflow() {
-  throw Error("arithmetic overflow: a negated bound leaves the int64 range of ticks");
+  throw Error(std::string("arithmetic overflow: a negated bound leaves the ") + kTicksName +
+              " range of ticks");
 }
 
-std::optional<Ticks> checked_scale(Ticks a, int k) {
+std::optional<Ticks> checked_scale(Int128 a, int k) {
+  Ticks ticks = 0;
+  if (__builtin_add_overflow(a, Int128{0}, &ticks)) return std::nullopt;
   for (int i = 0; i < k; ++i) {
-    if (__builtin_mul_overflow(a, Ticks{10}, &a)) return std::nullopt;
+    if (__builtin_mul_overflow(ticks, Ticks{10}, &ticks)) return std::nullopt;
   }
-  return a;
+  return ticks;
 }
 
 DecimalParse parse_decimal(std::string_view text) {
@@ -86,24 +94,26 @@ DecimalParse parse_decimal(std::string_view text) {
     return {std::nullopt, "more than " + std::to_string(kMaxDecimals) + " decimal places"};
   }
   if (form.places < 0) {
-    if (static_cast<long long>(form.digits.size()) - form.places > 19) {
+    if (static_cast<long long>(form.digits.size()) - form.places > kMaxDigits) {
       return {std::nullopt, "out of range"};
     }
     form.digits.append(static_cast<std::size_t>(-form.places), '0');
     form.places = 0;
   }
-  Ticks value = 0;
-  for (const char c : form.digits) {
-    const Ticks digit = c - '0';
-    if (__builtin_mul_overflow(value, Ticks{10}, &value) ||
-        __builtin_sub_overflow(value, digit, &value)) {  // accumulate negatively: INT64_MIN fits
+  // Accumulated negatively, so that the most negative value fits.
+  if (form.digits.size() > kMaxDigits) return {std::nullopt, "out of range"};
+  std::int64_t head = 0;  // the first 18 digits in 64 bits: the common case costs no more
+  const auto head_size = std::min<std::size_t>(form.digits.size(), 18);
+  for (std::size_t i = 0; i < head_size; ++i) head = head * 10 - (form.digits[i] - '0');
+  Int128 value = head;
+  for (std::size_t i = head_size; i < form.digits.size(); ++i) {
+    if (__builtin_mul_overflow(value, Int128{10}, &value) ||
+        __builtin_sub_overflow(value, Int128{form.digits[i] - '0'}, &value)) {
       return {std::nullopt, "out of range"};
     }
   }
-  if (!negative) {
-    if (value == INT64_MIN) return {std::nullopt, "out of range"};
-    value = -value;
-  }
+  if (!negative && __builtin_sub_overflow(Int128{0}, value, &value))
+    return {std::nullopt, "out of range"};
   return {Decimal{value, static_cast<int>(form.places)}, {}};
 }
 
@@ -113,9 +123,28 @@ std::string ticks_text(Ticks ticks, int decimals) {
   return text;
 }
 
+std::string integer_text(Ticks ticks) {
+  return ticks_text(ticks, 0);
+}
+
 void append_ticks(std::string& out, Ticks ticks, int decimals) {
-  char buffer[24];
+  char buffer[48];
+#ifdef STN_WIDE_TICKS
+  // std::to_chars knows no __int128: digits from the magnitude, last first.
+  auto magnitude = ticks < 0 ? UnsignedTicks{0} - static_cast<UnsignedTicks>(ticks)
+                             : static_cast<UnsignedTicks>(ticks);
+  char* end = buffer + sizeof buffer;
+  char* begin = end;
+  do {
+    *--begin = static_cast<char>('0' + static_cast<int>(magnitude % 10));
+    magnitude /= 10;
+  } while (magnitude != 0);
+  if (ticks < 0) *--begin = '-';
+  std::memmove(buffer, begin, static_cast<std::size_t>(end - begin));
+  end = buffer + (end - begin);
+#else
   const auto end = std::to_chars(buffer, buffer + sizeof buffer, ticks).ptr;
+#endif
   if (decimals == 0) return void(out.append(buffer, end));
   const bool negative = ticks < 0;
   std::string_view digits(buffer + (negative ? 1 : 0), end);
@@ -133,4 +162,4 @@ void append_ticks(std::string& out, Ticks ticks, int decimals) {
   if (out.back() == '.') out.pop_back();
 }
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -1,14 +1,36 @@
 #pragma once
-/// Exact time values: int64 ticks of 10^-decimals file units, with checked arithmetic.
+/// Exact time values: integer ticks of 10^-decimals file units, with checked arithmetic. Ticks
+/// are int64 or, in the wide build, 128-bit (see tick_width.hpp).
 
 #include <cstdint>
 #include <optional>
+#include <random>
 #include <string>
 #include <string_view>
 
+#include "stn/tick_width.hpp"
+
 namespace stn {
 
+__extension__ using Int128 = __int128;  ///< a written number's digits, in either build
+
+}  // namespace stn
+
+namespace stn::inline STN_TICKS {
+
+#ifdef STN_WIDE_TICKS
+using Ticks = Int128;
+__extension__ using UnsignedTicks = unsigned __int128;
+/// The tick type, as messages name it.
+inline constexpr const char* kTicksName = "128-bit";
+#else
 using Ticks = std::int64_t;
+using UnsignedTicks = std::uint64_t;
+inline constexpr const char* kTicksName = "int64";
+#endif
+/// The range of Ticks (std::numeric_limits knows no __int128 in standard C++).
+inline constexpr Ticks kTicksMax = static_cast<Ticks>(~UnsignedTicks{0} >> 1);
+inline constexpr Ticks kTicksMin = -kTicksMax - 1;
 
 /// The most decimal places a file may use: 10^18 ticks per unit still fit in int64.
 inline constexpr int kMaxDecimals = 18;
@@ -37,12 +59,35 @@ inline constexpr int kMaxDecimals = 18;
   if (__builtin_add_overflow(a, b, &sum)) return std::nullopt;
   return sum;
 }
-/// a * 10^k for 0 <= k <= kMaxDecimals, or nothing on overflow.
-[[nodiscard]] std::optional<Ticks> checked_scale(Ticks a, int k);
+/// a * 10^k for 0 <= k <= kMaxDecimals, or nothing when it leaves Ticks.
+[[nodiscard]] std::optional<Ticks> checked_scale(Int128 a, int k);
+
+/// A uniform draw from [lo, hi] by a 64-bit engine: the offset from lo by
+/// std::uniform_int_distribution, so that both widths draw the same values for the same seed
+/// when the range fits in 64 bits (wider ranges: 128-bit draws, the excess rejected).
+template <typename Engine>
+[[nodiscard]] Ticks uniform_ticks(Engine& engine, Ticks lo, Ticks hi) {
+  const auto range = static_cast<UnsignedTicks>(hi) - static_cast<UnsignedTicks>(lo);
+  UnsignedTicks offset = 0;
+  if (range <= UnsignedTicks{UINT64_MAX}) {
+    offset =
+        std::uniform_int_distribution<std::uint64_t>(0, static_cast<std::uint64_t>(range))(engine);
+  } else {
+    auto mask = range;
+    for (unsigned shift = 1; shift < sizeof(UnsignedTicks) * 8; shift *= 2) mask |= mask >> shift;
+    do {
+      const UnsignedTicks high = engine();
+      offset = ((high << 32 << 32) | UnsignedTicks{engine()}) & mask;
+    } while (offset > range);
+  }
+  return static_cast<Ticks>(static_cast<UnsignedTicks>(lo) + offset);
+}
 
 /// A decimal number read from its text: value = mantissa * 10^-places, places >= 0, minimal.
+/// Its digits are held in 128 bits in both builds: whether it fits the ticks is for the rule
+/// that turns it into them (tick_scale).
 struct Decimal {
-  Ticks mantissa = 0;
+  Int128 mantissa = 0;
   int places = 0;
 };
 
@@ -58,5 +103,7 @@ struct DecimalParse {
 [[nodiscard]] std::string ticks_text(Ticks ticks, int decimals);
 /// The same, appended to `out` (writers of millions of bounds: no string per number).
 void append_ticks(std::string& out, Ticks ticks, int decimals);
+/// A tick count as an integer ("-12"), for messages.
+[[nodiscard]] std::string integer_text(Ticks ticks);
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

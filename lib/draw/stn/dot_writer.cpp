@@ -5,7 +5,7 @@
 #include <memory>
 #include <stdexcept>
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 namespace {
 
@@ -95,4 +95,4 @@ void write_dot(Output& out, const Drawing& drawing) {
   if (agwrite(g, &out) != 0) throw std::runtime_error("cgraph could not write the graph");
 }
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

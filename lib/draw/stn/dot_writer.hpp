@@ -4,10 +4,11 @@
 
 #include "stn/drawing.hpp"
 #include "stn/output.hpp"
+#include "stn/tick_width.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 /// Writes `drawing` as a DOT digraph: time flows left to right, the origin is a double circle.
 void write_dot(Output& out, const Drawing& drawing);
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -6,7 +6,7 @@
 
 #include "stn/distance_graph.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 namespace {
 
@@ -127,4 +127,4 @@ Drawing schedule_drawing(const Network& network, const std::vector<Ticks>& times
   return d;
 }
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

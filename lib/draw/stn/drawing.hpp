@@ -9,8 +9,9 @@
 #include "stn/consistency.hpp"
 #include "stn/network.hpp"
 #include "stn/schedule.hpp"
+#include "stn/tick_width.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 struct DrawingNode {
   std::string label;
@@ -57,4 +58,4 @@ struct Drawing {
 [[nodiscard]] Drawing schedule_drawing(const Network& network, const std::vector<Ticks>& times,
                                        const std::vector<Window>& windows);
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

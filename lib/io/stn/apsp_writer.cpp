@@ -4,7 +4,7 @@
 #include "stn/pair_naming.hpp"
 #include "stn/text_table.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 void write_apsp_json(Output& out, const Network& input, const DistanceMatrix& d) {
   const PairNaming naming(input);
@@ -41,4 +41,4 @@ void write_apsp_table(Output& out, const Network& input, const DistanceMatrix& d
   }
 }
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -4,8 +4,9 @@
 #include "stn/distance_matrix.hpp"
 #include "stn/network.hpp"
 #include "stn/output.hpp"
+#include "stn/tick_width.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 /// Streams the minimal network as STN JSON: one constraint per pair i < j with a finite bound
 /// either way, named after the input's constraint on that pair.
@@ -14,4 +15,4 @@ void write_apsp_json(Output& out, const Network& input, const DistanceMatrix& di
 /// The matrix as the textbooks print it: rows from, columns to, `inf` where unbounded.
 void write_apsp_table(Output& out, const Network& input, const DistanceMatrix& distances);
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <string_view>
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 namespace {
 
@@ -136,4 +136,4 @@ std::shared_ptr<const ConstraintSource> constraint_source(const Input& input, Fi
   return std::make_shared<FileSource>(input, format);
 }
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

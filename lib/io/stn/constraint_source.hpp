@@ -4,8 +4,9 @@
 #include <memory>
 
 #include "stn/reader.hpp"
+#include "stn/tick_width.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 /// The source of the constraints that `read_network` read from `input` in `format` (json or
 /// dimacs): it keeps the input (a mapped file only as its descriptor, no pages; a piped text
@@ -20,4 +21,4 @@ namespace stn {
 /// Offsets where the `a` lines of a DIMACS text start, in order. Exposed for tests.
 [[nodiscard]] std::vector<std::size_t> dimacs_arc_offsets(std::string_view text);
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

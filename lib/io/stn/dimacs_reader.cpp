@@ -10,7 +10,7 @@
 
 #include "stn/distance_graph.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 namespace {
 
@@ -59,16 +59,31 @@ class LineReader {
   }
   Ticks ticks_field(const char* what) {
     const auto f = field();
-    Ticks value = 0;
+    std::int64_t value = 0;
     const auto [end, ec] = std::from_chars(f.data(), f.data() + f.size(), value);
     if (f.empty()) fail(std::string("expected ") + what + ", got end of line");
-    if (ec == std::errc::result_out_of_range || (ec == std::errc{} && value == INT64_MIN)) {
-      fail(std::string(what) + " " + std::string(f) + " does not fit in int64 ticks");
-    }
-    if (ec != std::errc{} || end != f.data() + f.size()) {
+    const bool whole = end == f.data() + f.size();
+    if ((ec == std::errc::result_out_of_range && whole) ||
+        (ec == std::errc{} && value == INT64_MIN))
+      return beyond_int64(f, what);
+    if (ec != std::errc{} || !whole) {
       fail(std::string("expected an integer ") + what + ", got " + quote_name(f));
     }
     return value;
+  }
+  /// An integer field beyond int64 (or INT64_MIN, which cannot be negated): the int64 build
+  /// leaves it to the 128-bit one, which reads it if it fits.
+  Ticks beyond_int64(std::string_view f, const char* what) {
+#ifdef STN_WIDE_TICKS
+    if (const auto parsed = parse_decimal(f); parsed.value) {
+      if (const auto ticks = checked_scale(parsed.value->mantissa, 0); ticks && *ticks != kTicksMin)
+        return *ticks;
+    }
+    fail(std::string(what) + " " + std::string(f) + " does not fit in " + kTicksName + " ticks");
+#else
+    (void)f, (void)what;
+    throw WiderTicksNeeded{};
+#endif
   }
   void end_of_line() {
     if (const auto f = field(); !f.empty())
@@ -76,7 +91,9 @@ class LineReader {
   }
 
  private:
-  static bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+  static bool is_space(char c) {
+    return c == ' ' || c == '\t' || c == '\r';
+  }
   std::string_view line_;
   std::uint64_t line_number_;
   std::size_t pos_ = 0;
@@ -350,4 +367,4 @@ ParseResult read_dimacs(const Input& input) {
   return {std::move(state.network), {}};
 }
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -3,7 +3,7 @@
 #include "stn/distance_graph.hpp"
 #include "stn/error.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 void write_dimacs(Output& out, const Network& network) {
   const auto graph = distance_graph(network);
@@ -29,10 +29,10 @@ void write_dimacs(Output& out, const Network& network) {
   for (TimepointId v = 0; v < graph.size(); ++v) {
     for (const auto& arc : graph.out(v)) {
       line = "a " + std::to_string(v + 1) + " " + std::to_string(arc.head + 1) + " " +
-             std::to_string(arc.weight) + "\n";
+             integer_text(arc.weight) + "\n";
       out << line;
     }
   }
 }
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

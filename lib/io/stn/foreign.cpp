@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 namespace {
 
@@ -136,4 +136,4 @@ void note_origin_not(const Network& network, const std::string& root, Dropped& d
   }
 }
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -12,8 +12,9 @@
 
 #include "stn/error.hpp"
 #include "stn/network.hpp"
+#include "stn/tick_width.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 /// The annotation of a constraint read from a format that has only the contingent mark.
 [[nodiscard]] inline Annotation contingent_mark(bool contingent) {
@@ -86,4 +87,4 @@ void note_integer_ticks(const Network& network, Dropped& dropped);
 /// another origin is noted as dropped.
 void note_origin_not(const Network& network, const std::string& root, Dropped& dropped);
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -5,7 +5,7 @@
 #include "stn/tick_scale.hpp"
 #include "stn/xml.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 namespace {
 
@@ -314,22 +314,22 @@ Dropped write_graphml(Output& out, const Network& network) {
     if (network.is_contingent(i)) {
       const auto& name = network.timepoints.name(c.to);
       auto forward = edge(c.from, c.to, "contingent");
-      add_data(forward, "LabeledValue", "LC(" + name + "):" + std::to_string(*c.lower));
+      add_data(forward, "LabeledValue", "LC(" + name + "):" + integer_text(*c.lower));
       auto back = edge(c.to, c.from, "contingent");
-      add_data(back, "LabeledValue", "UC(" + name + "):" + std::to_string(-*c.upper));
+      add_data(back, "LabeledValue", "UC(" + name + "):" + integer_text(-*c.upper));
       continue;
     }
     if (c.upper) {
       auto e = edge(c.from, c.to, "requirement");
-      add_data(e, "Value", std::to_string(*c.upper));
+      add_data(e, "Value", integer_text(*c.upper));
     }
     if (c.lower) {
       auto e = edge(c.to, c.from, "requirement");
-      add_data(e, "Value", std::to_string(-*c.lower));
+      add_data(e, "Value", integer_text(-*c.lower));
     }
   }
   save_xml(out, doc);
   return dropped;
 }
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -14,8 +14,9 @@
 #include "stn/input.hpp"
 #include "stn/output.hpp"
 #include "stn/reader.hpp"
+#include "stn/tick_width.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 /// Reads GraphML of an STN or STNU; a conditional network (observations, labels) is refused.
 /// Throws stn::Error with the place (no file name).
@@ -25,4 +26,4 @@ namespace stn {
 /// labelled pairs. Returns what the format cannot hold.
 [[nodiscard]] Dropped write_graphml(Output& out, const Network& network);
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -6,7 +6,7 @@
 #include "stn/json_writer.hpp"
 #include "stn/tick_scale.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 namespace {
 
@@ -207,4 +207,4 @@ Dropped write_heatlab(Output& out, const Network& network) {
   return dropped;
 }
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

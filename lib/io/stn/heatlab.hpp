@@ -13,8 +13,9 @@
 #include "stn/input.hpp"
 #include "stn/output.hpp"
 #include "stn/reader.hpp"
+#include "stn/tick_width.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 /// Reads HEATlab JSON; bounds may be `Infinity`, `"inf"`, `"Infinity"` (and negated). Throws
 /// stn::Error with the place (no file name).
@@ -25,4 +26,4 @@ namespace stn {
 /// Returns what the format cannot hold.
 [[nodiscard]] Dropped write_heatlab(Output& out, const Network& network);
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

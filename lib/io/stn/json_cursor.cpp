@@ -1,6 +1,6 @@
 #include "stn/json_cursor.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 namespace {
 bool is_number_char(char c) {
@@ -25,4 +25,4 @@ std::size_t json_string_start(std::string_view text, std::size_t read) {
   return q;
 }
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

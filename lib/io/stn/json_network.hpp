@@ -10,8 +10,9 @@
 
 #include "stn/reader.hpp"
 #include "stn/tick_scale.hpp"
+#include "stn/tick_width.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 /// A constraint being read: names and bounds until its object closes.
 struct PendingConstraint {
@@ -87,4 +88,4 @@ class JsonNetworkBuilder {
   std::vector<Error> unknown_key_warnings() const;
 };
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -10,7 +10,7 @@
 
 #include "stn/distance_graph.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 namespace {
 
@@ -456,4 +456,4 @@ ParseResult read_json(const Input& input, JsonExtension* extension) {
   return handler.finish();
 }
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -7,8 +7,9 @@
 #include <vector>
 
 #include "stn/reader.hpp"
+#include "stn/tick_width.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 /// What a reader built on STN JSON (the plan compiler) reads itself: top-level keys that the
 /// JSON reader hands over instead of refusing, and the timepoints it may define.
@@ -28,4 +29,4 @@ struct JsonExtension {
 /// Parses STN JSON v1. Throws stn::Error with the place of the offending value (no file name).
 [[nodiscard]] ParseResult read_json(const Input& input, JsonExtension* extension = nullptr);
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -6,7 +6,7 @@
 #include "stn/input.hpp"
 #include "stn/json_cursor.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 const JsonNode* JsonNode::member(std::string_view key) const {
   for (std::size_t i = 0; i < keys.size(); ++i) {
@@ -123,4 +123,4 @@ JsonNode parse_json_tree(std::string_view whole, std::size_t offset, std::size_t
   return builder.take();
 }
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -6,7 +6,9 @@
 #include <string_view>
 #include <vector>
 
-namespace stn {
+#include "stn/tick_width.hpp"
+
+namespace stn::inline STN_TICKS {
 
 struct JsonNode {
   enum class Kind { null, boolean, number, string, array, object };
@@ -27,4 +29,4 @@ struct JsonNode {
 [[nodiscard]] JsonNode parse_json_tree(std::string_view whole, std::size_t offset,
                                        std::size_t length, std::size_t max_depth = 64);
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

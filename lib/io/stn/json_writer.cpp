@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 void append_quoted(std::string& out, std::string_view text) {
   const auto needs_escape = [](char ch) {
@@ -142,4 +142,4 @@ void write_json(Output& out, const Network& network) {
   writer.finish();
 }
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

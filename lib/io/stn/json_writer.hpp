@@ -7,8 +7,9 @@
 
 #include "stn/network.hpp"
 #include "stn/output.hpp"
+#include "stn/tick_width.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 /// `text` as a JSON string literal, quotes included.
 [[nodiscard]] std::string json_quote(std::string_view text);
@@ -65,4 +66,4 @@ class JsonNetworkWriter {
 /// Writes `network` whole.
 void write_json(Output& out, const Network& network);
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -2,7 +2,7 @@
 
 #include "stn/tick_scale.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 namespace {
 
@@ -66,4 +66,4 @@ std::pair<TimepointId, Ticks> parse_delay(std::string_view text, const Network& 
   return {*event, *ticks.ticks};
 }
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

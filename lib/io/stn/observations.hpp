@@ -10,8 +10,9 @@
 
 #include "stn/input.hpp"
 #include "stn/network.hpp"
+#include "stn/tick_width.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 /// One observation: `event` ran at `time`.
 struct Observation {
@@ -46,4 +47,4 @@ class ObservationReader {
 [[nodiscard]] std::pair<TimepointId, Ticks> parse_delay(std::string_view text,
                                                         const Network& network);
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -4,7 +4,7 @@
 
 #include "stn/tick_scale.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 namespace {
 
@@ -243,18 +243,18 @@ Dropped write_plain_text(Output& out, const Network& network) {
     const auto& c = network.constraints[i];
     if (made_by_z_rule(network, i)) continue;
     if (network.is_contingent(i)) {
-      links += quoted(network, c.from) + " " + std::to_string(*c.lower) + " " +
-               std::to_string(*c.upper) + " " + quoted(network, c.to) + "\n";
+      links += quoted(network, c.from) + " " + integer_text(*c.lower) + " " +
+               integer_text(*c.upper) + " " + quoted(network, c.to) + "\n";
       ++link_count;
       continue;
     }
     if (c.upper) {
-      edges += quoted(network, c.from) + " " + std::to_string(*c.upper) + " " +
+      edges += quoted(network, c.from) + " " + integer_text(*c.upper) + " " +
                quoted(network, c.to) + "\n";
       ++edge_count;
     }
     if (c.lower) {
-      edges += quoted(network, c.to) + " " + std::to_string(-*c.lower) + " " +
+      edges += quoted(network, c.to) + " " + integer_text(-*c.lower) + " " +
                quoted(network, c.from) + "\n";
       ++edge_count;
     }
@@ -271,4 +271,4 @@ Dropped write_plain_text(Output& out, const Network& network) {
   return dropped;
 }
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -22,8 +22,9 @@
 #include "stn/input.hpp"
 #include "stn/output.hpp"
 #include "stn/reader.hpp"
+#include "stn/tick_width.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 /// Reads the plain text; sections that an STN reader does not know (`# Oracles`) are skipped
 /// with a warning. Throws stn::Error with the place (no file name).
@@ -33,4 +34,4 @@ namespace stn {
 /// the format cannot hold.
 [[nodiscard]] Dropped write_plain_text(Output& out, const Network& network);
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -12,7 +12,7 @@
 #include "stn/plain_text.hpp"
 #include "stn/tpn.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 const std::vector<FormatName>& network_formats() {
   static const std::vector<FormatName> formats{
@@ -114,4 +114,4 @@ ParseResult read_network(const Input& input, FileFormat format, const ForeignOpt
   }
 }
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

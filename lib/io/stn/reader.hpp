@@ -9,8 +9,9 @@
 #include "stn/foreign.hpp"
 #include "stn/input.hpp"
 #include "stn/network.hpp"
+#include "stn/tick_width.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 /// The formats stn detects. RMPL plans are detected so that a command can say what to do
 /// with one; only `stn compile` reads them. The others are networks: STN JSON, DIMACS, and
@@ -39,4 +40,4 @@ struct ParseResult {
                                        FileFormat format = FileFormat::automatic,
                                        const ForeignOptions& options = {});
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -3,7 +3,7 @@
 #include "stn/tick_scale.hpp"
 #include "stn/xml.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 namespace {
 
@@ -191,4 +191,4 @@ Dropped write_tpn(Output& out, const Network& network) {
   return dropped;
 }
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

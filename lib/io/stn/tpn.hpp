@@ -18,8 +18,9 @@
 #include "stn/input.hpp"
 #include "stn/output.hpp"
 #include "stn/reader.hpp"
+#include "stn/tick_width.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 /// Reads a TPN; a guard other than `true` (a conditional network) or a probabilistic duration
 /// is refused. Throws stn::Error with the place (no file name).
@@ -28,4 +29,4 @@ namespace stn {
 /// Writes `network` as a TPN of temporal constraints. Returns what the format cannot hold.
 [[nodiscard]] Dropped write_tpn(Output& out, const Network& network);
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -7,7 +7,7 @@
 #include "stn/plain_text.hpp"
 #include "stn/tpn.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 Dropped write_network(Output& out, const Network& network, FileFormat format) {
   switch (format) {
@@ -31,4 +31,4 @@ Dropped write_network(Output& out, const Network& network, FileFormat format) {
   return {};
 }
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -4,11 +4,12 @@
 #include "stn/foreign.hpp"
 #include "stn/output.hpp"
 #include "stn/reader.hpp"
+#include "stn/tick_width.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 /// Writes `network` in `format` (a network format of `network_formats()`). Returns what the
 /// format cannot hold and was left out, for the user to hear of; STN JSON holds everything.
 [[nodiscard]] Dropped write_network(Output& out, const Network& network, FileFormat format);
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

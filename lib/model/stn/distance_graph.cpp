@@ -2,7 +2,7 @@
 
 #include "stn/huge_pages.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 DistanceGraph empty_graph(std::uint32_t n) {
   DistanceGraph graph;
@@ -56,4 +56,4 @@ DistanceGraph renumbered(const DistanceGraph& graph, const std::vector<Timepoint
   return result;
 }
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -6,8 +6,9 @@
 #include <vector>
 
 #include "stn/network.hpp"
+#include "stn/tick_width.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 /// Which bound of which input constraint an arc comes from, packed as constraint * 2 + bound.
 struct ArcSource {
@@ -66,4 +67,4 @@ template <typename Emit>
 [[nodiscard]] DistanceGraph renumbered(const DistanceGraph& graph,
                                        const std::vector<TimepointId>& order);
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -2,12 +2,13 @@
 
 #include "stn/error.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 DistanceMatrix::DistanceMatrix(std::uint32_t n) : n_(n), cells_(std::size_t{n} * n, kUnbounded) {}
 
 void DistanceMatrix::throw_unrepresentable() {
-  throw Error("arithmetic overflow: a distance reaches the int64 limit of ticks");
+  throw Error(std::string("arithmetic overflow: a distance reaches the ") + kTicksName +
+              " limit of ticks");
 }
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

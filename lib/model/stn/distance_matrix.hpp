@@ -7,8 +7,9 @@
 #include <vector>
 
 #include "stn/network.hpp"
+#include "stn/tick_width.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 /// d(i, j): the tightest `t(j) - t(i) <= d`, or nothing when unbounded. n x n in memory.
 class DistanceMatrix {
@@ -35,7 +36,7 @@ class DistanceMatrix {
   /// Bytes an n x n matrix takes.
   [[nodiscard]] static std::uint64_t bytes_for(std::uint64_t n) { return n * n * sizeof(Ticks); }
   /// How a cell stores "unbounded"; at() turns it into nothing. Finite distances never reach it.
-  static constexpr Ticks kUnbounded = INT64_MAX;
+  static constexpr Ticks kUnbounded = kTicksMax;
 
  private:
   [[noreturn]] static void throw_unrepresentable();
@@ -43,4 +44,4 @@ class DistanceMatrix {
   std::vector<Ticks> cells_;
 };
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -7,7 +7,7 @@
 #include "stn/huge_pages.hpp"
 #include "stn/suggest.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 std::string Timepoints::did_you_mean(std::string_view name) const {
   constexpr std::size_t kSuggested = 10000;
@@ -17,7 +17,7 @@ std::string Timepoints::did_you_mean(std::string_view name) const {
 }
 
 void Bound::throw_unnegatable() {
-  throw Error("the bound " + std::to_string(kAbsent) + " cannot be negated");
+  throw Error("the bound " + integer_text(kAbsent) + " cannot be negated");
 }
 
 Timepoints& Timepoints::operator=(const Timepoints& other) {
@@ -159,7 +159,7 @@ std::optional<std::size_t> Network::rescale(int new_decimals) {
   const auto scaled = [extra](std::optional<Ticks> bound) -> std::optional<std::optional<Ticks>> {
     if (!bound) return std::optional<Ticks>{};
     const auto value = checked_scale(*bound, extra);
-    if (!value || *value == INT64_MIN) return std::nullopt;
+    if (!value || *value == kTicksMin) return std::nullopt;
     return value;
   };
   for (std::size_t i = 0; i < constraints.size(); ++i) {
@@ -211,4 +211,4 @@ std::optional<SharedContingentEnd> shared_contingent_end(const Network& network)
   return std::nullopt;
 }
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -12,7 +12,7 @@
 
 #include "stn/ticks.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 using TimepointId = std::uint32_t;
 
@@ -70,14 +70,14 @@ class Timepoints {
   mutable std::size_t indexed_ = 0;  // names_[0, indexed_) are in slots_
 };
 
-/// A bound that may be absent, in 8 bytes where std::optional<Ticks> takes 16: INT64_MIN,
-/// which no bound can be (every bound must be negatable), stands for "absent". Reads and
-/// converts like std::optional<Ticks>.
+/// A bound that may be absent, in the size of Ticks where std::optional<Ticks> takes twice
+/// that: kTicksMin, which no bound can be (every bound must be negatable), stands for
+/// "absent". Reads and converts like std::optional<Ticks>.
 class Bound {
  public:
   constexpr Bound() = default;
   constexpr Bound(std::nullopt_t) {}  // NOLINT(google-explicit-constructor): as optional
-  /// Throws stn::Error for INT64_MIN, which cannot be negated.
+  /// Throws stn::Error for kTicksMin, which cannot be negated.
   constexpr Bound(Ticks value) : value_(value) {  // NOLINT(google-explicit-constructor)
     if (value == kAbsent) throw_unnegatable();
   }
@@ -97,7 +97,7 @@ class Bound {
   friend constexpr bool operator==(Bound a, Bound b) { return a.value_ == b.value_; }
 
  private:
-  static constexpr Ticks kAbsent = INT64_MIN;
+  static constexpr Ticks kAbsent = kTicksMin;
   [[noreturn]] static void throw_unnegatable();
   Ticks value_ = kAbsent;
 };
@@ -168,7 +168,7 @@ struct Network {
     return out;
   }
   /// Rescales every bound to `decimals` (>= the current) places, all or nothing. Returns the
-  /// first constraint whose bound would leave int64 (then nothing changed), or nothing.
+  /// first constraint whose bound would leave the ticks (then nothing changed), or nothing.
   [[nodiscard]] std::optional<std::size_t> rescale(int new_decimals);
   /// Adds a constraint with its annotation (kept only when some constraint has one).
   void add(const Constraint& constraint, Annotation annotation = {});
@@ -192,4 +192,4 @@ struct SharedContingentEnd {
 };
 [[nodiscard]] std::optional<SharedContingentEnd> shared_contingent_end(const Network& network);
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

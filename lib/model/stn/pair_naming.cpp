@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 PairNaming::PairNaming(const Network& input)
     : input_(input), begin_(input.timepoints.size() + 1, 0) {
@@ -47,4 +47,4 @@ Network pair_network(const Network& input, const DistanceMatrix& distances) {
   return result;
 }
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -9,8 +9,9 @@
 
 #include "stn/distance_matrix.hpp"
 #include "stn/network.hpp"
+#include "stn/tick_width.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 /// Names result edges after the input's constraints on the same pair of timepoints.
 class PairNaming {
@@ -67,4 +68,4 @@ void for_each_pair_constraint(const PairNaming& naming, const DistanceMatrix& d,
 /// constraints.
 [[nodiscard]] Network with_header_of(const Network& input);
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

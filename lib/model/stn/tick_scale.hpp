@@ -8,8 +8,9 @@
 #include <string_view>
 
 #include "stn/network.hpp"
+#include "stn/tick_width.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 /// Ticks, or the words that say why a number could not become them.
 struct TicksOrWhy {
@@ -53,4 +54,4 @@ struct IntervalTicks {
 /// magnitudes. Why not, or nothing.
 [[nodiscard]] std::optional<std::string> sums_out_of_range(const Network& network);
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -6,7 +6,7 @@
 #include "stn/json_tree.hpp"
 #include "stn/tick_scale.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 namespace {
 
@@ -217,4 +217,4 @@ ParseResult compile_json_plan(const Input& input, const CompileOptions& options)
   }
 }
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

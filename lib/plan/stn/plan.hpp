@@ -8,8 +8,9 @@
 
 #include "stn/input.hpp"
 #include "stn/reader.hpp"
+#include "stn/tick_width.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 struct CompileOptions {
   /// The least gap that a strict `<` becomes, in file units; default one tick (the smallest
@@ -24,4 +25,4 @@ struct CompileOptions {
 /// The Allen relations stn compiles, with their inverses; `disjoint` is refused.
 [[nodiscard]] bool is_allen_relation(std::string_view name);
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

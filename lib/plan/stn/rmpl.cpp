@@ -5,7 +5,7 @@
 #include "stn/error.hpp"
 #include "stn/tick_scale.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 namespace {
 
@@ -287,4 +287,4 @@ Network compile_rmpl(const Input& input) {
   return Compiler(input).run();
 }
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -11,8 +11,9 @@
 
 #include "stn/input.hpp"
 #include "stn/network.hpp"
+#include "stn/tick_width.hpp"
 
-namespace stn {
+namespace stn::inline STN_TICKS {
 
 /// Compiles the program: every block and activity has a start and an end event; a sequence
 /// chains its children end to start with no gap; a parallel block starts every child with it
@@ -20,4 +21,4 @@ namespace stn {
 /// program's start is the origin. Throws stn::Error with the place and what was expected.
 [[nodiscard]] Network compile_rmpl(const Input& input);
 
-}  // namespace stn
+}  // namespace stn::inline STN_TICKS

@@ -98,11 +98,14 @@ Inconsistent input: exit 1 with check's evidence, and -o is left alone.
   $ echo keep > $SCRATCH/m.json; stn minimize data/lecture-abcd-late.json -o $SCRATCH/m.json 2>/dev/null; cat $SCRATCH/m.json
   keep
 
-An n x n answer above --max-memory is refused before any work.
+An n x n answer above --max-memory is refused before any work [int64 ticks] (cells of 128-bit
+ticks take twice this):
 
   $ stn gen random -n 30000 -m 10 | stn apsp
   stn: error: the 30000 x 30000 answer needs 6.7 GiB, more than --max-memory 4G; raise --max-memory to allow it
   [2]
+
+Cells of int64 ticks take 8 bytes [int64 ticks]:
 
   $ stn apsp --max-memory 100 data/lecture-abcd.json
   stn: error: the 4 x 4 answer needs 128 bytes, more than --max-memory 100; raise --max-memory to allow it

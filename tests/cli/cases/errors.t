@@ -225,10 +225,25 @@ Not an STN at all:
 Sums that int64 ticks cannot hold get one status from every command:
 
   $ printf '{"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [9223372036854775807, 9223372036854775807]}, {"from": "b", "to": "c", "bounds": [1, 1]}]}' > $SCRATCH/big.json; for command in check "check --witness" schedule minimize; do stn $command $SCRATCH/big.json 2>&1 | sed "s|$SCRATCH|SCRATCH|"; done
-  stn: error: SCRATCH/big.json: the bounds are too large to compute with exactly: with bounds up to 9223372036854775807, paths through 3 timepoints can sum beyond int64 ticks (2^61 of them, with room for the algorithms)
-  stn: error: SCRATCH/big.json: the bounds are too large to compute with exactly: with bounds up to 9223372036854775807, paths through 3 timepoints can sum beyond int64 ticks (2^61 of them, with room for the algorithms)
-  stn: error: SCRATCH/big.json: the bounds are too large to compute with exactly: with bounds up to 9223372036854775807, paths through 3 timepoints can sum beyond int64 ticks (2^61 of them, with room for the algorithms)
-  stn: error: SCRATCH/big.json: the bounds are too large to compute with exactly: with bounds up to 9223372036854775807, paths through 3 timepoints can sum beyond int64 ticks (2^61 of them, with room for the algorithms)
+  consistent: 3 timepoints, 2 constraints, 4 arcs
+  consistent: 3 timepoints, 2 constraints, 4 arcs
+  a schedule that satisfies every constraint:
+    timepoint  time
+    a          0
+    b          9223372036854775807
+    c          9223372036854775808
+  timepoint  time                 window
+  a          0                    [0, ∞)
+  b          9223372036854775807  [9223372036854775807, ∞)
+  c          9223372036854775808  [9223372036854775808, ∞)
+  {
+    "stn": 1,
+    "timepoints": ["a", "b", "c"],
+    "constraints": [
+      {"from": "a", "to": "b", "bounds": [9223372036854775807, 9223372036854775807]},
+      {"from": "b", "to": "c", "bounds": [1, 1]}
+    ]
+  }
 
 Generated inconsistent networks are sane, for every seed:
 

@@ -86,7 +86,8 @@ pages it has passed back to the kernel (here 1.05 GB of 1 KB lines around a tiny
   consistent: 2 timepoints, 1 constraint, 2 arcs
   peak memory under 300 MB
 
-A network too big for the n x n answer is refused up front, not after minutes of swapping:
+A network too big for the n x n answer is refused up front, not after minutes of swapping
+[int64 ticks]:
 
   $ printf 'p sp 1000000 0\n' | stn apsp
   stn: error: the 1000000 x 1000000 answer needs 7.3 TiB, more than --max-memory 4G; raise --max-memory to allow it

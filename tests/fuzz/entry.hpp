@@ -1,0 +1,14 @@
+#pragma once
+/// What a fuzz target runs on one input, built once per tick width (stn/tick_width.hpp), as
+/// the stn binary is: the int64 build first, the 128-bit one when it asks for wider ticks.
+
+#include <string_view>
+
+namespace stn_fuzz {
+
+/// Runs the target on `text` with int64 ticks; may throw stn::WiderTicksNeeded.
+void one_ticks64(std::string_view text);
+/// The same with 128-bit ticks.
+void one_ticks128(std::string_view text);
+
+}  // namespace stn_fuzz
