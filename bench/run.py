@@ -5,6 +5,9 @@ Builds a Release stn and the peer programs in bench/, generates the instances (s
 in bench/cache), runs every tool on every instance alternately, several times, and prints a
 table of median wall times, peak memory (from /usr/bin/time) and ratios stn/peer. Timed as
 whole processes. --quick uses small instances and one run; --write updates BENCHMARKS.md.
+Rows "(128-bit ticks)" run stn with STN_TICKS=128: what a file that needs them costs.
+--baseline BIN adds, for every stn row, the same command run by BIN (an older stn), in the
+same alternation: its ratio column is new / baseline, an A/B of a change.
 """
 import argparse
 import os
@@ -25,16 +28,22 @@ def case(name, target, gen, tools, quick_gen=None):
     return {"name": name, "target": target, "gen": gen, "quick_gen": quick_gen or gen, "tools": tools}
 
 
-def check_tools(with_python):
+WIDE = ["/usr/bin/env", "STN_TICKS=128", str(STN)]
+
+
+def check_tools(with_python, wide=False):
     tools = {"stn check": [str(STN), "check", "-q"], "Boost BF": [str(PEERS / "boost_bellman_ford")],
              "LEMON BF": [str(PEERS / "lemon_bellman_ford")]}
+    if wide:
+        tools["stn check (128-bit ticks)"] = WIDE + ["check", "-q"]
     if with_python:
         tools["SciPy BF"] = PY + ["scipy-bellman-ford"]
     return tools
 
 
 CASES = [
-    case("check random 1M/5M", "<= 1.2 s, <= Boost", ["random", "-n", "1000000", "-m", "2500000"], check_tools(True),
+    case("check random 1M/5M", "<= 1.2 s, <= Boost", ["random", "-n", "1000000", "-m", "2500000"],
+         check_tools(True, wide=True),
          ["random", "-n", "100000", "-m", "250000"]),
     case("check chains 1000x1000", "<= 2 s, >= 10x Boost/LEMON", ["chains", "--width", "1000", "--length", "1000"],
          check_tools(False), ["chains", "--width", "100", "--length", "1000"]),
@@ -43,7 +52,8 @@ CASES = [
     case("check inconsistent 1M/5M", "<= 0.5 s", ["random", "-n", "1000000", "-m", "2500000", "--inconsistent", "1"],
          check_tools(True), ["random", "-n", "100000", "-m", "250000", "--inconsistent", "1"]),
     case("check JSON 5M constraints", "<= 2.5 s, <= 1.5 GB", ["random", "-n", "1000000", "-m", "5000000", "--to", "json"],
-         {"stn check": [str(STN), "check", "-q"]}, ["random", "-n", "100000", "-m", "500000", "--to", "json"]),
+         {"stn check": [str(STN), "check", "-q"], "stn check (128-bit ticks)": WIDE + ["check", "-q"]},
+         ["random", "-n", "100000", "-m", "500000", "--to", "json"]),
     case("schedule 1M/5M", "<= 1 s beyond reading", ["random", "-n", "1000000", "-m", "2500000"],
          {"stn schedule": [str(STN), "schedule", "--format", "json"], "stn check": [str(STN), "check", "-q"]},
          ["random", "-n", "100000", "-m", "250000"]),
@@ -55,7 +65,8 @@ CASES = [
           "Boost Floyd": [str(PEERS / "boost_johnson"), "--floyd"]},
          ["random", "-n", "800", "-m", "80000"]),
     case("minimize random n=10000 m=60000", "<= 12 s, O(n+m) memory", ["random", "-n", "10000", "-m", "60000"],
-         {"stn minimize": [str(STN), "minimize"]}, ["random", "-n", "2000", "-m", "12000"]),
+         {"stn minimize": [str(STN), "minimize"], "stn minimize (128-bit ticks)": WIDE + ["minimize"]},
+         ["random", "-n", "2000", "-m", "12000"]),
     case("minimize jobshop n=50000", "<= 5 min, <= 2 GB", ["jobshop", "--width", "50", "--length", "500"],
          {"stn minimize": [str(STN), "minimize"]}, ["jobshop", "--width", "10", "--length", "250"]),
 ]
@@ -105,6 +116,7 @@ def main():
     parser.add_argument("--timeout", type=float, help="seconds before a run counts as a timeout (600; --quick: 30)")
     parser.add_argument("--peer-timeout", type=float, help="a shorter timeout for the peers (default: --timeout)")
     parser.add_argument("--write", action="store_true", help="write the table into BENCHMARKS.md")
+    parser.add_argument("--baseline", type=Path, help="an older stn binary: every stn row also run by it (A/B)")
     options = parser.parse_args()
     runs = 1 if options.quick else options.runs
     options.timeout = options.timeout or (30 if options.quick else 600)
@@ -118,9 +130,14 @@ def main():
         gen = c["quick_gen"] if options.quick else c["gen"]
         path = instance(gen)
         described = " ".join(a for a in gen if a not in ("--to", "json"))
-        samples = {tool: [] for tool in c["tools"]}
+        tools = dict(c["tools"])
+        if options.baseline:
+            for tool, argv in c["tools"].items():
+                if tool.startswith("stn") and "128-bit" not in tool:
+                    tools[tool + " (baseline)"] = [str(options.baseline.resolve())] + argv[1:]
+        samples = {tool: [] for tool in tools}
         for run in range(runs):
-            for tool, argv in c["tools"].items():  # alternate the tools, run by run
+            for tool, argv in tools.items():  # alternate the tools, run by run
                 seconds = samples[tool][0][0] if samples[tool] else 0
                 if run > 0 and (seconds is None or seconds > 60):
                     continue  # a timeout, or a run over a minute: once is enough
@@ -135,7 +152,10 @@ def main():
             median, peak = medians[tool], max((m for _, m, _ in runs_of if m is not None), default=None)
             status = runs_of[-1][2]
             answer = {0: "consistent", 1: "inconsistent"}.get(status, str(status))
-            ratio = f"{medians[first] / median:.2f}" if median and medians[first] and tool != first else ""
+            # A baseline row compares with the same command of this stn; the rest with the first.
+            against = tool.removesuffix(" (baseline)").removesuffix(" (128-bit ticks)") \
+                if tool.endswith(")") and tool.startswith("stn") else first
+            ratio = f"{medians[against] / median:.2f}" if median and medians[against] and tool != against else ""
             head = f"| {c['name']} | {described} | {c['target']} | {tool} |"
             limit = options.timeout if tool.startswith("stn") else (options.peer_timeout or options.timeout)
             row = f"{head} {median:.2f} | {peak:.0f} | {ratio} | {answer} |" if median is not None else \

@@ -31,6 +31,7 @@ set(STN_TICKED_TESTS
   test_plan.cpp
   test_rmpl.cpp
   test_generate.cpp
+  test_wide.cpp
 )
 add_executable(stn_tests main.cpp test_input.cpp test_output.cpp test_text_table.cpp test_suggest.cpp ${STN_TICKED_TESTS})
 add_executable(stn_tests_wide main.cpp ${STN_TICKED_TESTS})
