@@ -1,5 +1,7 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
+
 #include "oracle.hpp"
 #include "stn/consistency.hpp"
 #include "stn/dijkstra.hpp"
@@ -40,9 +42,19 @@ TEST_CASE("dijkstra::Dijkstra against the oracle") {
         REQUIRE(dijkstra.reached(v) == expected.has_value());
         if (expected) CHECK(dijkstra.distance(v) == *expected);
       }
-      const auto& settled = dijkstra.settled();
+      const auto settled = dijkstra.settled();
       for (std::size_t k = 1; k < settled.size(); ++k)
         CHECK(dijkstra.distance(settled[k - 1]) <= dijkstra.distance(settled[k]));
+      // Stopped once a timepoint is settled: the same distances for what it settled, which
+      // includes that timepoint, and the next run is not disturbed by what it left queued.
+      const auto until = static_cast<TimepointId>(rng() % n);
+      std::vector<Ticks> full(n);
+      for (const auto v : settled) full[v] = dijkstra.distance(v);
+      dijkstra.run(graph, reduced, starts, until);
+      const bool reachable = std::find(settled.begin(), settled.end(), until) != settled.end();
+      CHECK(dijkstra.settled().size() <= settled.size());
+      if (reachable) CHECK(dijkstra.settled().back() == until);
+      for (const auto v : dijkstra.settled()) CHECK(dijkstra.distance(v) == full[v]);
     }
   }
 }

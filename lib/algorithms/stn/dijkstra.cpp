@@ -25,13 +25,14 @@ Dijkstra::Dijkstra(std::uint32_t n) : distance_(n, kUnreached) {
 }
 
 void Dijkstra::run(const DistanceGraph& graph, const std::vector<Ticks>& reduced,
-                   TimepointId source) {
-  run(graph, reduced, {{source, 0}});
+                   TimepointId source, std::optional<TimepointId> until) {
+  run(graph, reduced, {{source, 0}}, until);
 }
 
 void Dijkstra::run(const DistanceGraph& graph, const std::vector<Ticks>& reduced,
-                   const std::vector<std::pair<TimepointId, Ticks>>& sources) {
-  // What the last run reached was settled, unless an overflow cut it short.
+                   const std::vector<std::pair<TimepointId, Ticks>>& sources,
+                   std::optional<TimepointId> until) {
+  // What the last run reached was settled, unless an overflow or `until` cut it short.
   for (const auto v : settled_) distance_[v] = kUnreached;
   settled_.clear();
   if (queued_ > 0) {
@@ -47,6 +48,7 @@ void Dijkstra::run(const DistanceGraph& graph, const std::vector<Ticks>& reduced
     const auto u = entry.node;
     if (as_key(distance_[u]) != entry.key) continue;  // stale: improved since
     settled_.push_back(u);
+    if (u == until) return;  // what is still queued is reset by the next run
     const auto du = distance_[u];
     for (auto a = graph.begin[u]; a < graph.begin[u + 1]; ++a)
       improve(graph.arcs[a].head, add(du, reduced[a]));

@@ -2,6 +2,7 @@
 /// Dijkstra's algorithm over non-negative (reduced) arc weights, with scratch space reused
 /// from run to run so that one source costs O(what it reaches), not O(n).
 
+#include <optional>
 #include <vector>
 
 #include "stn/distance_graph.hpp"
@@ -19,10 +20,14 @@ class Dijkstra {
   explicit Dijkstra(std::uint32_t n);
 
   /// Shortest reduced distances from `source`. REQUIRES: reduced[a] >= 0 for every arc a.
-  void run(const DistanceGraph& graph, const std::vector<Ticks>& reduced, TimepointId source);
+  /// With `until`, the search stops once that timepoint is settled: then only the settled()
+  /// ones have their final distances.
+  void run(const DistanceGraph& graph, const std::vector<Ticks>& reduced, TimepointId source,
+           std::optional<TimepointId> until = std::nullopt);
   /// From several sources at once, each starting at its own distance.
   void run(const DistanceGraph& graph, const std::vector<Ticks>& reduced,
-           const std::vector<std::pair<TimepointId, Ticks>>& sources);
+           const std::vector<std::pair<TimepointId, Ticks>>& sources,
+           std::optional<TimepointId> until = std::nullopt);
 
   /// The reached timepoints in the order they were settled (non-decreasing distance).
   [[nodiscard]] const std::vector<TimepointId>& settled() const { return settled_; }

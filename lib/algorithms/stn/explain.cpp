@@ -18,7 +18,7 @@ ChainFinder::ChainFinder(const DistanceGraph& graph, std::vector<Ticks> potentia
 
 std::optional<Chain> ChainFinder::shortest(TimepointId from, TimepointId to) {
   for (const auto v : search_.settled()) rank_[v] = UINT32_MAX;  // the last search's
-  search_.run(graph_, reduced_, from);
+  search_.run(graph_, reduced_, from, to);
   if (!search_.reached(to)) return std::nullopt;
   // Walk back from `to` along tight arcs, each from a timepoint settled earlier: Dijkstra's
   // own tree has such an arc into every reached timepoint, so the walk ends at `from`.
