@@ -70,8 +70,8 @@ void throw_negation_overflow() {
 }
 
 std::optional<Ticks> checked_scale(Int128 a, int k) {
-  Ticks ticks = 0;
-  if (__builtin_add_overflow(a, Int128{0}, &ticks)) return std::nullopt;
+  auto ticks = static_cast<Ticks>(a);
+  if (static_cast<Int128>(ticks) != a) return std::nullopt;  // beyond Ticks
   for (int i = 0; i < k; ++i) {
     if (__builtin_mul_overflow(ticks, Ticks{10}, &ticks)) return std::nullopt;
   }
@@ -105,6 +105,8 @@ DecimalParse parse_decimal(std::string_view text) {
   std::int64_t head = 0;  // the first 18 digits in 64 bits: the common case costs no more
   const auto head_size = std::min<std::size_t>(form.digits.size(), 18);
   for (std::size_t i = 0; i < head_size; ++i) head = head * 10 - (form.digits[i] - '0');
+  const int places = static_cast<int>(form.places);
+  if (head_size == form.digits.size()) return {Decimal{negative ? head : -head, places}, {}};
   Int128 value = head;
   for (std::size_t i = head_size; i < form.digits.size(); ++i) {
     if (__builtin_mul_overflow(value, Int128{10}, &value) ||
@@ -114,7 +116,7 @@ DecimalParse parse_decimal(std::string_view text) {
   }
   if (!negative && __builtin_sub_overflow(Int128{0}, value, &value))
     return {std::nullopt, "out of range"};
-  return {Decimal{value, static_cast<int>(form.places)}, {}};
+  return {Decimal{value, places}, {}};
 }
 
 std::string ticks_text(Ticks ticks, int decimals) {
