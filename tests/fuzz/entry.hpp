@@ -11,4 +11,11 @@ void one_ticks64(std::string_view text);
 /// The same with 128-bit ticks.
 void one_ticks128(std::string_view text);
 
+/// The one of the two that a target's body defines, in the width it is built for.
+#ifdef STN_WIDE_TICKS
+#define STN_FUZZ_ONE one_ticks128
+#else
+#define STN_FUZZ_ONE one_ticks64
+#endif
+
 }  // namespace stn_fuzz

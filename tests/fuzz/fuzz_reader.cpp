@@ -9,11 +9,7 @@
 
 namespace stn_fuzz {
 
-#ifdef STN_WIDE_TICKS
-void one_ticks128(std::string_view text) {
-#else
-void one_ticks64(std::string_view text) {
-#endif
+void STN_FUZZ_ONE(std::string_view text) {
   const auto input = stn::Input::from_text("fuzz", std::string(text));
   try {
     const auto parsed = stn::read_network(input, stn::FileFormat::STN_FUZZ_FORMAT);

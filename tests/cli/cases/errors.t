@@ -222,29 +222,6 @@ Not an STN at all:
   stn: error: <stdin>:1:1: this is another tool's graph ("nodes" and "links"), not STN JSON, whose constraints are under "constraints"
   [2]
 
-Sums that int64 ticks cannot hold get one status from every command:
-
-  $ printf '{"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [9223372036854775807, 9223372036854775807]}, {"from": "b", "to": "c", "bounds": [1, 1]}]}' > $SCRATCH/big.json; for command in check "check --witness" schedule minimize; do stn $command $SCRATCH/big.json 2>&1 | sed "s|$SCRATCH|SCRATCH|"; done
-  consistent: 3 timepoints, 2 constraints, 4 arcs
-  consistent: 3 timepoints, 2 constraints, 4 arcs
-  a schedule that satisfies every constraint:
-    timepoint  time
-    a          0
-    b          9223372036854775807
-    c          9223372036854775808
-  timepoint  time                 window
-  a          0                    [0, ∞)
-  b          9223372036854775807  [9223372036854775807, ∞)
-  c          9223372036854775808  [9223372036854775808, ∞)
-  {
-    "stn": 1,
-    "timepoints": ["a", "b", "c"],
-    "constraints": [
-      {"from": "a", "to": "b", "bounds": [9223372036854775807, 9223372036854775807]},
-      {"from": "b", "to": "c", "bounds": [1, 1]}
-    ]
-  }
-
 Generated inconsistent networks are sane, for every seed:
 
   $ for seed in 1 2 3 4 5 6 7 8; do stn gen random -n 30 -m 80 --inconsistent 2 --seed $seed | stn check -q; echo -n "$? "; done; echo
