@@ -6,6 +6,7 @@
 #include "stn/consistency.hpp"
 #include "stn/plan.hpp"
 #include "stn/rmpl.hpp"
+#include "stn/tick_scale.hpp"
 
 namespace stn_fuzz {
 

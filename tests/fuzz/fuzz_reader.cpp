@@ -6,6 +6,7 @@
 #include "entry.hpp"
 #include "stn/consistency.hpp"
 #include "stn/reader.hpp"
+#include "stn/tick_scale.hpp"
 
 namespace stn_fuzz {
 
