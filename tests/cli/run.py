@@ -10,6 +10,7 @@ README's examples (`    $ ...`, indented four spaces) are checked the same way.
 `--wide` runs every command with 128-bit ticks from the start (STN_TICKS=128): the answers
 must be the same, but for the blocks whose comment says `[int64 ticks]` (memory sizes).
 """
+import concurrent.futures
 import difflib
 import os
 import subprocess
@@ -77,6 +78,28 @@ def check_readme(root, env):
     return failures
 
 
+def check_case(case, env, root, update, wide):
+    """Runs one case file in a scratch folder of its own: (failures, report text)."""
+    blocks, trailing = parse(case)
+    out, report, failures = [], [], 0
+    with tempfile.TemporaryDirectory() as scratch:
+        env = dict(env, SCRATCH=scratch)
+        for prose, command, expected in blocks:
+            skipped = wide and any("[int64 ticks]" in line for line in prose)
+            actual = expected if skipped else run(command, env, root)
+            if actual != expected and not update:
+                failures += 1
+                report.append(f"FAIL {case.name}: $ {command}\n")
+                report.extend(line + "\n" for line in difflib.unified_diff(expected, actual, "expected", "actual", lineterm=""))
+            out.extend(prose)
+            out.append("  $ " + command.replace("\n", "\n  > "))
+            out.extend("  " + line for line in (actual if update else expected))
+    if update:
+        case.write_text("\n".join(out + trailing) + "\n")
+    report.append(f"{'updated' if update else 'ok'} {case.name}\n" if not failures or update else f"checked {case.name}\n")
+    return failures, "".join(report)
+
+
 def main():
     stn = Path(sys.argv[1]).resolve()
     update = "--update" in sys.argv
@@ -86,28 +109,14 @@ def main():
     if wide:
         env["STN_TICKS"] = "128"
     failures = 0
+    cases = sorted((root / "tests/cli/cases").glob("*.t"))
+    # The case files run side by side (each in its own scratch folder), reported in order.
+    with concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
+        for case_failures, report in pool.map(lambda case: check_case(case, env, root, update, wide), cases):
+            failures += case_failures
+            sys.stdout.write(report)
     with tempfile.TemporaryDirectory() as scratch:
-        env["SCRATCH"] = scratch
-        for case in sorted((root / "tests/cli/cases").glob("*.t")):
-            blocks, trailing = parse(case)
-            out = []
-            for prose, command, expected in blocks:
-                if wide and any("[int64 ticks]" in line for line in prose):
-                    continue
-                actual = run(command, env, root)
-                if actual != expected:
-                    if not update:
-                        failures += 1
-                        print(f"FAIL {case.name}: $ {command}")
-                        sys.stdout.writelines(line + "\n" for line in difflib.unified_diff(expected, actual, "expected", "actual", lineterm=""))
-                for line in prose:
-                    out.append(line)
-                out.append("  $ " + command.replace("\n", "\n  > "))
-                out.extend("  " + line for line in (actual if update else expected))
-            if update:
-                case.write_text("\n".join(out + trailing) + "\n")
-            print(f"{'updated' if update else 'ok'} {case.name}" if not failures or update else f"checked {case.name}")
-        failures += check_readme(root, env)
+        failures += check_readme(root, dict(env, SCRATCH=scratch))
     return 1 if failures else 0
 
 
