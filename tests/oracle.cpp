@@ -6,7 +6,9 @@
 #include <fstream>
 #include <sstream>
 
-namespace stn::inline STN_TICKS::test {
+namespace stn {
+inline namespace STN_TICKS {
+namespace test {
 
 Oracle floyd_warshall(const Network& network) {
   const auto n = network.timepoints.size();
@@ -289,4 +291,6 @@ Network make_network(const std::vector<std::vector<std::string>>& rows, int deci
   return network;
 }
 
-}  // namespace stn::inline STN_TICKS::test
+}  // namespace test
+}  // namespace STN_TICKS
+}  // namespace stn

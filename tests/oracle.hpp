@@ -13,7 +13,9 @@
 #include "stn/output.hpp"
 #include "stn/tick_width.hpp"
 
-namespace stn::inline STN_TICKS::test {
+namespace stn {
+inline namespace STN_TICKS {
+namespace test {
 
 /// The readers take an Input; tests hand them text.
 inline ParseResult read_json_text(std::string text) {
@@ -72,4 +74,6 @@ struct RandomOptions {
 [[nodiscard]] Network make_network(const std::vector<std::vector<std::string>>& rows,
                                    int decimals = 0);
 
-}  // namespace stn::inline STN_TICKS::test
+}  // namespace test
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -4,7 +4,8 @@
 #include "cli/common.hpp"
 #include "stn/apsp_writer.hpp"
 
-namespace stn_cli::inline STN_TICKS {
+namespace stn_cli {
+inline namespace STN_TICKS {
 
 namespace {
 
@@ -61,4 +62,5 @@ void setup_apsp(CLI::App& stn, int& status) {
   on_run(*command, options, status, run_apsp);
 }
 
-}  // namespace stn_cli::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn_cli

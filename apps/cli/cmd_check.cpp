@@ -5,7 +5,8 @@
 #include "stn/json_writer.hpp"
 #include "stn/text_table.hpp"
 
-namespace stn_cli::inline STN_TICKS {
+namespace stn_cli {
+inline namespace STN_TICKS {
 
 namespace {
 
@@ -151,4 +152,5 @@ void setup_check(CLI::App& stn, int& status) {
   on_run(*command, options, status, run_check);
 }
 
-}  // namespace stn_cli::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn_cli

@@ -8,7 +8,8 @@
 #include "stn/reader.hpp"
 #include "stn/rmpl.hpp"
 
-namespace stn_cli::inline STN_TICKS {
+namespace stn_cli {
+inline namespace STN_TICKS {
 
 namespace {
 
@@ -86,4 +87,5 @@ void setup_compile(CLI::App& stn, int& status) {
   on_run(*command, options, status, run_compile);
 }
 
-}  // namespace stn_cli::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn_cli

@@ -1,7 +1,8 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 
-namespace stn_cli::inline STN_TICKS {
+namespace stn_cli {
+inline namespace STN_TICKS {
 
 namespace {
 
@@ -56,4 +57,5 @@ void setup_convert(CLI::App& stn, int& status) {
   on_run(*command, options, status, run_convert);
 }
 
-}  // namespace stn_cli::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn_cli

@@ -13,7 +13,8 @@
 #include "stn/text_table.hpp"
 #include "stn/tick_scale.hpp"
 
-namespace stn_cli::inline STN_TICKS {
+namespace stn_cli {
+inline namespace STN_TICKS {
 
 namespace {
 
@@ -326,4 +327,5 @@ void setup_dispatch(CLI::App& stn, int& status) {
   on_run(*command, options, status, run_dispatch);
 }
 
-}  // namespace stn_cli::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn_cli

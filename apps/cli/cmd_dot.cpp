@@ -9,7 +9,8 @@
 #include "stn/minimize.hpp"
 #include "stn/pair_naming.hpp"
 
-namespace stn_cli::inline STN_TICKS {
+namespace stn_cli {
+inline namespace STN_TICKS {
 
 namespace {
 
@@ -122,4 +123,5 @@ void setup_dot(CLI::App& stn, int& status) {
   on_run(*command, options, status, run_dot);
 }
 
-}  // namespace stn_cli::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn_cli

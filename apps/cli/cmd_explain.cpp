@@ -4,7 +4,8 @@
 #include "stn/json_writer.hpp"
 #include "stn/text_table.hpp"
 
-namespace stn_cli::inline STN_TICKS {
+namespace stn_cli {
+inline namespace STN_TICKS {
 
 namespace {
 
@@ -207,4 +208,5 @@ void setup_explain(CLI::App& stn, int& status) {
   on_run(*command, options, status, run_explain);
 }
 
-}  // namespace stn_cli::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn_cli

@@ -4,7 +4,8 @@
 #include "cli/common.hpp"
 #include "stn/error.hpp"
 
-namespace stn_cli::inline STN_TICKS {
+namespace stn_cli {
+inline namespace STN_TICKS {
 
 namespace {
 
@@ -104,4 +105,5 @@ void setup_gen(CLI::App& stn, int& status) {
   on_run(*command, options, status, run_gen);
 }
 
-}  // namespace stn_cli::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn_cli

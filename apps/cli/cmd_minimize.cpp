@@ -4,7 +4,8 @@
 #include "cli/common.hpp"
 #include "stn/json_writer.hpp"
 
-namespace stn_cli::inline STN_TICKS {
+namespace stn_cli {
+inline namespace STN_TICKS {
 
 namespace {
 
@@ -58,4 +59,5 @@ void setup_minimize(CLI::App& stn, int& status) {
   on_run(*command, options, status, run_minimize);
 }
 
-}  // namespace stn_cli::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn_cli

@@ -11,7 +11,8 @@
 #include "stn/json_writer.hpp"
 #include "stn/text_table.hpp"
 
-namespace stn_cli::inline STN_TICKS {
+namespace stn_cli {
+inline namespace STN_TICKS {
 
 namespace {
 
@@ -136,4 +137,5 @@ void setup_schedule(CLI::App& stn, int& status) {
   on_run(*command, options, status, run_schedule);
 }
 
-}  // namespace stn_cli::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn_cli

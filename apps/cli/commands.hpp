@@ -5,7 +5,8 @@
 
 #include "stn/tick_width.hpp"
 
-namespace stn_cli::inline STN_TICKS {
+namespace stn_cli {
+inline namespace STN_TICKS {
 
 void setup_check(CLI::App& stn, int& status);
 void setup_convert(CLI::App& stn, int& status);
@@ -18,4 +19,5 @@ void setup_dot(CLI::App& stn, int& status);
 void setup_compile(CLI::App& stn, int& status);
 void setup_explain(CLI::App& stn, int& status);
 
-}  // namespace stn_cli::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn_cli

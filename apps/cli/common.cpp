@@ -10,7 +10,8 @@
 #include "stn/tick_scale.hpp"
 #include "stn/writer.hpp"
 
-namespace stn_cli::inline STN_TICKS {
+namespace stn_cli {
+inline namespace STN_TICKS {
 
 void add_input_options(CLI::App& command, InputOptions& options) {
   command.add_option("FILE", options.file,
@@ -280,4 +281,5 @@ std::optional<stn::Consistency> require_consistent(const stn::Network& network,
   return std::nullopt;
 }
 
-}  // namespace stn_cli::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn_cli

@@ -12,7 +12,8 @@
 #include "stn/schedule.hpp"
 #include "stn/tick_width.hpp"
 
-namespace stn_cli::inline STN_TICKS {
+namespace stn_cli {
+inline namespace STN_TICKS {
 
 /// Exit statuses, as diff and grep use them.
 inline constexpr int kExitOk = 0;
@@ -138,4 +139,5 @@ void on_run(CLI::App& command, std::shared_ptr<Options> options, int& status, Ru
   command.callback([options, &status, run] { status = run(*options); });
 }
 
-}  // namespace stn_cli::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn_cli

@@ -6,7 +6,8 @@
 #include "stn/error.hpp"
 #include "stn/parallel.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 DistanceMatrix apsp_johnson(const DistanceGraph& graph, const std::vector<Ticks>& potential,
                             unsigned threads) {
@@ -165,4 +166,5 @@ DistanceMatrix apsp(const DistanceGraph& graph, const std::vector<Ticks>& potent
                                              : apsp_floyd_warshall(graph, threads);
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -8,7 +8,8 @@
 #include "stn/distance_matrix.hpp"
 #include "stn/tick_width.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 enum class ApspAlgorithm { automatic, johnson, floyd_warshall };
 
@@ -29,4 +30,5 @@ enum class ApspAlgorithm { automatic, johnson, floyd_warshall };
 [[nodiscard]] DistanceMatrix apsp(const DistanceGraph& graph, const std::vector<Ticks>& potential,
                                   ApspAlgorithm algorithm, unsigned threads = 0);
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -4,7 +4,8 @@
 
 #include "stn/huge_pages.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 namespace {
 
@@ -333,4 +334,5 @@ Consistency check_network(const Network& network, const DistanceGraph& graph) {
   return check_consistency(graph);
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -9,7 +9,8 @@
 #include "stn/distance_graph.hpp"
 #include "stn/tick_width.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 /// One arc of a negative cycle: `t(to) - t(from) <= weight`, from the bound `source`.
 struct CycleArc {
@@ -70,4 +71,5 @@ struct SearchOptions {
 [[nodiscard]] std::vector<Ticks> schedule_from_potentials(const std::vector<Ticks>& potential,
                                                           std::optional<TimepointId> origin);
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -4,7 +4,8 @@
 
 #include "stn/huge_pages.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 std::vector<Ticks> reduced_weights(const DistanceGraph& graph,
                                    const std::vector<Ticks>& potential) {
@@ -73,4 +74,5 @@ Dijkstra::Entry Dijkstra::pop() {
   return entry;
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -8,7 +8,8 @@
 #include "stn/distance_graph.hpp"
 #include "stn/tick_width.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 /// Johnson's reweighting: weight + potential[tail] - potential[head] >= 0 for every arc, by
 /// arc index. REQUIRES: `potential` feasible (from check_consistency).
@@ -86,4 +87,5 @@ class Dijkstra {
   std::vector<TimepointId> settled_;
 };
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

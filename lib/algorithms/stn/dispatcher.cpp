@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <numeric>
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 namespace {
 
@@ -138,4 +139,5 @@ void Dispatcher::propagate(TimepointId v, Ticks t) {
   }
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -12,7 +12,8 @@
 #include "stn/schedule.hpp"
 #include "stn/tick_width.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 /// A window bound and where it came from: the executed event and the network edge.
 struct BoundCause {
@@ -77,4 +78,5 @@ class Dispatcher {
   std::size_t executed_count_ = 0;
 };
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -8,7 +8,8 @@
 #include "stn/minimize.hpp"
 #include "stn/schedule.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 DispatchableForm dispatchable_form(const Network& input, unsigned threads) {
   DispatchableForm form;
@@ -114,4 +115,5 @@ std::optional<SimulatedStep> Simulation::next() {
   return result;
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

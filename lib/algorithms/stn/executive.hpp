@@ -12,7 +12,8 @@
 #include "stn/network.hpp"
 #include "stn/tick_width.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 /// The minimal dispatchable network of a consistent plan, with the plan's origin or, when it
 /// has none, a virtual origin added before every timepoint (the last timepoint then).
@@ -82,4 +83,5 @@ class Simulation {
   std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
 };
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

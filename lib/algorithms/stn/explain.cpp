@@ -6,7 +6,8 @@
 
 #include "stn/error.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 ChainFinder::ChainFinder(const DistanceGraph& graph, std::vector<Ticks> potential)
     : graph_(graph),
@@ -131,4 +132,5 @@ std::vector<Repair> repairs(const DistanceGraph& graph, const NegativeCycle& cyc
   return found;
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -9,7 +9,8 @@
 #include "stn/dijkstra.hpp"
 #include "stn/tick_width.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 /// A chain of arcs from one timepoint to another whose weights sum to `bound`: together the
 /// constraints they come from imply t(last) - t(first) <= bound.
@@ -60,4 +61,5 @@ struct Conflicts {
 [[nodiscard]] Conflicts all_conflicts(const DistanceGraph& graph, const NegativeCycle& first,
                                       std::size_t limit);
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

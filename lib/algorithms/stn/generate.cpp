@@ -6,7 +6,8 @@
 
 #include "stn/error.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 namespace {
 
@@ -210,4 +211,5 @@ Network generate(const GenerateOptions& options) {
   return {};
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -7,7 +7,8 @@
 #include "stn/network.hpp"
 #include "stn/tick_width.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 enum class Family { random, chains, jobshop, grid, scalefree, chordal };
 
@@ -28,4 +29,5 @@ struct GenerateOptions {
 /// planted negative cycles. Timepoints are named 1..n (permuted unless told otherwise).
 [[nodiscard]] Network generate(const GenerateOptions& options);
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

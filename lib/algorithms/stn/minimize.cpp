@@ -7,7 +7,8 @@
 #include "stn/pair_naming.hpp"
 #include "stn/parallel.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 namespace {
 
@@ -204,4 +205,5 @@ Network dispatchable_network(const Network& input, const DispatchableArcs& minim
   return result;
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -11,7 +11,8 @@
 #include "stn/rigid.hpp"
 #include "stn/tick_width.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 /// A kept arc: `t(to) - t(from) <= weight`, where weight is the APSP distance.
 struct KeptArc {
@@ -42,4 +43,5 @@ struct DispatchableArcs {
 /// pair, in the order of `arcs`.
 [[nodiscard]] Network dispatchable_network(const Network& input, const DispatchableArcs& arcs);
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

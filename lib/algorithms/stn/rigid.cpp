@@ -4,7 +4,8 @@
 
 #include "stn/dijkstra.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 namespace {
 
@@ -110,4 +111,5 @@ RigidComponents rigid_components(const DistanceMatrix& d) {
   return from_classes(component, [&](TimepointId v) { return time[v]; });
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -8,7 +8,8 @@
 #include "stn/distance_graph.hpp"
 #include "stn/tick_width.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 /// Every timepoint's component, named by its representative: the earliest member (the
 /// smallest id among simultaneous ones). A timepoint alone is its own representative.
@@ -30,4 +31,5 @@ struct RigidComponents {
 /// From the distance matrix, in O(n^2): i and j are rigid when d(i,j) + d(j,i) = 0.
 [[nodiscard]] RigidComponents rigid_components(const DistanceMatrix& distances);
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

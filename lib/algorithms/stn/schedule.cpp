@@ -7,7 +7,8 @@
 #include "stn/dijkstra.hpp"
 #include "stn/error.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 namespace {
 
@@ -138,4 +139,5 @@ bool satisfies(const Network& network, const std::vector<Ticks>& times) {
   });
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -9,7 +9,8 @@
 #include "stn/network.hpp"
 #include "stn/tick_width.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 /// `[earliest, latest]` relative to the origin; absent sides are unbounded.
 struct Window {
@@ -48,4 +49,5 @@ struct ScheduleInput {
                                                  const std::vector<Window>& windows,
                                                  const std::vector<Ticks>& earliest);
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -7,7 +7,8 @@
 
 #include "stn/error.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 namespace {
 
@@ -164,4 +165,5 @@ void append_ticks(std::string& out, Ticks ticks, int decimals) {
   if (out.back() == '.') out.pop_back();
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

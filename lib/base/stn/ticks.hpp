@@ -16,7 +16,8 @@ __extension__ using Int128 = __int128;  ///< a written number's digits, in eithe
 
 }  // namespace stn
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 #ifdef STN_WIDE_TICKS
 using Ticks = Int128;
@@ -106,4 +107,5 @@ void append_ticks(std::string& out, Ticks ticks, int decimals);
 /// A tick count as an integer ("-12"), for messages.
 [[nodiscard]] std::string integer_text(Ticks ticks);
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

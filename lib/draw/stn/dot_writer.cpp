@@ -5,7 +5,8 @@
 #include <memory>
 #include <stdexcept>
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 namespace {
 
@@ -95,4 +96,5 @@ void write_dot(Output& out, const Drawing& drawing) {
   if (agwrite(g, &out) != 0) throw std::runtime_error("cgraph could not write the graph");
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -6,9 +6,11 @@
 #include "stn/output.hpp"
 #include "stn/tick_width.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 /// Writes `drawing` as a DOT digraph: time flows left to right, the origin is a double circle.
 void write_dot(Output& out, const Drawing& drawing);
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

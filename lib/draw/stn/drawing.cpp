@@ -6,7 +6,8 @@
 
 #include "stn/distance_graph.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 namespace {
 
@@ -127,4 +128,5 @@ Drawing schedule_drawing(const Network& network, const std::vector<Ticks>& times
   return d;
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

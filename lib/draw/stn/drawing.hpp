@@ -11,7 +11,8 @@
 #include "stn/schedule.hpp"
 #include "stn/tick_width.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 struct DrawingNode {
   std::string label;
@@ -58,4 +59,5 @@ struct Drawing {
 [[nodiscard]] Drawing schedule_drawing(const Network& network, const std::vector<Ticks>& times,
                                        const std::vector<Window>& windows);
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

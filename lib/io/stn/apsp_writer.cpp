@@ -4,7 +4,8 @@
 #include "stn/pair_naming.hpp"
 #include "stn/text_table.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 void write_apsp_json(Output& out, const Network& input, const DistanceMatrix& d) {
   const PairNaming naming(input);
@@ -41,4 +42,5 @@ void write_apsp_table(Output& out, const Network& input, const DistanceMatrix& d
   }
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -6,7 +6,8 @@
 #include "stn/output.hpp"
 #include "stn/tick_width.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 /// Streams the minimal network as STN JSON: one constraint per pair i < j with a finite bound
 /// either way, named after the input's constraint on that pair.
@@ -15,4 +16,5 @@ void write_apsp_json(Output& out, const Network& input, const DistanceMatrix& di
 /// The matrix as the textbooks print it: rows from, columns to, `inf` where unbounded.
 void write_apsp_table(Output& out, const Network& input, const DistanceMatrix& distances);
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

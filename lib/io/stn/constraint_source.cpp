@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <string_view>
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 namespace {
 
@@ -136,4 +137,5 @@ std::shared_ptr<const ConstraintSource> constraint_source(const Input& input, Fi
   return std::make_shared<FileSource>(input, format);
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -6,7 +6,8 @@
 #include "stn/reader.hpp"
 #include "stn/tick_width.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 /// The source of the constraints that `read_network` read from `input` in `format` (json or
 /// dimacs): it keeps the input (a mapped file only as its descriptor, no pages; a piped text
@@ -21,4 +22,5 @@ namespace stn::inline STN_TICKS {
 /// Offsets where the `a` lines of a DIMACS text start, in order. Exposed for tests.
 [[nodiscard]] std::vector<std::size_t> dimacs_arc_offsets(std::string_view text);
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

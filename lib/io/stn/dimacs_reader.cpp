@@ -10,7 +10,8 @@
 
 #include "stn/distance_graph.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 namespace {
 
@@ -367,4 +368,5 @@ ParseResult read_dimacs(const Input& input) {
   return {std::move(state.network), {}};
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -6,11 +6,13 @@
 #include "stn/reader.hpp"
 #include "stn/tick_width.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 /// Parses DIMACS text; each `a U V W` becomes the constraint `t(V) - t(U) <= W`.
 /// A `c decimals K` comment (written by stn) reads the weights as ticks of 10^-K units.
 /// Throws stn::Error with the place of the offending field (no file name).
 [[nodiscard]] ParseResult read_dimacs(const Input& input);
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

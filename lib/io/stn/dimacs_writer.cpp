@@ -3,7 +3,8 @@
 #include "stn/distance_graph.hpp"
 #include "stn/error.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 void write_dimacs(Output& out, const Network& network) {
   const auto graph = distance_graph(network);
@@ -35,4 +36,5 @@ void write_dimacs(Output& out, const Network& network) {
   }
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

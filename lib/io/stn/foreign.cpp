@@ -2,7 +2,8 @@
 
 #include <algorithm>
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 namespace {
 
@@ -136,4 +137,5 @@ void note_origin_not(const Network& network, const std::string& root, Dropped& d
   }
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -14,7 +14,8 @@
 #include "stn/network.hpp"
 #include "stn/tick_width.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 /// The annotation of a constraint read from a format that has only the contingent mark.
 [[nodiscard]] inline Annotation contingent_mark(bool contingent) {
@@ -87,4 +88,5 @@ void note_integer_ticks(const Network& network, Dropped& dropped);
 /// another origin is noted as dropped.
 void note_origin_not(const Network& network, const std::string& root, Dropped& dropped);
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

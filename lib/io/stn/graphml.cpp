@@ -5,7 +5,8 @@
 #include "stn/tick_scale.hpp"
 #include "stn/xml.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 namespace {
 
@@ -332,4 +333,5 @@ Dropped write_graphml(Output& out, const Network& network) {
   return dropped;
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -16,7 +16,8 @@
 #include "stn/reader.hpp"
 #include "stn/tick_width.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 /// Reads GraphML of an STN or STNU; a conditional network (observations, labels) is refused.
 /// Throws stn::Error with the place (no file name).
@@ -26,4 +27,5 @@ namespace stn::inline STN_TICKS {
 /// labelled pairs. Returns what the format cannot hold.
 [[nodiscard]] Dropped write_graphml(Output& out, const Network& network);
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

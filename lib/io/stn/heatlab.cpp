@@ -6,7 +6,8 @@
 #include "stn/json_writer.hpp"
 #include "stn/tick_scale.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 namespace {
 
@@ -207,4 +208,5 @@ Dropped write_heatlab(Output& out, const Network& network) {
   return dropped;
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

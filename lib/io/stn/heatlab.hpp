@@ -15,7 +15,8 @@
 #include "stn/reader.hpp"
 #include "stn/tick_width.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 /// Reads HEATlab JSON; bounds may be `Infinity`, `"inf"`, `"Infinity"` (and negated). Throws
 /// stn::Error with the place (no file name).
@@ -26,4 +27,5 @@ namespace stn::inline STN_TICKS {
 /// Returns what the format cannot hold.
 [[nodiscard]] Dropped write_heatlab(Output& out, const Network& network);
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -1,6 +1,7 @@
 #include "stn/json_cursor.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 namespace {
 bool is_number_char(char c) {
@@ -25,4 +26,5 @@ std::size_t json_string_start(std::string_view text, std::size_t read) {
   return q;
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -9,7 +9,8 @@
 
 #include "stn/tick_width.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 /// A char iterator that publishes how far the parser has read, so a handler knows places.
 class TrackingIterator {
@@ -40,4 +41,5 @@ class TrackingIterator {
 /// The start (the opening quote) of the string token that ends just before `read`.
 [[nodiscard]] std::size_t json_string_start(std::string_view text, std::size_t read);
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -7,7 +7,8 @@
 #include "stn/distance_graph.hpp"
 #include "stn/input.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 JsonNetworkBuilder::JsonNetworkBuilder(std::string_view text, bool undeclared_allowed)
     : text_(text), undeclared_allowed_(undeclared_allowed) {
@@ -186,4 +187,5 @@ ParseResult JsonNetworkBuilder::finish(std::optional<std::pair<std::string, std:
   return {std::move(network_), unknown_key_warnings()};
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

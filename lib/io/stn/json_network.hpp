@@ -12,7 +12,8 @@
 #include "stn/tick_scale.hpp"
 #include "stn/tick_width.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 /// A constraint being read: names and bounds until its object closes.
 struct PendingConstraint {
@@ -88,4 +89,5 @@ class JsonNetworkBuilder {
   std::vector<Error> unknown_key_warnings() const;
 };
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

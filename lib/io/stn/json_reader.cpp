@@ -10,7 +10,8 @@
 
 #include "stn/distance_graph.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 namespace {
 
@@ -456,4 +457,5 @@ ParseResult read_json(const Input& input, JsonExtension* extension) {
   return handler.finish();
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -9,7 +9,8 @@
 #include "stn/reader.hpp"
 #include "stn/tick_width.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 /// What a reader built on STN JSON (the plan compiler) reads itself: top-level keys that the
 /// JSON reader hands over instead of refusing, and the timepoints it may define.
@@ -29,4 +30,5 @@ struct JsonExtension {
 /// Parses STN JSON v1. Throws stn::Error with the place of the offending value (no file name).
 [[nodiscard]] ParseResult read_json(const Input& input, JsonExtension* extension = nullptr);
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

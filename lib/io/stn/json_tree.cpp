@@ -6,7 +6,8 @@
 #include "stn/input.hpp"
 #include "stn/json_cursor.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 const JsonNode* JsonNode::member(std::string_view key) const {
   for (std::size_t i = 0; i < keys.size(); ++i) {
@@ -123,4 +124,5 @@ JsonNode parse_json_tree(std::string_view whole, std::size_t offset, std::size_t
   return builder.take();
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

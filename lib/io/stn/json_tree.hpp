@@ -8,7 +8,8 @@
 
 #include "stn/tick_width.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 struct JsonNode {
   enum class Kind { null, boolean, number, string, array, object };
@@ -29,4 +30,5 @@ struct JsonNode {
 [[nodiscard]] JsonNode parse_json_tree(std::string_view whole, std::size_t offset,
                                        std::size_t length, std::size_t max_depth = 64);
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

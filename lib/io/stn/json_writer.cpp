@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 void append_quoted(std::string& out, std::string_view text) {
   const auto needs_escape = [](char ch) {
@@ -142,4 +143,5 @@ void write_json(Output& out, const Network& network) {
   writer.finish();
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -9,7 +9,8 @@
 #include "stn/output.hpp"
 #include "stn/tick_width.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 /// `text` as a JSON string literal, quotes included.
 [[nodiscard]] std::string json_quote(std::string_view text);
@@ -66,4 +67,5 @@ class JsonNetworkWriter {
 /// Writes `network` whole.
 void write_json(Output& out, const Network& network);
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

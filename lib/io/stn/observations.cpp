@@ -2,7 +2,8 @@
 
 #include "stn/tick_scale.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 namespace {
 
@@ -66,4 +67,5 @@ std::pair<TimepointId, Ticks> parse_delay(std::string_view text, const Network& 
   return {*event, *ticks.ticks};
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -12,7 +12,8 @@
 #include "stn/network.hpp"
 #include "stn/tick_width.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 /// One observation: `event` ran at `time`.
 struct Observation {
@@ -47,4 +48,5 @@ class ObservationReader {
 [[nodiscard]] std::pair<TimepointId, Ticks> parse_delay(std::string_view text,
                                                         const Network& network);
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -4,7 +4,8 @@
 
 #include "stn/tick_scale.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 namespace {
 
@@ -271,4 +272,5 @@ Dropped write_plain_text(Output& out, const Network& network) {
   return dropped;
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

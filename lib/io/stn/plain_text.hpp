@@ -24,7 +24,8 @@
 #include "stn/reader.hpp"
 #include "stn/tick_width.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 /// Reads the plain text; sections that an STN reader does not know (`# Oracles`) are skipped
 /// with a warning. Throws stn::Error with the place (no file name).
@@ -34,4 +35,5 @@ namespace stn::inline STN_TICKS {
 /// the format cannot hold.
 [[nodiscard]] Dropped write_plain_text(Output& out, const Network& network);
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -12,7 +12,8 @@
 #include "stn/plain_text.hpp"
 #include "stn/tpn.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 const std::vector<FormatName>& network_formats() {
   static const std::vector<FormatName> formats{
@@ -114,4 +115,5 @@ ParseResult read_network(const Input& input, FileFormat format, const ForeignOpt
   }
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

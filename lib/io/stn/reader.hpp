@@ -11,7 +11,8 @@
 #include "stn/network.hpp"
 #include "stn/tick_width.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 /// The formats stn detects. RMPL plans are detected so that a command can say what to do
 /// with one; only `stn compile` reads them. The others are networks: STN JSON, DIMACS, and
@@ -40,4 +41,5 @@ struct ParseResult {
                                        FileFormat format = FileFormat::automatic,
                                        const ForeignOptions& options = {});
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -3,7 +3,8 @@
 #include "stn/tick_scale.hpp"
 #include "stn/xml.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 namespace {
 
@@ -191,4 +192,5 @@ Dropped write_tpn(Output& out, const Network& network) {
   return dropped;
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -20,7 +20,8 @@
 #include "stn/reader.hpp"
 #include "stn/tick_width.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 /// Reads a TPN; a guard other than `true` (a conditional network) or a probabilistic duration
 /// is refused. Throws stn::Error with the place (no file name).
@@ -29,4 +30,5 @@ namespace stn::inline STN_TICKS {
 /// Writes `network` as a TPN of temporal constraints. Returns what the format cannot hold.
 [[nodiscard]] Dropped write_tpn(Output& out, const Network& network);
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

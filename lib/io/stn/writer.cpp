@@ -7,7 +7,8 @@
 #include "stn/plain_text.hpp"
 #include "stn/tpn.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 Dropped write_network(Output& out, const Network& network, FileFormat format) {
   switch (format) {
@@ -31,4 +32,5 @@ Dropped write_network(Output& out, const Network& network, FileFormat format) {
   return {};
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

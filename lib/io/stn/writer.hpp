@@ -6,10 +6,12 @@
 #include "stn/reader.hpp"
 #include "stn/tick_width.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 /// Writes `network` in `format` (a network format of `network_formats()`). Returns what the
 /// format cannot hold and was left out, for the user to hear of; STN JSON holds everything.
 [[nodiscard]] Dropped write_network(Output& out, const Network& network, FileFormat format);
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <sstream>
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 void load_xml(pugi::xml_document& doc, std::string_view text, unsigned options) {
   const auto parsed = doc.load_buffer(text.data(), text.size(), options, pugi::encoding_utf8);
@@ -34,4 +35,5 @@ void save_xml(Output& out, const pugi::xml_document& doc) {
   out << text.str();
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

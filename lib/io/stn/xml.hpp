@@ -9,7 +9,8 @@
 #include "stn/output.hpp"
 #include "stn/tick_width.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 /// Parses `text` into `doc` (which then points into `text`'s copy); throws stn::Error with the
 /// place of the first syntax error.
@@ -31,4 +32,5 @@ pugi::xml_node new_xml_document(pugi::xml_document& doc, const char* root, const
 /// Writes `doc`, indented by two.
 void save_xml(Output& out, const pugi::xml_document& doc);
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

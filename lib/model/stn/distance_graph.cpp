@@ -2,7 +2,8 @@
 
 #include "stn/huge_pages.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 DistanceGraph empty_graph(std::uint32_t n) {
   DistanceGraph graph;
@@ -56,4 +57,5 @@ DistanceGraph renumbered(const DistanceGraph& graph, const std::vector<Timepoint
   return result;
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -8,7 +8,8 @@
 #include "stn/network.hpp"
 #include "stn/tick_width.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 /// Which bound of which input constraint an arc comes from, packed as constraint * 2 + bound.
 struct ArcSource {
@@ -67,4 +68,5 @@ template <typename Emit>
 [[nodiscard]] DistanceGraph renumbered(const DistanceGraph& graph,
                                        const std::vector<TimepointId>& order);
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

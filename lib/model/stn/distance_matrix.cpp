@@ -2,7 +2,8 @@
 
 #include "stn/error.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 DistanceMatrix::DistanceMatrix(std::uint32_t n) : n_(n), cells_(std::size_t{n} * n, kUnbounded) {}
 
@@ -11,4 +12,5 @@ void DistanceMatrix::throw_unrepresentable() {
               " limit of ticks");
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -9,7 +9,8 @@
 #include "stn/network.hpp"
 #include "stn/tick_width.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 /// d(i, j): the tightest `t(j) - t(i) <= d`, or nothing when unbounded. n x n in memory.
 class DistanceMatrix {
@@ -44,4 +45,5 @@ class DistanceMatrix {
   std::vector<Ticks> cells_;
 };
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -7,7 +7,8 @@
 #include "stn/huge_pages.hpp"
 #include "stn/suggest.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 std::string Timepoints::did_you_mean(std::string_view name) const {
   constexpr std::size_t kSuggested = 10000;
@@ -211,4 +212,5 @@ std::optional<SharedContingentEnd> shared_contingent_end(const Network& network)
   return std::nullopt;
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

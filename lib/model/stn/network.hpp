@@ -12,7 +12,8 @@
 
 #include "stn/ticks.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 using TimepointId = std::uint32_t;
 
@@ -192,4 +193,5 @@ struct SharedContingentEnd {
 };
 [[nodiscard]] std::optional<SharedContingentEnd> shared_contingent_end(const Network& network);
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -2,7 +2,8 @@
 
 #include <algorithm>
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 PairNaming::PairNaming(const Network& input)
     : input_(input), begin_(input.timepoints.size() + 1, 0) {
@@ -47,4 +48,5 @@ Network pair_network(const Network& input, const DistanceMatrix& distances) {
   return result;
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -11,7 +11,8 @@
 #include "stn/network.hpp"
 #include "stn/tick_width.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 /// Names result edges after the input's constraints on the same pair of timepoints.
 class PairNaming {
@@ -68,4 +69,5 @@ void for_each_pair_constraint(const PairNaming& naming, const DistanceMatrix& d,
 /// constraints.
 [[nodiscard]] Network with_header_of(const Network& input);
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

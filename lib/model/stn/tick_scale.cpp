@@ -2,7 +2,8 @@
 
 #include <algorithm>
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 namespace {
 
@@ -117,4 +118,5 @@ std::optional<std::string> sums_out_of_range(const Network& network) {
                       " of them, with room for the algorithms)");
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

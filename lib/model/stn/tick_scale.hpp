@@ -10,7 +10,8 @@
 #include "stn/network.hpp"
 #include "stn/tick_width.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 /// Ticks, or the words that say why a number could not become them.
 struct TicksOrWhy {
@@ -54,4 +55,5 @@ struct IntervalTicks {
 /// magnitudes. Why not, or nothing.
 [[nodiscard]] std::optional<std::string> sums_out_of_range(const Network& network);
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -6,7 +6,8 @@
 #include "stn/json_tree.hpp"
 #include "stn/tick_scale.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 namespace {
 
@@ -217,4 +218,5 @@ ParseResult compile_json_plan(const Input& input, const CompileOptions& options)
   }
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

@@ -10,7 +10,8 @@
 #include "stn/reader.hpp"
 #include "stn/tick_width.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 struct CompileOptions {
   /// The least gap that a strict `<` becomes, in file units; default one tick (the smallest
@@ -25,4 +26,5 @@ struct CompileOptions {
 /// The Allen relations stn compiles, with their inverses; `disjoint` is refused.
 [[nodiscard]] bool is_allen_relation(std::string_view name);
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

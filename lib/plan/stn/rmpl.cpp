@@ -5,7 +5,8 @@
 #include "stn/error.hpp"
 #include "stn/tick_scale.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 namespace {
 
@@ -287,4 +288,5 @@ Network compile_rmpl(const Input& input) {
   return Compiler(input).run();
 }
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn

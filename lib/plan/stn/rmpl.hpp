@@ -13,7 +13,8 @@
 #include "stn/network.hpp"
 #include "stn/tick_width.hpp"
 
-namespace stn::inline STN_TICKS {
+namespace stn {
+inline namespace STN_TICKS {
 
 /// Compiles the program: every block and activity has a start and an end event; a sequence
 /// chains its children end to start with no gap; a parallel block starts every child with it
@@ -21,4 +22,5 @@ namespace stn::inline STN_TICKS {
 /// program's start is the origin. Throws stn::Error with the place and what was expected.
 [[nodiscard]] Network compile_rmpl(const Input& input);
 
-}  // namespace stn::inline STN_TICKS
+}  // namespace STN_TICKS
+}  // namespace stn
