@@ -5,6 +5,7 @@ find_package(doctest REQUIRED)
 # where the random networks of the property tests also carry bounds as programs print doubles.
 set(STN_TICKED_TESTS
   oracle.cpp
+  reference_executive.cpp
   test_ticks.cpp
   test_network.cpp
   test_distance_graph.cpp

@@ -1,8 +1,12 @@
 #include <doctest/doctest.h>
 
+#include <set>
+
 #include "oracle.hpp"
+#include "reference_executive.hpp"
 #include "stn/dispatcher.hpp"
 #include "stn/executive.hpp"
+#include "stn/generate.hpp"
 #include "stn/schedule.hpp"
 
 using namespace stn;
@@ -29,7 +33,91 @@ std::vector<std::string> snapshot(const Dispatcher& d, std::size_t n) {
   return state;
 }
 
+/// Runs the dispatcher and the reference side by side on `form`, and checks after every step
+/// that they agree on everything an executive sees: the enabled units, every window, the
+/// deadline, the next step, refusals, and the changes the dispatcher reports. Besides the
+/// chosen steps, now and then an observation of a random event at a random time.
+void lockstep(const DispatchableForm& form, Pick pick, std::mt19937_64& rng) {
+  const auto n = form.network.timepoints.size();
+  Dispatcher dispatcher(form.network, form.windows);
+  test::ReferenceDispatcher reference(form.network, form.windows);
+  std::vector<Window> windows(n);
+  for (TimepointId v = 0; v < n; ++v) windows[v] = reference.window(v);
+  auto enabled = reference.enabled();
+  REQUIRE(dispatcher.enabled() == enabled);
+  while (!reference.finished()) {
+    REQUIRE_FALSE(dispatcher.finished());
+    CHECK(dispatcher.deadline() == reference.deadline());
+    auto rng_copy = rng;
+    const auto step = next_step(dispatcher, pick, rng);
+    const auto expected = test::reference_next_step(reference, pick, rng_copy);
+    REQUIRE(step.has_value() == expected.has_value());
+    if (!step) break;  // stuck alike (an observation ran an event late)
+    CHECK(step->event == expected->event);
+    CHECK(step->time == expected->time);
+    CHECK(step->window == expected->window);
+    auto event = step->event;
+    auto time = step->time;
+    if (std::uniform_int_distribution<int>(0, 3)(rng) == 0) {  // an observation instead
+      event = std::uniform_int_distribution<TimepointId>(0, static_cast<TimepointId>(n - 1))(rng);
+      time = add(step->time, uniform_ticks(rng, -2, 6));
+    }
+    const bool refused = reference.refuses(event, time);
+    REQUIRE(dispatcher.execute(event, time).has_value() == refused);
+    if (refused) continue;
+    std::set<TimepointId> narrowed, newly;
+    for (TimepointId v = 0; v < n; ++v) {
+      CHECK(dispatcher.time(v) == reference.time(v));
+      if (reference.time(v)) continue;
+      CHECK(dispatcher.window(v) == reference.window(v));
+      if (reference.window(v) != windows[v]) narrowed.insert(v);
+      windows[v] = reference.window(v);
+    }
+    const auto now_enabled = reference.enabled();
+    for (const auto v : now_enabled) {
+      if (!std::binary_search(enabled.begin(), enabled.end(), v)) newly.insert(v);
+    }
+    enabled = now_enabled;
+    CHECK(dispatcher.enabled() == enabled);
+    CHECK(std::vector<TimepointId>(narrowed.begin(), narrowed.end()) == dispatcher.narrowed());
+    CHECK(std::vector<TimepointId>(newly.begin(), newly.end()) == dispatcher.newly_enabled());
+  }
+  CHECK(dispatcher.finished() == reference.finished());
+}
+
 }  // namespace
+
+TEST_CASE("dispatcher::agrees with the reference executive, step by step") {
+  std::mt19937_64 rng(1998);
+  const auto picks = {Pick::earliest, Pick::latest, Pick::middle, Pick::random};
+  SUBCASE("small random networks, rigid components among them") {
+    for (int round = 0; round < 600; ++round) {
+      const auto input = test::random_network(rng, test::consistent_options(round, 2, 3, 8));
+      const auto form = dispatchable_form(input, 1);
+      CAPTURE(round);
+      for (const auto pick : picks) lockstep(form, pick, rng);
+    }
+  }
+  SUBCASE("larger plans of every family") {
+    const std::vector<GenerateOptions> families = {
+        {.family = Family::jobshop, .width = 6, .length = 12},
+        {.family = Family::chains, .width = 8, .length = 20},
+        {.family = Family::random, .timepoints = 150, .constraints = 450},
+        {.family = Family::scalefree, .timepoints = 150, .constraints = 3},
+        {.family = Family::grid, .width = 8, .length = 10},
+        {.family = Family::chordal, .timepoints = 120, .width = 4},
+    };
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      for (auto options : families) {
+        options.seed = seed;
+        const auto form = dispatchable_form(generate(options), 1);
+        CAPTURE(seed);
+        CAPTURE(static_cast<int>(options.family));
+        for (const auto pick : picks) lockstep(form, pick, rng);
+      }
+    }
+  }
+}
 
 TEST_CASE("dispatcher::every run satisfies every constraint, whatever the choices") {
   std::mt19937_64 rng(16412);

@@ -63,3 +63,45 @@ TEST_CASE("input::Input") {
   CHECK(held.kept().reread().text() == "text");
   CHECK_THROWS_AS((void)Input::open(path), Error);
 }
+
+TEST_CASE("input::LineStream") {
+  SUBCASE("a line is given as soon as it has arrived, before the input ends") {
+    int ends[2];
+    REQUIRE(pipe(ends) == 0);
+    LineStream lines("/dev/fd/" + std::to_string(ends[0]));
+    close(ends[0]);
+    REQUIRE(write(ends[1], "first\nsec", 9) == 9);
+    CHECK(lines.next() == "first");  // reading to the end would wait here for ever
+    CHECK(lines.line() == 1);
+    REQUIRE(write(ends[1], "ond\n\nlast", 9) == 9);
+    close(ends[1]);
+    CHECK(lines.next() == "second");
+    CHECK(lines.next() == "");
+    CHECK(lines.next() == "last");
+    CHECK(lines.line() == 4);
+    CHECK_FALSE(lines.next().has_value());
+    CHECK_FALSE(lines.next().has_value());
+  }
+  SUBCASE("held text, a line too long, no file") {
+    auto held = LineStream::from_text("t", "a\nb");
+    CHECK(held.next() == "a");
+    CHECK(held.next() == "b");
+    CHECK_FALSE(held.next().has_value());
+    char path[] = "/tmp/stn-lines-XXXXXX";
+    const int fd = mkstemp(path);
+    REQUIRE(fd >= 0);
+    close(fd);
+    std::ofstream(path) << "ok\n" << std::string(LineStream::kMaxLine + 10, 'x');
+    LineStream long_line(path);
+    CHECK(long_line.next() == "ok");
+    try {
+      (void)long_line.next();
+      FAIL("a line past the limit was given");
+    } catch (const Error& e) {
+      CHECK(e.located() == std::string(path) + ":2:1: a line longer than 1048576 bytes");
+    }
+    std::remove(path);
+    const std::string gone = path;
+    CHECK_THROWS_WITH(LineStream{gone}, "cannot open: No such file or directory");
+  }
+}

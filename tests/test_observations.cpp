@@ -8,8 +8,8 @@ using namespace stn;
 namespace {
 
 std::string error_of(const std::string& text, const Network& network) {
-  const auto input = Input::from_text("obs", text);
-  ObservationReader reader(input, network);
+  auto lines = LineStream::from_text("obs", text);
+  ObservationReader reader(lines, network);
   try {
     while (reader.next()) {
     }
@@ -23,8 +23,8 @@ std::string error_of(const std::string& text, const Network& network) {
 
 TEST_CASE("observations::ObservationReader") {
   const auto network = test::make_network({{"A", "B", "0", "10"}, {"B", "the end", "1", "2"}}, 1);
-  const auto input = Input::from_text("obs", "# comment\nA 0\n\n  B 1.5  # late\nthe end 3\r\n");
-  ObservationReader reader(input, network);
+  auto lines = LineStream::from_text("obs", "# comment\nA 0\n\n  B 1.5  # late\nthe end 3\r\n");
+  ObservationReader reader(lines, network);
   const auto a = reader.next(), b = reader.next(), end = reader.next();
   REQUIRE((a && b && end));
   CHECK(a->event == *network.timepoints.find("A"));

@@ -1,7 +1,6 @@
 #include "stn/dispatcher.hpp"
 
 #include <iostream>
-#include <map>
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
@@ -18,6 +17,13 @@ inline namespace STN_TICKS {
 
 namespace {
 
+/// What the trace says after each observed event about the enabled set.
+enum class Enabled {
+  none,     ///< nothing (simulations)
+  changes,  ///< the units that event enabled
+  all,      ///< every enabled unit
+};
+
 struct DispatchOptions {
   InputOptions input;
   bool simulate = false;
@@ -27,6 +33,7 @@ struct DispatchOptions {
   std::string observe;
   bool realtime = false;
   bool partial = false;
+  Enabled enabled = Enabled::changes;  ///< after each observation
   std::string output;
   double time_scale = 1.0;
   int decimals = 3;
@@ -34,24 +41,20 @@ struct DispatchOptions {
   unsigned threads = 0;
 };
 
-/// Prints the trace, as text lines or JSON lines, one per dispatched unit.
+/// Prints the trace, as text lines or JSON lines, one per dispatched unit. Each line costs
+/// what the step changed (its unit, the windows it narrowed, what it enabled), unless the
+/// whole enabled set is asked for.
 class Trace {
  public:
+  /// `interactive`: each line is sent at once (an executive or a pipeline waits for it).
   Trace(const stn::DispatchableForm& form, const stn::Dispatcher& dispatcher, bool json,
-        const std::string& path)
-      : form_(form), dispatcher_(dispatcher), json_(json), out_(path) {}
+        const std::string& path, bool interactive)
+      : form_(form), dispatcher_(dispatcher), json_(json), interactive_(interactive), out_(path) {}
   /// The trace is complete: a file named by -o appears.
   void commit() { out_.commit(); }
 
-  /// Remembers the windows before a step, to report what it changed.
-  void before() {
-    windows_.clear();
-    for (stn::TimepointId v = 0; v < form_.network.timepoints.size(); ++v) {
-      if (!dispatcher_.executed(v)) windows_.emplace(v, dispatcher_.window(v));
-    }
-  }
   void step(stn::TimepointId event, const stn::Window& window, const std::string& note,
-            bool with_enabled);
+            Enabled enabled);
   void refused(const std::string& event, stn::Ticks time, const stn::Refusal& refusal);
   void enabled();
   void due(stn::TimepointId event, stn::Ticks time);
@@ -59,7 +62,7 @@ class Trace {
  private:
   void line(const std::string& text) {
     out_ << (json_ ? text : stn::printable(text)) << "\n";
-    out_.flush();
+    if (interactive_) out_.flush();
   }
   [[nodiscard]] const std::string& name(stn::TimepointId v) const {
     return form_.network.timepoints.name(v);
@@ -80,8 +83,8 @@ class Trace {
   const stn::DispatchableForm& form_;
   const stn::Dispatcher& dispatcher_;
   bool json_;
+  bool interactive_;
   stn::Output out_;
-  std::map<stn::TimepointId, stn::Window> windows_;
 };
 
 std::string Trace::windows_text(const std::vector<stn::TimepointId>& events) const {
@@ -120,14 +123,11 @@ void Trace::enabled() {
 }
 
 void Trace::step(stn::TimepointId event, const stn::Window& window, const std::string& note,
-                 bool with_enabled) {
+                 Enabled enabled) {
   const auto& net = form_.network;
   const auto time = net.decimal_text(*dispatcher_.time(event));
-  std::vector<stn::TimepointId> changed;
-  for (const auto& [v, old] : windows_) {
-    if (!dispatcher_.executed(v) && dispatcher_.window(v) != old) changed.push_back(v);
-  }
-  const auto& unit = dispatcher_.unit(event);
+  const auto& changed = dispatcher_.narrowed();
+  const auto unit = dispatcher_.unit(event);
   if (json_) {
     auto events = stn::JsonBuilder::array();
     for (const auto m : unit) events.item(stn::json_quote(name(m)));
@@ -135,7 +135,9 @@ void Trace::step(stn::TimepointId event, const stn::Window& window, const std::s
     object.raw("time", time).raw("events", events.text()).raw("window", window_json(net, window));
     if (!note.empty()) object.string("note", note);
     object.raw("updates", windows_text(changed));
-    if (with_enabled) object.raw("enabled", windows_text(dispatcher_.enabled()));
+    if (enabled == Enabled::changes)
+      object.raw("newly_enabled", windows_text(dispatcher_.newly_enabled()));
+    if (enabled == Enabled::all) object.raw("enabled", windows_text(dispatcher_.enabled()));
     return line(object.text());
   }
   std::string members;
@@ -143,8 +145,11 @@ void Trace::step(stn::TimepointId event, const stn::Window& window, const std::s
   const auto updates = windows_text(changed);
   line(time + "  " + members + "  window " + net.interval_text(window.earliest, window.latest) +
        (note.empty() ? "" : "  (" + note + ")") + (updates.empty() ? "" : "  ->  " + updates));
-  if (with_enabled && dispatcher_.finished()) return line("enabled: (all executed)");
-  if (with_enabled) enabled();
+  if (enabled == Enabled::none) return;
+  if (dispatcher_.finished()) return line("enabled: (all executed)");
+  if (enabled == Enabled::all) return this->enabled();
+  if (!dispatcher_.newly_enabled().empty())
+    line("newly enabled: " + windows_text(dispatcher_.newly_enabled()));
 }
 
 void Trace::refused(const std::string& event, stn::Ticks time, const stn::Refusal& refusal) {
@@ -199,7 +204,6 @@ int simulate(const DispatchOptions& options, const stn::DispatchableForm& form,
   stn::Simulation simulation(dispatcher, form.network, form.origin,
                              simulation_options(options, form.network));
   while (const auto step = simulation.next()) {
-    trace.before();
     if (const auto refusal = dispatcher.execute(step->planned.event, step->time)) {
       trace.refused(form.network.timepoints.name(step->planned.event), step->time, *refusal);
       return kExitNo;
@@ -207,27 +211,26 @@ int simulate(const DispatchOptions& options, const stn::DispatchableForm& form,
     if (options.realtime)
       trace.due(step->planned.event, step->time);
     else
-      trace.step(step->planned.event, step->planned.window, step->note, false);
+      trace.step(step->planned.event, step->planned.window, step->note, Enabled::none);
   }
   return kExitOk;
 }
 
 int observe(const DispatchOptions& options, const stn::DispatchableForm& form,
             stn::Dispatcher& dispatcher, Trace& trace) {
-  const auto input = stn::Input::open(options.observe);
-  stn::ObservationReader observations(input, form.network);
+  stn::LineStream lines(options.observe);
+  stn::ObservationReader observations(lines, form.network);
   int status = kExitOk;
   trace.enabled();
   while (const auto observed = observations.next()) {
     const auto window = dispatcher.window(observed->event);
-    trace.before();
     if (const auto refusal = dispatcher.execute(observed->event, observed->time)) {
       // The state stays as it was: the run goes on.
       trace.refused(form.network.timepoints.name(observed->event), observed->time, *refusal);
       status = kExitNo;
       continue;
     }
-    trace.step(observed->event, window, "", true);
+    trace.step(observed->event, window, "", options.enabled);
   }
   if (!options.partial && !dispatcher.finished()) {
     std::string left;
@@ -243,6 +246,9 @@ int observe(const DispatchOptions& options, const stn::DispatchableForm& form,
 }
 
 int run_dispatch(const DispatchOptions& options) {
+  if (options.observe == "-" && stn::is_standard_input(options.input.file))
+    throw stn::Error(
+        "--observe -: the plan is read from standard input; give one of them as a file");
   auto network = load_network(options.input);
   if (options.decimals > stn::kMaxDecimals)
     throw stn::Error("--decimals: at most " + std::to_string(stn::kMaxDecimals));
@@ -253,7 +259,8 @@ int run_dispatch(const DispatchOptions& options) {
   if (options.time_scale <= 0) throw stn::Error("--time-scale must be positive");
   const auto form = stn::dispatchable_form(network, options.threads);
   stn::Dispatcher dispatcher(form.network, form.windows);
-  Trace trace(form, dispatcher, options.format == OutputFormat::json, options.output);
+  const bool interactive = options.realtime || !options.observe.empty();
+  Trace trace(form, dispatcher, options.format == OutputFormat::json, options.output, interactive);
   if (form.virtual_origin)
     (void)dispatcher.execute(form.origin, 0);  // it precedes everything, at 0
   const auto status = options.observe.empty() ? simulate(options, form, dispatcher, trace)
@@ -276,13 +283,16 @@ void setup_dispatch(CLI::App& stn, int& status) {
       "(at 0); without an origin, a virtual one precedes every event.\n"
       "  --simulate (default)  a clock runs the plan; --pick chooses times, --delay and --noise\n"
       "                        perturb them to show what the flexibility absorbs\n"
-      "  --observe FILE        reads `EVENT TIME` lines (- for standard input); after each, the\n"
-      "                        enabled events and their windows from now on; a refused one\n"
+      "  --observe FILE        reads `EVENT TIME` lines (- for standard input), answering each\n"
+      "                        as it arrives: the windows it narrowed and the events it enabled\n"
+      "                        (every enabled event and its window from now on with --enabled\n"
+      "                        all; the whole set is printed once at the start); a refused one\n"
       "                        changes nothing (the run goes on and exits 1); events left\n"
       "                        unexecuted at the end are listed and exit 1, unless --partial\n"
       "  --realtime            prints `TIME EVENT` when each event is due on the wall clock\n"
       "                        (--time-scale seconds per unit), for pipelines to act on\n"
-      "The modes exclude each other, and options of one mode are refused in another.\n\n"
+      "The modes exclude each other, and options of one mode are refused in another. One event\n"
+      "costs its edges in the dispatchable network (times log n), not the plan.\n\n"
       "Exit status: 0 success, 1 inconsistent plan, a refused execution (the violated\n"
       "constraint is named) or an unfinished plan, 2 bad usage or input, 3 internal error.");
   add_input_options(*command, options->input);
@@ -304,6 +314,10 @@ void setup_dispatch(CLI::App& stn, int& status) {
                           "read observed `EVENT TIME` lines from FILE (- for standard input)");
   auto* partial = command->add_flag("--partial", options->partial,
                                     "with --observe: events may be left unexecuted at the end");
+  auto* enabled = add_choice(*command, "--enabled", options->enabled,
+                             {{"new", Enabled::changes}, {"all", Enabled::all}},
+                             "with --observe: after each event, the events it enabled (new), or "
+                             "every enabled event (all)");
   auto* realtime = command->add_flag("--realtime", options->realtime,
                                      "emit each event when its time comes on the wall clock");
   auto* scale =
@@ -311,6 +325,7 @@ void setup_dispatch(CLI::App& stn, int& status) {
           ->add_option("--time-scale", options->time_scale, "seconds of wall clock per time unit")
           ->capture_default_str();
   partial->needs(observe);
+  enabled->needs(observe);
   realtime->excludes(command->get_option("--pick"));
   scale->needs(realtime);
   for (auto* simulation_only : {simulate, delay, noise, realtime, command->get_option("--pick"),

@@ -34,31 +34,28 @@ DispatchableForm dispatchable_form(const Network& input, unsigned threads) {
   return form;
 }
 
-std::optional<Step> next_step(const Dispatcher& dispatcher, Pick pick, std::mt19937_64& rng) {
-  const auto deadline = dispatcher.deadline();
-  std::optional<Step> best;
-  Ticks best_start = 0, best_end = 0;
-  bool best_bounded = false;
-  for (const auto v : dispatcher.enabled()) {
-    const auto w = dispatcher.window(v);
-    auto start = w.earliest;
-    if (const auto now = dispatcher.now(); now && (!start || *now > *start)) start = now;
-    auto end = w.latest;
-    if (deadline && (!end || *deadline < *end)) end = deadline;
-    if (!start) start = end ? std::min<Ticks>(*end, 0) : 0;
-    if (end && *start > *end) continue;
-    if (!best || *start < best_start) {
-      best = Step{v, *start, w};
-      best_start = *start;
-      best_end = end.value_or(*start);
-      best_bounded = end.has_value();
-    }
+Ticks pick_time(Pick pick, Ticks start, Ticks end, std::mt19937_64& rng) {
+  switch (pick) {
+    case Pick::earliest:
+      return start;
+    case Pick::latest:
+      return end;
+    case Pick::middle:
+      return add(start, add(end, negate(start)) / 2);
+    case Pick::random:
+      return uniform_ticks(rng, start, end);
   }
-  if (!best || !best_bounded || pick == Pick::earliest) return best;
-  if (pick == Pick::latest) best->time = best_end;
-  if (pick == Pick::middle) best->time = add(best_start, add(best_end, negate(best_start)) / 2);
-  if (pick == Pick::random) best->time = uniform_ticks(rng, best_start, best_end);
-  return best;
+  return start;
+}
+
+std::optional<Step> next_step(const Dispatcher& dispatcher, Pick pick, std::mt19937_64& rng) {
+  const auto first = dispatcher.first();
+  if (!first) return std::nullopt;
+  Step step{first->event, first->start, dispatcher.window(first->event)};
+  // Every pending deadline bounds the step, and the earliest of them is the tightest.
+  if (const auto deadline = dispatcher.deadline())
+    step.time = pick_time(pick, first->start, *deadline, rng);
+  return step;
 }
 
 std::vector<Ticks> greedy_schedule(const Network& network, Pick pick, std::uint64_t seed,

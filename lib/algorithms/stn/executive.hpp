@@ -36,9 +36,12 @@ struct Step {
   Window window;
 };
 
+/// A time in [start, end] as `pick` says (random: uniform, drawn from `rng`).
+[[nodiscard]] Ticks pick_time(Pick pick, Ticks start, Ticks end, std::mt19937_64& rng);
+
 /// The next step: among enabled units that can run before every pending deadline, the one
-/// that can run first (ties by id), at a time in its window chosen by `pick`. Nothing when
-/// finished or stuck.
+/// that can run first (ties by id), at a time chosen by `pick` between that and the earliest
+/// deadline (Dispatcher::first). Nothing when finished or stuck. O(1) but for the draw.
 [[nodiscard]] std::optional<Step> next_step(const Dispatcher& dispatcher, Pick pick,
                                             std::mt19937_64& rng);
 

@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <cstring>
 #include <optional>
+#include <utility>
 
 namespace stn {
 
@@ -68,7 +69,7 @@ void Input::forget_standard_input() {
 }
 
 Input Input::open(const std::string& path) {
-  const bool standard_input = path.empty() || path == "-";
+  const bool standard_input = is_standard_input(path);
   if (standard_input && standard_input_text()) return *standard_input_text();
   const auto name = standard_input ? std::string("<stdin>") : path;
   const int fd = standard_input ? STDIN_FILENO : ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
@@ -130,6 +131,78 @@ Input Input::reread() const {
   if (storage_ || !descriptor_) return *this;
   auto input = map(name_, *descriptor_, size_);
   return input.storage_ ? input : *this;
+}
+
+LineStream::LineStream(const std::string& path) {
+  const bool standard_input = is_standard_input(path);
+  name_ = standard_input ? std::string("<stdin>") : path;
+  fd_ = standard_input ? STDIN_FILENO : ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd_ < 0) throw Error(std::string("cannot open: ") + std::strerror(errno), {}, path);
+  owns_fd_ = !standard_input;
+  struct stat info {};
+  if (::fstat(fd_, &info) == 0 && S_ISDIR(info.st_mode)) {
+    if (owns_fd_) ::close(fd_);
+    fd_ = -1;
+    throw Error("is a directory", {}, name_);
+  }
+}
+
+LineStream LineStream::from_text(std::string name, std::string text) {
+  LineStream lines;
+  lines.name_ = std::move(name);
+  lines.buffer_ = std::move(text);
+  return lines;
+}
+
+LineStream::LineStream(LineStream&& other) noexcept
+    : name_(std::move(other.name_)),
+      fd_(std::exchange(other.fd_, -1)),
+      owns_fd_(std::exchange(other.owns_fd_, false)),
+      buffer_(std::move(other.buffer_)),
+      start_(other.start_),
+      searched_(other.searched_),
+      line_(other.line_) {}
+
+LineStream::~LineStream() {
+  if (owns_fd_ && fd_ >= 0) ::close(fd_);
+}
+
+std::optional<std::string_view> LineStream::next() {
+  for (;;) {
+    const auto end = buffer_.find('\n', std::max(start_, searched_));
+    if (end != std::string::npos || (fd_ < 0 && start_ < buffer_.size())) {
+      const auto stop = end == std::string::npos ? buffer_.size() : end;
+      const std::string_view line(buffer_.data() + start_, stop - start_);
+      start_ = searched_ = stop + 1;
+      ++line_;
+      return line;
+    }
+    if (fd_ < 0) return std::nullopt;
+    searched_ = buffer_.size();
+    if (searched_ - start_ > kMaxLine)
+      throw Error("a line longer than " + std::to_string(kMaxLine) + " bytes", {line_ + 1, 1},
+                  name_);
+    read_more();
+  }
+}
+
+/// Appends what the descriptor has now (at least a byte, or the end), dropping used lines.
+void LineStream::read_more() {
+  buffer_.erase(0, start_);
+  searched_ -= start_, start_ = 0;
+  const auto size = buffer_.size();
+  buffer_.resize(size + (std::size_t{1} << 16));
+  for (;;) {
+    const auto got = ::read(fd_, buffer_.data() + size, buffer_.size() - size);
+    if (got < 0 && errno == EINTR) continue;
+    if (got < 0) throw Error(std::string("cannot read: ") + std::strerror(errno), {}, name_);
+    buffer_.resize(size + static_cast<std::size_t>(got));
+    if (got == 0) {
+      if (owns_fd_) ::close(fd_);
+      fd_ = -1, owns_fd_ = false;
+    }
+    return;
+  }
 }
 
 std::size_t byte_order_mark(std::string_view text) {

@@ -3,7 +3,9 @@
 /// Files (and standard input redirected from one) are mapped: up to 1 GB faulted in at once,
 /// larger ones paged in on demand and released behind the reader. A pipe is read into memory.
 
+#include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -30,6 +32,11 @@ class PageRelease {
   const char* base_ = nullptr;
   mutable std::size_t released_ = 0;
 };
+
+/// Whether `path` names standard input: "-", or nothing.
+[[nodiscard]] inline bool is_standard_input(std::string_view path) {
+  return path.empty() || path == "-";
+}
 
 /// The bytes of one input; `name` is the path, or `<stdin>`.
 class Input {
@@ -65,6 +72,42 @@ class Input {
   std::size_t size_ = 0;                   // of a mapped file
   std::shared_ptr<const int> descriptor_;  // a mapped file's, kept open for reread()
   std::shared_ptr<const void> storage_;    // owns the bytes behind text_
+};
+
+/// The lines of an input as they come: from a pipe, each line is given as soon as it has
+/// arrived, not at the end of the input (an executive answers one observation at a time).
+class LineStream {
+ public:
+  /// Opens `path`, or standard input when it is "-" or empty. Throws stn::Error when unreadable.
+  explicit LineStream(const std::string& path);
+  /// Lines held in memory (tests).
+  static LineStream from_text(std::string name, std::string text);
+  LineStream(const LineStream&) = delete;
+  LineStream& operator=(const LineStream&) = delete;
+  LineStream(LineStream&& other) noexcept;
+  LineStream& operator=(LineStream&&) = delete;
+  ~LineStream();
+
+  [[nodiscard]] const std::string& name() const { return name_; }
+  /// The next line without its end ('\n'), valid until the next call; nothing at the end.
+  /// Throws stn::Error for a read error, or a line longer than kMaxLine bytes.
+  [[nodiscard]] std::optional<std::string_view> next();
+  /// The number of the line last given, from 1.
+  [[nodiscard]] std::uint64_t line() const { return line_; }
+
+  static constexpr std::size_t kMaxLine = std::size_t{1} << 20;
+
+ private:
+  LineStream() = default;
+  void read_more();
+
+  std::string name_;
+  int fd_ = -1;  // -1: nothing more to read
+  bool owns_fd_ = false;
+  std::string buffer_;
+  std::size_t start_ = 0;     // of the next line in buffer_
+  std::size_t searched_ = 0;  // buffer_[start_, searched_) holds no line end
+  std::uint64_t line_ = 0;
 };
 
 /// The length of the UTF-8 byte-order mark that `text` starts with: 3, or 0 without one.

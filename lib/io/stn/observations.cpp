@@ -18,17 +18,12 @@ TicksOrWhy time_of(std::string_view text, const Network& network) {
 }  // namespace
 
 void ObservationReader::fail(std::size_t column, const std::string& message) const {
-  throw Error(message, {line_, column}, input_.name());
+  throw Error(message, {lines_.line(), column}, lines_.name());
 }
 
 std::optional<Observation> ObservationReader::next() {
-  const auto text = input_.text();
-  while (start_ < text.size()) {
-    ++line_;
-    auto end = text.find('\n', start_);
-    if (end == std::string_view::npos) end = text.size();
-    auto line = text.substr(start_, end - start_);
-    start_ = end + 1;
+  while (auto next_line = lines_.next()) {
+    auto line = *next_line;
     if (const auto hash = line.find('#'); hash != std::string_view::npos)
       line = line.substr(0, hash);
     while (!line.empty() && (line.back() == ' ' || line.back() == '\t' || line.back() == '\r'))

@@ -21,23 +21,21 @@ struct Observation {
   Ticks time = 0;
 };
 
-/// Reads `EVENT TIME` lines one at a time (blank lines and `# comments` skipped; the event's
-/// name may hold blanks, the time is the last word). Throws stn::Error with the input's name
-/// and the place for a malformed line, an unknown event or a time that is not one.
+/// Reads `EVENT TIME` lines one at a time, each as soon as it has arrived (blank lines and
+/// `# comments` skipped; the event's name may hold blanks, the time is the last word). Throws
+/// stn::Error with the input's name and the place for a malformed line, an unknown event or a
+/// time that is not one.
 class ObservationReader {
  public:
-  /// REQUIRES: `input` and `network` outlive the reader.
-  ObservationReader(const Input& input, const Network& network)
-      : input_(input), network_(network) {}
+  /// REQUIRES: `lines` and `network` outlive the reader.
+  ObservationReader(LineStream& lines, const Network& network) : lines_(lines), network_(network) {}
   /// The next observation, or nothing at the end of the input.
   [[nodiscard]] std::optional<Observation> next();
 
  private:
   [[noreturn]] void fail(std::size_t column, const std::string& message) const;
-  const Input& input_;
+  LineStream& lines_;
   const Network& network_;
-  std::size_t start_ = 0;
-  std::uint64_t line_ = 0;
 };
 
 /// `text` as a time in ticks of `network` (no rescaling). Throws stn::Error naming `option`.

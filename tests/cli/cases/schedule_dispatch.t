@@ -31,11 +31,10 @@ C waits and the whole chain absorbs it:
   $ printf 'A 0\nC 2.1\nB 3.1\nD 4.1\n' | stn dispatch --observe - data/lecture-abcd.json
   enabled: A [0, 0], C [0, 9]
   0  A  window [0, 0]
-  enabled: C [0, 9]
   2.1  C  window [0, 9]  ->  B [3.1, 3.1]
-  enabled: B [3.1, 3.1]
+  newly enabled: B [3.1, 3.1]
   3.1  B  window [3.1, 3.1]  ->  D [4.1, 4.1]
-  enabled: D [4.1, 4.1]
+  newly enabled: D [4.1, 4.1]
   4.1  D  window [4.1, 4.1]
   enabled: (all executed)
 
@@ -44,12 +43,11 @@ But once C has run at 2, B is fixed at 3. A refused observation changes nothing:
   $ printf 'A 0\nC 2\nB 3.1\nB 3\n' | stn dispatch --observe - data/lecture-abcd.json
   enabled: A [0, 0], C [0, 9]
   0  A  window [0, 0]
-  enabled: C [0, 9]
   2  C  window [0, 9]  ->  B [3, 3]
-  enabled: B [3, 3]
+  newly enabled: B [3, 3]
   refused: B at 3.1: too late: B had to run by 3 (violates "CB" C -> B [1, 1])
   3  B  window [3, 3]  ->  D [4, 4]
-  enabled: D [4, 4]
+  newly enabled: D [4, 4]
   stn: unfinished: the observations end with events not executed: D (--partial if that is meant)
   [1]
 
@@ -62,7 +60,6 @@ B at 4 with C at 3 is fine; B at 100 is past every deadline (C by 9, B by 10):
   $ printf 'A 0\nC 99\n' | stn dispatch --observe - data/lecture-abcd.json
   enabled: A [0, 0], C [0, 9]
   0  A  window [0, 0]
-  enabled: C [0, 9]
   refused: C at 99: too late: C had to run by 9 (its window relative to the origin)
   stn: unfinished: the observations end with events not executed: B, C, D (--partial if that is meant)
   [1]
@@ -70,7 +67,6 @@ B at 4 with C at 3 is fine; B at 100 is past every deadline (C by 9, B by 10):
   $ printf 'A 0\nB 100\n' | stn dispatch --observe - data/lecture-abcd.json
   enabled: A [0, 0], C [0, 9]
   0  A  window [0, 0]
-  enabled: C [0, 9]
   refused: B at 100: it is not enabled: C must run first (violates "CB" C -> B [1, 1])
   stn: unfinished: the observations end with events not executed: B, C, D (--partial if that is meant)
   [1]
@@ -79,10 +75,14 @@ Events are enabled only after their predecessors over negative edges:
 
   $ printf 'A 0\nD 2\n' | stn dispatch --observe - --format json data/lecture-abcd.json
   {"enabled": {"A": [0, 0], "C": [0, 9]}}
-  {"time": 0, "events": ["A"], "window": [0, 0], "updates": {}, "enabled": {"C": [0, 9]}}
+  {"time": 0, "events": ["A"], "window": [0, 0], "updates": {}, "newly_enabled": {}}
   {"refused": "D", "time": 2, "reason": "it is not enabled: B must run first", "violates": [{"id": "BD", "from": "B", "to": "D", "bounds": [1, 1]}]}
   stn: unfinished: the observations end with events not executed: B, C, D (--partial if that is meant)
   [1]
+  $ printf 'A 0\nC 1\n' | stn dispatch --observe - --format json --enabled all --partial data/lecture-abcd.json
+  {"enabled": {"A": [0, 0], "C": [0, 9]}}
+  {"time": 0, "events": ["A"], "window": [0, 0], "updates": {}, "enabled": {"C": [0, 9]}}
+  {"time": 1, "events": ["C"], "window": [0, 9], "updates": {"B": [2, 2]}, "enabled": {"B": [2, 2]}}
 
 Simulation, with a delay the plan absorbs and one it does not:
 
@@ -115,7 +115,6 @@ Bad observations are errors with their place:
   $ printf 'A 0\nX 1\n' | stn dispatch --observe - data/lecture-abcd.json
   enabled: A [0, 0], C [0, 9]
   0  A  window [0, 0]
-  enabled: C [0, 9]
   stn: error: <stdin>:2:1: unknown event "X"
   [2]
 
@@ -156,9 +155,11 @@ nor any event past its window:
 
   $ for seed in 1 2 3 4 5 6 7 8 9 10; do stn dispatch --noise 0.5 --seed $seed data/lecture-abcd.json > /dev/null || echo "seed $seed: $?"; done
 
-Windows are shown from now on; an unfinished observation is a "no" unless it is meant:
+After each observed event the trace says what changed: the windows it narrowed and the
+events it newly enabled. `--enabled all` prints every enabled event instead, with windows
+from now on; an unfinished observation is a "no" unless it is meant:
 
-  $ echo '{"stn": 1, "origin": "O", "constraints": [{"from": "O", "to": "X", "bounds": [0, 10]}, {"from": "O", "to": "Y", "bounds": [0, 10]}]}' > $SCRATCH/xy.json; printf 'O 0\nX 5\n' | stn dispatch --observe - --partial $SCRATCH/xy.json
+  $ echo '{"stn": 1, "origin": "O", "constraints": [{"from": "O", "to": "X", "bounds": [0, 10]}, {"from": "O", "to": "Y", "bounds": [0, 10]}]}' > $SCRATCH/xy.json; printf 'O 0\nX 5\n' | stn dispatch --observe - --partial --enabled all $SCRATCH/xy.json
   enabled: O [0, 0], X [0, 10], Y [0, 10]
   0  O  window [0, 0]
   enabled: X [0, 10], Y [0, 10]
@@ -167,9 +168,7 @@ Windows are shown from now on; an unfinished observation is a "no" unless it is 
   $ printf 'O 0\nX 5\n' | stn dispatch --observe - $SCRATCH/xy.json
   enabled: O [0, 0], X [0, 10], Y [0, 10]
   0  O  window [0, 0]
-  enabled: X [0, 10], Y [0, 10]
   5  X  window [0, 10]
-  enabled: Y [5, 10]
   stn: unfinished: the observations end with events not executed: Y (--partial if that is meant)
   [1]
   $ stn dispatch --realtime --time-scale 0.001 --format json data/lecture-abcd.json
@@ -182,3 +181,18 @@ Windows are shown from now on; an unfinished observation is a "no" unless it is 
   0  C  window [0, 9]  ->  B [1, 1]
   1  B  window [1, 1]  ->  D [2, 2]
   2  D  window [2, 2]
+
+Each observation is answered as it arrives, not when the input ends (here the input stays
+open for 4 seconds, and the dispatcher is stopped after 3):
+
+  $ { echo 'A 0'; sleep 4; } | timeout 3 stn dispatch --observe - --partial data/lecture-abcd.json
+  enabled: A [0, 0], C [0, 9]
+  0  A  window [0, 0]
+  [124]
+  $ stn dispatch --enabled all data/lecture-abcd.json
+  stn: error: --enabled requires --observe
+  (try `stn dispatch --help`)
+  [2]
+  $ stn dispatch --observe - < data/lecture-abcd.json
+  stn: error: --observe -: the plan is read from standard input; give one of them as a file
+  [2]

@@ -33,11 +33,11 @@ ticks (10^23 of them), so every command reads the file into 128-bit ticks, exact
   $ stn dispatch --observe - data/doubles.json <<< $'start 0\narrive 400.123\nsampled 402\nuplink 650'
   enabled: start [0, 0]
   0  start  window [0, 0]
-  enabled: arrive [319.90010000000007, 86398.42119349822048894]
+  newly enabled: arrive [319.90010000000007, 86398.42119349822048894]
   400.123  arrive  window [319.90010000000007, 86398.42119349822048894]  ->  sampled [401.4351398351128444, 460.123000000000014], uplink [600, 680.223]
-  enabled: sampled [401.4351398351128444, 460.123000000000014]
+  newly enabled: sampled [401.4351398351128444, 460.123000000000014]
   402  sampled  window [401.4351398351128444, 460.123000000000014]
-  enabled: uplink [600, 680.223]
+  newly enabled: uplink [600, 680.223]
   650  uplink  window [600, 680.223]
   enabled: (all executed)
   $ stn dot data/doubles.json | grep -c -- '->'
