@@ -4,9 +4,11 @@
 
 #include "oracle.hpp"
 #include "reference_executive.hpp"
+#include "stn/consistency.hpp"
 #include "stn/dispatcher.hpp"
 #include "stn/executive.hpp"
 #include "stn/generate.hpp"
+#include "stn/minimize.hpp"
 #include "stn/schedule.hpp"
 
 using namespace stn;
@@ -33,14 +35,17 @@ std::vector<std::string> snapshot(const Dispatcher& d, std::size_t n) {
   return state;
 }
 
-/// Runs the dispatcher and the reference side by side on `form`, and checks after every step
+/// Runs the dispatcher on `form` and the reference on `reference_form` side by side (the same
+/// timepoints), and checks after every step
 /// that they agree on everything an executive sees: the enabled units, every window, the
 /// deadline, the next step, refusals, and the changes the dispatcher reports. Besides the
 /// chosen steps, now and then an observation of a random event at a random time.
-void lockstep(const DispatchableForm& form, Pick pick, std::mt19937_64& rng) {
+void lockstep(const DispatchableForm& form, const DispatchableForm& reference_form, Pick pick,
+              std::mt19937_64& rng) {
   const auto n = form.network.timepoints.size();
+  REQUIRE(reference_form.network.timepoints.size() == n);
   Dispatcher dispatcher(form.network, form.windows);
-  test::ReferenceDispatcher reference(form.network, form.windows);
+  test::ReferenceDispatcher reference(reference_form.network, reference_form.windows);
   std::vector<Window> windows(n);
   for (TimepointId v = 0; v < n; ++v) windows[v] = reference.window(v);
   auto enabled = reference.enabled();
@@ -85,6 +90,25 @@ void lockstep(const DispatchableForm& form, Pick pick, std::mt19937_64& rng) {
   CHECK(dispatcher.finished() == reference.finished());
 }
 
+/// The dispatchable form of the first release: a virtual origin added to the plan with an
+/// arc from every timepoint, and the whole minimized.
+DispatchableForm with_origin_arcs(const Network& input) {
+  auto plan = input;
+  std::string name = "(origin)";
+  while (plan.timepoints.find(name)) name = "(" + name + ")";
+  const auto origin = plan.timepoints.intern(name);
+  for (TimepointId v = 0; v < origin; ++v) plan.add(Constraint{origin, v, 0, std::nullopt});
+  plan.origin = origin;
+  const auto graph = distance_graph(plan);
+  const auto consistency = check_consistency(graph);
+  DispatchableForm form;
+  form.network = dispatchable_network(plan, minimize_fast(graph, consistency.potential, 1));
+  form.origin = origin;
+  form.virtual_origin = true;
+  form.windows = execution_windows({graph, consistency.potential, origin});
+  return form;
+}
+
 }  // namespace
 
 TEST_CASE("dispatcher::agrees with the reference executive, step by step") {
@@ -95,7 +119,7 @@ TEST_CASE("dispatcher::agrees with the reference executive, step by step") {
       const auto input = test::random_network(rng, test::consistent_options(round, 2, 3, 8));
       const auto form = dispatchable_form(input, 1);
       CAPTURE(round);
-      for (const auto pick : picks) lockstep(form, pick, rng);
+      for (const auto pick : picks) lockstep(form, form, pick, rng);
     }
   }
   SUBCASE("larger plans of every family") {
@@ -113,7 +137,7 @@ TEST_CASE("dispatcher::agrees with the reference executive, step by step") {
         const auto form = dispatchable_form(generate(options), 1);
         CAPTURE(seed);
         CAPTURE(static_cast<int>(options.family));
-        for (const auto pick : picks) lockstep(form, pick, rng);
+        for (const auto pick : picks) lockstep(form, form, pick, rng);
       }
     }
   }
@@ -202,4 +226,31 @@ TEST_CASE("dispatcher::the lecture's example") {
   REQUIRE_FALSE(dispatcher.execute(1, 3).has_value());
   REQUIRE_FALSE(dispatcher.execute(3, 4).has_value());
   CHECK(dispatcher.finished());
+}
+
+TEST_CASE("executive::dispatchable_form's virtual origin without arcs runs as one with them") {
+  std::mt19937_64 rng(2014);
+  for (int round = 0; round < 800; ++round) {
+    auto input = test::random_network(rng, test::consistent_options(round, 2, 3, 8));
+    input.origin.reset();
+    const auto form = dispatchable_form(input, 1);
+    const auto reference_form = with_origin_arcs(input);
+    REQUIRE(form.virtual_origin);
+    CHECK(form.origin == reference_form.origin);
+    CHECK(form.windows == reference_form.windows);
+    CAPTURE(round);
+    for (const auto pick : {Pick::earliest, Pick::latest, Pick::middle, Pick::random})
+      lockstep(form, reference_form, pick, rng);
+  }
+  for (auto options :
+       {GenerateOptions{.family = Family::jobshop, .width = 5, .length = 10},
+        GenerateOptions{.family = Family::random, .timepoints = 100, .constraints = 300}}) {
+    const auto input = generate(options);
+    REQUIRE_FALSE(input.origin.has_value());
+    const auto form = dispatchable_form(input, 1);
+    const auto reference_form = with_origin_arcs(input);
+    CHECK(form.windows == reference_form.windows);
+    for (const auto pick : {Pick::earliest, Pick::latest, Pick::random})
+      lockstep(form, reference_form, pick, rng);
+  }
 }

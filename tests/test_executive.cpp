@@ -12,7 +12,7 @@ TEST_CASE("executive::greedy_schedule satisfies every constraint, whatever the p
     const auto input = test::random_network(rng, test::consistent_options(round, 2, 3, 8));
     CAPTURE(round);
     for (const auto pick : {Pick::earliest, Pick::latest, Pick::middle, Pick::random}) {
-      const auto times = greedy_schedule(input, pick, round, 1);
+      const auto times = greedy_schedule(dispatchable_form(input, 1), pick, round);
       CHECK(satisfies(input, times));
       if (input.origin) CHECK(times[*input.origin] == 0);
     }

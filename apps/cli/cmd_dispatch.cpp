@@ -255,9 +255,12 @@ int run_dispatch(const DispatchOptions& options) {
   if (const auto why = stn::raise_decimals(network, options.decimals))
     throw stn::Error("--decimals " + std::to_string(options.decimals) + ": " + *why);
   const auto graph = stn::distance_graph(network);
-  if (!require_consistent(network, graph)) return kExitNo;
+  const auto consistency = require_consistent(network, graph);
+  if (!consistency) return kExitNo;
   if (options.time_scale <= 0) throw stn::Error("--time-scale must be positive");
-  const auto form = stn::dispatchable_form(network, options.threads);
+  auto windows = stn::execution_windows({graph, consistency->potential, network.origin});
+  const auto form = stn::dispatchable_form(network, graph, consistency->potential,
+                                           std::move(windows), options.threads);
   stn::Dispatcher dispatcher(form.network, form.windows);
   const bool interactive = options.realtime || !options.observe.empty();
   Trace trace(form, dispatcher, options.format == OutputFormat::json, options.output, interactive);

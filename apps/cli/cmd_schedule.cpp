@@ -93,7 +93,9 @@ int run_schedule(const ScheduleOptions& options) {
   std::vector<stn::Ticks> times;
   using Policy = ScheduleOptions::Policy;
   if (options.policy == Policy::greedy) {
-    times = stn::greedy_schedule(network, options.pick.pick, options.pick.seed, options.threads);
+    const auto form =
+        stn::dispatchable_form(network, graph, consistency->potential, windows, options.threads);
+    times = stn::greedy_schedule(form, options.pick.pick, options.pick.seed);
   } else {
     times = stn::earliest_schedule(input, windows);
     if (options.policy == Policy::latest) times = stn::latest_schedule(input, windows, times);

@@ -11,27 +11,35 @@
 namespace stn {
 inline namespace STN_TICKS {
 
-DispatchableForm dispatchable_form(const Network& input, unsigned threads) {
+DispatchableForm dispatchable_form(const Network& input, const DistanceGraph& graph,
+                                   const std::vector<Ticks>& potential, std::vector<Window> windows,
+                                   unsigned threads) {
   DispatchableForm form;
-  const Network* plan = &input;
-  Network with_origin;
-  if (!input.origin) {
-    with_origin = input;
-    std::string name = "(origin)";
-    while (with_origin.timepoints.find(name)) name = "(" + name + ")";
-    const auto origin = with_origin.timepoints.intern(name);
-    for (TimepointId v = 0; v < origin; ++v)
-      with_origin.add(Constraint{origin, v, 0, std::nullopt});
-    with_origin.origin = origin;
-    form.virtual_origin = true;
-    plan = &with_origin;
+  form.network = dispatchable_network(input, minimize_fast(graph, potential, threads));
+  form.windows = std::move(windows);
+  if (input.origin) {
+    form.origin = *input.origin;
+    return form;
   }
-  const auto graph = distance_graph(*plan);
-  const auto consistency = check_consistency(graph);
-  form.network = dispatchable_network(*plan, minimize_fast(graph, consistency.potential, threads));
-  form.origin = *plan->origin;
-  form.windows = execution_windows({graph, consistency.potential, form.origin});
+  // The virtual origin O joins without arcs, and the plan is minimized alone. In the plan with
+  // O (t(O) <= t(v) for every v), O is a sink: it lies on no path between the plan's events,
+  // so their arcs are the same; its negative arcs are all dominated, and its others say
+  // t(v) >= 0, which the windows relative to it already do. Without it, each Dijkstra of the
+  // minimization settles one node less and relaxes one arc less per node.
+  std::string name = "(origin)";
+  while (form.network.timepoints.find(name)) name = "(" + name + ")";
+  form.origin = form.network.timepoints.intern(name);
+  form.network.origin = form.origin;
+  form.windows.push_back(Window{0, 0});
+  form.virtual_origin = true;
   return form;
+}
+
+DispatchableForm dispatchable_form(const Network& input, unsigned threads) {
+  const auto graph = distance_graph(input);
+  const auto consistency = check_consistency(graph);
+  auto windows = execution_windows({graph, consistency.potential, input.origin});
+  return dispatchable_form(input, graph, consistency.potential, std::move(windows), threads);
 }
 
 Ticks pick_time(Pick pick, Ticks start, Ticks end, std::mt19937_64& rng) {
@@ -58,10 +66,9 @@ std::optional<Step> next_step(const Dispatcher& dispatcher, Pick pick, std::mt19
   return step;
 }
 
-std::vector<Ticks> greedy_schedule(const Network& network, Pick pick, std::uint64_t seed,
-                                   unsigned threads) {
-  const auto form = dispatchable_form(network, threads);
+std::vector<Ticks> greedy_schedule(const DispatchableForm& form, Pick pick, std::uint64_t seed) {
   Dispatcher dispatcher(form.network, form.windows);
+  if (form.virtual_origin) (void)dispatcher.execute(form.origin, 0);  // before everything, at 0
   SimulationOptions options;
   options.pick = pick;
   options.seed = seed;
@@ -70,7 +77,7 @@ std::vector<Ticks> greedy_schedule(const Network& network, Pick pick, std::uint6
     if (dispatcher.execute(step->planned.event, step->time))
       throw std::logic_error("the dispatcher got stuck");
   }
-  std::vector<Ticks> times(network.timepoints.size());
+  std::vector<Ticks> times(form.network.timepoints.size() - (form.virtual_origin ? 1 : 0));
   for (TimepointId v = 0; v < times.size(); ++v) times[v] = *dispatcher.time(v);
   return times;
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "stn/dispatcher.hpp"
+#include "stn/distance_graph.hpp"
 #include "stn/network.hpp"
 #include "stn/tick_width.hpp"
 
@@ -24,7 +25,13 @@ struct DispatchableForm {
   std::vector<Window> windows;  ///< relative to the origin, for Dispatcher
 };
 
-/// REQUIRES: `input` consistent.
+/// REQUIRES: `graph` is distance_graph(input), `potential` from check_consistency(graph),
+/// `windows` execution_windows({graph, potential, input.origin}). Costs what minimizing `input`
+/// costs: a virtual origin needs no arcs (see the definition).
+[[nodiscard]] DispatchableForm dispatchable_form(const Network& input, const DistanceGraph& graph,
+                                                 const std::vector<Ticks>& potential,
+                                                 std::vector<Window> windows, unsigned threads);
+/// The same from the network alone. REQUIRES: `input` consistent.
 [[nodiscard]] DispatchableForm dispatchable_form(const Network& input, unsigned threads = 0);
 
 enum class Pick { earliest, latest, middle, random };
@@ -45,10 +52,10 @@ struct Step {
 [[nodiscard]] std::optional<Step> next_step(const Dispatcher& dispatcher, Pick pick,
                                             std::mt19937_64& rng);
 
-/// The lecture's offline scheduling: every event of the dispatchable form of `network` in
-/// turn, at the time `pick` chooses in its window. REQUIRES: `network` consistent.
-[[nodiscard]] std::vector<Ticks> greedy_schedule(const Network& network, Pick pick,
-                                                 std::uint64_t seed, unsigned threads = 0);
+/// The lecture's offline scheduling: every event of `form` in turn (a virtual origin first, at
+/// 0), at the time `pick` chooses in its window; the times of the plan's timepoints.
+[[nodiscard]] std::vector<Ticks> greedy_schedule(const DispatchableForm& form, Pick pick,
+                                                 std::uint64_t seed);
 
 struct SimulationOptions {
   Pick pick = Pick::earliest;
