@@ -34,43 +34,14 @@ std::vector<std::uint32_t> offsets(const std::vector<std::uint32_t>& counts) {
 
 Dispatcher::Dispatcher(const Network& network, const std::vector<Window>& windows)
     : network_(network),
-      unit_of_(network.timepoints.size()),
       lower_(network.timepoints.size()),
       upper_(network.timepoints.size()),
       time_(network.timepoints.size()),
       lower_cause_(network.timepoints.size()),
       upper_cause_(network.timepoints.size()) {
-  const auto n = network.timepoints.size();
-  std::vector<std::uint32_t> out_count(n, 0), in_count(n, 0);
-  for (const auto& c : network.constraints) {
-    if (c.upper) ++out_count[c.from], ++in_count[c.to];
-    if (c.lower) ++out_count[c.to], ++in_count[c.from];
-  }
-  out_start_ = offsets(out_count), in_start_ = offsets(in_count);
-  out_.resize(out_start_[n]), in_.resize(in_start_[n]);
-  auto out_next = out_start_, in_next = in_start_;
-  for (std::uint32_t i = 0; i < network.constraints.size(); ++i) {
-    const auto& c = network.constraints[i];
-    if (c.upper)
-      out_[out_next[c.from]++] = {c.to, *c.upper, i}, in_[in_next[c.to]++] = {c.from, *c.upper, i};
-    if (c.lower)
-      out_[out_next[c.to]++] = {c.from, negate(*c.lower), i},
-      in_[in_next[c.from]++] = {c.to, negate(*c.lower), i};
-  }
-  const auto leader = simultaneous_units(network);
-  std::vector<std::uint32_t> index(n, UINT32_MAX), unit_count;
-  for (TimepointId v = 0; v < n; ++v) {
-    if (index[leader[v]] == UINT32_MAX)
-      index[leader[v]] = static_cast<std::uint32_t>(unit_count.size()), unit_count.push_back(0);
-    unit_of_[v] = index[leader[v]];
-    ++unit_count[unit_of_[v]];
-  }
-  const auto units = unit_count.size();
-  unit_start_ = offsets(unit_count);
-  members_.resize(n);
-  auto unit_next = unit_start_;
-  for (TimepointId v = 0; v < n; ++v) members_[unit_next[unit_of_[v]]++] = v;
-
+  index_edges();
+  group_units();
+  const auto units = unit_start_.size() - 1;
   unit_window_.resize(units), waits_.resize(units, 0), enabled_at_.resize(units, UINT32_MAX);
   narrowed_in_.resize(units, 0), ready_member_.resize(units, 0);
   for (TimepointId v = 0; v < windows.size(); ++v) {
@@ -79,7 +50,7 @@ Dispatcher::Dispatcher(const Network& network, const std::vector<Window>& window
     if (lower_[v] && (!w.earliest || *lower_[v] > *w.earliest)) w.earliest = lower_[v];
     if (upper_[v] && (!w.latest || *upper_[v] < *w.latest)) w.latest = upper_[v];
   }
-  for (TimepointId v = 0; v < n; ++v) {
+  for (TimepointId v = 0; v < time_.size(); ++v) {
     for (auto e = out_start_[v]; e < out_start_[v + 1]; ++e)
       waits_[unit_of_[v]] += waits_for(v, out_[e].other, out_[e].weight) ? 1 : 0;
   }
@@ -89,6 +60,46 @@ Dispatcher::Dispatcher(const Network& network, const std::vector<Window>& window
   }
   newly_enabled_.clear();
   settle();
+}
+
+/// Both arcs of every constraint, under their tails (out_) and their heads (in_), in the
+/// order of the constraints.
+void Dispatcher::index_edges() {
+  const auto n = network_.timepoints.size();
+  std::vector<std::uint32_t> out_count(n, 0), in_count(n, 0);
+  for (const auto& c : network_.constraints) {
+    if (c.upper) ++out_count[c.from], ++in_count[c.to];
+    if (c.lower) ++out_count[c.to], ++in_count[c.from];
+  }
+  out_start_ = offsets(out_count), in_start_ = offsets(in_count);
+  out_.resize(out_start_[n]), in_.resize(in_start_[n]);
+  auto out_next = out_start_, in_next = in_start_;
+  for (std::uint32_t i = 0; i < network_.constraints.size(); ++i) {
+    const auto& c = network_.constraints[i];
+    if (c.upper)
+      out_[out_next[c.from]++] = {c.to, *c.upper, i}, in_[in_next[c.to]++] = {c.from, *c.upper, i};
+    if (c.lower)
+      out_[out_next[c.to]++] = {c.from, negate(*c.lower), i},
+      in_[in_next[c.from]++] = {c.to, negate(*c.lower), i};
+  }
+}
+
+/// Units numbered by their first member, members in id order.
+void Dispatcher::group_units() {
+  const auto n = network_.timepoints.size();
+  const auto leader = simultaneous_units(network_);
+  std::vector<std::uint32_t> index(n, UINT32_MAX), unit_count;
+  unit_of_.resize(n);
+  for (TimepointId v = 0; v < n; ++v) {
+    if (index[leader[v]] == UINT32_MAX)
+      index[leader[v]] = static_cast<std::uint32_t>(unit_count.size()), unit_count.push_back(0);
+    unit_of_[v] = index[leader[v]];
+    ++unit_count[unit_of_[v]];
+  }
+  unit_start_ = offsets(unit_count);
+  members_.resize(n);
+  auto unit_next = unit_start_;
+  for (TimepointId v = 0; v < n; ++v) members_[unit_next[unit_of_[v]]++] = v;
 }
 
 /// The enabling rule: `member` waits for `other` when it must follow it over a negative edge

@@ -91,6 +91,8 @@ class Dispatcher {
   template <class T>
   using MinHeap = std::priority_queue<T, std::vector<T>, std::greater<T>>;
 
+  void index_edges();
+  void group_units();
   [[nodiscard]] bool waits_for(TimepointId member, TimepointId other, Ticks weight) const;
   [[nodiscard]] const Edge* awaited(TimepointId member) const;
   [[nodiscard]] std::optional<Refusal> refusal(TimepointId v, Ticks t) const;
