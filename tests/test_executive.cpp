@@ -3,6 +3,7 @@
 #include "oracle.hpp"
 #include "stn/executive.hpp"
 #include "stn/schedule.hpp"
+#include "stn/tick_scale.hpp"
 
 using namespace stn;
 
@@ -61,4 +62,44 @@ TEST_CASE("executive::Simulation delays what it is told, and says so") {
   CHECK(steps[1].planned.event == b);
   CHECK(steps[1].time == 3);
   CHECK(steps[1].note == "planned 1, delayed by 2");
+}
+
+TEST_CASE("executive::raise_decimals gives the form of the plan raised: minimizing scales") {
+  const auto arcs = [](const Network& network) {
+    std::vector<std::tuple<TimepointId, TimepointId, std::optional<Ticks>, std::optional<Ticks>>>
+        all;
+    for (const auto& c : network.constraints) all.emplace_back(c.from, c.to, c.lower, c.upper);
+    std::sort(all.begin(), all.end());
+    return all;
+  };
+  std::mt19937_64 rng(8);
+  for (int round = 0; round < 300; ++round) {
+    const auto input = test::random_network(rng, test::consistent_options(round, 2, 3, 10));
+    const int places = input.decimals + 1 + round % 3;
+    CAPTURE(round);
+    auto raised_input = input;
+    REQUIRE_FALSE(raise_decimals(raised_input, places));
+    const auto expected = dispatchable_form(raised_input, 1);
+    auto form = dispatchable_form(input, 1);
+    REQUIRE_FALSE(raise_decimals(form, places));
+    CHECK(form.network.decimals == places);
+    CHECK(form.origin == expected.origin);
+    CHECK(form.virtual_origin == expected.virtual_origin);
+    CHECK(form.windows == expected.windows);
+    CHECK(arcs(form.network) == arcs(expected.network));
+  }
+}
+
+TEST_CASE("executive::raise_decimals refuses sums that the raised ticks cannot hold") {
+  // Two bounds of 5 * 10^15 fit at any width; raised by 10^3, a path of them leaves int64.
+  auto input = test::make_network(
+      {{"a", "b", "0", "5000000000000000"}, {"b", "c", "0", "5000000000000000"}});
+  input.origin = 0;
+  auto form = dispatchable_form(input, 1);
+#ifdef STN_WIDE_TICKS
+  CHECK_FALSE(raise_decimals(form, 3));
+  CHECK(form.windows[2].latest == Ticks{10'000'000'000'000'000} * 1000);
+#else
+  CHECK_THROWS_AS((void)raise_decimals(form, 3), WiderTicksNeeded);
+#endif
 }

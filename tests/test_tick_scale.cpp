@@ -52,6 +52,11 @@ TEST_CASE("tick_scale::to_ticks") {
     CHECK_THROWS_AS((void)to_ticks(network, decimal("-9223372036854775808")), WiderTicksNeeded);
     CHECK(sums_out_of_range(test::make_network({{"a", "b", "0", "1"}})) == std::nullopt);
     CHECK_THROWS_AS((void)sums_out_of_range(network), WiderTicksNeeded);
+    // Sums that fit at the file's scale and not at the one a command will raise it to.
+    const auto near = test::make_network({{"a", "b", "0", "500000000000000000"}});
+    CHECK(sums_out_of_range(near) == std::nullopt);
+    CHECK(sums_out_of_range(near, 0) == std::nullopt);
+    CHECK_THROWS_AS((void)sums_out_of_range(near, 1), WiderTicksNeeded);
     // A number that is no bound (a time observed while executing) gets the words.
     CHECK(ticks_at_scale(network, decimal("-9223372036854775808"), "time").why ==
           "time -9223372036854775808 does not fit in int64 ticks at 0 decimal places");

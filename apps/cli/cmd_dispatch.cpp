@@ -60,23 +60,31 @@ class Trace {
   void due(stn::TimepointId event, stn::Ticks time);
 
  private:
-  void line(const std::string& text) {
-    out_ << (json_ ? text : stn::printable(text)) << "\n";
+  void line(std::string_view text) {
+    if (json_) {
+      out_ << text;
+    } else {
+      printable_.clear();
+      stn::append_printable(printable_, text);
+      out_ << printable_;
+    }
+    out_ << "\n";
     if (interactive_) out_.flush();
   }
   [[nodiscard]] const std::string& name(stn::TimepointId v) const {
     return form_.network.timepoints.name(v);
   }
   /// v's window from now on: an event not yet run can run no earlier than now.
-  [[nodiscard]] std::string window_of(stn::TimepointId v) const {
+  [[nodiscard]] stn::Window window_of(stn::TimepointId v) const {
     auto w = dispatcher_.window(v);
     if (const auto now = dispatcher_.now(); now && (!w.earliest || *w.earliest < *now))
       w.earliest = now;
-    return json_ ? window_json(form_.network, w)
-                 : form_.network.interval_text(w.earliest, w.latest);
+    return w;
   }
   /// `NAME WINDOW, ...` or the JSON object of names to windows.
   [[nodiscard]] std::string windows_text(const std::vector<stn::TimepointId>& events) const;
+  /// The text form of windows_text, appended to `out`.
+  void append_windows(std::string& out, const std::vector<stn::TimepointId>& events) const;
   [[nodiscard]] std::string constraint_text(std::uint32_t c) const;
   [[nodiscard]] std::string constraint_json(std::uint32_t c) const;
 
@@ -85,17 +93,29 @@ class Trace {
   bool json_;
   bool interactive_;
   stn::Output out_;
+  std::string text_;       // the line being built (text lines: one buffer, no string per part)
+  std::string printable_;  // the line as printed
 };
 
 std::string Trace::windows_text(const std::vector<stn::TimepointId>& events) const {
   if (json_) {
     auto object = stn::JsonBuilder::object();
-    for (const auto v : events) object.raw(name(v), window_of(v));
+    for (const auto v : events) object.raw(name(v), window_json(form_.network, window_of(v)));
     return object.text();
   }
   std::string text;
-  for (const auto v : events) text += (text.empty() ? "" : ", ") + name(v) + " " + window_of(v);
+  append_windows(text, events);
   return text;
+}
+
+void Trace::append_windows(std::string& out, const std::vector<stn::TimepointId>& events) const {
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    if (i > 0) out += ", ";
+    out += name(events[i]);
+    out += ' ';
+    const auto w = window_of(events[i]);
+    form_.network.append_interval(out, w.earliest, w.latest);
+  }
 }
 
 std::string Trace::constraint_text(std::uint32_t c) const {
@@ -140,11 +160,20 @@ void Trace::step(stn::TimepointId event, const stn::Window& window, const std::s
     if (enabled == Enabled::all) object.raw("enabled", windows_text(dispatcher_.enabled()));
     return line(object.text());
   }
-  std::string members;
-  for (const auto m : unit) members += (members.empty() ? "" : "+") + name(m);
-  const auto updates = windows_text(changed);
-  line(time + "  " + members + "  window " + net.interval_text(window.earliest, window.latest) +
-       (note.empty() ? "" : "  (" + note + ")") + (updates.empty() ? "" : "  ->  " + updates));
+  text_.clear();
+  text_ += time;
+  for (std::size_t i = 0; i < unit.size(); ++i) {
+    text_ += i == 0 ? "  " : "+";
+    text_ += name(unit[i]);
+  }
+  text_ += "  window ";
+  net.append_interval(text_, window.earliest, window.latest);
+  if (!note.empty()) text_ += "  (" + note + ")";
+  if (!changed.empty()) {
+    text_ += "  ->  ";
+    append_windows(text_, changed);
+  }
+  line(text_);
   if (enabled == Enabled::none) return;
   if (dispatcher_.finished()) return line("enabled: (all executed)");
   if (enabled == Enabled::all) return this->enabled();
@@ -249,18 +278,18 @@ int run_dispatch(const DispatchOptions& options) {
   if (options.observe == "-" && stn::is_standard_input(options.input.file))
     throw stn::Error(
         "--observe -: the plan is read from standard input; give one of them as a file");
-  auto network = load_network(options.input);
   if (options.decimals > stn::kMaxDecimals)
     throw stn::Error("--decimals: at most " + std::to_string(stn::kMaxDecimals));
-  if (const auto why = stn::raise_decimals(network, options.decimals))
-    throw stn::Error("--decimals " + std::to_string(options.decimals) + ": " + *why);
+  const auto network = load_network(options.input, Use::compute, options.decimals);
   const auto graph = stn::distance_graph(network);
   const auto consistency = require_consistent(network, graph);
   if (!consistency) return kExitNo;
   if (options.time_scale <= 0) throw stn::Error("--time-scale must be positive");
   auto windows = stn::execution_windows({graph, consistency->potential, network.origin});
-  const auto form = stn::dispatchable_form(network, graph, consistency->potential,
-                                           std::move(windows), options.threads);
+  auto form = stn::dispatchable_form(network, graph, consistency->potential, std::move(windows),
+                                     options.threads);
+  if (const auto why = stn::raise_decimals(form, options.decimals))
+    throw stn::Error("--decimals " + std::to_string(options.decimals) + ": " + *why);
   stn::Dispatcher dispatcher(form.network, form.windows);
   const bool interactive = options.realtime || !options.observe.empty();
   Trace trace(form, dispatcher, options.format == OutputFormat::json, options.output, interactive);

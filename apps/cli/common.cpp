@@ -88,11 +88,11 @@ void add_to_option(CLI::App& command, stn::FileFormat& format) {
   add_choice(command, "--format,--to", format, network_format_choices(), "output format");
 }
 
-stn::Network load_network(const InputOptions& options, Use use) {
+stn::Network load_network(const InputOptions& options, Use use, int decimals) {
   const auto input = stn::Input::open(options.file);
   auto parsed = stn::read_network(input, options.from, options.foreign);
   if (use == Use::compute) {
-    if (const auto why = stn::sums_out_of_range(parsed.network))
+    if (const auto why = stn::sums_out_of_range(parsed.network, decimals))
       throw stn::Error(*why, {}, input.name());
   }
   stn::Input::forget_standard_input();  // read in the ticks it needs: not again

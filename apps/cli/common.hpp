@@ -99,7 +99,9 @@ void add_to_option(CLI::App& command, stn::FileFormat& format);
 enum class Use { compute, convert };
 
 /// Reads the network; warnings go to standard error, errors are thrown as stn::Error.
-[[nodiscard]] stn::Network load_network(const InputOptions& options, Use use = Use::compute);
+/// `decimals`: the places the command will raise the network to, whose sums must fit too.
+[[nodiscard]] stn::Network load_network(const InputOptions& options, Use use = Use::compute,
+                                        int decimals = 0);
 
 /// How the conflict tables name a constraint: `#3 "id" (label)`.
 [[nodiscard]] std::string constraint_column(const stn::Network& network, std::uint32_t constraint);

@@ -7,6 +7,7 @@
 #include "stn/consistency.hpp"
 #include "stn/minimize.hpp"
 #include "stn/schedule.hpp"
+#include "stn/tick_scale.hpp"
 
 namespace stn {
 inline namespace STN_TICKS {
@@ -40,6 +41,21 @@ DispatchableForm dispatchable_form(const Network& input, unsigned threads) {
   const auto consistency = check_consistency(graph);
   auto windows = execution_windows({graph, consistency.potential, input.origin});
   return dispatchable_form(input, graph, consistency.potential, std::move(windows), threads);
+}
+
+std::optional<std::string> raise_decimals(DispatchableForm& form, int places) {
+  const int extra = places - form.network.decimals;
+  if (extra <= 0) return std::nullopt;
+  if (auto why = raise_decimals(form.network, places)) return why;
+  if (auto why = sums_out_of_range(form.network)) return why;
+  // A window is a path sum, which the sums in range bound: it scales too.
+  const auto scale = [extra](std::optional<Ticks>& bound) {
+    if (!bound) return;
+    bound = checked_scale(*bound, extra);
+    if (!bound) throw std::logic_error("a window leaves the ticks");
+  };
+  for (auto& window : form.windows) scale(window.earliest), scale(window.latest);
+  return std::nullopt;
 }
 
 Ticks pick_time(Pick pick, Ticks start, Ticks end, std::mt19937_64& rng) {

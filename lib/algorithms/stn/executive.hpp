@@ -33,6 +33,10 @@ struct DispatchableForm {
                                                  std::vector<Window> windows, unsigned threads);
 /// The same from the network alone. REQUIRES: `input` consistent.
 [[nodiscard]] DispatchableForm dispatchable_form(const Network& input, unsigned threads = 0);
+/// Raises the form to `places` decimals when it has fewer: its bounds and windows rescaled
+/// (a minimal dispatchable network scaled is that of the plan scaled, so the minimization can
+/// run on the file's own numbers). Why not, as raise_decimals and sums_out_of_range say.
+[[nodiscard]] std::optional<std::string> raise_decimals(DispatchableForm& form, int places);
 
 enum class Pick { earliest, latest, middle, random };
 

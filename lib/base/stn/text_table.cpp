@@ -6,9 +6,6 @@
 
 namespace stn {
 
-namespace {
-
-/// Appends `text` with control characters as \xNN.
 void append_printable(std::string& out, std::string_view text) {
   const auto is_control = [](char ch) {
     const auto c = static_cast<unsigned char>(ch);
@@ -27,8 +24,6 @@ void append_printable(std::string& out, std::string_view text) {
     text.remove_prefix(plain + 1);
   }
 }
-
-}  // namespace
 
 std::string printable(std::string_view text) {
   std::string out;

@@ -43,6 +43,8 @@ class Table {
 
 /// `text` with control characters shown as \xNN, so that names cannot drive the terminal.
 [[nodiscard]] std::string printable(std::string_view text);
+/// The same, appended to `out`.
+void append_printable(std::string& out, std::string_view text);
 
 /// "1 arc", "3 arcs".
 [[nodiscard]] std::string counted(std::size_t count, const std::string& noun);

@@ -131,6 +131,8 @@ std::string integer_text(Ticks ticks) {
 }
 
 void append_ticks(std::string& out, Ticks ticks, int decimals) {
+  // No trailing zeros: they go before the digits are made (most times are whole numbers).
+  for (; decimals > 0 && ticks % 10 == 0; --decimals) ticks /= 10;
   char buffer[48];
 #ifdef STN_WIDE_TICKS
   // std::to_chars knows no __int128: digits from the magnitude, last first.
@@ -161,8 +163,6 @@ void append_ticks(std::string& out, Ticks ticks, int decimals) {
     out += '.';
   }
   out.append(digits.substr(digits.size() > places ? digits.size() - places : 0));
-  while (out.back() == '0') out.pop_back();
-  if (out.back() == '.') out.pop_back();
 }
 
 }  // namespace STN_TICKS

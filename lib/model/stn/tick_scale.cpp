@@ -90,7 +90,7 @@ IntervalTicks to_ticks(Network& network, const WrittenInterval& written) {
   return result;
 }
 
-std::optional<std::string> sums_out_of_range(const Network& network) {
+std::optional<std::string> sums_out_of_range(const Network& network, int places) {
   // A path sum plus two potentials (themselves path sums) stays inside the range: 2^61 for
   // int64 ticks, 2^125 for 128-bit ones.
   constexpr int kLimitBits = static_cast<int>(sizeof(Ticks)) * 8 - 3;
@@ -108,8 +108,12 @@ std::optional<std::string> sums_out_of_range(const Network& network) {
     }
   }
   UnsignedTicks product = 0;
-  const bool product_over =
+  bool product_over =
       __builtin_mul_overflow(largest, UnsignedTicks{network.timepoints.size()}, &product);
+  for (int place = network.decimals; place < places; ++place) {
+    total_over = total_over || __builtin_mul_overflow(total, UnsignedTicks{10}, &total);
+    product_over = product_over || __builtin_mul_overflow(product, UnsignedTicks{10}, &product);
+  }
   if ((!total_over && total <= kLimit) || (!product_over && product <= kLimit)) return std::nullopt;
   return beyond_ticks("the bounds are too large to compute with exactly: with bounds up to " +
                       network.decimal_text(static_cast<Ticks>(largest)) + ", paths through " +

@@ -52,8 +52,10 @@ struct IntervalTicks {
 /// that every command gives a network the same status: every sum an algorithm forms (path
 /// sums, and those plus two potentials) must fit in int64 ticks. A path of the distance graph
 /// sums to at most n times the largest magnitude of a bound, and to at most the sum of all
-/// magnitudes. Why not, or nothing.
-[[nodiscard]] std::optional<std::string> sums_out_of_range(const Network& network);
+/// magnitudes. Why not, or nothing. With `places` above the network's decimals, the sums of
+/// the network raised to them (a command that computes at that scale checks it while the
+/// input can still be read again in wider ticks).
+[[nodiscard]] std::optional<std::string> sums_out_of_range(const Network& network, int places = 0);
 
 }  // namespace STN_TICKS
 }  // namespace stn

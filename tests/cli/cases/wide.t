@@ -85,6 +85,14 @@ Sums that int64 ticks cannot hold are held in 128 bits, by every command alike:
     ]
   }
 
+The executive works at thousandths (`--decimals 3`, for observed times and delays): bounds
+that fit int64 ticks in the file but whose sums do not at that scale move to 128 bits too:
+
+  $ echo '{"stn": 1, "origin": "a", "constraints": [{"from": "a", "to": "b", "bounds": [0, 5000000000000000]}, {"from": "b", "to": "c", "bounds": [0, 5000000000000000]}]}' | stn dispatch --pick latest
+  0  a  window [0, 0]
+  5000000000000000  b  window [0, 5000000000000000]  ->  c [5000000000000000, 10000000000000000]
+  10000000000000000  c  window [5000000000000000, 10000000000000000]
+
 DIMACS weights beyond int64 too:
 
   $ printf 'p sp 3 2\na 1 2 99999999999999999999\na 2 3 -1\n' | stn schedule
