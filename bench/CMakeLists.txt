@@ -11,5 +11,7 @@ foreach(peer boost_bellman_ford boost_johnson lemon_bellman_ford)
   target_link_libraries(${peer} PRIVATE Boost::boost)
 endforeach()
 target_link_libraries(lemon_bellman_ford PRIVATE lemon)
+# The round trip of one observed event through `stn dispatch --observe -`.
+add_executable(observe_latency observe_latency.cpp)
 # LEMON 1.3 uses std::allocator members that C++20 removed.
 set_target_properties(lemon_bellman_ford PROPERTIES CXX_STANDARD 17)

@@ -4,6 +4,9 @@
 // `STN dispatch --observe - --format json PLAN`, reads its first line (the enabled set), then
 // sends one observation at a time and waits for its answer (one JSON line each), timing each
 // round trip. It prints `answered N median_us P99_us max_us`; exit 1 if stn refused one.
+//   observe_latency OBSERVATIONS --echo
+// times the same round trips with a child that answers each line at once: the floor that
+// the pipes and the scheduler set, whatever the program.
 #include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -42,11 +45,20 @@ bool write_all(int fd, const std::string& text) {
   return true;
 }
 
+/// The --echo child: a first line, then one answer per line read.
+[[noreturn]] void echo_lines() {
+  std::string pending, line;
+  write_all(1, "{}\n");
+  while (read_line(0, pending, line)) write_all(1, "{}\n");
+  _exit(0);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 4) {
-    std::fprintf(stderr, "usage: observe_latency OBSERVATIONS STN PLAN\n");
+  const bool echo = argc == 3 && std::string(argv[2]) == "--echo";
+  if (argc != 4 && !echo) {
+    std::fprintf(stderr, "usage: observe_latency OBSERVATIONS (STN PLAN | --echo)\n");
     return 2;
   }
   std::vector<std::string> observations;
@@ -58,6 +70,7 @@ int main(int argc, char** argv) {
   if (child == 0) {
     ::dup2(to_stn[0], 0), ::dup2(from_stn[1], 1);
     ::close(to_stn[1]), ::close(from_stn[0]);
+    if (echo) echo_lines();
     ::execl(argv[2], argv[2], "dispatch", "--observe", "-", "--format", "json", argv[3], nullptr);
     _exit(127);
   }
@@ -81,7 +94,9 @@ int main(int argc, char** argv) {
   ::waitpid(child, &status, 0);
   if (micros.empty()) return 2;
   std::sort(micros.begin(), micros.end());
-  const auto at = [&](double q) { return micros[static_cast<std::size_t>(q * (micros.size() - 1))]; };
+  const auto at = [&](double q) {
+    return micros[static_cast<std::size_t>(q * (micros.size() - 1))];
+  };
   std::printf("answered %zu median_us %.1f p99_us %.1f max_us %.1f\n", micros.size(), at(0.5),
               at(0.99), micros.back());
   return refused ? 1 : 0;

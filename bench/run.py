@@ -7,9 +7,12 @@ table of median wall times, peak memory (from /usr/bin/time) and ratios stn/peer
 whole processes. --quick uses small instances and one run; --write updates BENCHMARKS.md.
 Rows "(128-bit ticks)" run stn with STN_TICKS=128: what a file that needs them costs.
 --baseline BIN adds, for every stn row, the same command run by BIN (an older stn), in the
-same alternation: its ratio column is new / baseline, an A/B of a change.
+same alternation: its ratio column is new / baseline, an A/B of a change. The "execute" rows
+compare dispatch and greedy schedules with minimize on the same file; the last row times one
+observed event's answer through `stn dispatch --observe -` (bench/observe_latency.cpp).
 """
 import argparse
+import json
 import os
 import signal
 import statistics
@@ -41,6 +44,13 @@ def check_tools(with_python, wide=False):
     return tools
 
 
+def execute_tools():
+    return {"stn minimize": [str(STN), "minimize"], "stn dispatch": [str(STN), "dispatch"],
+            "stn schedule greedy": [str(STN), "schedule", "--policy", "greedy"]}
+
+
+EXECUTE_TARGET = "dispatch, greedy <= 1.2x minimize (ratio >= 0.83)"
+
 CASES = [
     case("check random 1M/5M", "<= 1.2 s, <= Boost", ["random", "-n", "1000000", "-m", "2500000"],
          check_tools(True, wide=True),
@@ -69,7 +79,20 @@ CASES = [
          ["random", "-n", "2000", "-m", "12000"]),
     case("minimize jobshop n=50000", "<= 5 min, <= 2 GB", ["jobshop", "--width", "50", "--length", "500"],
          {"stn minimize": [str(STN), "minimize"]}, ["jobshop", "--width", "10", "--length", "250"]),
+    case("execute jobshop n=4000", EXECUTE_TARGET, ["jobshop", "--width", "20", "--length", "100"],
+         execute_tools(), ["jobshop", "--width", "10", "--length", "100"]),
+    case("execute chains 100x80", EXECUTE_TARGET, ["chains", "--width", "100", "--length", "80"],
+         execute_tools(), ["chains", "--width", "20", "--length", "80"]),
+    case("execute chains 1000x100 (100,000 events)", EXECUTE_TARGET, ["chains", "--width", "1000", "--length", "100"],
+         execute_tools(), ["chains", "--width", "100", "--length", "100"]),
+    case("execute jobshop n=20000", EXECUTE_TARGET, ["jobshop", "--width", "20", "--length", "500"],
+         execute_tools(), ["jobshop", "--width", "10", "--length", "250"]),
 ]
+
+# One observed event answered: `stn dispatch --observe -` fed a whole run, one event at a time.
+LATENCY = {"name": "observe 100,000 events, one at a time", "target": "median <= 20 us per event",
+           "gen": ["chains", "--width", "1000", "--length", "100"],
+           "quick_gen": ["chains", "--width", "100", "--length", "100"]}
 
 
 def build():
@@ -106,6 +129,34 @@ def measure(argv, path, timeout):
     seconds, kb = result.stderr.strip().splitlines()[-1].split()[-2:]
     status = result.returncode
     return float(seconds), int(kb) / 1024, status
+
+
+def observe_latency(gen, runs):
+    """The row of LATENCY: a simulated run of the plan, fed back as observations."""
+    path = instance(gen)
+    observations = path.with_suffix(".observed")
+    if not observations.exists():
+        trace = subprocess.run([str(STN), "dispatch", "--format", "json", str(path)], check=True,
+                               capture_output=True, text=True).stdout
+        steps = (json.loads(line) for line in trace.splitlines())
+        observations.write_text("".join(f"{step['events'][0]} {step['time']}\n" for step in steps))
+    tools = {"stn dispatch --observe -": [str(STN), str(path)], "echo (the pipes alone)": ["--echo"]}
+    results = {tool: [] for tool in tools}
+    for _ in range(runs):
+        for tool, argv in tools.items():  # alternate, as the other cases do
+            out = subprocess.run([str(PEERS / "observe_latency"), str(observations), *argv],
+                                 capture_output=True, text=True)
+            fields = out.stdout.split()
+            results[tool].append((float(fields[3]), float(fields[5]), int(fields[1]), out.returncode))
+    rows = []
+    for tool, runs_of in results.items():
+        median = statistics.median(r[0] for r in runs_of)
+        p99 = statistics.median(r[1] for r in runs_of)
+        answered, status = runs_of[-1][2], runs_of[-1][3]
+        rows.append(f"| {LATENCY['name']} | {' '.join(gen)} | {LATENCY['target']} | {tool} | | | | "
+                    f"{answered} answered{'' if status == 0 else ' (refusals!)'}: median {median:.1f} us, "
+                    f"99th percentile {p99:.1f} us |")
+    return rows
 
 
 def main():
@@ -160,6 +211,10 @@ def main():
             limit = options.timeout if tool.startswith("stn") else (options.peer_timeout or options.timeout)
             row = f"{head} {median:.2f} | {peak:.0f} | {ratio} | {answer} |" if median is not None else \
                   f"{head} > {limit:.0f} | | | timeout |"
+            lines.append(row)
+            print(row, flush=True)
+    if not options.only or any(part in LATENCY["name"] for part in options.only.split(",")):
+        for row in observe_latency(LATENCY["quick_gen"] if options.quick else LATENCY["gen"], runs):
             lines.append(row)
             print(row, flush=True)
     if options.write:
