@@ -280,14 +280,13 @@ int run_dispatch(const DispatchOptions& options) {
         "--observe -: the plan is read from standard input; give one of them as a file");
   if (options.decimals > stn::kMaxDecimals)
     throw stn::Error("--decimals: at most " + std::to_string(stn::kMaxDecimals));
+  if (options.time_scale <= 0) throw stn::Error("--time-scale must be positive");
   const auto network = load_network(options.input, Use::compute, options.decimals);
   const auto graph = stn::distance_graph(network);
-  const auto consistency = require_consistent(network, graph);
-  if (!consistency) return kExitNo;
-  if (options.time_scale <= 0) throw stn::Error("--time-scale must be positive");
-  auto windows = stn::execution_windows({graph, consistency->potential, network.origin});
-  auto form = stn::dispatchable_form(network, graph, consistency->potential, std::move(windows),
-                                     options.threads);
+  auto plan = require_windows(network, graph);
+  if (!plan) return kExitNo;
+  auto form = stn::dispatchable_form(network, graph, plan->consistency.potential,
+                                     std::move(plan->windows), options.threads);
   if (const auto why = stn::raise_decimals(form, options.decimals))
     throw stn::Error("--decimals " + std::to_string(options.decimals) + ": " + *why);
   stn::Dispatcher dispatcher(form.network, form.windows);

@@ -1,7 +1,6 @@
 #include "stn/schedule.hpp"
 
 #include <algorithm>
-#include <future>
 #include <numeric>
 
 #include "cli/commands.hpp"
@@ -82,19 +81,15 @@ int run_schedule(const ScheduleOptions& options) {
   }
   const auto network = load_network(options.input);
   const auto graph = stn::distance_graph(network);
-  // Without an origin the windows need no potentials: a second thread finds them meanwhile.
-  std::future<std::vector<stn::Window>> ahead;
-  if (!network.origin)
-    ahead = std::async(std::launch::async, [&] { return stn::windows_without_origin(graph); });
-  const auto consistency = require_consistent(network, graph);
-  if (!consistency) return kExitNo;
-  const stn::ScheduleInput input{graph, consistency->potential, network.origin};
-  const auto windows = ahead.valid() ? ahead.get() : stn::execution_windows(input);
+  const auto plan = require_windows(network, graph);
+  if (!plan) return kExitNo;
+  const stn::ScheduleInput input{graph, plan->consistency.potential, network.origin};
+  const auto& windows = plan->windows;
   std::vector<stn::Ticks> times;
   using Policy = ScheduleOptions::Policy;
   if (options.policy == Policy::greedy) {
     const auto form =
-        stn::dispatchable_form(network, graph, consistency->potential, windows, options.threads);
+        stn::dispatchable_form(network, graph, input.potential, windows, options.threads);
     times = stn::greedy_schedule(form, options.pick.pick, options.pick.seed);
   } else {
     times = stn::earliest_schedule(input, windows);

@@ -1,6 +1,7 @@
 #include "cli/common.hpp"
 
 #include <algorithm>
+#include <future>
 #include <iostream>
 
 #include "stn/apsp.hpp"
@@ -279,6 +280,20 @@ std::optional<stn::Consistency> require_consistent(const stn::Network& network,
   // The evidence goes to standard error: standard output carries only what was asked for.
   std::cerr << conflict_text(network, *result.cycle);
   return std::nullopt;
+}
+
+std::optional<ConsistentPlan> require_windows(const stn::Network& network,
+                                              const stn::DistanceGraph& graph) {
+  // Without an origin the windows need no potentials: a second thread finds them meanwhile.
+  std::future<std::vector<stn::Window>> ahead;
+  if (!network.origin)
+    ahead = std::async(std::launch::async, [&] { return stn::windows_without_origin(graph); });
+  auto consistency = require_consistent(network, graph);
+  if (!consistency) return std::nullopt;
+  auto windows = ahead.valid()
+                     ? ahead.get()
+                     : stn::execution_windows({graph, consistency->potential, network.origin});
+  return ConsistentPlan{std::move(*consistency), std::move(windows)};
 }
 
 }  // namespace STN_TICKS

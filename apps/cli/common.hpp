@@ -125,6 +125,14 @@ enum class Use { compute, convert };
 [[nodiscard]] std::optional<stn::Consistency> require_consistent(const stn::Network& network,
                                                                  const stn::DistanceGraph& graph);
 
+/// require_consistent, with the execution windows (schedule, dispatch).
+struct ConsistentPlan {
+  stn::Consistency consistency;
+  std::vector<stn::Window> windows;
+};
+[[nodiscard]] std::optional<ConsistentPlan> require_windows(const stn::Network& network,
+                                                            const stn::DistanceGraph& graph);
+
 /// A window as a JSON pair, `null` for an unbounded side (as text: Network::interval_text).
 [[nodiscard]] std::string window_json(const stn::Network& network, const stn::Window& window);
 
