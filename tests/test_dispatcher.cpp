@@ -71,13 +71,17 @@ void lockstep(const DispatchableForm& form, const DispatchableForm& reference_fo
     REQUIRE(dispatcher.execute(event, time).has_value() == refused);
     if (refused) continue;
     std::set<TimepointId> narrowed, newly;
+    std::size_t differ = 0;  // events whose time or window is not the reference's
+    std::optional<TimepointId> first_differing;
     for (TimepointId v = 0; v < n; ++v) {
-      CHECK(dispatcher.time(v) == reference.time(v));
+      const bool same = dispatcher.time(v) == reference.time(v) &&
+                        (reference.time(v) || dispatcher.window(v) == reference.window(v));
+      if (!same && differ++ == 0) first_differing = v;
       if (reference.time(v)) continue;
-      CHECK(dispatcher.window(v) == reference.window(v));
       if (reference.window(v) != windows[v]) narrowed.insert(v);
       windows[v] = reference.window(v);
     }
+    CHECK_MESSAGE(differ == 0, "first differing event: ", first_differing.value_or(0));
     const auto now_enabled = reference.enabled();
     for (const auto v : now_enabled) {
       if (!std::binary_search(enabled.begin(), enabled.end(), v)) newly.insert(v);
@@ -139,6 +143,16 @@ TEST_CASE("dispatcher::agrees with the reference executive, step by step") {
         CAPTURE(static_cast<int>(options.family));
         for (const auto pick : picks) lockstep(form, form, pick, rng);
       }
+    }
+  }
+  SUBCASE("plans of thousands of events") {
+    for (const auto& options :
+         {GenerateOptions{.family = Family::jobshop, .width = 20, .length = 60},
+          GenerateOptions{.family = Family::chains, .width = 40, .length = 50}}) {
+      const auto form = dispatchable_form(generate(options), 1);
+      CAPTURE(static_cast<int>(options.family));
+      REQUIRE(form.network.timepoints.size() > 1000);
+      lockstep(form, form, Pick::random, rng);
     }
   }
 }
