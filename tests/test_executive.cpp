@@ -90,16 +90,17 @@ TEST_CASE("executive::raise_decimals gives the form of the plan raised: minimizi
   }
 }
 
-TEST_CASE("executive::raise_decimals refuses sums that the raised ticks cannot hold") {
-  // Two bounds of 5 * 10^15 fit at any width; raised by 10^3, a path of them leaves int64.
+TEST_CASE("executive::raise_decimals refuses bounds that the raised ticks cannot hold") {
+  // Two bounds of 5 * 10^16 fit at any width; raised by 10^3, they leave int64.
   auto input = test::make_network(
-      {{"a", "b", "0", "5000000000000000"}, {"b", "c", "0", "5000000000000000"}});
+      {{"a", "b", "0", "50000000000000000"}, {"b", "c", "0", "50000000000000000"}});
   input.origin = 0;
   auto form = dispatchable_form(input, 1);
 #ifdef STN_WIDE_TICKS
   CHECK_FALSE(raise_decimals(form, 3));
-  CHECK(form.windows[2].latest == Ticks{10'000'000'000'000'000} * 1000);
+  CHECK(form.windows[2].latest == Ticks{100'000'000'000'000'000} * 1000);
 #else
+  CHECK_THROWS_AS((void)sums_out_of_range(input, 3), WiderTicksNeeded);  // what commands check
   CHECK_THROWS_AS((void)raise_decimals(form, 3), WiderTicksNeeded);
 #endif
 }

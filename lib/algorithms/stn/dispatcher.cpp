@@ -50,7 +50,7 @@ Dispatcher::Dispatcher(const Network& network, const std::vector<Window>& window
     if (lower_[v] && (!w.earliest || *lower_[v] > *w.earliest)) w.earliest = lower_[v];
     if (upper_[v] && (!w.latest || *upper_[v] < *w.latest)) w.latest = upper_[v];
   }
-  for (TimepointId v = 0; v < time_.size(); ++v) {
+  for (TimepointId v = 0; v < network.timepoints.size(); ++v) {
     for (auto e = out_start_[v]; e < out_start_[v + 1]; ++e)
       waits_[unit_of_[v]] += waits_for(v, out_[e].other, out_[e].weight) ? 1 : 0;
   }

@@ -47,8 +47,7 @@ std::optional<std::string> raise_decimals(DispatchableForm& form, int places) {
   const int extra = places - form.network.decimals;
   if (extra <= 0) return std::nullopt;
   if (auto why = raise_decimals(form.network, places)) return why;
-  if (auto why = sums_out_of_range(form.network)) return why;
-  // A window is a path sum, which the sums in range bound: it scales too.
+  // A window is a path sum of the plan, whose sums are in range at `places`: it scales too.
   const auto scale = [extra](std::optional<Ticks>& bound) {
     if (!bound) return;
     bound = checked_scale(*bound, extra);

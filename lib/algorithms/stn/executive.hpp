@@ -35,7 +35,9 @@ struct DispatchableForm {
 [[nodiscard]] DispatchableForm dispatchable_form(const Network& input, unsigned threads = 0);
 /// Raises the form to `places` decimals when it has fewer: its bounds and windows rescaled
 /// (a minimal dispatchable network scaled is that of the plan scaled, so the minimization can
-/// run on the file's own numbers). Why not, as raise_decimals and sums_out_of_range say.
+/// run on the file's own numbers). Why not, as raise_decimals says. REQUIRES: the plan's sums
+/// in range at `places` (sums_out_of_range(plan, places)); the form's own bounds are path sums
+/// of the plan, and may be larger than any bound it has.
 [[nodiscard]] std::optional<std::string> raise_decimals(DispatchableForm& form, int places);
 
 enum class Pick { earliest, latest, middle, random };
