@@ -8,8 +8,9 @@ whole processes. --quick uses small instances and one run; --write updates BENCH
 Rows "(128-bit ticks)" run stn with STN_TICKS=128: what a file that needs them costs.
 --baseline BIN adds, for every stn row, the same command run by BIN (an older stn), in the
 same alternation: its ratio column is new / baseline, an A/B of a change. The "execute" rows
-compare dispatch and greedy schedules with minimize on the same file; the last row times one
-observed event's answer through `stn dispatch --observe -` (bench/observe_latency.cpp).
+compare dispatch and greedy schedules with minimize on the same file, the "explain" rows explain
+with check on the same file; the last row times one observed event's answer through
+`stn dispatch --observe -` (bench/observe_latency.cpp).
 """
 import argparse
 import json
@@ -79,6 +80,14 @@ CASES = [
          ["random", "-n", "2000", "-m", "12000"]),
     case("minimize jobshop n=50000", "<= 5 min, <= 2 GB", ["jobshop", "--width", "50", "--length", "500"],
          {"stn minimize": [str(STN), "minimize"]}, ["jobshop", "--width", "10", "--length", "250"]),
+    case("explain random 1M/5M", "about the time of check (ratio >= 0.7)",
+         ["random", "-n", "1000000", "-m", "2500000"],
+         {"stn check": [str(STN), "check", "-q"], "stn explain FILE 1 500000": [str(STN), "explain", "{}", "1", "500000"]},
+         ["random", "-n", "100000", "-m", "250000"]),
+    case("explain inconsistent 1M/5M (repairs)", "a few checks (ratio >= 0.4)",
+         ["random", "-n", "1000000", "-m", "2500000", "--inconsistent", "1"],
+         {"stn check": [str(STN), "check", "-q"], "stn explain": [str(STN), "explain"]},
+         ["random", "-n", "100000", "-m", "250000", "--inconsistent", "1"]),
     case("execute jobshop n=4000", EXECUTE_TARGET, ["jobshop", "--width", "20", "--length", "100"],
          execute_tools(), ["jobshop", "--width", "10", "--length", "100"]),
     case("execute chains 100x80", EXECUTE_TARGET, ["chains", "--width", "100", "--length", "80"],
@@ -117,7 +126,9 @@ def instance(gen):
 def measure(argv, path, timeout):
     """(seconds, peak MB, exit status) of one whole-process run."""
     # A session of its own, so that a timeout kills the tool too, not only /usr/bin/time.
-    process = subprocess.Popen(["/usr/bin/time", "-f", "%e %M", *argv, str(path)], stdout=subprocess.DEVNULL,
+    # The file goes where the command says {}, else last.
+    argv = [str(path) if a == "{}" else a for a in argv] if "{}" in argv else [*argv, str(path)]
+    process = subprocess.Popen(["/usr/bin/time", "-f", "%e %M", *argv], stdout=subprocess.DEVNULL,
                                stderr=subprocess.PIPE, text=True, start_new_session=True)
     try:
         _, stderr = process.communicate(timeout=timeout)

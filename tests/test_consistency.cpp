@@ -78,6 +78,50 @@ TEST_CASE("consistency::check_consistency against Floyd-Warshall") {
   CHECK(inconsistent < 2700);
 }
 
+TEST_CASE("consistency::check_consistency_from: a head start gives the same answer") {
+  std::mt19937_64 rng(20261218);
+  int warm = 0, inconsistent = 0;
+  for (int round = 0; round < 2000; ++round) {
+    test::RandomOptions options;
+    options.max_timepoints = round % 5 == 0 ? 30 : 8;
+    options.decimals = round % 2 == 0;
+    const auto network = test::random_network(rng, options);
+    CAPTURE(round);
+    const auto oracle = test::floyd_warshall(network);
+    std::vector<Ticks> start(network.timepoints.size());
+    std::vector<TimepointId> unsettled;
+    if (round % 4 == 0) {
+      // Any start at all, with everything unsettled.
+      for (auto& d : start) d = static_cast<Ticks>(rng() % 41) - 20;
+      for (TimepointId v = 0; v < start.size(); ++v) unsettled.push_back(v);
+    } else {
+      // The potentials of the network without a few constraints, whose ends are unsettled.
+      auto base = network;
+      for (std::size_t c = 0; c < base.constraints.size(); ++c) {
+        if (rng() % 4 != 0) continue;
+        base.constraints[c].lower = base.constraints[c].upper = std::nullopt;
+        unsettled.push_back(network.constraints[c].from);
+        unsettled.push_back(network.constraints[c].to);
+      }
+      const auto before = check_consistency(distance_graph(base));
+      if (!before.consistent()) continue;
+      start = before.potential;
+      ++warm;
+    }
+    const auto result = check_consistency_from(distance_graph(network), start, unsettled);
+    REQUIRE(result.consistent() == !oracle.negative_cycle);
+    inconsistent += result.consistent() ? 0 : 1;
+    if (!result.consistent()) {
+      check_cycle_evidence(network, *result.cycle);
+      continue;
+    }
+    CHECK(satisfies(network, schedule_from_potentials(result.potential, std::nullopt)));
+  }
+  CHECK(warm > 500);
+  CHECK(inconsistent > 200);
+  CHECK(inconsistent < 1800);
+}
+
 TEST_CASE("consistency::exact decimals") {
   // 0.3 - 0.1 - 0.2 is exactly 0: consistent in every order of the arcs (doubles disagree).
   std::vector<std::vector<std::string>> rows{

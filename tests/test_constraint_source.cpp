@@ -87,7 +87,10 @@ TEST_CASE("constraint_source: unknown places are empty, never wrong") {
           .network;
   const std::vector<std::uint32_t> asked{0, 5};
   CHECK(network.source->where(asked) == std::vector<std::string>{"f.json:1", ""});
-  CHECK(json_constraint_offsets("{\"constraints\": [}").size() <= 1);  // stops, no hang
-  CHECK(json_constraint_offsets("[]").empty());
-  CHECK(dimacs_arc_offsets("a 1 2 3\nab\n a\t1 2 3").size() == 2);
+  CHECK(json_constraint_offsets("{\"constraints\": [}", 5).size() <= 1);  // stops, no hang
+  CHECK(json_constraint_offsets("[]", 5).empty());
+  CHECK(json_constraint_offsets(R"({"constraints": [1, 2, 3]})", 2).size() == 2);
+  const std::vector<std::uint32_t> wanted{0, 1, 1, 2};
+  CHECK(dimacs_arc_lines("a 1 2 3\nab\n a\t1 2 3", wanted) ==
+        std::vector<std::uint64_t>{1, 3, 3, 0});
 }

@@ -9,10 +9,48 @@
 
 using namespace stn;
 
+namespace {
+
+/// A search from the run's source a step at a time, over reduced weights computed as it goes
+/// and stopped at a random step: each step settles what least_queued said, at the run's
+/// distance, and its tree path is a shortest path of the graph; the next run is undisturbed
+/// by what the stop left queued.
+void check_steps(const DistanceGraph& graph, const std::vector<Ticks>& potential,
+                 const test::Oracle& oracle, Dijkstra& dijkstra, std::mt19937_64& rng) {
+  const auto source = dijkstra.settled().front();
+  const auto settled = dijkstra.settled();
+  std::vector<Ticks> full(graph.size());
+  for (const auto v : settled) full[v] = dijkstra.distance(v);
+  const auto stop = rng() % (settled.size() + 1);
+  std::size_t steps = 0;
+  dijkstra.start_from(source);
+  for (;;) {
+    const auto least = dijkstra.least_queued();
+    const auto u = dijkstra.step(graph, potential);
+    REQUIRE(least.has_value() == u.has_value());
+    if (!u) break;
+    CHECK(dijkstra.distance(*u) == *least);
+    CHECK(dijkstra.distance(*u) == full[*u]);
+    test::Wide sum = 0;
+    auto at = source;
+    for (const auto a : dijkstra.path(graph, *u)) {
+      CHECK(tail_of(graph, a) == at);
+      sum += graph.arcs[a].weight;
+      at = graph.arcs[a].head;
+    }
+    CHECK(at == *u);
+    CHECK(sum == *oracle.d[source][*u]);
+    if (++steps == stop) return;
+  }
+  CHECK(steps == settled.size());
+}
+
+}  // namespace
+
 TEST_CASE("dijkstra::Dijkstra against the oracle") {
   // From one source and from several at once (start keys of either sign), on reduced weights:
   // the distances are the oracle's, the settled order is by distance, and scratch reused from
-  // run to run leaves nothing behind.
+  // run to run leaves nothing behind. From one source, the same a step at a time.
   std::mt19937_64 rng(5);
   for (int round = 0; round < 1500; ++round) {
     const auto options = test::consistent_options(round, 2, 3, round % 10 == 0 ? 60 : 10);
@@ -45,16 +83,7 @@ TEST_CASE("dijkstra::Dijkstra against the oracle") {
       const auto settled = dijkstra.settled();
       for (std::size_t k = 1; k < settled.size(); ++k)
         CHECK(dijkstra.distance(settled[k - 1]) <= dijkstra.distance(settled[k]));
-      // Stopped once a timepoint is settled: the same distances for what it settled, which
-      // includes that timepoint, and the next run is not disturbed by what it left queued.
-      const auto until = static_cast<TimepointId>(rng() % n);
-      std::vector<Ticks> full(n);
-      for (const auto v : settled) full[v] = dijkstra.distance(v);
-      dijkstra.run(graph, reduced, starts, until);
-      const bool reachable = std::find(settled.begin(), settled.end(), until) != settled.end();
-      CHECK(dijkstra.settled().size() <= settled.size());
-      if (reachable) CHECK(dijkstra.settled().back() == until);
-      for (const auto v : dijkstra.settled()) CHECK(dijkstra.distance(v) == full[v]);
+      if (starts.size() == 1) check_steps(graph, potential, oracle, dijkstra, rng);
     }
   }
 }

@@ -38,12 +38,14 @@ TEST_CASE("explain: every chain is a shortest path of the network's own bounds")
   std::mt19937_64 rng(21);
   for (int round = 0; round < 300; ++round) {
     const auto network = test::random_network(
-        rng, test::consistent_options(round, 5, 3, 1 + static_cast<int>(rng() % 9)));
+        rng, test::consistent_options(round, 5, 3,
+                                      1 + static_cast<int>(rng() % (round % 10 == 0 ? 40 : 9))));
     const auto graph = distance_graph(network);
     auto consistency = check_consistency(graph);
     REQUIRE(consistency.consistent());
     const auto oracle = test::floyd_warshall(network);
-    ChainFinder chains(graph, std::move(consistency.potential));
+    const auto into = reversed(graph);
+    ChainFinder chains(graph, into, consistency.potential);
     for (TimepointId a = 0; a < network.timepoints.size(); ++a) {
       for (TimepointId b = 0; b < network.timepoints.size(); ++b) {
         const auto chain = chains.shortest(a, b);
@@ -74,7 +76,7 @@ TEST_CASE("explain: each repair restores consistency, and no smaller change woul
     const auto graph = distance_graph(network);
     const auto consistency = check_consistency(graph);
     if (consistency.consistent()) continue;
-    const auto found = repairs(graph, *consistency.cycle);
+    const auto found = repairs(graph, reversed(graph), *consistency.cycle);
     REQUIRE_FALSE(found.empty());
     std::optional<Ticks> last_change;
     bool seen_not_enough = false;

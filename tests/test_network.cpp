@@ -29,9 +29,10 @@ TEST_CASE("network::Timepoints") {
 }
 
 TEST_CASE("network::Timepoints against a map") {
-  // Interning, bulk appends (indexed later, in one batch) and lookups, mixed at random, over
-  // names from a small alphabet (NUL and 0xff included) so that many are near-equal, short
-  // enough to sit in the index or not (7 bytes do); std::map is the oracle.
+  // Interning, bulk appends (indexed later, in one batch) and lookups (with and without the
+  // index), mixed at random, over names from a small alphabet (NUL and 0xff included) so that
+  // many are near-equal, short enough to sit in the index or not (7 bytes do); std::map is the
+  // oracle.
   std::mt19937_64 rng(7);
   for (int round = 0; round < 200; ++round) {
     Timepoints timepoints;
@@ -57,9 +58,13 @@ TEST_CASE("network::Timepoints against a map") {
             oracle[name] = id;
           }
           break;
-        default:
-          CHECK(timepoints.find(name) ==
-                (known != oracle.end() ? std::optional(known->second) : std::nullopt));
+        default: {
+          // find_once first: after appends it scans, and the index is built later.
+          const auto expected = known != oracle.end() ? std::optional(known->second) : std::nullopt;
+          CHECK(timepoints.find_once(name) == expected);
+          CHECK(timepoints.find(name) == expected);
+          CHECK(timepoints.find_once(name) == expected);
+        }
       }
     }
     REQUIRE(timepoints.size() == oracle.size());

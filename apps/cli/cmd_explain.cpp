@@ -2,6 +2,7 @@
 #include "cli/common.hpp"
 #include "stn/explain.hpp"
 #include "stn/json_writer.hpp"
+#include "stn/parallel.hpp"
 #include "stn/text_table.hpp"
 
 namespace stn_cli {
@@ -41,7 +42,7 @@ std::string more_conflicts(const stn::Network& network, const stn::Conflicts& co
 }
 
 stn::TimepointId named(const stn::Network& network, const std::string& name) {
-  if (const auto id = network.timepoints.find(name)) return *id;
+  if (const auto id = network.timepoints.find_once(name)) return *id;
   throw stn::Error("no timepoint " + stn::quote_name(name) + network.timepoints.did_you_mean(name));
 }
 
@@ -87,7 +88,8 @@ std::string repairs_json(const stn::Network& network, const std::vector<stn::Rep
 
 /// Why t(to) - t(from) is bounded above (`upper`) or below, in text.
 std::string chain_text(const stn::Network& network, stn::TimepointId from, stn::TimepointId to,
-                       const std::optional<stn::Chain>& chain, bool upper) {
+                       const std::optional<stn::Chain>& chain, std::span<const std::string> places,
+                       bool upper) {
   const auto& a = network.timepoints.name(upper ? from : to);
   const auto& b = network.timepoints.name(upper ? to : from);
   const auto difference =
@@ -100,15 +102,15 @@ std::string chain_text(const stn::Network& network, stn::TimepointId from, stn::
   const auto bound = upper ? chain->bound : -chain->bound;
   return difference + (upper ? " <= " : " >= ") + network.decimal_text(bound) +
          ", the sum of the chain from " + a + " to " + b + (upper ? "" : ", negated") + ":\n" +
-         arcs_text(network, chain->arcs, true);
+         arcs_text(network, chain->arcs, places, true);
 }
 
 std::string chain_json(const stn::Network& network, const std::optional<stn::Chain>& chain,
-                       bool upper) {
+                       std::span<const std::string> places, bool upper) {
   if (!chain) return "null";
   return stn::JsonBuilder::object()
       .raw("bound", network.decimal_text(upper ? chain->bound : -chain->bound))
-      .raw("chain", arcs_json(network, chain->arcs))
+      .raw("chain", arcs_json(network, chain->arcs, places))
       .text();
 }
 
@@ -120,12 +122,18 @@ int run_explain(const ExplainOptions& options) {
                      options.foreign};
   const auto network = load_network(input);
   const auto graph = stn::distance_graph(network);
-  auto consistency = stn::check_network(network, graph);
+  // Both answers search the reversed graph too: a second core builds it during the check.
+  stn::DistanceGraph into;
+  stn::Consistency consistency;
+  stn::parallel_for(2, stn::thread_count(0), [&](unsigned, std::uint32_t task) {
+    if (task == 0) consistency = stn::check_network(network, graph);
+    if (task == 1) into = stn::reversed(graph);
+  });
   const bool json = options.format == OutputFormat::json;
   std::string answer;
   int status = kExitOk;
   if (!consistency.consistent()) {
-    const auto fixes = stn::repairs(graph, *consistency.cycle);
+    const auto fixes = stn::repairs(graph, into, *consistency.cycle);
     std::optional<stn::Conflicts> conflicts;
     if (options.all) conflicts = stn::all_conflicts(graph, *consistency.cycle, options.limit);
     if (json) {
@@ -156,18 +164,27 @@ int run_explain(const ExplainOptions& options) {
     }
     const auto from = two ? named(network, options.arguments[1]) : *network.origin;
     const auto to = named(network, options.arguments[two ? 2 : 1]);
-    stn::ChainFinder chains(graph, std::move(consistency.potential));
+    stn::ChainFinder chains(graph, into, consistency.potential);
     const auto upper = chains.shortest(from, to);
     const auto lower = chains.shortest(to, from);
-    answer = json ? stn::JsonBuilder::object()
-                            .string("from", network.timepoints.name(from))
-                            .string("to", network.timepoints.name(to))
-                            .raw("upper", chain_json(network, upper, true))
-                            .raw("lower", chain_json(network, lower, false))
-                            .text() +
-                        "\n"
-                  : chain_text(network, from, to, upper, true) +
-                        (from == to ? "" : chain_text(network, from, to, lower, false));
+    // Where the constraints of both chains are written, in one scan of the input.
+    std::vector<stn::CycleArc> arcs;
+    for (const auto* chain : {&upper, &lower}) {
+      if (*chain) arcs.insert(arcs.end(), (*chain)->arcs.begin(), (*chain)->arcs.end());
+    }
+    const auto places = arc_places(network, arcs);
+    const std::span<const std::string> upper_places(places.data(), upper ? upper->arcs.size() : 0);
+    const auto lower_places = std::span<const std::string>(places).subspan(upper_places.size());
+    answer =
+        json ? stn::JsonBuilder::object()
+                       .string("from", network.timepoints.name(from))
+                       .string("to", network.timepoints.name(to))
+                       .raw("upper", chain_json(network, upper, upper_places, true))
+                       .raw("lower", chain_json(network, lower, lower_places, false))
+                       .text() +
+                   "\n"
+             : chain_text(network, from, to, upper, upper_places, true) +
+                   (from == to ? "" : chain_text(network, from, to, lower, lower_places, false));
   }
   stn::Output out(options.output);
   out << answer;

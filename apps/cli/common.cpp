@@ -179,16 +179,15 @@ std::string arc_meaning(const stn::Network& network, const stn::CycleArc& arc) {
                                : difference + " <= " + network.decimal_text(*c.upper);
 }
 
-/// Where each arc's constraint is written (`FILE:LINE`), empty strings when not known.
+}  // namespace
+
 std::vector<std::string> arc_places(const stn::Network& network,
-                                    const std::vector<stn::CycleArc>& arcs) {
+                                    std::span<const stn::CycleArc> arcs) {
   if (!network.source) return std::vector<std::string>(arcs.size());
   std::vector<std::uint32_t> constraints;
   for (const auto& arc : arcs) constraints.push_back(arc.source.constraint());
   return network.source->where(constraints);
 }
-
-}  // namespace
 
 std::string constraint_column(const stn::Network& network, std::uint32_t constraint) {
   const auto* annotation = network.annotation(constraint);
@@ -199,9 +198,8 @@ std::string constraint_column(const stn::Network& network, std::uint32_t constra
   return text;
 }
 
-std::string arcs_text(const stn::Network& network, const std::vector<stn::CycleArc>& arcs,
-                      bool running_sum) {
-  const auto places = arc_places(network, arcs);
+std::string arcs_text(const stn::Network& network, std::span<const stn::CycleArc> arcs,
+                      std::span<const std::string> places, bool running_sum) {
   const bool placed = std::any_of(places.begin(), places.end(), [](auto& p) { return !p.empty(); });
   stn::Table table(5 + (running_sum ? 1 : 0) + (placed ? 1 : 0));
   for (const auto* head : {"constraint", "bound", "requires", "arc", "weight"}) table.add(head);
@@ -222,8 +220,8 @@ std::string arcs_text(const stn::Network& network, const std::vector<stn::CycleA
   return table.text(2);
 }
 
-std::string arcs_json(const stn::Network& network, const std::vector<stn::CycleArc>& arcs) {
-  const auto places = arc_places(network, arcs);
+std::string arcs_json(const stn::Network& network, std::span<const stn::CycleArc> arcs,
+                      std::span<const std::string> places) {
   auto list = stn::JsonBuilder::array();
   for (std::size_t i = 0; i < arcs.size(); ++i) {
     const auto& arc = arcs[i];
@@ -246,13 +244,13 @@ std::string conflict_text(const stn::Network& network, const stn::NegativeCycle&
   return "inconsistent: " + std::to_string(count) +
          (count == 1 ? " bound conflicts" : " bounds conflict") +
          ": their arcs form a cycle of weight " + network.decimal_text(cycle.sum) + " < 0\n" +
-         arcs_text(network, cycle.arcs, false);
+         arcs_text(network, cycle.arcs, arc_places(network, cycle.arcs), false);
 }
 
 std::string conflict_json(const stn::Network& network, const stn::NegativeCycle& cycle) {
   return stn::JsonBuilder::object()
       .raw("sum", network.decimal_text(cycle.sum))
-      .raw("arcs", arcs_json(network, cycle.arcs))
+      .raw("arcs", arcs_json(network, cycle.arcs, arc_places(network, cycle.arcs)))
       .text();
 }
 

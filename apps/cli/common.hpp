@@ -2,6 +2,7 @@
 /// What the subcommands share: input and output options, loading, and the conflict report.
 
 #include <CLI/CLI.hpp>
+#include <span>
 #include <string>
 
 #include "stn/consistency.hpp"
@@ -105,14 +106,20 @@ enum class Use { compute, convert };
 
 /// How the conflict tables name a constraint: `#3 "id" (label)`.
 [[nodiscard]] std::string constraint_column(const stn::Network& network, std::uint32_t constraint);
+/// `FILE:LINE` where each arc's constraint is written, or empty strings: a scan of the input,
+/// so a command that prints several lists asks once for all of their arcs.
+[[nodiscard]] std::vector<std::string> arc_places(const stn::Network& network,
+                                                  std::span<const stn::CycleArc> arcs);
 /// Arcs as a table (constraint, bound, the inequality, the arc, its weight, the running sum
-/// when asked, and where the constraint is written), indented by two.
+/// when asked, and where the constraint is written: `places`, one per arc), indented by two.
 [[nodiscard]] std::string arcs_text(const stn::Network& network,
-                                    const std::vector<stn::CycleArc>& arcs, bool running_sum);
+                                    std::span<const stn::CycleArc> arcs,
+                                    std::span<const std::string> places, bool running_sum);
 /// The same as a JSON array of arcs ({"from", "to", "weight", "constraint", "id", "bound",
 /// "line"}).
 [[nodiscard]] std::string arcs_json(const stn::Network& network,
-                                    const std::vector<stn::CycleArc>& arcs);
+                                    std::span<const stn::CycleArc> arcs,
+                                    std::span<const std::string> places);
 
 /// The conflict evidence of `stn check`: text lines or the JSON `negative_cycle` object.
 [[nodiscard]] std::string conflict_text(const stn::Network& network,

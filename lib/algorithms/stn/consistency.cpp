@@ -68,7 +68,12 @@ bool looks_deep(const DistanceGraph& graph) {
 /// (then an ancestor's improvement will reach it again).
 class Bfct {
  public:
+  /// From distances 0, every timepoint queued.
   Bfct(const DistanceGraph& graph, const SearchOptions& options);
+  /// From distances `start` (as if the virtual source's arcs weighed them), with only
+  /// `unsettled` queued. REQUIRES: every arc that `start` violates leaves one of them.
+  Bfct(const DistanceGraph& graph, const SearchOptions& options, std::vector<Ticks> start,
+       const std::vector<TimepointId>& unsettled);
   /// Runs to the end; returns the closing arc's index when a negative cycle closes, else kNone.
   std::uint32_t run();
   /// The distances, in the caller's ids; the search is spent.
@@ -100,7 +105,7 @@ class Bfct {
   void attach(TimepointId v, TimepointId u, std::uint32_t arc);
   void push(TimepointId v);
   TimepointId pop();
-  /// Every timepoint a child of the source, and queued in id order.
+  /// Every timepoint a child of the source, and nothing queued.
   void restart();
   void relabel();
 
@@ -124,11 +129,7 @@ class Bfct {
     __builtin_prefetch(&graph.arcs[end - 1]);
   }
 
-  [[nodiscard]] TimepointId tail_of(std::uint32_t arc) const {
-    const auto& begin = graph_->begin;
-    return static_cast<TimepointId>(std::upper_bound(begin.begin(), begin.end(), arc) -
-                                    begin.begin() - 1);
-  }
+  [[nodiscard]] TimepointId tail_of(std::uint32_t arc) const { return stn::tail_of(*graph_, arc); }
   [[nodiscard]] TimepointId caller_id(TimepointId v) const {
     return original_.empty() ? v : original_[v];
   }
@@ -151,6 +152,18 @@ Bfct::Bfct(const DistanceGraph& graph, const SearchOptions& options)
       ring_(std::max(graph.size(), 1U)) {
   assign_huge(distance_, graph.size(), Ticks{0});
   restart();
+  for (TimepointId v = 0; v < graph.size(); ++v) push(v);
+}
+
+Bfct::Bfct(const DistanceGraph& graph, const SearchOptions& options, std::vector<Ticks> start,
+           const std::vector<TimepointId>& unsettled)
+    : graph_(&graph),
+      options_(options),
+      distance_(std::move(start)),
+      queued_flag_(graph.size(), 0),
+      ring_(std::max(graph.size(), 1U)) {
+  restart();
+  for (const auto v : unsettled) push(v);
 }
 
 void Bfct::restart() {
@@ -162,7 +175,6 @@ void Bfct::restart() {
   nodes_[n].depth = 0;
   std::fill(queued_flag_.begin(), queued_flag_.end(), 0);
   head_ = tail_ = queued_ = 0;
-  for (TimepointId v = 0; v < n; ++v) push(v);
 }
 
 /// Deep networks take many passes, each touching few timepoints scattered over memory: in
@@ -175,6 +187,7 @@ void Bfct::relabel() {
   for (TimepointId v = 0; v < distance.size(); ++v) distance[v] = distance_[original_[v]];
   distance_ = std::move(distance);
   restart();
+  for (TimepointId v = 0; v < distance_.size(); ++v) push(v);
 }
 
 void Bfct::push(TimepointId v) {
@@ -302,6 +315,14 @@ NegativeCycle Bfct::cycle_closed_by(std::uint32_t closing) const {
 Consistency check_consistency(const DistanceGraph& graph, SearchOptions options) {
   if (options.relabel_round == kRelabelWhenDeep) options.relabel_round = looks_deep(graph) ? 1 : 0;
   Bfct bfct(graph, options);
+  const auto closing = bfct.run();
+  if (closing != kNone) return {{}, bfct.cycle_closed_by(closing)};
+  return {bfct.take_distances(), std::nullopt};
+}
+
+Consistency check_consistency_from(const DistanceGraph& graph, std::vector<Ticks> start,
+                                   const std::vector<TimepointId>& unsettled) {
+  Bfct bfct(graph, {.relabel_round = 0}, std::move(start), unsettled);
   const auto closing = bfct.run();
   if (closing != kNone) return {{}, bfct.cycle_closed_by(closing)};
   return {bfct.take_distances(), std::nullopt};

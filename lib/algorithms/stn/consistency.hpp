@@ -57,6 +57,15 @@ struct SearchOptions {
 /// stn::Error when a path length leaves int64. The answer is in `graph`'s ids.
 [[nodiscard]] Consistency check_consistency(const DistanceGraph& graph, SearchOptions options = {});
 
+/// check_consistency from a head start: `start` satisfies every arc of `graph` but, at most,
+/// arcs leaving the timepoints in `unsettled` (the potentials of a consistent network, say, to
+/// which those timepoints' arcs were added), so that the search costs what those arcs change,
+/// not a pass over the network. The same answer as check_consistency, not always with the same
+/// potentials or cycle. REQUIRES: start.size() == graph.size().
+[[nodiscard]] Consistency check_consistency_from(const DistanceGraph& graph,
+                                                 std::vector<Ticks> start,
+                                                 const std::vector<TimepointId>& unsettled);
+
 /// A constraint whose lower bound is above its upper one cannot be satisfied: its two arcs
 /// alone form a negative cycle (weight u - l < 0). The first such constraint's, or nothing.
 [[nodiscard]] std::optional<NegativeCycle> inverted_constraint(const Network& network);

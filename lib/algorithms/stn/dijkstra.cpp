@@ -21,19 +21,70 @@ std::vector<Ticks> reduced_weights(const DistanceGraph& graph,
   return reduced;
 }
 
-Dijkstra::Dijkstra(std::uint32_t n) : distance_(n, kUnreached) {
-  settled_.reserve(n);
+Dijkstra::Dijkstra(std::uint32_t n) {
+  assign_huge(distance_, n, kUnreached);
+  reserve_huge(settled_, n);
 }
 
 void Dijkstra::run(const DistanceGraph& graph, const std::vector<Ticks>& reduced,
-                   TimepointId source, std::optional<TimepointId> until) {
-  run(graph, reduced, {{source, 0}}, until);
+                   TimepointId source) {
+  run(graph, reduced, {{source, 0}});
 }
 
 void Dijkstra::run(const DistanceGraph& graph, const std::vector<Ticks>& reduced,
-                   const std::vector<std::pair<TimepointId, Ticks>>& sources,
-                   std::optional<TimepointId> until) {
-  // What the last run reached was settled, unless an overflow or `until` cut it short.
+                   const std::vector<std::pair<TimepointId, Ticks>>& sources) {
+  start(sources);
+  while (const auto u = settle_next()) {
+    const auto du = distance_[*u];
+    for (auto a = graph.begin[*u]; a < graph.begin[*u + 1]; ++a)
+      improve(graph.arcs[a].head, add(du, reduced[a]));
+  }
+}
+
+void Dijkstra::start_from(TimepointId source) {
+  if (parent_arc_.empty()) assign_huge(parent_arc_, distance_.size(), std::uint32_t{0});
+  source_ = source;
+  start({{source, 0}});
+}
+
+std::optional<TimepointId> Dijkstra::step(const DistanceGraph& graph,
+                                          const std::vector<Ticks>& potential) {
+  const auto u = settle_next();
+  if (!u) return u;
+  const auto du = add(distance_[*u], potential[*u]);
+  for (auto a = graph.begin[*u]; a < graph.begin[*u + 1]; ++a) {
+    const auto& arc = graph.arcs[a];
+    if (improve(arc.head, add(add(du, arc.weight), negate(potential[arc.head]))))
+      parent_arc_[arc.head] = a;
+  }
+  return u;
+}
+
+std::optional<Ticks> Dijkstra::least_queued() {
+  while (queued_ > 0) {
+    if (buckets_[0].empty()) spread();
+    const auto& entry = buckets_[0].back();
+    if (as_key(distance_[entry.node]) == entry.key) return distance_[entry.node];
+    buckets_[0].pop_back();  // stale: improved since
+    --queued_;
+  }
+  return std::nullopt;
+}
+
+std::vector<std::uint32_t> Dijkstra::path(const DistanceGraph& graph, TimepointId to) const {
+  // Each tree arc's tail was settled before its head, so the walk back ends at the source.
+  std::vector<std::uint32_t> arcs;
+  for (auto v = to; v != source_;) {
+    const auto a = parent_arc_[v];
+    arcs.push_back(a);
+    v = tail_of(graph, a);
+  }
+  std::reverse(arcs.begin(), arcs.end());
+  return arcs;
+}
+
+void Dijkstra::start(const std::vector<std::pair<TimepointId, Ticks>>& sources) {
+  // What the last run reached was settled, unless an overflow or a stop cut it short.
   for (const auto v : settled_) distance_[v] = kUnreached;
   settled_.clear();
   if (queued_ > 0) {
@@ -44,30 +95,32 @@ void Dijkstra::run(const DistanceGraph& graph, const std::vector<Ticks>& reduced
   last_ = ~UnsignedTicks{0};
   for (const auto& [source, distance] : sources) last_ = std::min(last_, as_key(distance));
   for (const auto& [source, distance] : sources) improve(source, distance);
+}
+
+std::optional<TimepointId> Dijkstra::settle_next() {
   while (queued_ > 0) {
     const auto entry = pop();
-    const auto u = entry.node;
-    if (as_key(distance_[u]) != entry.key) continue;  // stale: improved since
-    settled_.push_back(u);
-    if (u == until) return;  // what is still queued is reset by the next run
-    const auto du = distance_[u];
-    for (auto a = graph.begin[u]; a < graph.begin[u + 1]; ++a)
-      improve(graph.arcs[a].head, add(du, reduced[a]));
+    if (as_key(distance_[entry.node]) != entry.key) continue;  // stale: improved since
+    settled_.push_back(entry.node);
+    return entry.node;
   }
+  return std::nullopt;
+}
+
+void Dijkstra::spread() {
+  // Take the least key of the first non-empty bucket as the new reference, and spread that
+  // bucket out below it: every entry moves to a lower bucket.
+  std::size_t i = 1;
+  while (buckets_[i].empty()) ++i;
+  auto& spread = buckets_[i];
+  last_ = ~UnsignedTicks{0};
+  for (const auto& entry : spread) last_ = std::min(last_, entry.key);
+  for (const auto& entry : spread) buckets_[bucket_of(entry.key)].push_back(entry);
+  spread.clear();
 }
 
 Dijkstra::Entry Dijkstra::pop() {
-  if (buckets_[0].empty()) {
-    // Take the least key of the first non-empty bucket as the new reference, and spread that
-    // bucket out below it: every entry moves to a lower bucket.
-    std::size_t i = 1;
-    while (buckets_[i].empty()) ++i;
-    auto& spread = buckets_[i];
-    last_ = ~UnsignedTicks{0};
-    for (const auto& entry : spread) last_ = std::min(last_, entry.key);
-    for (const auto& entry : spread) buckets_[bucket_of(entry.key)].push_back(entry);
-    spread.clear();
-  }
+  if (buckets_[0].empty()) spread();
   const auto entry = buckets_[0].back();
   buckets_[0].pop_back();
   --queued_;

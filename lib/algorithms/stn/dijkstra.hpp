@@ -21,14 +21,23 @@ class Dijkstra {
   explicit Dijkstra(std::uint32_t n);
 
   /// Shortest reduced distances from `source`. REQUIRES: reduced[a] >= 0 for every arc a.
-  /// With `until`, the search stops once that timepoint is settled: then only the settled()
-  /// ones have their final distances.
-  void run(const DistanceGraph& graph, const std::vector<Ticks>& reduced, TimepointId source,
-           std::optional<TimepointId> until = std::nullopt);
+  void run(const DistanceGraph& graph, const std::vector<Ticks>& reduced, TimepointId source);
   /// From several sources at once, each starting at its own distance.
   void run(const DistanceGraph& graph, const std::vector<Ticks>& reduced,
-           const std::vector<std::pair<TimepointId, Ticks>>& sources,
-           std::optional<TimepointId> until = std::nullopt);
+           const std::vector<std::pair<TimepointId, Ticks>>& sources);
+  /// The same search for one source, a step at a time (for a search from both ends), with
+  /// each arc's reduced weight (weight + potential[tail] - potential[head]) computed as it is
+  /// scanned, so that a search that stops early costs no pass over every arc first. It
+  /// records the tree, for path(). start_from resets the search; each step settles the next
+  /// timepoint and relaxes its arcs, and returns it, or nothing when the search is done.
+  /// REQUIRES: `potential` feasible for `graph`, the same in every step of a search.
+  void start_from(TimepointId source);
+  std::optional<TimepointId> step(const DistanceGraph& graph, const std::vector<Ticks>& potential);
+  /// The least distance still queued (no timepoint settles below it), or nothing.
+  [[nodiscard]] std::optional<Ticks> least_queued();
+  /// The arcs of the tree path from start_from's source to `to`, in path order, as indices
+  /// into graph.arcs. REQUIRES: reached(to) in a search by step() over `graph`.
+  [[nodiscard]] std::vector<std::uint32_t> path(const DistanceGraph& graph, TimepointId to) const;
 
   /// The reached timepoints in the order they were settled (non-decreasing distance).
   [[nodiscard]] const std::vector<TimepointId>& settled() const { return settled_; }
@@ -53,17 +62,24 @@ class Dijkstra {
     return static_cast<UnsignedTicks>(d) ^ (UnsignedTicks{1} << (kKeyBits - 1));
   }
   /// A settled node is never improved: its distance is at most every key still queued, and
-  /// the weights are non-negative.
-  void improve(TimepointId v, Ticks d) {
+  /// the weights are non-negative. True when `d` is v's distance now.
+  bool improve(TimepointId v, Ticks d) {
     if (d >= distance_[v]) {
       if (d == kUnreached) [[unlikely]]
         throw_sum_overflow();
-      return;
+      return false;
     }
     distance_[v] = d;
     buckets_[bucket_of(as_key(d))].push_back({as_key(d), v});
     ++queued_;
+    return true;
   }
+  /// Clears what the last run left and queues the sources.
+  void start(const std::vector<std::pair<TimepointId, Ticks>>& sources);
+  /// The next timepoint to settle, or nothing when the queue is empty.
+  std::optional<TimepointId> settle_next();
+  /// REQUIRES: queued_ > 0 and buckets_[0] empty.
+  void spread();
   Entry pop();
   [[nodiscard]] std::size_t bucket_of(UnsignedTicks key) const {
     return key == last_ ? 0 : kKeyBits - leading_zeros(key ^ last_);
@@ -85,6 +101,8 @@ class Dijkstra {
   std::size_t queued_ = 0;
   UnsignedTicks last_ = 0;  // the key taken last
   std::vector<TimepointId> settled_;
+  std::vector<std::uint32_t> parent_arc_;  // step()'s tree: the arc into each reached one
+  TimepointId source_ = 0;                 // start_from's
 };
 
 }  // namespace STN_TICKS

@@ -19,23 +19,35 @@ struct Chain {
   std::vector<CycleArc> arcs;  ///< in path order; empty for a timepoint to itself
 };
 
-/// Shortest chains in a consistent network, by Dijkstra over Johnson-reweighted arcs: each
-/// costs one single-source search and a walk back along tight arcs.
+/// Shortest chains in a consistent network, by Dijkstra over Johnson-reweighted arcs from
+/// both ends at once (forward from the first timepoint, backward from the last over the
+/// reversed graph) until the two balls meet: on most networks each search settles a small
+/// part of what a search from one end would.
 class ChainFinder {
  public:
-  /// REQUIRES: `potential` feasible for `graph` (check_consistency's).
-  ChainFinder(const DistanceGraph& graph, std::vector<Ticks> potential);
+  /// REQUIRES: `into` is reversed(graph), `potential` feasible for `graph`
+  /// (check_consistency's); all three outlive this.
+  ChainFinder(const DistanceGraph& graph, const DistanceGraph& into,
+              const std::vector<Ticks>& potential);
 
   /// The tightest bound on t(to) - t(from) with its chain, or nothing when unbounded.
   [[nodiscard]] std::optional<Chain> shortest(TimepointId from, TimepointId to);
 
  private:
+  /// The best way across found so far: a reduced length, and the arc where the balls meet.
+  struct Meeting {
+    std::optional<Ticks> length;
+    CycleArc arc;
+  };
+  /// Settles the next timepoint of one side and looks for the other ball across its arcs.
+  /// REQUIRES: that side has a timepoint queued.
+  void advance(bool forward, Meeting& best);
+
   const DistanceGraph& graph_;
-  DistanceGraph into_;  // the same arcs grouped by head
-  std::vector<Ticks> potential_;
-  std::vector<Ticks> reduced_;
-  Dijkstra search_;                  // its scratch serves every search
-  std::vector<std::uint32_t> rank_;  // settling order of the last search; UINT32_MAX: not reached
+  const DistanceGraph& into_;
+  const std::vector<Ticks>& potential_;
+  std::vector<Ticks> negated_;  // -potential: feasible for into_
+  Dijkstra forward_, backward_;
 };
 
 /// The least change to one bound of a conflict that makes the network consistent: that bound's
@@ -47,8 +59,12 @@ struct Repair {
 };
 
 /// A repair for each bound on `cycle` (each once), sorted by the size of the change, those
-/// that do not suffice last. Costs one consistency check and one search per bound.
-[[nodiscard]] std::vector<Repair> repairs(const DistanceGraph& graph, const NegativeCycle& cycle);
+/// that do not suffice last. Costs one consistency check of the network without the cycle's
+/// bounds, then for each bound a check from those potentials (what the other bounds change)
+/// and one search.
+/// REQUIRES: `into` is reversed(graph).
+[[nodiscard]] std::vector<Repair> repairs(const DistanceGraph& graph, const DistanceGraph& into,
+                                          const NegativeCycle& cycle);
 
 /// Every minimal conflict (a simple negative cycle: no proper part of its bounds conflicts) up to
 /// `limit`, `first` first, by Reiter's hitting-set tree: each node checks the network without

@@ -1,6 +1,7 @@
 #include "stn/constraint_source.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <string_view>
 
 namespace stn {
@@ -66,20 +67,28 @@ class FileSource final : public ConstraintSource {
   FileSource(const Input& input, FileFormat format) : input_(input.kept()), format_(format) {}
 
   std::vector<std::string> where(std::span<const std::uint32_t> constraints) const override {
-    const auto input = input_.reread();
-    const auto text = input.text();
-    const auto offsets =
-        format_ == FileFormat::json ? json_constraint_offsets(text) : dimacs_arc_offsets(text);
-    // Places are counted in increasing order of offset: each byte once.
+    // Places are found in increasing order of constraint: one pass over the text.
     std::vector<std::size_t> order(constraints.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     std::sort(order.begin(), order.end(),
               [&](std::size_t a, std::size_t b) { return constraints[a] < constraints[b]; });
+    std::vector<std::uint32_t> wanted;
+    for (const auto i : order) wanted.push_back(constraints[i]);
     std::vector<std::string> found(constraints.size());
-    PlaceCounter counter(text);
-    for (const auto i : order) {
-      if (constraints[i] >= offsets.size()) continue;
-      found[i] = input.name() + ":" + std::to_string(counter.at(offsets[constraints[i]]).line);
+    if (wanted.empty()) return found;
+    const auto input = input_.reread();
+    const auto text = input.text();
+    std::vector<std::uint64_t> lines;
+    if (format_ == FileFormat::json) {
+      const auto offsets = json_constraint_offsets(text, std::size_t{wanted.back()} + 1);
+      PlaceCounter counter(text);
+      for (const auto k : wanted)
+        lines.push_back(k < offsets.size() ? counter.at(offsets[k]).line : 0);
+    } else {
+      lines = dimacs_arc_lines(text, wanted);
+    }
+    for (std::size_t j = 0; j < order.size(); ++j) {
+      if (lines[j] != 0) found[order[j]] = input.name() + ":" + std::to_string(lines[j]);
     }
     return found;
   }
@@ -91,7 +100,7 @@ class FileSource final : public ConstraintSource {
 
 }  // namespace
 
-std::vector<std::size_t> json_constraint_offsets(std::string_view text) {
+std::vector<std::size_t> json_constraint_offsets(std::string_view text, std::size_t count) {
   std::vector<std::size_t> offsets;
   JsonSkipper json(text, byte_order_mark(text));
   if (!json.take('{')) return offsets;
@@ -102,6 +111,7 @@ std::vector<std::size_t> json_constraint_offsets(std::string_view text) {
       for (json.skip_space(); json.peek() != ']' && !json.done(); json.skip_space()) {
         const auto start = json.pos();
         offsets.push_back(start);
+        if (offsets.size() == count) return offsets;
         json.value();
         // Not JSON the reader accepted: stop rather than stand still.
         if (!json.take(',') && json.pos() == start) return offsets;
@@ -115,19 +125,26 @@ std::vector<std::size_t> json_constraint_offsets(std::string_view text) {
   return offsets;
 }
 
-std::vector<std::size_t> dimacs_arc_offsets(std::string_view text) {
-  std::vector<std::size_t> offsets;
-  for (std::size_t start = 0; start < text.size();) {
-    auto end = text.find('\n', start);
-    if (end == std::string_view::npos) end = text.size();
+std::vector<std::uint64_t> dimacs_arc_lines(std::string_view text,
+                                            std::span<const std::uint32_t> wanted) {
+  std::vector<std::uint64_t> lines(wanted.size(), 0);
+  std::size_t next = 0;  // the first of `wanted` not found yet
+  std::uint64_t arcs = 0, line = 1;
+  for (std::size_t start = 0; start < text.size() && next < wanted.size(); ++line) {
+    const auto* newline =
+        static_cast<const char*>(std::memchr(text.data() + start, '\n', text.size() - start));
+    const auto end =
+        newline == nullptr ? text.size() : static_cast<std::size_t>(newline - text.data());
     auto first = start;
     while (first < end && (text[first] == ' ' || text[first] == '\t')) ++first;
     if (first + 1 < end && text[first] == 'a' &&
-        (text[first + 1] == ' ' || text[first + 1] == '\t'))
-      offsets.push_back(start);
+        (text[first + 1] == ' ' || text[first + 1] == '\t')) {
+      for (; next < wanted.size() && wanted[next] == arcs; ++next) lines[next] = line;
+      ++arcs;
+    }
     start = end + 1;
   }
-  return offsets;
+  return lines;
 }
 
 std::shared_ptr<const ConstraintSource> constraint_source(const Input& input, FileFormat format) {

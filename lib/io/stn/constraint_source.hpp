@@ -1,7 +1,10 @@
 #pragma once
 /// Finding where the constraints of a network read from a file are written, when asked.
 
+#include <cstdint>
 #include <memory>
+#include <span>
+#include <vector>
 
 #include "stn/reader.hpp"
 #include "stn/tick_width.hpp"
@@ -16,11 +19,14 @@ inline namespace STN_TICKS {
                                                                         FileFormat format);
 
 /// Offsets where the elements of the top-level "constraints" array of a JSON document start,
-/// in order; a document the JSON reader accepted. Exposed for tests.
-[[nodiscard]] std::vector<std::size_t> json_constraint_offsets(std::string_view text);
+/// in order, the first `count` of them; a document the JSON reader accepted. Exposed for tests.
+[[nodiscard]] std::vector<std::size_t> json_constraint_offsets(std::string_view text,
+                                                               std::size_t count);
 
-/// Offsets where the `a` lines of a DIMACS text start, in order. Exposed for tests.
-[[nodiscard]] std::vector<std::size_t> dimacs_arc_offsets(std::string_view text);
+/// The line of the k-th `a` line of a DIMACS text for each k of `wanted` (increasing), 0 where
+/// the text has fewer: one pass over the text up to the last one wanted. Exposed for tests.
+[[nodiscard]] std::vector<std::uint64_t> dimacs_arc_lines(std::string_view text,
+                                                          std::span<const std::uint32_t> wanted);
 
 }  // namespace STN_TICKS
 }  // namespace stn

@@ -1,5 +1,7 @@
 #include "stn/distance_graph.hpp"
 
+#include <algorithm>
+
 #include "stn/huge_pages.hpp"
 
 namespace stn {
@@ -32,6 +34,11 @@ DistanceGraph distance_graph(const Network& network) {
       if (c.lower) visit(c.to, Arc{c.from, ArcSource::lower_of(i), negate(*c.lower)});
     }
   });
+}
+
+TimepointId tail_of(const DistanceGraph& graph, std::uint32_t index) {
+  const auto after = std::upper_bound(graph.begin.begin(), graph.begin.end(), index);
+  return static_cast<TimepointId>(after - graph.begin.begin() - 1);
 }
 
 DistanceGraph reversed(const DistanceGraph& graph) {

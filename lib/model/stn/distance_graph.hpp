@@ -38,6 +38,9 @@ struct DistanceGraph {
   }
 };
 
+/// The tail of arc `index` of `graph`, by binary search in begin. REQUIRES: index < arcs.size().
+[[nodiscard]] TimepointId tail_of(const DistanceGraph& graph, std::uint32_t index);
+
 /// The maximum number of constraints: every arc index must fit in 32 bits.
 inline constexpr std::size_t kMaxConstraints = (std::size_t{1} << 31) - 1;
 

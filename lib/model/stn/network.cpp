@@ -118,6 +118,14 @@ std::optional<TimepointId> Timepoints::find(std::string_view name) const {
   return lookup(name, hash_name(name));
 }
 
+std::optional<TimepointId> Timepoints::find_once(std::string_view name) const {
+  if (indexed_ == names_.size()) return lookup(name, hash_name(name));
+  // The first of equal names, as the index keeps it.
+  const auto at = std::find(names_.begin(), names_.end(), name);
+  if (at == names_.end()) return std::nullopt;
+  return static_cast<TimepointId>(at - names_.begin());
+}
+
 void reserve_constraints(std::vector<Constraint>& constraints, std::size_t n) {
   reserve_huge(constraints, n);
 }

@@ -45,6 +45,9 @@ class Timepoints {
   /// Adds `name`. REQUIRES: no timepoint has that name yet (the caller knows it is new).
   TimepointId append_new(std::string name);
   [[nodiscard]] std::optional<TimepointId> find(std::string_view name) const;
+  /// The same without building the index when there is none yet: a pass over the names, far
+  /// cheaper for a name or two of a large network read without one (from DIMACS, say).
+  [[nodiscard]] std::optional<TimepointId> find_once(std::string_view name) const;
   [[nodiscard]] const std::string& name(TimepointId id) const { return names_[id]; }
   [[nodiscard]] std::size_t size() const { return names_.size(); }
 
