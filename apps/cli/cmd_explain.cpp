@@ -164,9 +164,14 @@ int run_explain(const ExplainOptions& options) {
     }
     const auto from = two ? named(network, options.arguments[1]) : *network.origin;
     const auto to = named(network, options.arguments[two ? 2 : 1]);
-    stn::ChainFinder chains(graph, into, consistency.potential);
-    const auto upper = chains.shortest(from, to);
-    const auto lower = chains.shortest(to, from);
+    // The two directions are independent searches, one on each core: small on most networks,
+    // but long chains (a grid's) make them sweep much of the graph.
+    std::optional<stn::Chain> found[2];
+    stn::parallel_for(2, stn::thread_count(0), [&](unsigned, std::uint32_t up) {
+      stn::ChainFinder chains(graph, into, consistency.potential);
+      found[up] = up == 0 ? chains.shortest(from, to) : chains.shortest(to, from);
+    });
+    const auto& [upper, lower] = found;
     // Where the constraints of both chains are written, in one scan of the input.
     std::vector<stn::CycleArc> arcs;
     for (const auto* chain : {&upper, &lower}) {
