@@ -12,6 +12,8 @@ endif()
 option(STN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(STN_WERROR "Treat warnings as errors" OFF)
 option(STN_FUZZ "Also build the libFuzzer targets (clang; use with STN_SANITIZE)" OFF)
+option(STN_STATIC "stn as one static executable, with libcgraph built from Debian's source package \
+(OFF: linked against the system's shared libraries, for distribution packages)" ON)
 
 # Warnings and sanitizers travel with this interface target.
 add_library(stn_options INTERFACE)
@@ -35,8 +37,21 @@ find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(CGRAPH REQUIRED IMPORTED_TARGET libcgraph)
-pkg_check_modules(PUGIXML REQUIRED IMPORTED_TARGET pugixml)
+if(STN_STATIC)
+  include(cmake/cgraph.cmake)
+  set(STN_CGRAPH stn_cgraph)
+  find_library(STN_PUGIXML libpugixml.a REQUIRED)
+  find_path(STN_PUGIXML_INCLUDE pugixml.hpp REQUIRED)
+  add_library(stn_pugixml STATIC IMPORTED)
+  set_target_properties(stn_pugixml PROPERTIES IMPORTED_LOCATION ${STN_PUGIXML}
+                                               INTERFACE_INCLUDE_DIRECTORIES ${STN_PUGIXML_INCLUDE})
+  set(STN_PUGIXML stn_pugixml)
+else()
+  pkg_check_modules(CGRAPH REQUIRED IMPORTED_TARGET libcgraph)
+  pkg_check_modules(PUGIXML REQUIRED IMPORTED_TARGET pugixml)
+  set(STN_CGRAPH PkgConfig::CGRAPH)
+  set(STN_PUGIXML PkgConfig::PUGIXML)
+endif()
 
 # Everything that holds ticks is built once per width (lib/base/stn/tick_width.hpp).
 set(STN_TICK_WIDTHS 64 128)

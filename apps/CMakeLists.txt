@@ -14,8 +14,17 @@ set(STN_CLI_SOURCES
   cli/cmd_convert.cpp
   cli/cmd_gen.cpp
 )
+# The source revision for `stn --version`, looked up at every build.
+set(STN_GENERATED ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_custom_target(stn_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DOUT=${STN_GENERATED}/stn_revision.hpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/revision.cmake
+  BYPRODUCTS ${STN_GENERATED}/stn_revision.hpp
+  VERBATIM)
 foreach(width ${STN_TICK_WIDTHS})
   add_library(stn_cli${width} STATIC ${STN_CLI_SOURCES})
+  add_dependencies(stn_cli${width} stn_revision)
+  target_include_directories(stn_cli${width} PRIVATE ${STN_GENERATED})
   target_include_directories(stn_cli${width} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(stn_cli${width} PRIVATE STN_VERSION="${PROJECT_VERSION}")
   target_link_libraries(stn_cli${width} PUBLIC stn_core${width} stn_options CLI11::CLI11)
@@ -26,3 +35,24 @@ endforeach()
 
 add_executable(stn cli/main.cpp)
 target_link_libraries(stn PRIVATE stn_cli64 stn_cli128)
+if(STN_STATIC)
+  target_link_options(stn PRIVATE -static)
+endif()
+
+# The man pages and the shell completions, generated at build time from the command line that
+# stn parses (docs/stn_docs.cpp), so that they never drift from --help.
+add_executable(stn_docs docs/stn_docs.cpp)
+target_link_libraries(stn_docs PRIVATE stn_cli64)
+set(STN_DOCS ${CMAKE_CURRENT_BINARY_DIR}/docs)
+add_custom_command(
+  OUTPUT ${STN_DOCS}/stamp
+  COMMAND stn_docs ${STN_DOCS} ${PROJECT_VERSION}
+  COMMAND ${CMAKE_COMMAND} -E touch ${STN_DOCS}/stamp
+  DEPENDS stn_docs
+  VERBATIM)
+add_custom_target(stn_manual ALL DEPENDS ${STN_DOCS}/stamp)
+
+install(TARGETS stn RUNTIME DESTINATION bin)
+install(DIRECTORY ${STN_DOCS}/man1 DESTINATION share/man)
+install(FILES ${STN_DOCS}/completions/stn DESTINATION share/bash-completion/completions)
+install(FILES ${STN_DOCS}/completions/_stn DESTINATION share/zsh/site-functions)

@@ -52,6 +52,12 @@ def execute_tools():
 
 EXECUTE_TARGET = "dispatch, greedy <= 1.2x minimize (ratio >= 0.83)"
 
+
+def progress_shown(*argv):
+    """stn with its progress display forced on, painting into /dev/null (not into the pipe that
+    /usr/bin/time reports on): what the display costs the work."""
+    return ["/bin/bash", "-c", f'exec "{STN}" {" ".join(argv)} --progress "$0" 2>/dev/null']
+
 CASES = [
     case("check random 1M/5M", "<= 1.2 s, <= Boost", ["random", "-n", "1000000", "-m", "2500000"],
          check_tools(True, wide=True),
@@ -88,6 +94,12 @@ CASES = [
          ["random", "-n", "1000000", "-m", "2500000", "--inconsistent", "1"],
          {"stn check": [str(STN), "check", "-q"], "stn explain": [str(STN), "explain"]},
          ["random", "-n", "100000", "-m", "250000", "--inconsistent", "1"]),
+    case("progress shown, check 1M/5M", "no slower (ratio >= 0.98)", ["random", "-n", "1000000", "-m", "2500000"],
+         {"stn check": [str(STN), "check", "-q"], "stn check --progress": progress_shown("check", "-q")},
+         ["random", "-n", "100000", "-m", "250000"]),
+    case("progress shown, minimize n=10000", "no slower (ratio >= 0.98)", ["random", "-n", "10000", "-m", "60000"],
+         {"stn minimize": [str(STN), "minimize"], "stn minimize --progress": progress_shown("minimize")},
+         ["random", "-n", "2000", "-m", "12000"]),
     case("execute jobshop n=4000", EXECUTE_TARGET, ["jobshop", "--width", "20", "--length", "100"],
          execute_tools(), ["jobshop", "--width", "10", "--length", "100"]),
     case("execute chains 100x80", EXECUTE_TARGET, ["chains", "--width", "100", "--length", "80"],

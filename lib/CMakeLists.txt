@@ -25,12 +25,15 @@ function(stn_layer name)
     endif()
     set(target stn_${name}${width})
     add_library(${target} STATIC ${LAYER_SOURCES})
-    target_include_directories(${target} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${LAYER_FOLDER})
+    target_include_directories(${target} PUBLIC
+                               $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${LAYER_FOLDER}>
+                               $<INSTALL_INTERFACE:include>)
     set(ticked_links ${LAYER_TICKED_LINKS})
     list(TRANSFORM ticked_links PREPEND stn_)
     list(TRANSFORM ticked_links APPEND "${width}")
-    target_link_libraries(${target} PUBLIC stn_options ${LAYER_LINKS} ${ticked_links}
-                          PRIVATE ${LAYER_PRIVATE_LINKS})
+    # Our warnings are for our build only, not for a project that uses the installed library.
+    target_link_libraries(${target} PUBLIC $<BUILD_INTERFACE:stn_options> ${LAYER_LINKS}
+                          ${ticked_links} PRIVATE ${LAYER_PRIVATE_LINKS})
     if(width STREQUAL "128")
       target_compile_definitions(${target} PRIVATE STN_WIDE_TICKS)
     endif()
@@ -39,7 +42,7 @@ endfunction()
 
 stn_layer(base
   SOURCES base/stn/error.cpp base/stn/input.cpp base/stn/output.cpp base/stn/huge_pages.cpp
-          base/stn/text_table.cpp base/stn/suggest.cpp
+          base/stn/text_table.cpp base/stn/suggest.cpp base/stn/progress.cpp
   LINKS Threads::Threads)
 stn_layer(ticks TICKED FOLDER base
   SOURCES base/stn/ticks.cpp
@@ -55,7 +58,7 @@ stn_layer(io TICKED
           io/stn/constraint_source.cpp io/stn/foreign.cpp io/stn/plain_text.cpp
           io/stn/graphml.cpp io/stn/heatlab.cpp io/stn/tpn.cpp io/stn/xml.cpp io/stn/writer.cpp
   TICKED_LINKS model
-  PRIVATE_LINKS nlohmann_json::nlohmann_json PkgConfig::PUGIXML)
+  PRIVATE_LINKS nlohmann_json::nlohmann_json ${STN_PUGIXML})
 stn_layer(algorithms TICKED
   SOURCES algorithms/stn/consistency.cpp algorithms/stn/dijkstra.cpp algorithms/stn/apsp.cpp
           algorithms/stn/rigid.cpp algorithms/stn/minimize.cpp algorithms/stn/schedule.cpp
@@ -68,7 +71,7 @@ stn_layer(plan TICKED
 stn_layer(draw TICKED
   SOURCES draw/stn/drawing.cpp draw/stn/dot_writer.cpp
   TICKED_LINKS algorithms
-  PRIVATE_LINKS PkgConfig::CGRAPH)
+  PRIVATE_LINKS ${STN_CGRAPH})
 
 # Everything in one width, for the binary, the tests and the fuzz targets: stn_core64 and
 # stn_core128. A target that links one compiles its own ticked sources in the same width
@@ -77,3 +80,26 @@ foreach(width ${STN_TICK_WIDTHS})
   add_library(stn_core${width} INTERFACE)
   target_link_libraries(stn_core${width} INTERFACE stn_plan${width} stn_draw${width})
 endforeach()
+
+# The installed library: the int64 build of every layer, as the CMake package `stn` whose
+# target stn::stn is everything (find_package(stn) then target_link_libraries(... stn::stn)),
+# and the headers under include/stn/.
+include(CMakePackageConfigHelpers)
+set_target_properties(stn_core64 PROPERTIES EXPORT_NAME stn)
+set(STN_INSTALLED stn_base stn_ticks64 stn_model64 stn_io64 stn_algorithms64 stn_plan64 stn_draw64
+                  stn_core64)
+if(STN_STATIC)
+  list(APPEND STN_INSTALLED stn_cgraph)
+endif()
+install(TARGETS ${STN_INSTALLED} EXPORT stnTargets ARCHIVE DESTINATION lib)
+foreach(folder base model io algorithms plan draw)
+  install(DIRECTORY ${folder}/stn/ DESTINATION include/stn FILES_MATCHING PATTERN "*.hpp")
+endforeach()
+install(EXPORT stnTargets NAMESPACE stn:: DESTINATION lib/cmake/stn)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/stnConfig.cmake.in
+                              ${CMAKE_CURRENT_BINARY_DIR}/stnConfig.cmake
+                              INSTALL_DESTINATION lib/cmake/stn)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/stnConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/stnConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/stnConfigVersion.cmake DESTINATION lib/cmake/stn)

@@ -34,7 +34,8 @@ set(STN_TICKED_TESTS
   test_generate.cpp
   test_wide.cpp
 )
-add_executable(stn_tests main.cpp test_input.cpp test_output.cpp test_text_table.cpp test_suggest.cpp ${STN_TICKED_TESTS})
+add_executable(stn_tests main.cpp test_input.cpp test_output.cpp test_text_table.cpp test_suggest.cpp
+                         test_progress.cpp ${STN_TICKED_TESTS})
 add_executable(stn_tests_wide main.cpp ${STN_TICKED_TESTS})
 target_compile_definitions(stn_tests_wide PRIVATE STN_WIDE_TICKS)
 foreach(width 64 128)
@@ -44,7 +45,7 @@ foreach(width 64 128)
   endif()
   target_compile_definitions(${tests} PRIVATE STN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(${tests} PRIVATE stn_core${width} stn_options doctest::doctest
-                        PkgConfig::CGRAPH)
+                        ${STN_CGRAPH})
   add_test(NAME unit${width} COMMAND ${tests})
 endforeach()
 
@@ -56,3 +57,14 @@ add_test(NAME cli
 add_test(NAME cli_wide
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/run.py $<TARGET_FILE:stn> --wide
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# The static stn needs nothing but itself: every command in an empty root.
+if(STN_STATIC)
+  add_test(NAME static_empty_root
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/static/empty_root.sh $<TARGET_FILE:stn>)
+  set_tests_properties(static_empty_root PROPERTIES SKIP_RETURN_CODE 77)
+endif()
+
+# Installed: the files where they go, the man pages, the completion, and a project that finds
+# the CMake package and links stn::stn.
+add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/run.sh ${PROJECT_BINARY_DIR})

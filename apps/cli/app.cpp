@@ -9,7 +9,9 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "stn/error.hpp"
+#include "stn/progress.hpp"
 #include "stn/suggest.hpp"
+#include "stn_revision.hpp"
 
 namespace {
 
@@ -94,24 +96,48 @@ int help(const CLI::App& app, int argc, char** argv) {
 namespace stn_cli {
 
 #ifdef STN_WIDE_TICKS
+void describe_ticks128(CLI::App& app, int& status) {
+#else
+void describe_ticks64(CLI::App& app, int& status) {
+#endif
+  app.description(
+      "stn: Simple Temporal Networks from the shell: check, apsp, minimize, schedule, dispatch, "
+      "dot, explain.");
+  app.name("stn");
+  app.set_version_flag("--version",
+                       std::string("stn ") + STN_VERSION + " (source " + STN_REVISION + ")");
+  app.require_subcommand(1);
+  app.footer(
+      "Every command reads FILE (STN JSON, DIMACS, the CSTNU Tool's plain text or GraphML,\n"
+      "HEATlab JSON or MIT TPN XML, detected: see `stn convert --help`), or standard input when\n"
+      "FILE is - or absent, and writes to standard output, so stages chain. `stn COMMAND --help`\n"
+      "for more.\n\n"
+      "Exit status: 0 success (consistent), 1 the answer is no (inconsistent; the evidence is\n"
+      "printed), 2 bad usage or malformed input, 3 internal error.");
+  for (const auto setup : kCommands) setup(app, status);
+  for (auto* command : app.get_subcommands([](const CLI::App*) { return true; })) {
+    command->add_flag_callback(
+        "--progress", [] { stn::set_progress_mode(stn::ProgressMode::always); },
+        "show the progress of long stages on standard error even when it is not a terminal");
+    command->add_flag_callback(
+        "--no-progress", [] { stn::set_progress_mode(stn::ProgressMode::never); },
+        "never show progress (by default it is shown when standard error is a terminal)");
+  }
+}
+
+#ifdef STN_WIDE_TICKS
 int run_ticks128(int argc, char** argv) {
 #else
 int run_ticks64(int argc, char** argv) {
 #endif
-  CLI::App app{
-      "stn: Simple Temporal Networks from the shell: check, apsp, minimize, schedule, dispatch, "
-      "dot, explain."};
-  app.name("stn");
-  app.set_version_flag("--version", std::string("stn ") + STN_VERSION);
-  app.require_subcommand(1);
-  app.footer(
-      "Every command reads FILE (STN JSON, DIMACS, the CSTNU Tool's plain text or GraphML, or\n"
-      "HEATlab JSON, detected: see `stn convert --help`), or standard input when FILE is - or\n"
-      "absent, and writes to standard output, so stages chain. `stn COMMAND --help` for more.\n\n"
-      "Exit status: 0 success (consistent), 1 the answer is no (inconsistent; the evidence is\n"
-      "printed), 2 bad usage or malformed input, 3 internal error.");
+  CLI::App app;
   int status = 0;
-  for (const auto setup : kCommands) setup(app, status);
+  stn::set_progress_mode(stn::ProgressMode::automatic);
+#ifdef STN_WIDE_TICKS
+  describe_ticks128(app, status);
+#else
+  describe_ticks64(app, status);
+#endif
   if (argc >= 2 && std::string_view(argv[1]) == "help") return help(app, argc, argv);
   try {
     app.parse(argc, argv);

@@ -1,5 +1,7 @@
 #include "stn/dispatcher.hpp"
 
+#include <unistd.h>
+
 #include <iostream>
 
 #include "cli/commands.hpp"
@@ -9,6 +11,7 @@
 #include "stn/input.hpp"
 #include "stn/json_writer.hpp"
 #include "stn/observations.hpp"
+#include "stn/progress.hpp"
 #include "stn/text_table.hpp"
 #include "stn/tick_scale.hpp"
 
@@ -232,11 +235,16 @@ int simulate(const DispatchOptions& options, const stn::DispatchableForm& form,
              stn::Dispatcher& dispatcher, Trace& trace) {
   stn::Simulation simulation(dispatcher, form.network, form.origin,
                              simulation_options(options, form.network));
+  // A trace printed as it goes to the terminal, or a run in real time, is its own progress.
+  std::optional<stn::ProgressStage> progress;
+  if (!options.realtime && ::isatty(STDOUT_FILENO) != 1)
+    progress.emplace("dispatch", form.network.timepoints.size(), "events");
   while (const auto step = simulation.next()) {
     if (const auto refusal = dispatcher.execute(step->planned.event, step->time)) {
       trace.refused(form.network.timepoints.name(step->planned.event), step->time, *refusal);
       return kExitNo;
     }
+    if (progress) progress->advance(dispatcher.unit(step->planned.event).size());
     if (options.realtime)
       trace.due(step->planned.event, step->time);
     else
@@ -341,8 +349,10 @@ void setup_dispatch(CLI::App& stn, int& status) {
       "--noise", options->noise,
       "delay events by a random time in [0, VALUE] that their windows allow (with --seed)");
   auto* observe =
-      command->add_option("--observe", options->observe,
-                          "read observed `EVENT TIME` lines from FILE (- for standard input)");
+      command
+          ->add_option("--observe", options->observe,
+                       "read observed `EVENT TIME` lines from FILE (- for standard input)")
+          ->type_name("FILE");
   auto* partial = command->add_flag("--partial", options->partial,
                                     "with --observe: events may be left unexecuted at the end");
   auto* enabled = add_choice(*command, "--enabled", options->enabled,

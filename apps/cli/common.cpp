@@ -60,7 +60,8 @@ void add_threads_option(CLI::App& command, unsigned& threads, const std::string&
 }
 
 void add_output_option(CLI::App& command, std::string& path) {
-  command.add_option("-o,--output", path, "write the result to FILE (replaced only when complete)");
+  command.add_option("-o,--output", path, "write the result to FILE (replaced only when complete)")
+      ->type_name("FILE");
 }
 
 void add_format_option(CLI::App& command, OutputFormat& format,
@@ -91,7 +92,13 @@ void add_to_option(CLI::App& command, stn::FileFormat& format) {
 
 stn::Network load_network(const InputOptions& options, Use use, int decimals) {
   const auto input = stn::Input::open(options.file);
-  auto parsed = stn::read_network(input, options.from, options.foreign);
+  auto parsed = [&] {
+    stn::ProgressStage reading("reading " + input.name(), input.text().size(), "bytes");
+    input.page_release().report_to(&reading);
+    auto result = stn::read_network(input, options.from, options.foreign);
+    input.page_release().report_to(nullptr);
+    return result;
+  }();
   if (use == Use::compute) {
     if (const auto why = stn::sums_out_of_range(parsed.network, decimals))
       throw stn::Error(*why, {}, input.name());

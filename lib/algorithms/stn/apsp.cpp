@@ -5,6 +5,7 @@
 #include "stn/dijkstra.hpp"
 #include "stn/error.hpp"
 #include "stn/parallel.hpp"
+#include "stn/progress.hpp"
 
 namespace stn {
 inline namespace STN_TICKS {
@@ -17,6 +18,7 @@ DistanceMatrix apsp_johnson(const DistanceGraph& graph, const std::vector<Ticks>
   threads = thread_count(threads);
   std::vector<Dijkstra> scratch;
   for (unsigned t = 0; t < threads; ++t) scratch.emplace_back(n);
+  ProgressStage progress("apsp", n, "sources");
   // Rows are disjoint, so threads write the matrix without locks.
   parallel_for(n, threads, [&](unsigned worker, std::uint32_t source) {
     auto& dijkstra = scratch[worker];
@@ -24,6 +26,7 @@ DistanceMatrix apsp_johnson(const DistanceGraph& graph, const std::vector<Ticks>
     const auto shift = negate(potential[source]);
     for (const auto v : dijkstra.settled())
       matrix.set(source, v, add(add(dijkstra.distance(v), shift), potential[v]));
+    progress.advance();
   });
   return matrix;
 }
@@ -92,7 +95,8 @@ class BlockedFloydWarshall {
 
   void run() {
     const auto blocks = (n_ + kBlock - 1) / kBlock;
-    for (std::uint32_t k = 0; k < blocks; ++k) {
+    ProgressStage progress("apsp (Floyd-Warshall)", blocks, "rounds");
+    for (std::uint32_t k = 0; k < blocks; ++k, progress.advance()) {
       relax(k, k, k);  // the diagonal block first, then its row and column, then the rest
       parallel_for(blocks, threads_, [&](unsigned, std::uint32_t b) {
         if (b != k) relax(k, b, k), relax(b, k, k);

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "stn/huge_pages.hpp"
+#include "stn/progress.hpp"
 
 namespace stn {
 inline namespace STN_TICKS {
@@ -75,7 +76,8 @@ class Bfct {
   Bfct(const DistanceGraph& graph, const SearchOptions& options, std::vector<Ticks> start,
        const std::vector<TimepointId>& unsettled);
   /// Runs to the end; returns the closing arc's index when a negative cycle closes, else kNone.
-  std::uint32_t run();
+  /// Each pass shows how many timepoints it starts with on `progress`, when given.
+  std::uint32_t run(ProgressStage* progress = nullptr);
   /// The distances, in the caller's ids; the search is spent.
   std::vector<Ticks> take_distances();
   /// The cycle closed by arc `closing` of the current graph, in the caller's ids.
@@ -232,9 +234,13 @@ void Bfct::attach(TimepointId v, TimepointId u, std::uint32_t arc) {
   link(u, v);
 }
 
-std::uint32_t Bfct::run() {
+std::uint32_t Bfct::run(ProgressStage* progress) {
   const auto n = graph_->size();
   for (std::uint32_t round = 1; queued_ > 0; ++round) {
+    if (progress != nullptr) {
+      progress->set(queued_);
+      progress->note("pass " + std::to_string(round));
+    }
     if (round == options_.relabel_round && queued_ >= n / 64) relabel();
     const bool sweeping = options_.sweep_share > 0 && queued_ >= n / options_.sweep_share;
     const auto closing = sweeping ? sweep() : fifo_pass();
@@ -315,7 +321,8 @@ NegativeCycle Bfct::cycle_closed_by(std::uint32_t closing) const {
 Consistency check_consistency(const DistanceGraph& graph, SearchOptions options) {
   if (options.relabel_round == kRelabelWhenDeep) options.relabel_round = looks_deep(graph) ? 1 : 0;
   Bfct bfct(graph, options);
-  const auto closing = bfct.run();
+  ProgressStage progress("check", 0, "timepoints queued");
+  const auto closing = bfct.run(&progress);
   if (closing != kNone) return {{}, bfct.cycle_closed_by(closing)};
   return {bfct.take_distances(), std::nullopt};
 }

@@ -6,6 +6,7 @@
 #include "stn/dijkstra.hpp"
 #include "stn/pair_naming.hpp"
 #include "stn/parallel.hpp"
+#include "stn/progress.hpp"
 
 namespace stn {
 inline namespace STN_TICKS {
@@ -151,9 +152,11 @@ DispatchableArcs minimize_fast(const DistanceGraph& graph, const std::vector<Tic
   std::vector<SourceFilter> scratch;
   std::vector<std::vector<KeptArc>> kept(threads);
   for (unsigned t = 0; t < threads; ++t) scratch.emplace_back(graph.size());
+  ProgressStage progress("minimize", graph.size(), "sources");
   parallel_for(graph.size(), threads, [&](unsigned worker, std::uint32_t source) {
     if (rc.is_representative(source))
       scratch[worker].run(collapsed, reduced, potential, source, kept[worker]);
+    progress.advance();
   });
   std::vector<KeptArc> arcs;
   for (auto& part : kept) arcs.insert(arcs.end(), part.begin(), part.end());

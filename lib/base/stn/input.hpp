@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "stn/error.hpp"
+#include "stn/progress.hpp"
 
 namespace stn {
 
@@ -20,10 +21,14 @@ class PageRelease {
  public:
   /// Whether pages are released: then one reader must go through the text in order.
   [[nodiscard]] bool active() const { return base_ != nullptr; }
-  /// The reader is at `offset`; cheap enough to call for every line or value.
+  /// The reader is at `offset`; cheap enough to call for every line or value. Also what a
+  /// progress display of the reading shows, when one watches.
   void passed(std::size_t offset) const {
+    if (progress_ != nullptr) progress_->set(offset);
     if (base_ != nullptr && offset >= released_ + kStep) release(offset);
   }
+  /// Reports the reader's offsets to `stage` (nullptr: to none) from now on.
+  void report_to(ProgressStage* stage) const { progress_ = stage; }
 
  private:
   friend class Input;
@@ -31,6 +36,7 @@ class PageRelease {
   void release(std::size_t offset) const;
   const char* base_ = nullptr;
   mutable std::size_t released_ = 0;
+  mutable ProgressStage* progress_ = nullptr;
 };
 
 /// Whether `path` names standard input: "-", or nothing.

@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# tests/install/run.sh BUILD: `cmake --install BUILD` into an empty prefix puts everything where
+# a Unix tool's files go; every man page renders; the bash completion completes commands,
+# options and their values; and examples/consumer builds against the installed CMake package
+# and answers.
+set -euo pipefail
+build="$(cd "$1" && pwd)"
+source_dir="$(cd "$(dirname "$0")/../.." && pwd)"
+prefix="$(mktemp -d)"
+trap 'rm -rf "$prefix"' EXIT
+cmake --install "$build" --prefix "$prefix/usr" >/dev/null
+failed=0
+fail() {
+  echo "FAIL: $*" >&2
+  failed=1
+}
+for file in bin/stn include/stn/consistency.hpp lib/cmake/stn/stnConfig.cmake \
+            share/bash-completion/completions/stn share/zsh/site-functions/_stn share/man/man1/stn.1; do
+  [ -e "$prefix/usr/$file" ] || fail "$file is not installed"
+done
+# A man page for every command, and each renders without a warning.
+for command in $("$prefix/usr/bin/stn" --help | sed -n '/^Subcommands:/,/^$/p' | awk 'NR > 1 && NF {print $1}'); do
+  [ -e "$prefix/usr/share/man/man1/stn-$command.1" ] || fail "no man page for stn $command"
+done
+for page in "$prefix"/usr/share/man/man1/*.1; do
+  warnings="$(MANWIDTH=80 man --warnings -l "$page" 2>&1 >/dev/null || true)"
+  [ -z "$warnings" ] || fail "$(basename "$page"): $warnings"
+  MANWIDTH=80 man -l "$page" 2>/dev/null | grep -q "EXIT STATUS" || fail "$(basename "$page") has no EXIT STATUS"
+done
+# The bash completion, as bash would call it.
+complete_words() {
+  bash -c 'source "$1"; shift; COMP_WORDS=("$@"); COMP_CWORD=$(($# - 1)); _stn; echo "${COMPREPLY[*]}"' \
+    _ "$prefix/usr/share/bash-completion/completions/stn" "$@"
+}
+[ "$(complete_words stn mini)" = "minimize" ] || fail "completes no command: $(complete_words stn mini)"
+[ "$(complete_words stn check --f)" = "--from --format" ] || fail "options: $(complete_words stn check --f)"
+[ "$(complete_words stn check --format '')" = "text json" ] || fail "values: $(complete_words stn check --format '')"
+# A project of its own, against the installed package.
+cmake -S "$source_dir/examples/consumer" -B "$prefix/consumer" -DCMAKE_PREFIX_PATH="$prefix/usr" \
+  -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$prefix/consumer" >/dev/null
+answer="$("$prefix/consumer/consumer" "$source_dir/data/lecture-abcd.json")"
+[ "$answer" = "consistent: 4 timepoints" ] || fail "consumer: $answer"
+status=0
+"$prefix/consumer/consumer" "$source_dir/data/lecture-abcd-late.json" >/dev/null || status=$?
+[ "$status" -eq 1 ] || fail "consumer on a conflict: exit $status"
+exit "$failed"
