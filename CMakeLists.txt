@@ -46,11 +46,13 @@ if(STN_STATIC)
   set_target_properties(stn_pugixml PROPERTIES IMPORTED_LOCATION ${STN_PUGIXML}
                                                INTERFACE_INCLUDE_DIRECTORIES ${STN_PUGIXML_INCLUDE})
   set(STN_PUGIXML stn_pugixml)
+  set(STN_CGRAPH_BUILT "libcgraph ${STN_GRAPHVIZ_VERSION}, built in")
 else()
   pkg_check_modules(CGRAPH REQUIRED IMPORTED_TARGET libcgraph)
   pkg_check_modules(PUGIXML REQUIRED IMPORTED_TARGET pugixml)
   set(STN_CGRAPH PkgConfig::CGRAPH)
   set(STN_PUGIXML PkgConfig::PUGIXML)
+  set(STN_CGRAPH_BUILT "libcgraph ${CGRAPH_VERSION}, shared")
 endif()
 
 # Everything that holds ticks is built once per width (lib/base/stn/tick_width.hpp).

@@ -207,7 +207,7 @@ def main():
         tools = dict(c["tools"])
         if options.baseline:
             for tool, argv in c["tools"].items():
-                if tool.startswith("stn") and "128-bit" not in tool:
+                if tool.startswith("stn") and "128-bit" not in tool and argv[0] == str(STN):
                     tools[tool + " (baseline)"] = [str(options.baseline.resolve())] + argv[1:]
         samples = {tool: [] for tool in tools}
         for run in range(runs):
