@@ -37,6 +37,7 @@ WIDE = ["/usr/bin/env", "STN_TICKS=128", str(STN)]
 
 def check_tools(with_python, wide=False):
     tools = {"stn check": [str(STN), "check", "-q"], "Boost BF": [str(PEERS / "boost_bellman_ford")],
+             "Boost BF (strong)": [str(PEERS / "boost_bellman_ford_strong")],
              "LEMON BF": [str(PEERS / "lemon_bellman_ford")]}
     if wide:
         tools["stn check (128-bit ticks)"] = WIDE + ["check", "-q"]
