@@ -37,6 +37,8 @@ run() {
   fi
 }
 run 0 --version
+grep -q "libcgraph 2.42.2-7+deb12u1, built in" "$root/out" ||
+  { echo "FAIL: --version does not name the libcgraph built in: $(cat "$root/out")" >&2; failed=1; }
 run 0 check /plan.json
 run 0 apsp /plan.json
 run 0 minimize /plan.json

@@ -1,9 +1,10 @@
 `stn --version` says the version, the source revision it was built from (a git describe:
-the commit, and -dirty for uncommitted changes), and the libcgraph in it (Debian's version,
-built in, in the static build).
+the commit, and -dirty for uncommitted changes), and the libcgraph it has: Debian's version,
+built in, in the static build (tests/static/empty_root.sh checks that one), or the shared
+library's.
 
-  $ stn --version | sed -E 's/source [0-9a-f]{12}(-dirty)?;/source REVISION;/'
-  stn 0.1.0 (source REVISION; libcgraph 2.42.2-7+deb12u1, built in)
+  $ stn --version | sed -E 's/source [0-9a-f]{12}(-dirty)?; libcgraph .*\)$/source REVISION; libcgraph VERSION)/'
+  stn 0.1.0 (source REVISION; libcgraph VERSION)
 
 Progress shows only for a stage that lasts a second: a quick run prints the same with it
 forced on, and nothing more.
