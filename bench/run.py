@@ -63,6 +63,8 @@ CASES = [
     case("check random 1M/5M", "<= 1.2 s, <= Boost", ["random", "-n", "1000000", "-m", "2500000"],
          check_tools(True, wide=True),
          ["random", "-n", "100000", "-m", "250000"]),
+    case("check random 1M/5M, arcs shuffled", "<= 0.5x strong Boost", ["random", "-n", "1000000", "-m", "2500000", "--shuffle-arcs"],
+         check_tools(False), ["random", "-n", "100000", "-m", "250000", "--shuffle-arcs"]),
     case("check chains 1000x1000", "<= 2 s, >= 10x Boost/LEMON", ["chains", "--width", "1000", "--length", "1000"],
          check_tools(False), ["chains", "--width", "100", "--length", "1000"]),
     case("check grid 16x62500", "<= 2 s, >= 10x Boost/LEMON", ["grid", "--width", "16", "--length", "62500"],

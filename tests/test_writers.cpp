@@ -4,11 +4,13 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include "oracle.hpp"
 #include "stn/apsp_writer.hpp"
 #include "stn/dimacs_reader.hpp"
 #include "stn/dimacs_writer.hpp"
+#include "stn/distance_graph.hpp"
 #include "stn/json_reader.hpp"
 #include "stn/json_writer.hpp"
 #include "stn/pair_naming.hpp"
@@ -66,6 +68,31 @@ TEST_CASE("dimacs_writer::write_dimacs keeps the distance graph") {
   CHECK(back.decimals == 1);
   CHECK(back.timepoints.name(2) == "C");
   CHECK(back.constraints.size() == 3);
+}
+
+TEST_CASE("dimacs_writer::arcs in a shuffled order read back as the same distance graph") {
+  std::mt19937_64 rng(18);
+  int moved = 0;
+  for (int round = 0; round < 200; ++round) {
+    const auto network = test::random_network(rng, test::consistent_options(round, 3, 4, 12));
+    const auto sorted_arcs = [](const Network& n) {
+      std::vector<std::tuple<std::string, std::string, Ticks>> arcs;
+      const auto graph = distance_graph(n);
+      for (TimepointId v = 0; v < graph.size(); ++v) {
+        for (const auto& arc : graph.out(v))
+          arcs.emplace_back(n.timepoints.name(v), n.timepoints.name(arc.head), arc.weight);
+      }
+      std::sort(arcs.begin(), arcs.end());
+      return arcs;
+    };
+    const auto grouped = test::written([&](Output& out) { write_dimacs(out, network); });
+    const auto shuffled =
+        test::written([&](Output& out) { write_dimacs(out, network, rng()); });
+    const auto back = test::read_dimacs_text(shuffled).network;
+    CHECK(sorted_arcs(back) == sorted_arcs(network));
+    moved += shuffled != grouped ? 1 : 0;
+  }
+  CHECK(moved > 100);  // the order really changes
 }
 
 TEST_CASE("apsp_writer::the minimal network as JSON reads back as the all-pairs network") {

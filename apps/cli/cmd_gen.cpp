@@ -2,7 +2,9 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "stn/dimacs_writer.hpp"
 #include "stn/error.hpp"
+#include "stn/output.hpp"
 
 namespace stn_cli {
 inline namespace STN_TICKS {
@@ -12,6 +14,7 @@ namespace {
 struct GenOptions {
   stn::GenerateOptions generate;
   bool keep_order = false;
+  bool shuffle_arcs = false;
   stn::FileFormat to = stn::FileFormat::json;
   std::string output;
   const CLI::Option* timepoints = nullptr;  ///< the sizes, to refuse those a family ignores
@@ -55,7 +58,18 @@ int run_gen(GenOptions options) {
   refuse_unused(options);
   options.generate.permute = !options.keep_order;
   validate(options.generate);
-  write_network(stn::generate(options.generate), options.to, options.output);
+  const auto network = stn::generate(options.generate);
+  if (!options.shuffle_arcs) {
+    write_network(network, options.to, options.output);
+    return kExitOk;
+  }
+  if (options.to != stn::FileFormat::dimacs)
+    throw stn::Error(
+        "--shuffle-arcs is for --to dimacs (the other formats list constraints "
+        "in a random order already)");
+  stn::Output out(options.output);
+  stn::write_dimacs(out, network, options.generate.seed);
+  out.commit();
   return kExitOk;
 }
 
@@ -100,6 +114,9 @@ void setup_gen(CLI::App& stn, int& status) {
       ->check(non_negative())
       ->capture_default_str();
   command->add_flag("--keep-order", options->keep_order, "do not shuffle timepoint numbers");
+  command->add_flag("--shuffle-arcs", options->shuffle_arcs,
+                    "DIMACS: write the arcs in a random order, not grouped by tail (which "
+                    "favours any reader that builds a CSR graph)");
   add_to_option(*command, options->to);
   add_output_option(*command, options->output);
   on_run(*command, options, status, run_gen);

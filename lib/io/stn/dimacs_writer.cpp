@@ -1,12 +1,16 @@
 #include "stn/dimacs_writer.hpp"
 
+#include <algorithm>
+#include <numeric>
+#include <random>
+
 #include "stn/distance_graph.hpp"
 #include "stn/error.hpp"
 
 namespace stn {
 inline namespace STN_TICKS {
 
-void write_dimacs(Output& out, const Network& network) {
+void write_dimacs(Output& out, const Network& network, std::optional<std::uint64_t> shuffle_seed) {
   const auto graph = distance_graph(network);
   if (!network.name.empty()) out << "c name " << network.name << "\n";
   if (!network.units.empty()) out << "c units " << network.units << "\n";
@@ -26,13 +30,18 @@ void write_dimacs(Output& out, const Network& network) {
                   " cannot be written to DIMACS: line breaks or edge blanks");
     out << "n " << std::to_string(v + 1) << " " << name << "\n";
   }
+  std::vector<std::uint32_t> order(graph.arcs.size());
+  std::iota(order.begin(), order.end(), 0U);
+  if (shuffle_seed) {
+    std::mt19937_64 rng(*shuffle_seed);
+    std::shuffle(order.begin(), order.end(), rng);
+  }
   std::string line;
-  for (TimepointId v = 0; v < graph.size(); ++v) {
-    for (const auto& arc : graph.out(v)) {
-      line = "a " + std::to_string(v + 1) + " " + std::to_string(arc.head + 1) + " " +
-             integer_text(arc.weight) + "\n";
-      out << line;
-    }
+  for (const auto a : order) {
+    const auto& arc = graph.arcs[a];
+    line = "a " + std::to_string(tail_of(graph, a) + 1) + " " + std::to_string(arc.head + 1) + " " +
+           integer_text(arc.weight) + "\n";
+    out << line;
   }
 }
 

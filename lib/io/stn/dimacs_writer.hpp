@@ -1,6 +1,9 @@
 #pragma once
 /// DIMACS shortest-path text: `p sp N M`, one `a U V W` per arc, names as `n ID NAME`.
 
+#include <cstdint>
+#include <optional>
+
 #include "stn/network.hpp"
 #include "stn/output.hpp"
 #include "stn/tick_width.hpp"
@@ -10,7 +13,10 @@ inline namespace STN_TICKS {
 
 /// Writes the distance graph of `network`. Weights are ticks; a `c decimals K` line records
 /// the scale, and `c name`, `c units`, `c origin` the header, so stn reads it back exactly.
-void write_dimacs(Output& out, const Network& network);
+/// With `shuffle_seed`, the `a` lines come in a random order of that seed rather than grouped
+/// by tail (what a reader that builds a CSR graph is favoured by).
+void write_dimacs(Output& out, const Network& network,
+                  std::optional<std::uint64_t> shuffle_seed = std::nullopt);
 
 }  // namespace STN_TICKS
 }  // namespace stn
