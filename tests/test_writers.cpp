@@ -86,8 +86,7 @@ TEST_CASE("dimacs_writer::arcs in a shuffled order read back as the same distanc
       return arcs;
     };
     const auto grouped = test::written([&](Output& out) { write_dimacs(out, network); });
-    const auto shuffled =
-        test::written([&](Output& out) { write_dimacs(out, network, rng()); });
+    const auto shuffled = test::written([&](Output& out) { write_dimacs(out, network, rng()); });
     const auto back = test::read_dimacs_text(shuffled).network;
     CHECK(sorted_arcs(back) == sorted_arcs(network));
     moved += shuffled != grouped ? 1 : 0;

@@ -104,8 +104,8 @@ void describe_ticks64(CLI::App& app, int& status) {
       "stn: Simple Temporal Networks from the shell: check, apsp, minimize, schedule, dispatch, "
       "dot, explain.");
   app.name("stn");
-  app.set_version_flag("--version", std::string("stn ") + STN_VERSION + " (source " +
-                                        STN_REVISION + "; " + STN_CGRAPH_BUILT + ")");
+  app.set_version_flag("--version", std::string("stn ") + STN_VERSION + " (source " + STN_REVISION +
+                                        "; " + STN_CGRAPH_BUILT + ")");
   app.require_subcommand(1);
   app.footer(
       "Every command reads FILE (STN JSON, DIMACS, the CSTNU Tool's plain text or GraphML,\n"
