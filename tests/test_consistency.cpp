@@ -61,15 +61,19 @@ TEST_CASE("consistency::check_consistency against Floyd-Warshall") {
     options.max_timepoints = round % 5 == 0 ? 30 : 8;
     const auto network = test::random_network(rng, options);
     // Renumbering breadth-first never, from the first, second, third or 16th pass, or as
-    // the default decides; sweeping never, always, or from 1/4, 1/16 or all queued.
+    // the default decides; sweeping never, always, or from 1/4, 1/16 or all queued; plain
+    // passes first none, 1, 2, 8, or as the default decides.
     SearchOptions search;
     const std::uint32_t relabel[] = {0, 1, 2, 3, 16, kRelabelWhenDeep};
     const std::uint32_t sweep[] = {0, UINT32_MAX, 4, 16, 1};
+    const std::uint32_t presettle[] = {0, 1, 2, 8, kPresettleUnlessDeep};
     search.relabel_round = relabel[round / 7 % 6];
     search.sweep_share = sweep[round / 11 % 5];
+    search.presettle_passes = presettle[round / 13 % 5];
     CAPTURE(round);
     CAPTURE(search.relabel_round);
     CAPTURE(search.sweep_share);
+    CAPTURE(search.presettle_passes);
     check_against_oracle(network, search);
     inconsistent += test::floyd_warshall(network).negative_cycle ? 1 : 0;
   }

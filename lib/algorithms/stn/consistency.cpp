@@ -69,8 +69,6 @@ bool looks_deep(const DistanceGraph& graph) {
 /// (then an ancestor's improvement will reach it again).
 class Bfct {
  public:
-  /// From distances 0, every timepoint queued.
-  Bfct(const DistanceGraph& graph, const SearchOptions& options);
   /// From distances `start` (as if the virtual source's arcs weighed them), with only
   /// `unsettled` queued. REQUIRES: every arc that `start` violates leaves one of them.
   Bfct(const DistanceGraph& graph, const SearchOptions& options, std::vector<Ticks> start,
@@ -146,16 +144,6 @@ class Bfct {
   std::vector<TimepointId> ring_;
   std::size_t head_ = 0, tail_ = 0, queued_ = 0;
 };
-
-Bfct::Bfct(const DistanceGraph& graph, const SearchOptions& options)
-    : graph_(&graph),
-      options_(options),
-      queued_flag_(graph.size(), 0),
-      ring_(std::max(graph.size(), 1U)) {
-  assign_huge(distance_, graph.size(), Ticks{0});
-  restart();
-  for (TimepointId v = 0; v < graph.size(); ++v) push(v);
-}
 
 Bfct::Bfct(const DistanceGraph& graph, const SearchOptions& options, std::vector<Ticks> start,
            const std::vector<TimepointId>& unsettled)
@@ -298,7 +286,8 @@ std::vector<Ticks> Bfct::take_distances() {
   return distance;
 }
 
-/// The cycle closed by arc `closing` (u -> v): the tree path from v down to u, then the arc.
+/// The cycle closed by arc `closing` (u -> v): the tree path from v down to u, then the arc,
+/// rotated to start at the arc of the lowest ArcSource.
 NegativeCycle Bfct::cycle_closed_by(std::uint32_t closing) const {
   const auto arc_of = [&](TimepointId tail, std::uint32_t index) {
     const auto& arc = graph_->arcs[index];
@@ -312,16 +301,75 @@ NegativeCycle Bfct::cycle_closed_by(std::uint32_t closing) const {
   }
   std::reverse(cycle.arcs.begin(), cycle.arcs.end());
   cycle.arcs.push_back(arc_of(u, closing));
+  // Whatever order of search found it, the cycle starts at its bound written first.
+  const auto first = std::min_element(cycle.arcs.begin(), cycle.arcs.end(), [](auto& a, auto& b) {
+    return a.source.packed < b.source.packed;
+  });
+  std::rotate(cycle.arcs.begin(), first, cycle.arcs.end());
   for (const auto& arc : cycle.arcs) cycle.sum = add(cycle.sum, arc.weight);
   return cycle;
+}
+
+/// Bellman-Ford's passes over the timepoints in id order (Gauss-Seidel: an improvement is
+/// scanned in the same pass when it lies ahead), with no tree: a scan costs its arcs' reads
+/// alone, the heads' distances fetched ahead. On networks whose shortest paths are a few hops
+/// this settles most distances at a fraction of BFCT's cost per scan; BFCT, which notices
+/// cycles, goes on from the distances reached (lengths of real walks). Stops after
+/// `max_passes`, when fewer than n / 16 timepoints are left to scan, when a pass leaves more
+/// than 7/8 of its queue (deep networks: BFCT's order does better), or before a walk's length
+/// would leave the ticks (BFCT decides whether a path's does). Returns the timepoints whose
+/// arcs the distances may still violate.
+std::vector<TimepointId> presettle(const DistanceGraph& graph, std::vector<Ticks>& distance,
+                                   std::uint32_t max_passes, ProgressStage& progress) {
+  constexpr std::uint32_t kAhead = 24;
+  const auto n = graph.size();
+  std::vector<char> queued(n, 1);
+  std::size_t count = n;
+  bool overflow = false;
+  for (std::uint32_t pass = 1; pass <= max_passes && count >= n / 16 && !overflow; ++pass) {
+    progress.set(count);
+    progress.note("sweep " + std::to_string(pass));
+    const auto start = count;
+    for (TimepointId u = 0; u < n && !overflow; ++u) {
+      if (queued[u] == 0) continue;
+      queued[u] = 0, --count;
+      const auto du = distance[u];
+      const auto end = graph.begin[u + 1];
+      for (auto a = graph.begin[u]; a < end; ++a) {
+        if (a + kAhead < graph.arcs.size())
+          __builtin_prefetch(&distance[graph.arcs[a + kAhead].head]);
+        const auto& arc = graph.arcs[a];
+        const auto candidate = checked_add(du, arc.weight);
+        if (!candidate) {
+          overflow = true, queued[u] = 1, ++count;
+          break;
+        }
+        if (*candidate >= distance[arc.head]) continue;
+        distance[arc.head] = *candidate;
+        if (queued[arc.head] == 0) queued[arc.head] = 1, ++count;
+      }
+    }
+    if (count > start / 8 * 7) break;
+  }
+  std::vector<TimepointId> unsettled;
+  unsettled.reserve(count);
+  for (TimepointId v = 0; v < n; ++v) {
+    if (queued[v] != 0) unsettled.push_back(v);
+  }
+  return unsettled;
 }
 
 }  // namespace
 
 Consistency check_consistency(const DistanceGraph& graph, SearchOptions options) {
-  if (options.relabel_round == kRelabelWhenDeep) options.relabel_round = looks_deep(graph) ? 1 : 0;
-  Bfct bfct(graph, options);
+  const bool deep = looks_deep(graph);
+  if (options.relabel_round == kRelabelWhenDeep) options.relabel_round = deep ? 1 : 0;
+  if (options.presettle_passes == kPresettleUnlessDeep) options.presettle_passes = deep ? 0 : 8;
   ProgressStage progress("check", 0, "timepoints queued");
+  std::vector<Ticks> start;
+  assign_huge(start, graph.size(), Ticks{0});
+  const auto unsettled = presettle(graph, start, options.presettle_passes, progress);
+  Bfct bfct(graph, options, std::move(start), unsettled);
   const auto closing = bfct.run(&progress);
   if (closing != kNone) return {{}, bfct.cycle_closed_by(closing)};
   return {bfct.take_distances(), std::nullopt};

@@ -1,7 +1,7 @@
 #pragma once
 /// Consistency of an STN: single-source shortest paths from a virtual source by Bellman-Ford
 /// with Tarjan's subtree disassembly (BFCT; Cherkassky & Goldberg 1999), which notices a
-/// negative cycle as soon as it closes.
+/// negative cycle as soon as it closes, after a few cheaper passes without its tree.
 
 #include <optional>
 #include <vector>
@@ -38,6 +38,8 @@ struct Consistency {
 
 /// SearchOptions' default: renumber from the start when the network looks deep.
 inline constexpr std::uint32_t kRelabelWhenDeep = UINT32_MAX;
+/// SearchOptions' default: plain passes first unless the network looks deep.
+inline constexpr std::uint32_t kPresettleUnlessDeep = UINT32_MAX;
 
 /// How check_consistency goes about it; the answer is the same whatever they are.
 struct SearchOptions {
@@ -51,9 +53,13 @@ struct SearchOptions {
   /// A pass that starts with at least n / sweep_share timepoints queued visits them in id
   /// order (memory in address order) rather than queue order; 0: never.
   std::uint32_t sweep_share = 16;
+  /// At most this many passes of plain Bellman-Ford (no tree, no cycle test) before BFCT
+  /// goes on from their distances; 0: none. By default 8, none when the network looks deep.
+  std::uint32_t presettle_passes = kPresettleUnlessDeep;
 };
 
-/// Decides consistency of `graph` by Bellman-Ford-Tarjan (subtree disassembly). Throws
+/// Decides consistency of `graph` by Bellman-Ford-Tarjan (subtree disassembly), after a few
+/// plain Bellman-Ford passes on networks that do not look deep. Throws
 /// stn::Error when a path length leaves int64. The answer is in `graph`'s ids.
 [[nodiscard]] Consistency check_consistency(const DistanceGraph& graph, SearchOptions options = {});
 

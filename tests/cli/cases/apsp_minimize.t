@@ -90,9 +90,9 @@ Inconsistent input: exit 1 with check's evidence, and -o is left alone.
   $ stn apsp data/lecture-abcd-late.json
   inconsistent: 3 bounds conflict: their arcs form a cycle of weight -0.5 < 0
     constraint                         bound  requires      arc     weight  written at
-    #2 "BD"                            lower  D - B >= 1    D -> B  -1      data/lecture-abcd-late.json:9
     #0 "AB"                            lower  B - A >= 1    B -> A  -1      data/lecture-abcd-late.json:7
     #4 "deadline" (D within 1.5 of A)  upper  D - A <= 1.5  A -> D  1.5     data/lecture-abcd-late.json:11
+    #2 "BD"                            lower  D - B >= 1    D -> B  -1      data/lecture-abcd-late.json:9
   [1]
 
   $ echo keep > $SCRATCH/m.json; stn minimize data/lecture-abcd-late.json -o $SCRATCH/m.json 2>/dev/null; cat $SCRATCH/m.json

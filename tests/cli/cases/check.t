@@ -22,13 +22,13 @@ A deadline that the rigid chain cannot meet: the conflicting constraints, with t
   $ stn check data/lecture-abcd-late.json
   inconsistent: 3 bounds conflict: their arcs form a cycle of weight -0.5 < 0
     constraint                         bound  requires      arc     weight  written at
-    #2 "BD"                            lower  D - B >= 1    D -> B  -1      data/lecture-abcd-late.json:9
     #0 "AB"                            lower  B - A >= 1    B -> A  -1      data/lecture-abcd-late.json:7
     #4 "deadline" (D within 1.5 of A)  upper  D - A <= 1.5  A -> D  1.5     data/lecture-abcd-late.json:11
+    #2 "BD"                            lower  D - B >= 1    D -> B  -1      data/lecture-abcd-late.json:9
   [1]
 
   $ stn check --format json data/lecture-abcd-late.json
-  {"consistent": false, "negative_cycle": {"sum": -0.5, "arcs": [{"from": "D", "to": "B", "weight": -1, "constraint": 2, "id": "BD", "bound": "lower", "line": 9}, {"from": "B", "to": "A", "weight": -1, "constraint": 0, "id": "AB", "bound": "lower", "line": 7}, {"from": "A", "to": "D", "weight": 1.5, "constraint": 4, "id": "deadline", "bound": "upper", "line": 11}]}}
+  {"consistent": false, "negative_cycle": {"sum": -0.5, "arcs": [{"from": "B", "to": "A", "weight": -1, "constraint": 0, "id": "AB", "bound": "lower", "line": 7}, {"from": "A", "to": "D", "weight": 1.5, "constraint": 4, "id": "deadline", "bound": "upper", "line": 11}, {"from": "D", "to": "B", "weight": -1, "constraint": 2, "id": "BD", "bound": "lower", "line": 9}]}}
   [1]
 
   $ stn check -q data/lecture-abcd-late.json
@@ -39,9 +39,9 @@ Standard input, DIMACS, and a round trip through convert.
   $ stn convert --to dimacs data/lecture-abcd-late.json | stn check -
   inconsistent: 3 bounds conflict: their arcs form a cycle of weight -0.5 < 0
     constraint  bound  requires      arc     weight  written at
+    #1          upper  D - A <= 1.5  A -> D  1.5     <stdin>:10
     #7          upper  B - D <= -1   D -> B  -1      <stdin>:16
     #2          upper  A - B <= -1   B -> A  -1      <stdin>:11
-    #1          upper  D - A <= 1.5  A -> D  1.5     <stdin>:10
   stn: note: dimacs: not written (the format cannot hold it): the ids of 5 constraints
   stn: note: dimacs: not written (the format cannot hold it): the labels of 1 constraint
   [1]
@@ -131,9 +131,9 @@ A conflict in a DIMACS file names the lines of its arcs.
   $ printf 'c a cycle\np sp 3 3\na 1 2 4\nc between\na 2 3 -2\na 3 1 -3\n' | stn check
   inconsistent: 3 bounds conflict: their arcs form a cycle of weight -1 < 0
     constraint  bound  requires     arc     weight  written at
+    #0          upper  2 - 1 <= 4   1 -> 2  4       <stdin>:3
     #1          upper  3 - 2 <= -2  2 -> 3  -2      <stdin>:5
     #2          upper  1 - 3 <= -3  3 -> 1  -3      <stdin>:6
-    #0          upper  2 - 1 <= 4   1 -> 2  4       <stdin>:3
   [1]
   $ printf 'p sp 2 2\na 1 2 -1\na 2 1 0\n' | stn check --format json | jq -c '[.negative_cycle.arcs[].line]'
   [2,3]

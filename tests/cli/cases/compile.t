@@ -42,12 +42,12 @@ A block bound that its children cannot meet: the conflict names the activities.
   $ printf 'p() {Parallel [0, 15] {Sequence [10, 20] a.x(); [6, 8] b.y(); }}' | stn compile | stn check
   inconsistent: 6 bounds conflict: their arcs form a cycle of weight -1 < 0
     constraint                                 bound  requires                                 arc                                 weight  written at
-    #2 "b.y()#1" (b.y())                       lower  b.y()#1.end - b.y()#1.start >= 6         b.y()#1.end -> b.y()#1.start        -6      <stdin>:9
-    #3 (Sequence#1 in order)                   lower  b.y()#1.start - a.x()#1.end >= 0         b.y()#1.start -> a.x()#1.end        0       <stdin>:10
     #0 "a.x()#1" (a.x())                       lower  a.x()#1.end - a.x()#1.start >= 10        a.x()#1.end -> a.x()#1.start        -10     <stdin>:7
     #1 (Sequence#1 in order)                   lower  a.x()#1.start - Sequence#1.start >= 0    a.x()#1.start -> Sequence#1.start   0       <stdin>:8
     #5 "Sequence#1" (the bound of Sequence#1)  upper  Sequence#1.end - Sequence#1.start <= 15  Sequence#1.start -> Sequence#1.end  15      <stdin>:12
     #4 (Sequence#1 in order)                   lower  Sequence#1.end - b.y()#1.end >= 0        Sequence#1.end -> b.y()#1.end       0       <stdin>:11
+    #2 "b.y()#1" (b.y())                       lower  b.y()#1.end - b.y()#1.start >= 6         b.y()#1.end -> b.y()#1.start        -6      <stdin>:9
+    #3 (Sequence#1 in order)                   lower  b.y()#1.start - a.x()#1.end >= 0         b.y()#1.start -> a.x()#1.end        0       <stdin>:10
   [1]
 
 Errors, with their place and what was expected:

@@ -50,12 +50,12 @@ schedule works, so the network is dynamically but not strongly controllable.
   not strongly controllable: 3 timepoints, 1 contingent link, 2 requirement constraints
   with the durations that hurt them most, 2 bounds form a cycle of weight -2 < 0 (weights between the timepoints that start their chains of links)
     constraint                                    bound  requires             arc              weight  written at
-    #2 "fresh" (within 2 before to 1 after warm)  lower  sample - warm >= -2  sample -> start  -8      data/stnu/sample.json:9
     #2 "fresh" (within 2 before to 1 after warm)  upper  sample - warm <= 1   start -> sample  6       data/stnu/sample.json:9
+    #2 "fresh" (within 2 before to 1 after warm)  lower  sample - warm >= -2  sample -> start  -8      data/stnu/sample.json:9
   [1]
 
   $ stn check --controllability strong --format json data/stnu/sample.json
-  {"controllable": false, "kind": "strong", "negative_cycle": {"sum": -2, "arcs": [{"from": "sample", "to": "start", "weight": -8, "constraint": 2, "id": "fresh", "bound": "lower", "line": 9}, {"from": "start", "to": "sample", "weight": 6, "constraint": 2, "id": "fresh", "bound": "upper", "line": 9}]}}
+  {"controllable": false, "kind": "strong", "negative_cycle": {"sum": -2, "arcs": [{"from": "start", "to": "sample", "weight": 6, "constraint": 2, "id": "fresh", "bound": "upper", "line": 9}, {"from": "sample", "to": "start", "weight": -8, "constraint": 2, "id": "fresh", "bound": "lower", "line": 9}]}}
   [1]
 
 With the links read as plain constraints, every duration is the executive's choice.

@@ -42,28 +42,28 @@ An inconsistent plan: the conflict, then the least change to each bound alone:
   $ stn explain data/lecture-abcd-late.json
   inconsistent: 3 bounds conflict: their arcs form a cycle of weight -0.5 < 0
     constraint                         bound  requires      arc     weight  written at
-    #2 "BD"                            lower  D - B >= 1    D -> B  -1      data/lecture-abcd-late.json:9
     #0 "AB"                            lower  B - A >= 1    B -> A  -1      data/lecture-abcd-late.json:7
     #4 "deadline" (D within 1.5 of A)  upper  D - A <= 1.5  A -> D  1.5     data/lecture-abcd-late.json:11
+    #2 "BD"                            lower  D - B >= 1    D -> B  -1      data/lecture-abcd-late.json:9
   repairs: each changes one bound, the least that restores consistency with every other bound as it is
     constraint                         bound  now  change to                    by
-    #2 "BD"                            lower  1    0.5                          0.5
     #4 "deadline" (D within 1.5 of A)  upper  1.5  2                            0.5
+    #2 "BD"                            lower  1    0.5                          0.5
     #0 "AB"                            lower  1    (removing it is not enough)
   [1]
   $ stn explain --format json data/lecture-abcd-late.json | jq -c '.repairs[]'
-  {"constraint":2,"id":"BD","bound":"lower","now":1,"to":0.5,"by":0.5}
   {"constraint":4,"id":"deadline","bound":"upper","now":1.5,"to":2,"by":0.5}
+  {"constraint":2,"id":"BD","bound":"lower","now":1,"to":0.5,"by":0.5}
   {"constraint":0,"id":"AB","bound":"lower","now":1,"to":null,"by":null}
   $ stn explain data/formats/two-cycle.graphml
   inconsistent: 2 bounds conflict: their arcs form a cycle of weight -2 < 0
     constraint  bound  requires     arc     weight  written at
-    #1          upper  A - B <= -5  B -> A  -5      data/formats/two-cycle.graphml:15
     #0          upper  B - A <= 3   A -> B  3       data/formats/two-cycle.graphml:12
+    #1          upper  A - B <= -5  B -> A  -5      data/formats/two-cycle.graphml:15
   repairs: each changes one bound, the least that restores consistency with every other bound as it is
     constraint  bound  now  change to  by
-    #1          upper  -5   -3         2
     #0          upper  3    5          2
+    #1          upper  -5   -3         2
   [1]
 
 Any format; the mistakes people make:
@@ -94,20 +94,20 @@ Every minimal conflict, not one at a time:
   $ stn explain --all data/lecture-abcd-late.json
   conflict 1: inconsistent: 3 bounds conflict: their arcs form a cycle of weight -0.5 < 0
     constraint                         bound  requires      arc     weight  written at
-    #2 "BD"                            lower  D - B >= 1    D -> B  -1      data/lecture-abcd-late.json:9
     #0 "AB"                            lower  B - A >= 1    B -> A  -1      data/lecture-abcd-late.json:7
     #4 "deadline" (D within 1.5 of A)  upper  D - A <= 1.5  A -> D  1.5     data/lecture-abcd-late.json:11
+    #2 "BD"                            lower  D - B >= 1    D -> B  -1      data/lecture-abcd-late.json:9
   conflict 2: inconsistent: 4 bounds conflict: their arcs form a cycle of weight -0.5 < 0
     constraint                         bound  requires      arc     weight  written at
-    #2 "BD"                            lower  D - B >= 1    D -> B  -1      data/lecture-abcd-late.json:9
     #1 "CB"                            lower  B - C >= 1    B -> C  -1      data/lecture-abcd-late.json:8
     #3 "AC"                            lower  C - A >= 0    C -> A  0       data/lecture-abcd-late.json:10
     #4 "deadline" (D within 1.5 of A)  upper  D - A <= 1.5  A -> D  1.5     data/lecture-abcd-late.json:11
+    #2 "BD"                            lower  D - B >= 1    D -> B  -1      data/lecture-abcd-late.json:9
   2 conflicts in all
   repairs: each changes one bound, the least that restores consistency with every other bound as it is
     constraint                         bound  now  change to                    by
-    #2 "BD"                            lower  1    0.5                          0.5
     #4 "deadline" (D within 1.5 of A)  upper  1.5  2                            0.5
+    #2 "BD"                            lower  1    0.5                          0.5
     #0 "AB"                            lower  1    (removing it is not enough)
   [1]
   $ stn explain --all --limit 1 --format json data/lecture-abcd-late.json | jq -c '[.complete, (.conflicts | length)]'

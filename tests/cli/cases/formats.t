@@ -42,11 +42,11 @@ A negative 2-cycle in GraphML: the conflict names the edges' lines.
   $ stn check data/formats/two-cycle.graphml
   inconsistent: 2 bounds conflict: their arcs form a cycle of weight -2 < 0
     constraint  bound  requires     arc     weight  written at
-    #1          upper  A - B <= -5  B -> A  -5      data/formats/two-cycle.graphml:15
     #0          upper  B - A <= 3   A -> B  3       data/formats/two-cycle.graphml:12
+    #1          upper  A - B <= -5  B -> A  -5      data/formats/two-cycle.graphml:15
   [1]
   $ stn check --format json data/formats/two-cycle.graphml | jq -c '[.negative_cycle.arcs[].line]'
-  [15,12]
+  [12,15]
 
 Doubles with 17 digits in HEATlab JSON, exact, with its root 0 and `Infinity`:
 

@@ -137,9 +137,9 @@ Inconsistent input: exit 1 with the conflict.
   $ stn schedule data/lecture-abcd-late.json
   inconsistent: 3 bounds conflict: their arcs form a cycle of weight -0.5 < 0
     constraint                         bound  requires      arc     weight  written at
-    #2 "BD"                            lower  D - B >= 1    D -> B  -1      data/lecture-abcd-late.json:9
     #0 "AB"                            lower  B - A >= 1    B -> A  -1      data/lecture-abcd-late.json:7
     #4 "deadline" (D within 1.5 of A)  upper  D - A <= 1.5  A -> D  1.5     data/lecture-abcd-late.json:11
+    #2 "BD"                            lower  D - B >= 1    D -> B  -1      data/lecture-abcd-late.json:9
   [1]
 
 Without an origin, a virtual one precedes every timepoint:

@@ -57,9 +57,9 @@ A conflict among such bounds is reported as exactly:
   $ jq '.constraints[4].bounds = [null, 0.5]' data/doubles.json | stn check
   inconsistent: 3 bounds conflict: their arcs form a cycle of weight -1.07880650177951106 < 0
     constraint   bound  requires                                 arc                weight                written at
-    #2 "wait"    lower  uplink - sampled >= 0.26666666666666666  uplink -> sampled  -0.26666666666666666  <stdin>:25
     #1 "sample"  lower  sampled - arrive >= 1.3121398351128444   sampled -> arrive  -1.3121398351128444   <stdin>:16
     #4 "late"    upper  uplink - arrive <= 0.5                   arrive -> uplink   0.5                   <stdin>:43
+    #2 "wait"    lower  uplink - sampled >= 0.26666666666666666  uplink -> sampled  -0.26666666666666666  <stdin>:25
   [1]
 
 Sums that int64 ticks cannot hold are held in 128 bits, by every command alike:
