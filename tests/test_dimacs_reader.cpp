@@ -130,3 +130,76 @@ TEST_CASE("dimacs_reader::a file large enough for two threads reads as it is wri
     CHECK(network.decimals == (other == "c decimals 2" ? 2 : 0));
   }
 }
+
+TEST_CASE("dimacs_reader::arc lines in every spelling read as a whitespace split says") {
+  // Plain lines take a fast path; any other spelling must read the same through the general
+  // one. The oracle: split on blanks, three fields, each all digits (the weight may have a
+  // minus), nodes in range, the weight in int64.
+  const std::vector<std::string> numbers{"1",
+                                         "2",
+                                         "7",
+                                         "007",
+                                         "0",
+                                         "8",
+                                         "-3",
+                                         "+4",
+                                         "-0",
+                                         "x",
+                                         "1.5",
+                                         "",
+                                         "999999999999999999",
+                                         "9223372036854775807",
+                                         "-9223372036854775807",
+                                         "99999999999999999999"};
+  const std::vector<std::string> blanks{" ", "  ", "\t", " \t"};
+  constexpr std::uint64_t kNodes = 7;
+  const auto oracle = [&](const std::string& line) -> std::optional<Constraint> {
+    std::vector<std::string> fields;
+    std::string field;
+    for (const char c : line + " ") {
+      if (c == ' ' || c == '\t' || c == '\r') {
+        if (!field.empty()) fields.push_back(field);
+        field.clear();
+      } else {
+        field += c;
+      }
+    }
+    const auto digits = [](const std::string& f, bool sign) {
+      const auto body = sign && f.starts_with('-') ? f.substr(1) : f;
+      return !body.empty() && body.size() <= 19 &&
+             std::all_of(body.begin(), body.end(), [](char c) { return c >= '0' && c <= '9'; });
+    };
+    if (fields.size() != 4 || fields[0] != "a" || !digits(fields[1], false) ||
+        !digits(fields[2], false) || !digits(fields[3], true))
+      return std::nullopt;
+    const auto from = std::stoull(fields[1]), to = std::stoull(fields[2]);
+    if (from < 1 || from > kNodes || to < 1 || to > kNodes) return std::nullopt;
+    const auto weight = std::stoll(fields[3]);
+    return Constraint{static_cast<TimepointId>(from - 1), static_cast<TimepointId>(to - 1),
+                      std::nullopt, weight};
+  };
+  std::mt19937_64 rng(20261219);
+  int accepted = 0;
+  for (int round = 0; round < 4000; ++round) {
+    const auto pick = [&](const auto& v) { return v[rng() % v.size()]; };
+    const auto blank = [&] { return rng() % 3 == 0 ? pick(blanks) : std::string(" "); };
+    const auto number = [&] { return rng() % 2 == 0 ? std::to_string(rng() % 9) : pick(numbers); };
+    auto line = "a" + blank() + number() + blank() + number() + blank() + number();
+    if (rng() % 5 == 0) line += pick(std::vector<std::string>{"\r", " ", " 5", "\t\r"});
+    if (line.find("99999999999999999999") != std::string::npos) continue;  // wider ticks
+    CAPTURE(line);
+    const auto expected = oracle(line);
+    const auto text = "p sp " + std::to_string(kNodes) + " 1\n" + line + "\n";
+    if (!expected) {
+      CHECK(error_of(text) != "no error");
+      continue;
+    }
+    ++accepted;
+    const auto network = test::read_dimacs_text(text).network;
+    REQUIRE(network.constraints.size() == 1);
+    CHECK(network.constraints[0].from == expected->from);
+    CHECK(network.constraints[0].to == expected->to);
+    CHECK(network.constraints[0].upper == expected->upper);
+  }
+  CHECK(accepted > 800);
+}

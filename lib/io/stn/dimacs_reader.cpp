@@ -135,6 +135,33 @@ Constraint arc_constraint(LineReader& line, std::uint64_t nodes) {
   return Constraint{from, to, std::nullopt, weight};
 }
 
+/// An arc line as programs write it, "a U V W" with single spaces, decimal digits (W of at most
+/// 18, so that it fits) and an optional \r, read without LineReader's generality; nothing for
+/// any other line, which LineReader then reads the same way (or explains).
+std::optional<Constraint> plain_arc(std::string_view line, std::uint64_t nodes) {
+  constexpr std::ptrdiff_t kMostDigits = 18;
+  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  if (line.size() < 7 || line[0] != 'a' || line[1] != ' ') return std::nullopt;
+  const char* p = line.data() + 2;
+  const char* const end = line.data() + line.size();
+  const auto number = [&](std::uint64_t& value) {
+    const char* const first = p;
+    for (value = 0; p < end && static_cast<unsigned>(*p - '0') < 10; ++p)
+      value = value * 10 + (*p - '0');
+    return p > first && p - first <= kMostDigits;
+  };
+  const auto space = [&] { return p < end && *p++ == ' '; };
+  std::uint64_t from = 0, to = 0, magnitude = 0;
+  if (!number(from) || !space() || !number(to) || !space()) return std::nullopt;
+  const bool negative = p < end && *p == '-';
+  p += negative ? 1 : 0;
+  if (!number(magnitude) || p != end) return std::nullopt;
+  if (from < 1 || from > nodes || to < 1 || to > nodes) return std::nullopt;
+  const auto weight = static_cast<Ticks>(magnitude);
+  return Constraint{static_cast<TimepointId>(from - 1), static_cast<TimepointId>(to - 1),
+                    std::nullopt, negative ? -weight : weight};
+}
+
 void read_problem(LineReader& line, DimacsState& state, std::uint64_t line_number) {
   if (state.has_problem)
     line.fail("a second p line (the first is on line " + std::to_string(state.problem_line) + ")");
@@ -206,9 +233,17 @@ std::size_t read_lines(std::string_view text, std::size_t start, std::size_t end
     if (stop == std::string_view::npos || stop > end) stop = end;
     ++line_number;
     release.passed(start);
-    LineReader line(text.substr(start, stop - start), line_number);
-    read_line(line, state, line_number);
+    const auto text_of_line = text.substr(start, stop - start);
     start = stop + 1;
+    auto& constraints = state.network.constraints;
+    if (state.has_problem && constraints.size() < kMaxConstraints) {
+      if (const auto arc = plain_arc(text_of_line, state.nodes)) {
+        constraints.push_back(*arc);
+        continue;
+      }
+    }
+    LineReader line(text_of_line, line_number);
+    read_line(line, state, line_number);
   }
   return start;
 }
@@ -230,13 +265,18 @@ ArcRun read_arc_lines(std::string_view text, std::size_t start, std::size_t end,
     if (run.lines % 4096 == 0 && cancel.stop_requested()) break;
     auto stop = text.find('\n', start);
     if (stop == std::string_view::npos || stop > end) stop = end;
-    LineReader line(text.substr(start, stop - start), 0);
-    if (line.field() != "a") break;
-    try {
-      run.constraints.push_back(arc_constraint(line, nodes));
-    } catch (const Error&) {
-      break;
+    const auto text_of_line = text.substr(start, stop - start);
+    auto arc = plain_arc(text_of_line, nodes);
+    if (!arc) {
+      LineReader line(text_of_line, 0);
+      if (line.field() != "a") break;
+      try {
+        arc = arc_constraint(line, nodes);
+      } catch (const Error&) {
+        break;
+      }
     }
+    run.constraints.push_back(*arc);
     start = stop + 1;
   }
   run.stop = std::min(start, end);
