@@ -41,7 +41,7 @@ function(stn_layer name)
 endfunction()
 
 stn_layer(base
-  SOURCES base/stn/error.cpp base/stn/input.cpp base/stn/output.cpp base/stn/huge_pages.cpp
+  SOURCES base/stn/error.cpp base/stn/input.cpp base/stn/output.cpp
           base/stn/text_table.cpp base/stn/suggest.cpp base/stn/progress.cpp
   LINKS Threads::Threads)
 stn_layer(ticks TICKED FOLDER base

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-#include "stn/huge_pages.hpp"
 #include "stn/progress.hpp"
 
 namespace stn {
@@ -159,7 +158,7 @@ Bfct::Bfct(const DistanceGraph& graph, const SearchOptions& options, std::vector
 void Bfct::restart() {
   // The thread is source, 0, 1, ..., n-1.
   const auto n = graph_->size();
-  assign_huge(nodes_, std::size_t{n} + 1, Node{});
+  nodes_.assign(std::size_t{n} + 1, Node{});
   for (std::uint32_t v = 0; v < n; ++v) link(v == 0 ? n : v - 1, v);
   link(n == 0 ? n : n - 1, n);
   nodes_[n].depth = 0;
@@ -366,8 +365,7 @@ Consistency check_consistency(const DistanceGraph& graph, SearchOptions options)
   if (options.relabel_round == kRelabelWhenDeep) options.relabel_round = deep ? 1 : 0;
   if (options.presettle_passes == kPresettleUnlessDeep) options.presettle_passes = deep ? 0 : 8;
   ProgressStage progress("check", 0, "timepoints queued");
-  std::vector<Ticks> start;
-  assign_huge(start, graph.size(), Ticks{0});
+  std::vector<Ticks> start(graph.size(), 0);
   const auto unsettled = presettle(graph, start, options.presettle_passes, progress);
   Bfct bfct(graph, options, std::move(start), unsettled);
   const auto closing = bfct.run(&progress);

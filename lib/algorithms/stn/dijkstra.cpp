@@ -2,15 +2,13 @@
 
 #include <algorithm>
 
-#include "stn/huge_pages.hpp"
-
 namespace stn {
 inline namespace STN_TICKS {
 
 std::vector<Ticks> reduced_weights(const DistanceGraph& graph,
                                    const std::vector<Ticks>& potential) {
   std::vector<Ticks> reduced;
-  reserve_huge(reduced, graph.arcs.size());
+  reduced.reserve(graph.arcs.size());
   reduced.resize(graph.arcs.size());
   for (TimepointId u = 0; u < graph.size(); ++u) {
     for (auto a = graph.begin[u]; a < graph.begin[u + 1]; ++a) {
@@ -22,8 +20,8 @@ std::vector<Ticks> reduced_weights(const DistanceGraph& graph,
 }
 
 Dijkstra::Dijkstra(std::uint32_t n) {
-  assign_huge(distance_, n, kUnreached);
-  reserve_huge(settled_, n);
+  distance_.assign(n, kUnreached);
+  settled_.reserve(n);
 }
 
 void Dijkstra::run(const DistanceGraph& graph, const std::vector<Ticks>& reduced,
@@ -42,7 +40,7 @@ void Dijkstra::run(const DistanceGraph& graph, const std::vector<Ticks>& reduced
 }
 
 void Dijkstra::start_from(TimepointId source) {
-  if (parent_arc_.empty()) assign_huge(parent_arc_, distance_.size(), std::uint32_t{0});
+  if (parent_arc_.empty()) parent_arc_.assign(distance_.size(), std::uint32_t{0});
   source_ = source;
   start({{source, 0}});
 }

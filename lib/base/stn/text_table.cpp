@@ -2,8 +2,6 @@
 
 #include <algorithm>
 
-#include "stn/huge_pages.hpp"
-
 namespace stn {
 
 void append_printable(std::string& out, std::string_view text) {
@@ -33,8 +31,8 @@ std::string printable(std::string_view text) {
 
 Table::Table(std::size_t columns, std::size_t rows) : width_(columns, 0) {
   constexpr std::size_t kTypicalCell = 8;
-  reserve_huge(ends_, rows * columns);
-  reserve_huge(cells_, rows * columns * kTypicalCell);
+  ends_.reserve(rows * columns);
+  cells_.reserve(rows * columns * kTypicalCell);
 }
 
 void Table::add(std::string_view cell) {
@@ -69,7 +67,7 @@ std::string Table::text(std::size_t indent, Widths widths) const {
   std::size_t line_width = indent;
   for (const auto w : width) line_width += w + 2;
   std::string out;
-  reserve_huge(out, (ends_.size() + columns - 1) / columns * line_width);
+  out.reserve((ends_.size() + columns - 1) / columns * line_width);
   std::size_t start = 0;
   for (std::size_t row = 0; row < ends_.size(); row += columns) {
     out.append(indent, ' ');

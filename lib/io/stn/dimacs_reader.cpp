@@ -181,8 +181,8 @@ void read_problem(LineReader& line, DimacsState& state, std::uint64_t line_numbe
   line.end_of_line();
   // An arc line takes at least 8 bytes: a p line that overstates the count cannot make us reserve
   // more.
-  reserve_constraints(state.network.constraints,
-                      std::min<std::uint64_t>(state.arcs_declared, state.text_size / 8));
+  state.network.constraints.reserve(
+      std::min<std::uint64_t>(state.arcs_declared, state.text_size / 8));
   state.has_problem = true;
   state.problem_line = line_number;
 }
@@ -260,7 +260,7 @@ struct ArcRun {
 ArcRun read_arc_lines(std::string_view text, std::size_t start, std::size_t end,
                       std::uint64_t nodes, std::uint64_t arcs_expected, std::stop_token cancel) {
   ArcRun run;
-  reserve_constraints(run.constraints, arcs_expected);
+  run.constraints.reserve(arcs_expected);
   for (; start < end; ++run.lines) {
     if (run.lines % 4096 == 0 && cancel.stop_requested()) break;
     auto stop = text.find('\n', start);

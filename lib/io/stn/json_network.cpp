@@ -13,8 +13,8 @@ inline namespace STN_TICKS {
 JsonNetworkBuilder::JsonNetworkBuilder(std::string_view text, bool undeclared_allowed)
     : text_(text), undeclared_allowed_(undeclared_allowed) {
   // The shortest constraint, {"from":"a","to":"b","bounds":[0,0]}, takes 36 bytes. Reserving
-  // touches nothing: untouched room costs address space (capped at 640 MB), not memory.
-  reserve_constraints(network_.constraints, std::min<std::size_t>(text.size() / 36, 1 << 24));
+  // touches nothing: untouched room costs address space (capped at 400 MB), not memory.
+  network_.constraints.reserve(std::min<std::size_t>(text.size() / 36, 1 << 24));
 }
 
 void JsonNetworkBuilder::fail(std::size_t offset, const std::string& message) const {

@@ -2,25 +2,19 @@
 
 #include <algorithm>
 
-#include "stn/huge_pages.hpp"
-
 namespace stn {
 inline namespace STN_TICKS {
 
 DistanceGraph empty_graph(std::uint32_t n) {
   DistanceGraph graph;
-  assign_huge(graph.begin, std::size_t{n} + 1, 0U);
+  graph.begin.assign(std::size_t{n} + 1, 0U);
   return graph;
 }
 
 std::vector<std::uint32_t> place_arcs(DistanceGraph& graph, std::size_t arc_count) {
   for (std::uint32_t v = 0; v < graph.size(); ++v) graph.begin[v + 1] += graph.begin[v];
-  reserve_huge(graph.arcs, arc_count);
   graph.arcs.resize(arc_count);
-  std::vector<std::uint32_t> next;
-  reserve_huge(next, graph.size());
-  next.assign(graph.begin.begin(), graph.begin.end() - 1);
-  return next;
+  return {graph.begin.begin(), graph.begin.end() - 1};
 }
 
 DistanceGraph distance_graph(const Network& network) {
@@ -59,9 +53,9 @@ DistanceGraph renumbered(const DistanceGraph& graph, const std::vector<Timepoint
   std::vector<TimepointId> new_id(order.size());
   for (TimepointId k = 0; k < order.size(); ++k) new_id[order[k]] = k;
   DistanceGraph result;
-  reserve_huge(result.begin, order.size() + 1);
+  result.begin.reserve(order.size() + 1);
   result.begin.push_back(0);
-  reserve_huge(result.arcs, graph.arcs.size());
+  result.arcs.reserve(graph.arcs.size());
   for (const auto old : order) {
     for (const auto& arc : graph.out(old))
       result.arcs.push_back(Arc{new_id[arc.head], arc.source, arc.weight});

@@ -4,7 +4,6 @@
 #include <unordered_map>
 
 #include "stn/error.hpp"
-#include "stn/huge_pages.hpp"
 #include "stn/suggest.hpp"
 
 namespace stn {
@@ -67,9 +66,7 @@ void Timepoints::grow() const {
   if (names_.size() * 2 <= slots_.size()) return;  // at most half full, so probes stay short
   std::size_t size = 16;
   while (size < names_.size() * 2) size *= 2;
-  std::vector<Slot> old;
-  reserve_huge(old, size);
-  old.resize(size);
+  std::vector<Slot> old(size);
   old.swap(slots_);
   for (const auto& slot : old) {
     if (slot.id != kEmpty) insert(slot);
@@ -124,10 +121,6 @@ std::optional<TimepointId> Timepoints::find_once(std::string_view name) const {
   const auto at = std::find(names_.begin(), names_.end(), name);
   if (at == names_.end()) return std::nullopt;
   return static_cast<TimepointId>(at - names_.begin());
-}
-
-void reserve_constraints(std::vector<Constraint>& constraints, std::size_t n) {
-  reserve_huge(constraints, n);
 }
 
 std::string Network::describe(std::size_t constraint) const {

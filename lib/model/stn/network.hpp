@@ -114,9 +114,6 @@ struct Constraint {
   Bound upper;
 };
 
-/// Room for `n` constraints, in storage advised for huge pages (readers of big files).
-void reserve_constraints(std::vector<Constraint>& constraints, std::size_t n);
-
 /// What a constraint carries besides its bounds, preserved through every stage.
 struct Annotation {
   std::string id;
