@@ -1,5 +1,7 @@
 #include "stn/network.hpp"
 
+#include <sys/mman.h>
+
 #include <algorithm>
 #include <unordered_map>
 
@@ -26,6 +28,21 @@ Timepoints& Timepoints::operator=(const Timepoints& other) {
 }
 
 namespace {
+
+/// Room for `n` elements in transparent huge pages: every lookup of a name probes the index at
+/// a random place, and with 4 KB pages each probe of a table of tens of megabytes also misses
+/// the TLB (0.4 s of 4.9 s reading 5M JSON constraints). Only here: for arrays filled in order,
+/// finding huge pages costs more than it saves (BENCHMARKS.md, 2026-12-19).
+template <typename T>
+void reserve_huge(std::vector<T>& v, std::size_t n) {
+  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+  v.reserve(n);
+  const auto first = reinterpret_cast<std::uintptr_t>(v.data());
+  const auto begin = (first + kHuge - 1) & ~(kHuge - 1);
+  const auto end = (first + n * sizeof(T)) & ~(kHuge - 1);
+  if (n * sizeof(T) >= 4 * kHuge && begin < end)
+    ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+}
 
 std::uint32_t hash_name(std::string_view name) {
   const auto h = std::hash<std::string_view>{}(name);
@@ -66,7 +83,9 @@ void Timepoints::grow() const {
   if (names_.size() * 2 <= slots_.size()) return;  // at most half full, so probes stay short
   std::size_t size = 16;
   while (size < names_.size() * 2) size *= 2;
-  std::vector<Slot> old(size);
+  std::vector<Slot> old;
+  reserve_huge(old, size);
+  old.resize(size);
   old.swap(slots_);
   for (const auto& slot : old) {
     if (slot.id != kEmpty) insert(slot);
