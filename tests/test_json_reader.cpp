@@ -2,6 +2,10 @@
 
 #include "oracle.hpp"
 #include "stn/json_reader.hpp"
+#include "stn/json_writer.hpp"
+
+#include <cctype>
+#include <random>
 
 using namespace stn;
 
@@ -228,4 +232,82 @@ TEST_CASE("json_reader::hostile") {
     CHECK(n.constraints[0].lower == 0);
     CHECK(n.constraints[0].upper == 0);
   }
+}
+
+TEST_CASE("json_reader::read_json: the fast driver reads as nlohmann-json does") {
+  // Each text by both ways in: the same network (written back), the same warnings, or the same
+  // error. Texts: random networks as the writer writes them, respaced, with what the fast
+  // driver leaves to nlohmann (escapes, names beyond ASCII, exponents, a number beyond double),
+  // with keys the reader only warns about, and each with a few random bytes changed.
+  const auto outcome = [](const std::string& text, bool exactly) {
+    const auto input = Input::from_text("test", text);
+    try {
+      const auto result = exactly ? read_json_exactly(input) : read_json(input);
+      auto out = test::written([&](Output& o) { write_json(o, result.network); });
+      for (const auto& warning : result.warnings) out += "warning " + warning.located() + "\n";
+      return out;
+    } catch (const Error& e) {
+      return "error " + e.located();
+    } catch (const WiderTicksNeeded&) {
+      return std::string("wider ticks");
+    }
+  };
+  const std::vector<std::string> insertions{R"("extra": [1, {"a": null}, true], )",
+                                            R"("meta": {"k": "caf\u00e9"}, )",
+                                            R"("label": "café", )",
+                                            R"("meta": 5, )",
+                                            R"("name": "a\"b", )",
+                                            R"("units": "s", )"};
+  const std::vector<std::string> numbers{
+      "1.5e1", "-0",   "1e400",    "2E-1", "0.25", "1e-400", "12345678901234567890123",
+      "01",    "-01",  "00.5",     "1.",   ".5",   "+1",     "1e",
+      "--1",   "0x10", "Infinity", "NaN",  "1e+2", "-"};
+  const std::string alphabet = "{}[],:\"\\ \n0123456789-+.eEatrufnl\x01\xff";
+  std::mt19937_64 rng(20261219);
+  int errors = 0, read = 0;
+  for (int round = 0; round < 3000; ++round) {
+    test::RandomOptions options;
+    options.decimals = round % 2 == 0;
+    options.max_timepoints = 6;
+    auto text =
+        test::written([&](Output& o) { write_json(o, test::random_network(rng, options)); });
+    const auto at_some = [&](char c) {
+      std::vector<std::size_t> places;
+      for (std::size_t i = 0; i < text.size(); ++i) {
+        if (text[i] == c) places.push_back(i);
+      }
+      return places.empty() ? std::string::npos : places[rng() % places.size()];
+    };
+    if (round % 3 == 0) {  // respaced: blanks after separators
+      std::string spaced;
+      for (const char c : text) {
+        spaced += c;
+        if ((c == ',' || c == ':' || c == '[') && rng() % 2 == 0)
+          spaced += rng() % 2 ? "\n\t" : " ";
+      }
+      text = spaced;
+    }
+    if (round % 4 == 1) {  // a key after an opening brace
+      if (const auto at = at_some('{'); at != std::string::npos)
+        text.insert(at + 1, insertions[rng() % insertions.size()]);
+    }
+    if (round % 5 == 2) {  // a number spelled otherwise, where a bound starts
+      if (const auto at = at_some('['); at != std::string::npos && at + 1 < text.size() &&
+                                        (std::isdigit(text[at + 1]) != 0 || text[at + 1] == '-')) {
+        auto end = at + 1;
+        while (end < text.size() && text[end] != ',' && text[end] != ']') ++end;
+        text.replace(at + 1, end - at - 1, numbers[rng() % numbers.size()]);
+      }
+    }
+    if (round % 2 == 1) {  // a few bytes changed
+      for (int k = 0; k < 1 + static_cast<int>(rng() % 3); ++k)
+        text[rng() % text.size()] = alphabet[rng() % alphabet.size()];
+    }
+    CAPTURE(text);
+    const auto fast = outcome(text, false);
+    CHECK(fast == outcome(text, true));
+    (fast.starts_with("error ") ? errors : read) += 1;
+  }
+  CHECK(errors > 500);
+  CHECK(read > 1000);
 }

@@ -7,6 +7,7 @@
 
 #include "stn/json_cursor.hpp"
 #include "stn/json_network.hpp"
+#include "stn/plain_json.hpp"
 
 #include "stn/distance_graph.hpp"
 
@@ -453,6 +454,20 @@ ParseResult Handler::finish() {
 }  // namespace
 
 ParseResult read_json(const Input& input, JsonExtension* extension) {
+  const auto text = input.text();
+  if (extension == nullptr) {
+    // Plain JSON by the fast driver; anything else, or any error, by nlohmann-json from the
+    // start, whose answer or error is the exact one.
+    try {
+      Handler handler(input, nullptr);
+      if (PlainJson<Handler>(text, handler.cursor(), handler).parse()) return handler.finish();
+    } catch (const Error&) {
+    }
+  }
+  return read_json_exactly(input, extension);
+}
+
+ParseResult read_json_exactly(const Input& input, JsonExtension* extension) {
   const auto text = input.text();
   Handler handler(input, extension);
   const TrackingIterator first(text.data(), handler.cursor());

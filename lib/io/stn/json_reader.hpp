@@ -1,5 +1,6 @@
 #pragma once
-/// STN JSON v1 reader (DESIGN.md section 5), streaming through nlohmann-json's SAX interface.
+/// STN JSON v1 reader (DESIGN.md section 5), streaming through nlohmann-json's SAX interface,
+/// or through a faster driver of the same interface for the plain JSON that programs write.
 
 #include <string>
 #include <string_view>
@@ -28,7 +29,11 @@ struct JsonExtension {
 };
 
 /// Parses STN JSON v1. Throws stn::Error with the place of the offending value (no file name).
+/// Plain JSON (plain_json.hpp) goes through a fast driver, anything else through
+/// read_json_exactly; the answer, its warnings and its errors are the same either way.
 [[nodiscard]] ParseResult read_json(const Input& input, JsonExtension* extension = nullptr);
+/// The same through nlohmann-json alone.
+[[nodiscard]] ParseResult read_json_exactly(const Input& input, JsonExtension* extension = nullptr);
 
 }  // namespace STN_TICKS
 }  // namespace stn
