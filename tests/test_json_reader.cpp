@@ -67,6 +67,16 @@ TEST_CASE("json_reader::read_json") {
     CHECK(n.meta == "true");
     CHECK(n.annotations[0].meta == "false");
   }
+  SUBCASE("meta that is a number keeps the number alone, however it is followed") {
+    // The parser reads one character past a number: it is not part of the value.
+    const auto n = test::read_json_text(R"({"stn": 1, "meta": -5e2,"constraints": [
+      {"from": "a", "to": "b", "bounds": [1, 2], "meta": 7}, {"from": "a", "to": "b",
+      "bounds": [1, 2], "meta": 0.5 }]})")
+                       .network;
+    CHECK(n.meta == "-5e2");
+    CHECK(n.annotations[0].meta == "7");
+    CHECK(n.annotations[1].meta == "0.5");
+  }
   SUBCASE("decimals scale every bound to the finest") {
     const auto n = test::read_json_text(R"({"stn": 1, "constraints": [
       {"from": "a", "to": "b", "bounds": [1, 2.5]}, {"from": "b", "to": "c", "bounds": [0.125, 3e1]}]})")

@@ -15,6 +15,11 @@ std::size_t json_number_start(std::string_view text, std::size_t read) {
   return read;
 }
 
+std::size_t json_number_end(std::string_view text, std::size_t start) {
+  while (start < text.size() && is_number_char(text[start])) ++start;
+  return start;
+}
+
 std::size_t json_string_start(std::string_view text, std::size_t read) {
   std::size_t q = read >= 2 ? read - 2 : 0;
   for (; q > 0; --q) {

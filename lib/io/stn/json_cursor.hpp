@@ -38,6 +38,10 @@ class TrackingIterator {
 /// character past a number).
 [[nodiscard]] std::size_t json_number_start(std::string_view text, std::size_t read);
 
+/// The end of the number token that starts at `start`; text[start, end) is the number, or
+/// empty when no number starts there.
+[[nodiscard]] std::size_t json_number_end(std::string_view text, std::size_t start);
+
 /// The start (the opening quote) of the string token that ends just before `read`.
 [[nodiscard]] std::size_t json_string_start(std::string_view text, std::size_t read);
 

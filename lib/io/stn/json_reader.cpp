@@ -201,11 +201,15 @@ std::string compact_json(std::string_view text) {
 /// Keeps the text from `start` to here as the meta value of the network or the constraint,
 /// or hands it to the extension.
 void Handler::store_meta(std::size_t start) {
+  // A number ends where its characters do (the parser has read one past it), any other value
+  // where the parser is.
+  const auto number_end = json_number_end(text_, start);
+  const auto value = text_.substr(start, (number_end > start ? number_end : offset()) - start);
   if (key_ == Key::extension) {
-    extension_->sections.push_back({key_name_, text_.substr(start, offset() - start), start});
+    extension_->sections.push_back({key_name_, value, start});
     return;
   }
-  auto compact = compact_json(text_.substr(start, offset() - start));
+  auto compact = compact_json(value);
   (state_ == State::top_value ? builder_.network().meta : pending_.annotation.meta) =
       std::move(compact);
 }
