@@ -257,6 +257,19 @@ struct ArcRun {
   std::uint64_t lines = 0;
 };
 
+/// The constraint of an arc line however it is spelled; nothing for any other line or a line
+/// in error, which the sequential reader then reads (and explains).
+std::optional<Constraint> arc_of(std::string_view text_of_line, std::uint64_t nodes) {
+  if (auto arc = plain_arc(text_of_line, nodes)) return arc;
+  LineReader line(text_of_line, 0);
+  if (line.field() != "a") return std::nullopt;
+  try {
+    return arc_constraint(line, nodes);
+  } catch (const Error&) {
+    return std::nullopt;
+  }
+}
+
 ArcRun read_arc_lines(std::string_view text, std::size_t start, std::size_t end,
                       std::uint64_t nodes, std::uint64_t arcs_expected, std::stop_token cancel) {
   ArcRun run;
@@ -265,17 +278,8 @@ ArcRun read_arc_lines(std::string_view text, std::size_t start, std::size_t end,
     if (run.lines % 4096 == 0 && cancel.stop_requested()) break;
     auto stop = text.find('\n', start);
     if (stop == std::string_view::npos || stop > end) stop = end;
-    const auto text_of_line = text.substr(start, stop - start);
-    auto arc = plain_arc(text_of_line, nodes);
-    if (!arc) {
-      LineReader line(text_of_line, 0);
-      if (line.field() != "a") break;
-      try {
-        arc = arc_constraint(line, nodes);
-      } catch (const Error&) {
-        break;
-      }
-    }
+    const auto arc = arc_of(text.substr(start, stop - start), nodes);
+    if (!arc) break;
     run.constraints.push_back(*arc);
     start = stop + 1;
   }

@@ -25,7 +25,8 @@ class PlainJson {
   PlainJson(std::string_view text, const char** cursor, Sax& sax)
       : text_(text), cursor_(cursor), sax_(sax) {}
 
-  /// Drives the handler through the whole text; false when the text is not plain JSON.
+  /// Drives the handler through the whole text; false when the text is not plain JSON (or the
+  /// handler returns false, as a SAX handler may).
   /// The handler's own errors (stn::Error) pass through.
   bool parse() {
     if (!value()) return false;
@@ -108,19 +109,19 @@ class PlainJson {
       case '{':
         read_to(++pos_);
         stack_.push_back({'}', true});
-        return sax_.start_object(std::size_t(-1)), true;
+        return sax_.start_object(std::size_t(-1));
       case '[':
         read_to(++pos_);
         stack_.push_back({']', true});
-        return sax_.start_array(std::size_t(-1)), true;
+        return sax_.start_array(std::size_t(-1));
       case '"':
-        return string_token(scratch_) && (sax_.string(scratch_), true);
+        return string_token(scratch_) && sax_.string(scratch_);
       case 't':
-        return literal("true") && (sax_.boolean(true), true);
+        return literal("true") && sax_.boolean(true);
       case 'f':
-        return literal("false") && (sax_.boolean(false), true);
+        return literal("false") && sax_.boolean(false);
       case 'n':
-        return literal("null") && (sax_.null(), true);
+        return literal("null") && sax_.null();
       default:
         return (text_[pos_] == '-' || is_digit(text_[pos_])) && number();
     }
@@ -135,7 +136,7 @@ class PlainJson {
       read_to(++pos_);
       const bool object = open.close == '}';
       stack_.pop_back();
-      return object ? (sax_.end_object(), true) : (sax_.end_array(), true);
+      return object ? sax_.end_object() : sax_.end_array();
     }
     if (!open.first) {
       if (text_[pos_] != ',') return false;
@@ -144,8 +145,8 @@ class PlainJson {
     }
     open.first = false;
     if (open.close == '}') {
-      if (pos_ == text_.size() || text_[pos_] != '"' || !string_token(key_)) return false;
-      sax_.key(key_);
+      if (pos_ == text_.size() || text_[pos_] != '"' || !string_token(key_) || !sax_.key(key_))
+        return false;
       skip_blanks();
       if (pos_ == text_.size() || text_[pos_] != ':') return false;
       ++pos_;
