@@ -170,6 +170,19 @@ TEST_CASE("consistency::special cases") {
   }
 }
 
+TEST_CASE("consistency::check_network: an inverted constraint before a path beyond the ticks") {
+  // The search alone would throw; the inverted constraint is the answer.
+  const auto network = test::make_network({{"a", "b", "-", integer_text(-kTicksMax)},
+                                           {"b", "c", "-", integer_text(-kTicksMax)},
+                                           {"c", "d", "5", "3"}});
+  REQUIRE_THROWS_AS((void)check_consistency(distance_graph(network)), Error);
+  const auto result = check_network(network, distance_graph(network));
+  REQUIRE_FALSE(result.consistent());
+  REQUIRE(result.cycle->arcs.size() == 2);
+  CHECK(result.cycle->arcs[0].source.constraint() == 2);
+  CHECK(result.cycle->sum == -2);
+}
+
 TEST_CASE("consistency::check_network: a constraint with lower above upper is the conflict alone") {
   std::mt19937_64 rng(41);
   for (int round = 0; round < 500; ++round) {

@@ -1,7 +1,10 @@
 #include "stn/consistency.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 
+#include "stn/error.hpp"
 #include "stn/progress.hpp"
 
 namespace stn {
@@ -309,52 +312,96 @@ NegativeCycle Bfct::cycle_closed_by(std::uint32_t closing) const {
   return cycle;
 }
 
+/// A set of timepoints as bits, 64 to a word: an eighth of a byte each, so that it stays in the
+/// cache beside the distances, and a pass finds its next member without a branch per timepoint.
+class TimepointBits {
+ public:
+  /// Every timepoint of 0 .. n-1.
+  explicit TimepointBits(std::uint32_t n) : words_((std::size_t{n} + 63) / 64, ~std::uint64_t{0}) {
+    if (n % 64 != 0) words_.back() = (std::uint64_t{1} << (n % 64)) - 1;
+  }
+  /// The first member at or after `v`, else kNone.
+  [[nodiscard]] TimepointId first_from(std::uint32_t v) const {
+    auto w = std::size_t{v} / 64;
+    if (w >= words_.size()) return kNone;
+    auto bits = words_[w] & (~std::uint64_t{0} << (v % 64));
+    while (bits == 0) {
+      if (++w == words_.size()) return kNone;
+      bits = words_[w];
+    }
+    return static_cast<TimepointId>(w * 64 + static_cast<unsigned>(std::countr_zero(bits)));
+  }
+  void erase(TimepointId v) { words_[v / 64] &= ~(std::uint64_t{1} << (v % 64)); }
+  /// Adds v when `add` (without a branch on it); returns 1 when v is new, else 0.
+  std::uint32_t insert_if(TimepointId v, bool add) {
+    auto& word = words_[v / 64];
+    const auto before = word;
+    word |= std::uint64_t{add} << (v % 64);
+    return static_cast<std::uint32_t>(word != before);
+  }
+
+ private:
+  std::vector<std::uint64_t> words_;
+};
+
 /// Bellman-Ford's passes over the timepoints in id order (Gauss-Seidel: an improvement is
 /// scanned in the same pass when it lies ahead), with no tree: a scan costs its arcs' reads
-/// alone, the heads' distances fetched ahead. On networks whose shortest paths are a few hops
-/// this settles most distances at a fraction of BFCT's cost per scan; BFCT, which notices
-/// cycles, goes on from the distances reached (lengths of real walks). Stops after
-/// `max_passes`, when fewer than n / 16 timepoints are left to scan, when a pass leaves more
-/// than 7/8 of its queue (deep networks: BFCT's order does better), or before a walk's length
-/// would leave the ticks (BFCT decides whether a path's does). Returns the timepoints whose
-/// arcs the distances may still violate.
+/// alone. The relaxation has no branch on its outcome (which is a coin toss on random
+/// networks), so that the processor reads many heads' distances at once; the timepoints a few
+/// members ahead in the queued set have their records and arcs fetched ahead. On networks whose
+/// shortest paths are a few hops this settles most distances at a fraction of BFCT's cost per
+/// scan; BFCT, which notices cycles, goes on from the distances reached (lengths of real
+/// walks). Stops after `max_passes`, when fewer than n / 16 timepoints are left to scan, when a
+/// pass leaves more than 7/8 of its queue (deep networks: BFCT's order does better), or before
+/// a walk's length would leave the ticks (BFCT decides whether a path's does). Returns the
+/// timepoints whose arcs the distances may still violate.
 std::vector<TimepointId> presettle(const DistanceGraph& graph, std::vector<Ticks>& distance,
                                    std::uint32_t max_passes, ProgressStage& progress) {
-  constexpr std::uint32_t kAhead = 24;
+  constexpr std::uint32_t kRecordsAhead = 16, kArcsAhead = 8;
   const auto n = graph.size();
-  std::vector<char> queued(n, 1);
+  TimepointBits queued(n);
   std::size_t count = n;
   bool overflow = false;
   for (std::uint32_t pass = 1; pass <= max_passes && count >= n / 16 && !overflow; ++pass) {
     progress.set(count);
     progress.note("sweep " + std::to_string(pass));
     const auto start = count;
-    for (TimepointId u = 0; u < n && !overflow; ++u) {
-      if (queued[u] == 0) continue;
-      queued[u] = 0, --count;
+    // Members found ahead before the sweep reaches them (those queued later are scanned too,
+    // only not fetched ahead).
+    const auto step = [&](TimepointId v) { return v == kNone ? kNone : queued.first_from(v + 1); };
+    auto records = queued.first_from(0), arcs = records;
+    for (std::uint32_t k = 0; k < kRecordsAhead; ++k) records = step(records);
+    for (std::uint32_t k = 0; k < kArcsAhead; ++k) arcs = step(arcs);
+    for (auto u = queued.first_from(0); u != kNone && !overflow; u = queued.first_from(u + 1)) {
+      if (records != kNone) __builtin_prefetch(&graph.begin[records]);
+      if (arcs != kNone) {
+        __builtin_prefetch(&graph.arcs[graph.begin[arcs]]);
+        __builtin_prefetch(&distance[arcs]);
+      }
+      records = step(records), arcs = step(arcs);
+      queued.erase(u), --count;
       const auto du = distance[u];
       const auto end = graph.begin[u + 1];
       for (auto a = graph.begin[u]; a < end; ++a) {
-        if (a + kAhead < graph.arcs.size())
-          __builtin_prefetch(&distance[graph.arcs[a + kAhead].head]);
         const auto& arc = graph.arcs[a];
-        const auto candidate = checked_add(du, arc.weight);
-        if (!candidate) {
-          overflow = true, queued[u] = 1, ++count;
+        Ticks candidate = 0;
+        if (__builtin_add_overflow(du, arc.weight, &candidate)) [[unlikely]] {
+          overflow = true;
+          count += queued.insert_if(u, true);
           break;
         }
-        if (*candidate >= distance[arc.head]) continue;
-        distance[arc.head] = *candidate;
-        if (queued[arc.head] == 0) queued[arc.head] = 1, ++count;
+        const auto old = distance[arc.head];
+        const bool better = candidate < old;
+        distance[arc.head] = better ? candidate : old;
+        count += queued.insert_if(arc.head, better);
       }
     }
     if (count > start / 8 * 7) break;
   }
   std::vector<TimepointId> unsettled;
   unsettled.reserve(count);
-  for (TimepointId v = 0; v < n; ++v) {
-    if (queued[v] != 0) unsettled.push_back(v);
-  }
+  for (auto v = queued.first_from(0); v != kNone; v = queued.first_from(v + 1))
+    unsettled.push_back(v);
   return unsettled;
 }
 
@@ -404,8 +451,19 @@ std::optional<NegativeCycle> inverted_constraint(const Network& network) {
 }
 
 Consistency check_network(const Network& network, const DistanceGraph& graph) {
-  if (auto cycle = inverted_constraint(network)) return {{}, std::move(cycle)};
-  return check_consistency(graph);
+  // An inverted constraint is a negative cycle: a consistent network has none, so the scan
+  // for one waits until the search has found a cycle (or a path beyond the ticks).
+  Consistency result;
+  try {
+    result = check_consistency(graph);
+  } catch (const Error&) {
+    if (auto cycle = inverted_constraint(network)) return {{}, std::move(cycle)};
+    throw;
+  }
+  if (!result.consistent()) {
+    if (auto cycle = inverted_constraint(network)) result.cycle = std::move(cycle);
+  }
+  return result;
 }
 
 }  // namespace STN_TICKS
