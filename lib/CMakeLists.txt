@@ -43,6 +43,7 @@ endfunction()
 stn_layer(base
   SOURCES base/stn/error.cpp base/stn/input.cpp base/stn/output.cpp
           base/stn/text_table.cpp base/stn/suggest.cpp base/stn/progress.cpp
+          base/stn/fresh_memory.cpp
   LINKS Threads::Threads)
 stn_layer(ticks TICKED FOLDER base
   SOURCES base/stn/ticks.cpp

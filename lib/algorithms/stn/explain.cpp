@@ -76,9 +76,7 @@ DistanceGraph without_bounds(const DistanceGraph& graph,
   const auto gone = [&](const Arc& a) {
     return std::binary_search(removed.begin(), removed.end(), a.source.packed);
   };
-  std::size_t kept = 0;
-  for (const auto& a : graph.arcs) kept += gone(a) ? 0 : 1;
-  return group_by_tail(graph.size(), kept, [&](auto visit) {
+  return group_by_tail(graph.size(), [&](auto visit) {
     for (TimepointId v = 0; v < graph.size(); ++v) {
       for (const auto& a : graph.out(v)) {
         if (!gone(a)) visit(v, a);

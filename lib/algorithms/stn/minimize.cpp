@@ -45,9 +45,7 @@ DistanceGraph collapse(const DistanceGraph& graph, const RigidComponents& rc) {
       }
     }
   };
-  std::size_t count = 0;
-  each_arc([&](TimepointId, const Arc&) { ++count; });
-  return group_by_tail(graph.size(), count, each_arc);
+  return group_by_tail(graph.size(), each_arc);
 }
 
 /// Per-thread scratch of the fast algorithm: Dijkstra plus the DAG pass over its tight arcs.

@@ -178,7 +178,7 @@ std::optional<std::vector<CycleStep>> Rul::run() {
 /// in steps_ and returns false.
 bool Rul::check_lo_graph() {
   const auto n = static_cast<std::uint32_t>(in_.size());
-  const auto graph = group_by_tail(n, edges_.size(), [&](auto visit) {
+  const auto graph = group_by_tail(n, [&](auto visit) {
     for (std::uint32_t e = 0; e < edges_.size(); ++e)
       visit(edges_[e].from, Arc{edges_[e].to, ArcSource{e}, edges_[e].weight});
   });

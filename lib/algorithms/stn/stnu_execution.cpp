@@ -30,7 +30,7 @@ Network requirements_of(const Network& input) {
 /// The ordinary graph: the requirements' arcs and `derived`.
 DistanceGraph ordinary_graph(const Network& requirements, const std::vector<KeptArc>& derived) {
   const auto base = distance_graph(requirements);
-  return group_by_tail(base.size(), base.arcs.size() + derived.size(), [&](auto&& visit) {
+  return group_by_tail(base.size(), [&](auto&& visit) {
     for (TimepointId u = 0; u < base.size(); ++u) {
       for (const auto& arc : base.out(u)) visit(u, arc);
     }

@@ -128,7 +128,7 @@ StrongControllability check_strong_controllability(const Network& network) {
       return answer;
     }
   }
-  const auto tightened = group_by_tail(n, arcs.size(), [&](auto visit) {
+  const auto tightened = group_by_tail(n, [&](auto visit) {
     for (const auto& [tail, arc] : arcs) visit(tail, arc);
   });
   auto consistency = check_consistency(tightened);

@@ -5,29 +5,17 @@
 namespace stn {
 inline namespace STN_TICKS {
 
-DistanceGraph empty_graph(std::uint32_t n) {
-  DistanceGraph graph;
-  graph.begin.assign(std::size_t{n} + 1, 0U);
-  return graph;
-}
-
-std::vector<std::uint32_t> place_arcs(DistanceGraph& graph, std::size_t arc_count) {
-  for (std::uint32_t v = 0; v < graph.size(); ++v) graph.begin[v + 1] += graph.begin[v];
-  graph.arcs.resize(arc_count);
-  return {graph.begin.begin(), graph.begin.end() - 1};
-}
-
 DistanceGraph distance_graph(const Network& network) {
+  // Millions of constraints are read in two shares at once (memory-bound passes).
+  constexpr std::size_t kShareable = std::size_t{1} << 20;
+  const auto m = static_cast<std::uint32_t>(network.constraints.size());
+  const std::uint32_t shares = m >= kShareable ? 2 : 1;
   // A wait is no constraint of the plan, but a condition an executive derived from it.
   const bool waits = network.wait_count() > 0;
-  std::size_t arc_count = 0;
-  for (std::uint32_t i = 0; i < network.constraints.size(); ++i) {
-    const auto& c = network.constraints[i];
-    if (!waits || !network.is_wait(i)) arc_count += c.upper.has_value() + c.lower.has_value();
-  }
   const auto n = static_cast<std::uint32_t>(network.timepoints.size());
-  return group_by_tail(n, arc_count, [&](auto&& visit) {
-    for (std::uint32_t i = 0; i < network.constraints.size(); ++i) {
+  return group_by_tail_in_shares(n, shares, [&](std::uint32_t share, auto&& visit) {
+    const auto end = static_cast<std::uint32_t>(std::uint64_t{m} * (share + 1) / shares);
+    for (auto i = static_cast<std::uint32_t>(std::uint64_t{m} * share / shares); i < end; ++i) {
       const auto& c = network.constraints[i];
       if (waits && network.is_wait(i)) continue;
       if (c.upper) visit(c.from, Arc{c.to, ArcSource::upper_of(i), *c.upper});
@@ -42,7 +30,7 @@ TimepointId tail_of(const DistanceGraph& graph, std::uint32_t index) {
 }
 
 DistanceGraph reversed(const DistanceGraph& graph) {
-  return group_by_tail(graph.size(), graph.arcs.size(), [&](auto&& visit) {
+  return group_by_tail(graph.size(), [&](auto&& visit) {
     for (TimepointId tail = 0; tail < graph.size(); ++tail) {
       for (const auto& arc : graph.out(tail)) visit(arc.head, Arc{tail, arc.source, arc.weight});
     }

@@ -3,9 +3,12 @@
 
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
+#include "stn/fresh_memory.hpp"
 #include "stn/network.hpp"
+#include "stn/parallel.hpp"
 #include "stn/tick_width.hpp"
 
 namespace stn {
@@ -44,21 +47,39 @@ struct DistanceGraph {
 /// The maximum number of constraints: every arc index must fit in 32 bits.
 inline constexpr std::size_t kMaxConstraints = (std::size_t{1} << 31) - 1;
 
-/// A graph of n timepoints with no arcs yet (begin all 0), in storage for big arrays.
-[[nodiscard]] DistanceGraph empty_graph(std::uint32_t n);
-/// Turns the arc counts in begin[v + 1] into offsets, makes room for `arc_count` arcs, and
-/// returns where each tail's next arc goes.
-[[nodiscard]] std::vector<std::uint32_t> place_arcs(DistanceGraph& graph, std::size_t arc_count);
+/// CSR by counting sort, in `shares` parts counted and placed by two threads at once:
+/// `emit(share, visit)` must call visit(tail, arc) for every arc of that share, the same way
+/// each time; it is called twice per share (count, then place). A tail's arcs come in the
+/// order of the shares, each share's in the order it visits them.
+template <typename Emit>
+[[nodiscard]] DistanceGraph group_by_tail_in_shares(std::uint32_t n, std::uint32_t shares,
+                                                    Emit emit) {
+  // where[s][v]: how many of share s's arcs leave v, then where the next of them goes.
+  std::vector<std::vector<std::uint32_t>> where(shares, std::vector<std::uint32_t>(n, 0));
+  parallel_for(shares, 2, [&](unsigned, std::uint32_t s) {
+    emit(s, [&counts = where[s]](TimepointId tail, const Arc&) { ++counts[tail]; });
+  });
+  DistanceGraph graph;
+  graph.begin.resize(std::size_t{n} + 1);
+  std::uint32_t offset = 0;
+  for (TimepointId v = 0; v < n; ++v) {
+    graph.begin[v] = offset;
+    for (auto& counts : where) offset += std::exchange(counts[v], offset);
+  }
+  graph.begin[n] = offset;
+  reserve_populated(graph.arcs, offset);
+  graph.arcs.resize(offset);
+  parallel_for(shares, 2, [&](unsigned, std::uint32_t s) {
+    emit(s, [&](TimepointId tail, const Arc& arc) { graph.arcs[where[s][tail]++] = arc; });
+  });
+  return graph;
+}
 
 /// CSR by counting sort: `emit(visit)` must call visit(tail, arc) for every arc, the same way
 /// each time; it is called twice (count, then place).
 template <typename Emit>
-[[nodiscard]] DistanceGraph group_by_tail(std::uint32_t n, std::size_t arc_count, Emit emit) {
-  auto graph = empty_graph(n);
-  emit([&](TimepointId tail, const Arc&) { ++graph.begin[tail + 1]; });
-  auto next = place_arcs(graph, arc_count);
-  emit([&](TimepointId tail, const Arc& arc) { graph.arcs[next[tail]++] = arc; });
-  return graph;
+[[nodiscard]] DistanceGraph group_by_tail(std::uint32_t n, Emit emit) {
+  return group_by_tail_in_shares(n, 1, [&](std::uint32_t, auto&& visit) { emit(visit); });
 }
 
 /// The distance graph of `network`. REQUIRES: every bound negatable (readers ensure it).
