@@ -31,13 +31,16 @@ TEST_CASE("fresh_memory::populate") {
   for (const std::size_t megabytes : {8, 40}) {  // one thread, then two
     CAPTURE(megabytes);
     const std::size_t bytes = megabytes << 20;
-    std::vector<std::uint64_t> v;
-    v.reserve(bytes / sizeof(std::uint64_t));
-    const auto [before, pages] = resident_pages(v.data(), bytes);
+    // Mapped here, so fresh for certain (the heap may hand out memory already used).
+    void* mapped =
+        ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    REQUIRE(mapped != MAP_FAILED);
+    const auto* data = static_cast<const char*>(mapped) + 16;  // as malloc's chunks start
+    const auto [before, pages] = resident_pages(data, bytes - 16);
+    CHECK(before == 0);
     // A kernel without MADV_POPULATE_WRITE (before Linux 5.14) leaves the pages to their faults.
-    if (!populate(v.data(), bytes)) continue;
-    CHECK(before < pages / 2);  // fresh memory is not backed until touched
-    CHECK(resident_pages(v.data(), bytes).first == pages);
+    if (populate(data, bytes - 16)) CHECK(resident_pages(data, bytes - 16).first == pages);
+    ::munmap(mapped, bytes);
   }
   std::vector<char> small(4096);
   CHECK_FALSE(populate(small.data(), small.size()));  // small regions are left alone
