@@ -346,18 +346,19 @@ class TimepointBits {
 
 /// Bellman-Ford's passes over the timepoints in id order (Gauss-Seidel: an improvement is
 /// scanned in the same pass when it lies ahead), with no tree: a scan costs its arcs' reads
-/// alone. The relaxation has no branch on its outcome (which is a coin toss on random
-/// networks), so that the processor reads many heads' distances at once; the timepoints a few
-/// members ahead in the queued set have their records and arcs fetched ahead. On networks whose
-/// shortest paths are a few hops this settles most distances at a fraction of BFCT's cost per
-/// scan; BFCT, which notices cycles, goes on from the distances reached (lengths of real
-/// walks). Stops after `max_passes`, when fewer than n / 16 timepoints are left to scan, when a
-/// pass leaves more than 7/8 of its queue (deep networks: BFCT's order does better), or before
-/// a walk's length would leave the ticks (BFCT decides whether a path's does). Returns the
-/// timepoints whose arcs the distances may still violate.
+/// alone. The relaxation has no branch on its outcome (a coin toss on random networks), so
+/// that the processor reads many heads' distances at once; the distances of the heads 24 arcs
+/// on, and the records and arcs of the timepoints a few members ahead in the queued set, are
+/// fetched ahead (when memory is slow, as on a busy machine, the processor's own look-ahead
+/// falls short). On networks whose shortest paths are a few hops this settles most distances
+/// at a fraction of BFCT's cost per scan; BFCT, which notices cycles, goes on from the
+/// distances reached (lengths of real walks). Stops after `max_passes`, when fewer than n / 16
+/// timepoints are left to scan, when a pass leaves more than 7/8 of its queue (deep networks:
+/// BFCT's order does better), or before a walk's length would leave the ticks (BFCT decides
+/// whether a path's does). Returns the timepoints whose arcs the distances may still violate.
 std::vector<TimepointId> presettle(const DistanceGraph& graph, std::vector<Ticks>& distance,
                                    std::uint32_t max_passes, ProgressStage& progress) {
-  constexpr std::uint32_t kRecordsAhead = 16, kArcsAhead = 8;
+  constexpr std::uint32_t kRecordsAhead = 16, kArcsAhead = 8, kHeadsAhead = 24;
   const auto n = graph.size();
   TimepointBits queued(n);
   std::size_t count = n;
@@ -383,6 +384,8 @@ std::vector<TimepointId> presettle(const DistanceGraph& graph, std::vector<Ticks
       const auto du = distance[u];
       const auto end = graph.begin[u + 1];
       for (auto a = graph.begin[u]; a < end; ++a) {
+        if (a + kHeadsAhead < graph.arcs.size())
+          __builtin_prefetch(&distance[graph.arcs[a + kHeadsAhead].head]);
         const auto& arc = graph.arcs[a];
         Ticks candidate = 0;
         if (__builtin_add_overflow(du, arc.weight, &candidate)) [[unlikely]] {
