@@ -376,7 +376,7 @@ std::vector<TimepointId> presettle(const DistanceGraph& graph, std::vector<Ticks
     for (auto u = queued.first_from(0); u != kNone && !overflow; u = queued.first_from(u + 1)) {
       if (records != kNone) __builtin_prefetch(&graph.begin[records]);
       if (arcs != kNone) {
-        __builtin_prefetch(&graph.arcs[graph.begin[arcs]]);
+        __builtin_prefetch(graph.arcs.data() + graph.begin[arcs]);  // maybe one past the end
         __builtin_prefetch(&distance[arcs]);
       }
       records = step(records), arcs = step(arcs);
