@@ -110,6 +110,77 @@ TEST_CASE("apsp_writer::the minimal network as JSON reads back as the all-pairs 
   }
 }
 
+TEST_CASE("apsp_writer::bands of rows on several threads: every pair once, in order, named") {
+  // Networks of more rows than a band and a batch, so that pieces made on different threads
+  // meet; checked pair by pair against the oracle's matrix and the naming rules, not against
+  // another use of the same loop.
+  std::mt19937_64 rng(11);
+  for (int round = 0; round < 12; ++round) {
+    auto options = test::consistent_options(round, 3, 4, 140);
+    const auto random = test::random_network(rng, options);
+    Network input = with_header_of(random);
+    for (std::size_t k = 0; k < random.constraints.size(); ++k) {
+      Annotation annotation;
+      if (k % 3 == 0) annotation.id = "c" + std::to_string(k);
+      if (k % 5 == 0) annotation.label = "label \"" + std::to_string(k) + "\"";
+      input.add(random.constraints[k], annotation);
+    }
+    const auto oracle = test::floyd_warshall(input);
+    const auto n = static_cast<TimepointId>(input.timepoints.size());
+    DistanceMatrix d(n);
+    for (TimepointId i = 0; i < n; ++i) {
+      for (TimepointId j = 0; j < n; ++j) {
+        if (oracle.d[i][j]) d.set(i, j, static_cast<Ticks>(*oracle.d[i][j]));
+      }
+    }
+    for (const unsigned threads : {1U, 2U, 3U}) {
+      CAPTURE(round);
+      CAPTURE(threads);
+      const auto text =
+          test::written([&](Output& out) { write_apsp_json(out, input, d, threads); });
+      const auto back = test::read_json_text(text).network;
+      std::size_t k = 0;
+      for (TimepointId i = 0; i < n; ++i) {
+        for (TimepointId j = i + 1; j < n; ++j) {
+          if (!oracle.d[i][j] && !oracle.d[j][i]) continue;
+          REQUIRE(k < back.constraints.size());
+          const auto& c = back.constraints[k];
+          const auto* annotation = back.annotation(k);
+          ++k;
+          // The input's first constraint on {i, j} orients the pair and gives its id.
+          const Constraint* first = nullptr;
+          std::size_t first_index = 0;
+          for (std::size_t m = 0; m < input.constraints.size() && first == nullptr; ++m) {
+            const auto& x = input.constraints[m];
+            if ((x.from == i && x.to == j) || (x.from == j && x.to == i))
+              first = &x, first_index = m;
+          }
+          const auto from = first != nullptr ? first->from : i, to = from == i ? j : i;
+          CHECK(back.timepoints.name(c.from) == input.timepoints.name(from));
+          CHECK(back.timepoints.name(c.to) == input.timepoints.name(to));
+          // Bounds as text: the file read back may have fewer decimal places.
+          const auto read = [&](std::optional<Ticks> t) {
+            return t ? back.decimal_text(*t) : "null";
+          };
+          const auto expected_text = [&](const std::optional<test::Wide>& w, bool negated) {
+            if (!w) return std::string("null");
+            const auto t = static_cast<Ticks>(*w);
+            return input.decimal_text(negated ? negate(t) : t);
+          };
+          CHECK(read(c.lower) == expected_text(oracle.d[to][from], true));
+          CHECK(read(c.upper) == expected_text(oracle.d[from][to], false));
+          const auto* expected = first != nullptr ? input.annotation(first_index) : nullptr;
+          CHECK((annotation != nullptr ? annotation->id : "") ==
+                (expected != nullptr ? expected->id : ""));
+          CHECK((annotation != nullptr ? annotation->label : "") ==
+                (expected != nullptr ? expected->label : ""));
+        }
+      }
+      CHECK(k == back.constraints.size());
+    }
+  }
+}
+
 TEST_CASE("apsp_writer::write_apsp_table") {
   const auto input = test::make_network({{"A", "B", "1", "5"}});
   DistanceMatrix d(2);

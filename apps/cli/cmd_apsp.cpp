@@ -29,7 +29,7 @@ int run_apsp(const ApspOptions& options) {
   if (options.format == OutputFormat::table) {
     stn::write_apsp_table(out, network, distances);
   } else {
-    stn::write_apsp_json(out, network, distances);
+    stn::write_apsp_json(out, network, distances, options.resources.threads);
   }
   out.commit();
   return kExitOk;

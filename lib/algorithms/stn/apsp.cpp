@@ -16,8 +16,7 @@ DistanceMatrix apsp_johnson(const DistanceGraph& graph, const std::vector<Ticks>
   DistanceMatrix matrix(n);
   const auto reduced = reduced_weights(graph, potential);
   threads = thread_count(threads);
-  std::vector<Dijkstra> scratch;
-  for (unsigned t = 0; t < threads; ++t) scratch.emplace_back(n);
+  Unshared<Dijkstra> scratch(threads, n);
   ProgressStage progress("apsp", n, "sources");
   // Rows are disjoint, so threads write the matrix without locks.
   parallel_for(n, threads, [&](unsigned worker, std::uint32_t source) {

@@ -147,9 +147,8 @@ DispatchableArcs minimize_fast(const DistanceGraph& graph, const std::vector<Tic
   const auto collapsed = collapse(graph, rc);
   const auto reduced = reduced_weights(collapsed, potential);
   threads = thread_count(threads);
-  std::vector<SourceFilter> scratch;
-  std::vector<std::vector<KeptArc>> kept(threads);
-  for (unsigned t = 0; t < threads; ++t) scratch.emplace_back(graph.size());
+  Unshared<SourceFilter> scratch(threads, graph.size());
+  Unshared<std::vector<KeptArc>> kept(threads);
   ProgressStage progress("minimize", graph.size(), "sources");
   parallel_for(graph.size(), threads, [&](unsigned worker, std::uint32_t source) {
     if (rc.is_representative(source))
@@ -157,7 +156,7 @@ DispatchableArcs minimize_fast(const DistanceGraph& graph, const std::vector<Tic
     progress.advance();
   });
   std::vector<KeptArc> arcs;
-  for (auto& part : kept) arcs.insert(arcs.end(), part.begin(), part.end());
+  kept.for_each([&](const auto& part) { arcs.insert(arcs.end(), part.begin(), part.end()); });
   add_rigid_chains(rc, arcs);
   return sorted(std::move(arcs));
 }

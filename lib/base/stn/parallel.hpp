@@ -7,6 +7,7 @@
 #include <exception>
 #include <mutex>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace stn {
@@ -15,6 +16,34 @@ namespace stn {
 [[nodiscard]] inline unsigned thread_count(unsigned requested) {
   return requested > 0 ? requested : std::max(1U, std::thread::hardware_concurrency());
 }
+
+/// `count` values of T, each on cache lines of its own, for threads that each write one (a
+/// worker's scratch, a batch's text): a write to one (a vector's end, a counter) never
+/// invalidates the line another thread reads, as it would for neighbours in a plain vector.
+template <typename T>
+class Unshared {
+ public:
+  template <typename... Args>
+  explicit Unshared(unsigned count, const Args&... args) {
+    slots_.reserve(count);
+    for (unsigned i = 0; i < count; ++i) slots_.emplace_back(args...);
+  }
+  T& operator[](unsigned i) { return slots_[i].value; }
+  /// Every value, in order.
+  template <typename Visit>
+  void for_each(Visit visit) {
+    for (auto& slot : slots_) visit(slot.value);
+  }
+
+ private:
+  static constexpr std::size_t kCacheLine = 64;
+  struct alignas(kCacheLine) Slot {
+    template <typename... Args>
+    explicit Slot(const Args&... args) : value(args...) {}
+    T value;
+  };
+  std::vector<Slot> slots_;
+};
 
 /// Calls work(worker, index) for every index in [0, count) on `threads` threads; `worker` is
 /// the thread's number in [0, threads), for per-thread scratch space. The first exception

@@ -1,18 +1,37 @@
 #include "stn/apsp_writer.hpp"
 
+#include <algorithm>
+
 #include "stn/json_writer.hpp"
 #include "stn/pair_naming.hpp"
+#include "stn/parallel.hpp"
 #include "stn/text_table.hpp"
 
 namespace stn {
 inline namespace STN_TICKS {
 
-void write_apsp_json(Output& out, const Network& input, const DistanceMatrix& d) {
+void write_apsp_json(Output& out, const Network& input, const DistanceMatrix& d, unsigned threads) {
   const PairNaming naming(input);
   JsonNetworkWriter writer(out, input);
-  for_each_pair_constraint(naming, d, [&](const Constraint& c, const Annotation* annotation) {
-    writer.constraint(c, annotation);
-  });
+  threads = thread_count(threads);
+  // Pieces of kPieceRows rows, `threads` at a time, formatted at once and written in order.
+  constexpr TimepointId kPieceRows = 32;
+  Unshared<std::string> texts(threads);
+  const auto n = d.size();
+  for (TimepointId batch = 0; batch < n; batch += threads * kPieceRows) {
+    const auto pieces = std::min<std::uint32_t>(threads, (n - batch + kPieceRows - 1) / kPieceRows);
+    parallel_for(pieces, threads, [&](unsigned, std::uint32_t k) {
+      auto& text = texts[k];
+      text.clear();
+      const auto first = batch + k * kPieceRows;
+      for_each_pair_constraint(naming, d, first, std::min(n, first + kPieceRows),
+                               [&](const Constraint& c, const Annotation* annotation) {
+                                 text += JsonNetworkWriter::kSeparator;
+                                 JsonNetworkWriter::append_constraint(text, input, c, annotation);
+                               });
+    });
+    for (std::uint32_t k = 0; k < pieces; ++k) writer.constraints(texts[k]);
+  }
   writer.finish();
 }
 

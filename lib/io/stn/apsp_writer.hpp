@@ -10,8 +10,10 @@ namespace stn {
 inline namespace STN_TICKS {
 
 /// Streams the minimal network as STN JSON: one constraint per pair i < j with a finite bound
-/// either way, named after the input's constraint on that pair.
-void write_apsp_json(Output& out, const Network& input, const DistanceMatrix& distances);
+/// either way, named after the input's constraint on that pair. The text is made on `threads`
+/// threads (0: all cores), a band of rows each.
+void write_apsp_json(Output& out, const Network& input, const DistanceMatrix& distances,
+                     unsigned threads = 0);
 
 /// The matrix as the textbooks print it: rows from, columns to, `inf` where unbounded.
 void write_apsp_table(Output& out, const Network& input, const DistanceMatrix& distances);

@@ -101,36 +101,46 @@ JsonNetworkWriter::JsonNetworkWriter(Output& out, const Network& header)
   out_ << "],\n  \"constraints\": [";
 }
 
-void JsonNetworkWriter::constraint(const Constraint& c, const Annotation* annotation) {
-  line_ = first_ ? "\n    {" : ",\n    {";
-  first_ = false;
+void JsonNetworkWriter::append_constraint(std::string& text, const Network& header,
+                                          const Constraint& c, const Annotation* annotation) {
+  text += '{';
   if (annotation != nullptr && !annotation->id.empty()) {
-    line_ += "\"id\": ";
-    append_quoted(line_, annotation->id);
-    line_ += ", ";
+    text += "\"id\": ";
+    append_quoted(text, annotation->id);
+    text += ", ";
   }
-  line_ += "\"from\": ";
-  append_quoted(line_, header_.timepoints.name(c.from));
-  line_ += ", \"to\": ";
-  append_quoted(line_, header_.timepoints.name(c.to));
-  line_ += ", \"bounds\": [";
-  append_json_bound(line_, header_, c.lower);
-  line_ += ", ";
-  append_json_bound(line_, header_, c.upper);
-  line_ += ']';
+  text += "\"from\": ";
+  append_quoted(text, header.timepoints.name(c.from));
+  text += ", \"to\": ";
+  append_quoted(text, header.timepoints.name(c.to));
+  text += ", \"bounds\": [";
+  append_json_bound(text, header, c.lower);
+  text += ", ";
+  append_json_bound(text, header, c.upper);
+  text += ']';
   if (annotation != nullptr && !annotation->label.empty()) {
-    line_ += ", \"label\": ";
-    append_quoted(line_, annotation->label);
+    text += ", \"label\": ";
+    append_quoted(text, annotation->label);
   }
-  if (annotation != nullptr && annotation->contingent) line_ += ", \"contingent\": true";
+  if (annotation != nullptr && annotation->contingent) text += ", \"contingent\": true";
   if (annotation != nullptr && !annotation->wait.empty()) {
-    line_ += ", \"wait\": ";
-    append_quoted(line_, annotation->wait);
+    text += ", \"wait\": ";
+    append_quoted(text, annotation->wait);
   }
-  if (annotation != nullptr && !annotation->meta.empty())
-    line_ += ", \"meta\": " + annotation->meta;
-  line_ += '}';
-  out_ << line_;
+  if (annotation != nullptr && !annotation->meta.empty()) text += ", \"meta\": " + annotation->meta;
+  text += '}';
+}
+
+void JsonNetworkWriter::constraint(const Constraint& c, const Annotation* annotation) {
+  line_ = kSeparator;
+  append_constraint(line_, header_, c, annotation);
+  constraints(line_);
+}
+
+void JsonNetworkWriter::constraints(std::string_view formatted) {
+  if (formatted.empty()) return;
+  if (first_) formatted.remove_prefix(1), first_ = false;  // no comma before the first
+  out_ << formatted;
 }
 
 void JsonNetworkWriter::finish() {

@@ -54,7 +54,16 @@ class JsonNetworkWriter {
   JsonNetworkWriter& operator=(const JsonNetworkWriter&) = delete;
   ~JsonNetworkWriter() = default;
 
+  /// What goes before each constraint's object in the constraints array.
+  static constexpr std::string_view kSeparator = ",\n    ";
+  /// One constraint's object, appended to `text`.
+  static void append_constraint(std::string& text, const Network& header, const Constraint& c,
+                                const Annotation* annotation);
+
   void constraint(const Constraint& c, const Annotation* annotation);
+  /// Constraints formatted elsewhere (on other threads, say): each object made by
+  /// append_constraint, after kSeparator.
+  void constraints(std::string_view formatted);
   void finish();
 
  private:

@@ -19,9 +19,17 @@ class DistanceMatrix {
 
   [[nodiscard]] std::uint32_t size() const { return n_; }
   [[nodiscard]] std::optional<Ticks> at(TimepointId i, TimepointId j) const {
-    const auto d = cells_[index(i, j)];
-    return d == kUnbounded ? std::nullopt : std::optional<Ticks>(d);
+    return bound(cells_[index(i, j)]);
   }
+  /// A cell's distance, or nothing when unbounded.
+  [[nodiscard]] static std::optional<Ticks> bound(Ticks cell) {
+    return cell == kUnbounded ? std::nullopt : std::optional<Ticks>(cell);
+  }
+  /// Columns [first, first + count) of rows [first, n), row by row into `strip`: then
+  /// strip[(j - first) * count + (i - first)] = cell (j, i). Reading a column of rows that way
+  /// takes one cache line (and one page) per row for all `count` columns, instead of one per
+  /// cell.
+  void copy_columns(TimepointId first, TimepointId count, std::vector<Ticks>& strip) const;
   /// Stores a finite distance; throws stn::Error when it is too large to tell from "unbounded".
   /// Inline: Johnson's algorithm calls it for every pair.
   void set(TimepointId i, TimepointId j, Ticks d) {

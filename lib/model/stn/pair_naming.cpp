@@ -42,9 +42,10 @@ Network with_header_of(const Network& input) {
 Network pair_network(const Network& input, const DistanceMatrix& distances) {
   auto result = with_header_of(input);
   const PairNaming naming(input);
-  for_each_pair_constraint(naming, distances, [&](const Constraint& c, const Annotation* a) {
-    result.add(c, a != nullptr ? *a : Annotation{});
-  });
+  for_each_pair_constraint(naming, distances, 0, distances.size(),
+                           [&](const Constraint& c, const Annotation* a) {
+                             result.add(c, a != nullptr ? *a : Annotation{});
+                           });
   return result;
 }
 

@@ -2,6 +2,7 @@
 /// Results as networks over the input's timepoints: each pair's constraint oriented like the
 /// input's constraint on that pair, carrying its id, label and meta.
 
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <utility>
@@ -49,15 +50,25 @@ class PairNaming {
 };
 
 /// Calls visit(constraint, annotation) for the minimal network's constraint on every pair
-/// i < j with a finite bound either way, named by `naming`, in order of (i, j).
+/// i < j with i in [first, last) and a finite bound either way, named by `naming`, in order
+/// of (i, j).
 template <typename Visit>
-void for_each_pair_constraint(const PairNaming& naming, const DistanceMatrix& d, Visit visit) {
-  for (TimepointId i = 0; i < d.size(); ++i) {
-    for (TimepointId j = i + 1; j < d.size(); ++j) {
-      const auto forward = d.at(i, j), backward = d.at(j, i);
-      if (!forward && !backward) continue;
-      const auto [constraint, annotation] = naming.named(i, j, forward, backward);
-      visit(constraint, annotation);
+void for_each_pair_constraint(const PairNaming& naming, const DistanceMatrix& d, TimepointId first,
+                              TimepointId last, Visit visit) {
+  // d(j, i) down column i, for the pairs of a band of rows at once (see copy_columns).
+  constexpr TimepointId kBand = 32;
+  std::vector<Ticks> strip;
+  for (auto band = first; band < last; band += kBand) {
+    const auto rows = std::min(kBand, last - band);
+    d.copy_columns(band, rows, strip);
+    for (auto i = band; i < band + rows; ++i) {
+      for (auto j = i + 1; j < d.size(); ++j) {
+        const auto forward = d.at(i, j);
+        const auto backward = DistanceMatrix::bound(strip[std::size_t{j - band} * rows + i - band]);
+        if (!forward && !backward) continue;
+        const auto [constraint, annotation] = naming.named(i, j, forward, backward);
+        visit(constraint, annotation);
+      }
     }
   }
 }
