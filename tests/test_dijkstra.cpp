@@ -50,14 +50,26 @@ void check_steps(const DistanceGraph& graph, const std::vector<Ticks>& potential
 TEST_CASE("dijkstra::Dijkstra against the oracle") {
   // From one source and from several at once (start keys of either sign), on reduced weights:
   // the distances are the oracle's, the settled order is by distance, and scratch reused from
-  // run to run leaves nothing behind. From one source, the same a step at a time.
+  // run to run leaves nothing behind. From one source, the same a step at a time. One source
+  // goes through Dial's buckets when the weights are small (the ring wraps round many times
+  // on the longer paths), else the radix heap: every third network's bounds are scaled up.
   std::mt19937_64 rng(5);
+  int small = 0, large = 0;
   for (int round = 0; round < 1500; ++round) {
     const auto options = test::consistent_options(round, 2, 3, round % 10 == 0 ? 60 : 10);
-    const auto network = test::random_network(rng, options);
+    auto network = test::random_network(rng, options);
+    if (round % 3 == 2) {
+      for (auto& c : network.constraints) {
+        if (c.lower) c.lower = *c.lower * 100003;
+        if (c.upper) c.upper = *c.upper * 100003;
+      }
+    }
     const auto graph = distance_graph(network);
     const auto potential = check_consistency(graph).potential;
     const auto reduced = reduced_weights(graph, potential);
+    if (!reduced.weight.empty())
+      CHECK(reduced.largest == *std::max_element(reduced.weight.begin(), reduced.weight.end()));
+    (reduced.largest < BucketQueue::kMaxSpan ? small : large) += 1;
     const auto oracle = test::floyd_warshall(network);
     const auto n = graph.size();
     CAPTURE(round);
@@ -86,6 +98,8 @@ TEST_CASE("dijkstra::Dijkstra against the oracle") {
       if (starts.size() == 1) check_steps(graph, potential, oracle, dijkstra, rng);
     }
   }
+  CHECK(small > 400);
+  CHECK(large > 400);
 }
 
 TEST_CASE("dijkstra::a path of length kTicksMax is an overflow") {
@@ -101,4 +115,42 @@ TEST_CASE("dijkstra::a path of length kTicksMax is an overflow") {
   dijkstra.run(graph, reduced, 1);  // scratch left by the overflow is reset
   CHECK(dijkstra.reached(1));
   CHECK_FALSE(dijkstra.reached(0));
+}
+
+TEST_CASE("dijkstra::Dial's ring goes round many times on long paths") {
+  // Chains of slack: distances reach many times the largest weight, so the buckets of the
+  // ring are reused for ever larger keys, and the next bucket is often behind the current one
+  // in the ring.
+  std::mt19937_64 rng(8);
+  for (int round = 0; round < 20; ++round) {
+    Network network;
+    const std::uint32_t n = 150;
+    for (std::uint32_t v = 0; v < n; ++v) network.timepoints.intern("t" + std::to_string(v));
+    std::vector<Ticks> upper;
+    for (std::uint32_t v = 0; v + 1 < n; ++v) {
+      const auto lower = static_cast<Ticks>(rng() % 500), slack = static_cast<Ticks>(rng() % 1500);
+      network.add(Constraint{v, v + 1, lower, lower + slack});
+      upper.push_back(lower + slack);
+    }
+    for (std::uint32_t v = 0; v + 2 < n; v += 3)  // implied shortcuts: other shortest paths
+      network.add(Constraint{v, v + 2, std::nullopt, upper[v] + upper[v + 1]});
+    const auto graph = distance_graph(network);
+    const auto potential = check_consistency(graph).potential;
+    REQUIRE_FALSE(potential.empty());
+    const auto reduced = reduced_weights(graph, potential);
+    REQUIRE(reduced.largest < BucketQueue::kMaxSpan);
+    const auto oracle = test::floyd_warshall(network);
+    Dijkstra dijkstra(n);
+    Ticks farthest = 0;
+    for (TimepointId s = 0; s < n; ++s) {
+      dijkstra.run(graph, reduced, s);
+      for (TimepointId v = 0; v < n; ++v) {
+        REQUIRE(dijkstra.reached(v) == oracle.d[s][v].has_value());
+        if (!oracle.d[s][v]) continue;
+        CHECK(dijkstra.distance(v) == *oracle.d[s][v] + potential[s] - potential[v]);
+        farthest = std::max(farthest, dijkstra.distance(v));
+      }
+    }
+    CHECK(farthest > 10 * (reduced.largest + 1));  // round the ring ten times at least
+  }
 }

@@ -5,15 +5,15 @@
 namespace stn {
 inline namespace STN_TICKS {
 
-std::vector<Ticks> reduced_weights(const DistanceGraph& graph,
-                                   const std::vector<Ticks>& potential) {
-  std::vector<Ticks> reduced;
-  reduced.reserve(graph.arcs.size());
-  reduced.resize(graph.arcs.size());
+ReducedWeights reduced_weights(const DistanceGraph& graph, const std::vector<Ticks>& potential) {
+  ReducedWeights reduced;
+  reduced.weight.reserve(graph.arcs.size());
+  reduced.weight.resize(graph.arcs.size());
   for (TimepointId u = 0; u < graph.size(); ++u) {
     for (auto a = graph.begin[u]; a < graph.begin[u + 1]; ++a) {
       const auto& arc = graph.arcs[a];
-      reduced[a] = add(add(arc.weight, potential[u]), negate(potential[arc.head]));
+      reduced.weight[a] = add(add(arc.weight, potential[u]), negate(potential[arc.head]));
+      reduced.largest = std::max(reduced.largest, reduced.weight[a]);
     }
   }
   return reduced;
@@ -24,19 +24,23 @@ Dijkstra::Dijkstra(std::uint32_t n) {
   settled_.reserve(n);
 }
 
-void Dijkstra::run(const DistanceGraph& graph, const std::vector<Ticks>& reduced,
-                   TimepointId source) {
-  run(graph, reduced, {{source, 0}});
+void Dijkstra::run(const DistanceGraph& graph, const ReducedWeights& reduced, TimepointId source) {
+  if (reduced.largest >= BucketQueue::kMaxSpan) return run(graph, reduced, {{source, 0}});
+  clear();
+  buckets_.reset(reduced.largest);
+  improve(buckets_, source, 0);
+  while (!buckets_.empty()) {
+    const auto [u, du] = buckets_.pop();
+    if (distance_[u] != du) continue;  // stale: improved since
+    settled_.push_back(u);
+    relax(graph, reduced, u, buckets_);
+  }
 }
 
-void Dijkstra::run(const DistanceGraph& graph, const std::vector<Ticks>& reduced,
+void Dijkstra::run(const DistanceGraph& graph, const ReducedWeights& reduced,
                    const std::vector<std::pair<TimepointId, Ticks>>& sources) {
   start(sources);
-  while (const auto u = settle_next()) {
-    const auto du = distance_[*u];
-    for (auto a = graph.begin[*u]; a < graph.begin[*u + 1]; ++a)
-      improve(graph.arcs[a].head, add(du, reduced[a]));
-  }
+  while (const auto u = settle_next()) relax(graph, reduced, *u, heap_);
 }
 
 void Dijkstra::start_from(TimepointId source) {
@@ -52,20 +56,17 @@ std::optional<TimepointId> Dijkstra::step(const DistanceGraph& graph,
   const auto du = add(distance_[*u], potential[*u]);
   for (auto a = graph.begin[*u]; a < graph.begin[*u + 1]; ++a) {
     const auto& arc = graph.arcs[a];
-    if (improve(arc.head, add(add(du, arc.weight), negate(potential[arc.head]))))
+    if (improve(heap_, arc.head, add(add(du, arc.weight), negate(potential[arc.head]))))
       parent_arc_[arc.head] = a;
   }
   return u;
 }
 
 std::optional<Ticks> Dijkstra::least_queued() {
-  while (queued_ > 0) {
-    if (buckets_[0].empty()) spread();
-    const auto& entry = buckets_[0].back();
-    if (as_key(distance_[entry.node]) == entry.key) return distance_[entry.node];
-    buckets_[0].pop_back();  // stale: improved since
-    --queued_;
-  }
+  for (; !heap_.empty(); heap_.pop()) {
+    const auto& entry = heap_.top();
+    if (RadixHeap::key_of(distance_[entry.node]) == entry.key) return distance_[entry.node];
+  }  // else stale: improved since
   return std::nullopt;
 }
 
@@ -81,31 +82,45 @@ std::vector<std::uint32_t> Dijkstra::path(const DistanceGraph& graph, TimepointI
   return arcs;
 }
 
-void Dijkstra::start(const std::vector<std::pair<TimepointId, Ticks>>& sources) {
+void Dijkstra::clear() {
   // What the last run reached was settled, unless an overflow or a stop cut it short.
   for (const auto v : settled_) distance_[v] = kUnreached;
   settled_.clear();
-  if (queued_ > 0) {
-    for (auto& bucket : buckets_) bucket.clear();
-    queued_ = 0;
+  if (!heap_.empty() || !buckets_.empty()) {
+    heap_.reset(0);
+    buckets_.reset(0);
     std::fill(distance_.begin(), distance_.end(), kUnreached);
   }
-  last_ = ~UnsignedTicks{0};
-  for (const auto& [source, distance] : sources) last_ = std::min(last_, as_key(distance));
-  for (const auto& [source, distance] : sources) improve(source, distance);
+}
+
+void Dijkstra::start(const std::vector<std::pair<TimepointId, Ticks>>& sources) {
+  clear();
+  auto least = kUnreached;
+  for (const auto& [source, distance] : sources) least = std::min(least, distance);
+  heap_.reset(least);
+  for (const auto& [source, distance] : sources) improve(heap_, source, distance);
 }
 
 std::optional<TimepointId> Dijkstra::settle_next() {
-  while (queued_ > 0) {
-    const auto entry = pop();
-    if (as_key(distance_[entry.node]) != entry.key) continue;  // stale: improved since
+  for (; !heap_.empty(); heap_.pop()) {
+    const auto entry = heap_.top();
+    if (RadixHeap::key_of(distance_[entry.node]) != entry.key) continue;  // stale
+    heap_.pop();
     settled_.push_back(entry.node);
     return entry.node;
   }
   return std::nullopt;
 }
 
-void Dijkstra::spread() {
+void RadixHeap::reset(Ticks least) {
+  if (queued_ > 0) {
+    for (auto& bucket : buckets_) bucket.clear();
+    queued_ = 0;
+  }
+  last_ = key_of(least);
+}
+
+void RadixHeap::spread() {
   // Take the least key of the first non-empty bucket as the new reference, and spread that
   // bucket out below it: every entry moves to a lower bucket.
   std::size_t i = 1;
@@ -117,12 +132,20 @@ void Dijkstra::spread() {
   spread.clear();
 }
 
-Dijkstra::Entry Dijkstra::pop() {
-  if (buckets_[0].empty()) spread();
-  const auto entry = buckets_[0].back();
-  buckets_[0].pop_back();
-  --queued_;
-  return entry;
+void BucketQueue::reset(Ticks largest) {
+  const auto buckets =
+      std::max<std::uint32_t>(64, std::bit_ceil(static_cast<std::uint32_t>(largest) + 1));
+  if (buckets != head_.size()) {
+    head_.assign(buckets, kNone);
+    bits_.assign(buckets / 64, 0);
+  } else if (queued_ > 0) {
+    std::fill(head_.begin(), head_.end(), kNone);
+    std::fill(bits_.begin(), bits_.end(), 0);
+  }
+  mask_ = buckets - 1;
+  entries_.clear();
+  queued_ = 0;
+  current_ = 0;
 }
 
 }  // namespace STN_TICKS

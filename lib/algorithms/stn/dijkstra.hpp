@@ -6,24 +6,32 @@
 #include <vector>
 
 #include "stn/distance_graph.hpp"
+#include "stn/monotone_queue.hpp"
 #include "stn/tick_width.hpp"
 
 namespace stn {
 inline namespace STN_TICKS {
 
 /// Johnson's reweighting: weight + potential[tail] - potential[head] >= 0 for every arc, by
-/// arc index. REQUIRES: `potential` feasible (from check_consistency).
-[[nodiscard]] std::vector<Ticks> reduced_weights(const DistanceGraph& graph,
-                                                 const std::vector<Ticks>& potential);
+/// arc index, and the largest of them (which picks Dijkstra's queue).
+struct ReducedWeights {
+  std::vector<Ticks> weight;
+  Ticks largest = 0;
+  Ticks operator[](std::size_t arc) const { return weight[arc]; }
+};
+/// REQUIRES: `potential` feasible (from check_consistency).
+[[nodiscard]] ReducedWeights reduced_weights(const DistanceGraph& graph,
+                                             const std::vector<Ticks>& potential);
 
 class Dijkstra {
  public:
   explicit Dijkstra(std::uint32_t n);
 
-  /// Shortest reduced distances from `source`. REQUIRES: reduced[a] >= 0 for every arc a.
-  void run(const DistanceGraph& graph, const std::vector<Ticks>& reduced, TimepointId source);
+  /// Shortest reduced distances from `source`, through Dial's buckets when the weights are
+  /// small, else the radix heap. REQUIRES: reduced[a] >= 0 for every arc a.
+  void run(const DistanceGraph& graph, const ReducedWeights& reduced, TimepointId source);
   /// From several sources at once, each starting at its own distance.
-  void run(const DistanceGraph& graph, const std::vector<Ticks>& reduced,
+  void run(const DistanceGraph& graph, const ReducedWeights& reduced,
            const std::vector<std::pair<TimepointId, Ticks>>& sources);
   /// The same search for one source, a step at a time (for a search from both ends), with
   /// each arc's reduced weight (weight + potential[tail] - potential[head]) computed as it is
@@ -48,58 +56,38 @@ class Dijkstra {
  private:
   /// No distance reaches kTicksMax (improve() calls that an overflow), so it marks "unreached".
   static constexpr Ticks kUnreached = kTicksMax;
-  /// A radix heap (Ahuja, Mehlhorn, Orlin & Tarjan 1990): Dijkstra's keys never go below the
-  /// last one taken, so an entry sits in the bucket of the highest bit where it differs from
-  /// that key. Pushing is appending; an improved node is pushed again and its stale entry
-  /// skipped when it comes out. Improvements are strict, so one entry of a node has its
-  /// final distance as key, and it is the first of them out.
-  static constexpr std::size_t kKeyBits = sizeof(UnsignedTicks) * 8;
-  struct Entry {
-    UnsignedTicks key;  // the distance with its sign bit flipped: unsigned order = signed order
-    TimepointId node;
-  };
-  static UnsignedTicks as_key(Ticks d) {
-    return static_cast<UnsignedTicks>(d) ^ (UnsignedTicks{1} << (kKeyBits - 1));
-  }
   /// A settled node is never improved: its distance is at most every key still queued, and
-  /// the weights are non-negative. True when `d` is v's distance now.
-  bool improve(TimepointId v, Ticks d) {
+  /// the weights are non-negative. Improvements are strict, so of a node's entries in the
+  /// queue, the one with its final distance is the first out; the others are stale, skipped.
+  /// True when `d` is v's distance now.
+  template <typename Queue>
+  bool improve(Queue& queue, TimepointId v, Ticks d) {
     if (d >= distance_[v]) {
       if (d == kUnreached) [[unlikely]]
         throw_sum_overflow();
       return false;
     }
     distance_[v] = d;
-    buckets_[bucket_of(as_key(d))].push_back({as_key(d), v});
-    ++queued_;
+    queue.push(d, v);
     return true;
   }
-  /// Clears what the last run left and queues the sources.
+  template <typename Queue>
+  void relax(const DistanceGraph& graph, const ReducedWeights& reduced, TimepointId u,
+             Queue& queue) {
+    const auto du = distance_[u];
+    for (auto a = graph.begin[u]; a < graph.begin[u + 1]; ++a)
+      improve(queue, graph.arcs[a].head, add(du, reduced[a]));
+  }
+  /// Clears what the last run left.
+  void clear();
+  /// Clears what the last run left and queues the sources in the radix heap.
   void start(const std::vector<std::pair<TimepointId, Ticks>>& sources);
-  /// The next timepoint to settle, or nothing when the queue is empty.
+  /// The next timepoint to settle from the radix heap, or nothing when it is empty.
   std::optional<TimepointId> settle_next();
-  /// REQUIRES: queued_ > 0 and buckets_[0] empty.
-  void spread();
-  Entry pop();
-  [[nodiscard]] std::size_t bucket_of(UnsignedTicks key) const {
-    return key == last_ ? 0 : kKeyBits - leading_zeros(key ^ last_);
-  }
-  /// REQUIRES: x != 0.
-  static std::size_t leading_zeros(UnsignedTicks x) {
-    if constexpr (kKeyBits == 64) {
-      return static_cast<std::size_t>(__builtin_clzll(static_cast<std::uint64_t>(x)));
-    } else {
-      const auto high = static_cast<std::uint64_t>(x >> 32 >> 32);
-      return high != 0
-                 ? static_cast<std::size_t>(__builtin_clzll(high))
-                 : 64 + static_cast<std::size_t>(__builtin_clzll(static_cast<std::uint64_t>(x)));
-    }
-  }
 
   std::vector<Ticks> distance_;  // kUnreached but for the nodes the last run reached
-  std::vector<Entry> buckets_[kKeyBits + 1];
-  std::size_t queued_ = 0;
-  UnsignedTicks last_ = 0;  // the key taken last
+  RadixHeap heap_;
+  BucketQueue buckets_;
   std::vector<TimepointId> settled_;
   std::vector<std::uint32_t> parent_arc_;  // step()'s tree: the arc into each reached one
   TimepointId source_ = 0;                 // start_from's

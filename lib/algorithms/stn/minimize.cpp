@@ -61,11 +61,11 @@ class SourceFilter {
         has_ancestor_(n, 0) {}
 
   /// Appends the undominated arcs that leave `a`.
-  void run(const DistanceGraph& g, const std::vector<Ticks>& reduced,
+  void run(const DistanceGraph& g, const ReducedWeights& reduced,
            const std::vector<Ticks>& potential, TimepointId a, std::vector<KeptArc>& kept);
 
  private:
-  void find_tight_arcs(const DistanceGraph& g, const std::vector<Ticks>& reduced);
+  void find_tight_arcs(const DistanceGraph& g, const ReducedWeights& reduced);
   void propagate_ancestors(TimepointId a);
 
   Dijkstra dijkstra_;
@@ -82,7 +82,7 @@ class SourceFilter {
 
 /// Lists the arcs on shortest paths (reduced distance + reduced weight = reduced distance)
 /// once, for the DAG pass.
-void SourceFilter::find_tight_arcs(const DistanceGraph& g, const std::vector<Ticks>& reduced) {
+void SourceFilter::find_tight_arcs(const DistanceGraph& g, const ReducedWeights& reduced) {
   tight_.clear();
   for (const auto v : dijkstra_.settled()) indegree_[v] = 0, below_[v] = 0, has_ancestor_[v] = 0;
   for (const auto u : dijkstra_.settled()) {
@@ -121,7 +121,7 @@ void SourceFilter::propagate_ancestors(TimepointId a) {
   }
 }
 
-void SourceFilter::run(const DistanceGraph& g, const std::vector<Ticks>& reduced,
+void SourceFilter::run(const DistanceGraph& g, const ReducedWeights& reduced,
                        const std::vector<Ticks>& potential, TimepointId a,
                        std::vector<KeptArc>& kept) {
   dijkstra_.run(g, reduced, a);

@@ -64,7 +64,7 @@ DistanceGraph close_lower_cases(const Network& requirements,
   for (;;) {
     auto graph = ordinary_graph(requirements, derived);
     const auto reduced = reduced_weights(graph, potential);
-    if (std::any_of(reduced.begin(), reduced.end(), [](Ticks w) { return w < 0; }))
+    if (std::any_of(reduced.weight.begin(), reduced.weight.end(), [](Ticks w) { return w < 0; }))
       throw std::logic_error("close_lower_cases: the potential does not hold");
     std::fill(changed.begin(), changed.end(), false);
     bool any = false;
