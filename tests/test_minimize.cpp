@@ -1,5 +1,8 @@
 #include <doctest/doctest.h>
 
+#include <map>
+#include <set>
+
 #include "oracle.hpp"
 #include "stn/consistency.hpp"
 #include "stn/minimize.hpp"
@@ -23,6 +26,26 @@ Minimized minimize_both(const Network& input, unsigned threads) {
   m.filter = minimize_filter(apsp_floyd_warshall(graph));
   m.network = dispatchable_network(input, m.fast);
   return m;
+}
+
+/// The network holds each kept arc once, and the arcs both ways of a pair as one constraint.
+bool one_constraint_per_pair(const Network& network, const DispatchableArcs& arcs) {
+  std::map<std::pair<TimepointId, TimepointId>, Ticks> weight;
+  for (const auto& arc : arcs.arcs) weight.emplace(std::pair(arc.from, arc.to), arc.weight);
+  std::set<std::pair<TimepointId, TimepointId>> pairs;
+  std::size_t bounds = 0;
+  for (const auto& c : network.constraints) {
+    if (!pairs.insert(std::minmax(c.from, c.to)).second) return false;
+    const auto forward = weight.find({c.from, c.to}), backward = weight.find({c.to, c.from});
+    const std::optional<Ticks> lower = c.lower, upper = c.upper;
+    if (upper != (forward != weight.end() ? std::optional(forward->second) : std::nullopt))
+      return false;
+    if (lower !=
+        (backward != weight.end() ? std::optional(negate(backward->second)) : std::nullopt))
+      return false;
+    bounds += (c.lower ? 1 : 0) + (c.upper ? 1 : 0);
+  }
+  return bounds == arcs.arcs.size();
 }
 
 /// Minimal: dropping any one arc loses equivalence or dispatchability.
@@ -52,6 +75,7 @@ TEST_CASE("minimize::fast equals filter, equivalent, dispatchable, minimal") {
     const auto m = minimize_both(input, 1 + round % 2);
     CAPTURE(round);
     CHECK(m.fast.arcs == m.filter.arcs);
+    CHECK(one_constraint_per_pair(m.network, m.fast));
     const auto input_distances = test::floyd_warshall(input);
     CHECK(test::same_distances(test::floyd_warshall(m.network), input_distances));
     CHECK(test::vee_dispatchable(m.network));

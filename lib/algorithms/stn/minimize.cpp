@@ -1,7 +1,6 @@
 #include "stn/minimize.hpp"
 
 #include <algorithm>
-#include <unordered_map>
 
 #include "stn/dijkstra.hpp"
 #include "stn/pair_naming.hpp"
@@ -189,14 +188,19 @@ Network dispatchable_network(const Network& input, const DispatchableArcs& minim
   auto result = with_header_of(input);
   const PairNaming naming(input);
   // Pair each arc with its reverse, if kept; the first of the two to appear places the pair.
-  std::unordered_map<std::uint64_t, Ticks> weight;
-  for (const auto& arc : minimal.arcs)
-    weight.emplace((std::uint64_t{arc.from} << 32) | arc.to, arc.weight);
+  // The arcs are sorted by (from, to): the reverse of a -> b is looked for among those from b.
+  const auto& arcs = minimal.arcs;
+  std::vector<std::size_t> begin(input.timepoints.size() + 1, 0);  // from v: [v], [v + 1]
+  for (const auto& arc : arcs) ++begin[arc.from + 1];
+  for (std::size_t v = 1; v < begin.size(); ++v) begin[v] += begin[v - 1];
   const auto kept = [&](TimepointId a, TimepointId b) -> std::optional<Ticks> {
-    const auto it = weight.find((std::uint64_t{a} << 32) | b);
-    return it == weight.end() ? std::nullopt : std::optional<Ticks>(it->second);
+    const auto first = arcs.begin() + static_cast<std::ptrdiff_t>(begin[a]);
+    const auto last = arcs.begin() + static_cast<std::ptrdiff_t>(begin[a + 1]);
+    const auto it = std::lower_bound(
+        first, last, b, [](const KeptArc& arc, TimepointId to) { return arc.to < to; });
+    return it != last && it->to == b ? std::optional<Ticks>(it->weight) : std::nullopt;
   };
-  for (const auto& arc : minimal.arcs) {
+  for (const auto& arc : arcs) {
     const auto reverse = kept(arc.to, arc.from);
     if (reverse && (arc.to < arc.from)) continue;  // placed with its reverse already
     const auto [constraint, annotation] = naming.named(arc.from, arc.to, arc.weight, reverse);
