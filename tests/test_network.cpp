@@ -103,7 +103,22 @@ TEST_CASE("network::Bound reads like std::optional<Ticks>") {
     CHECK(bound.value_or(7) == optional.value_or(7));
     if (optional) CHECK(*bound == *optional);
     CHECK((bound == Bound(std::nullopt)) == !optional.has_value());
+    // Against optionals, either way round, as two optionals compare.
+    std::optional<Ticks> other;
+    if (round % 5 != 0) other = ticks % 3;
+    CHECK((bound == other) == (optional == other));
+    CHECK((other == bound) == (other == optional));
+    CHECK((other != bound) == (other != optional));
+    CHECK((bound != other) == (optional != other));
+    CHECK(bound == optional);
+    CHECK_FALSE(optional != bound);
   }
+  CHECK(Bound() == std::optional<Ticks>());
+  CHECK_FALSE(std::optional<Ticks>() != Bound());
+  CHECK(Bound(3) != std::optional<Ticks>(kTicksMin));
+  CHECK(Bound(0) == 0);
+  CHECK(Bound() != 0);
+  CHECK(Bound() != kTicksMin);
   CHECK_FALSE(Bound().has_value());
   CHECK(Bound(kTicksMax).has_value());
   CHECK(Bound(kTicksMin + 1) == kTicksMin + 1);

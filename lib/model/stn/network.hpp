@@ -99,6 +99,13 @@ class Bound {
     return has_value() ? value_ : otherwise;
   }
   friend constexpr bool operator==(Bound a, Bound b) { return a.value_ == b.value_; }
+  /// As two optionals compare. Without it, std::optional's own `optional != U` would take
+  /// the Bound for a value, so that an empty optional differed from an absent Bound.
+  friend constexpr bool operator==(Bound a, const std::optional<Ticks>& b) {
+    return std::optional<Ticks>(a) == b;
+  }
+  /// A bound equals a number it holds.
+  friend constexpr bool operator==(Bound a, Ticks b) { return a.has_value() && a.value_ == b; }
 
  private:
   static constexpr Ticks kAbsent = kTicksMin;
