@@ -61,7 +61,8 @@ stn_layer(io TICKED
   TICKED_LINKS model
   PRIVATE_LINKS nlohmann_json::nlohmann_json ${STN_PUGIXML})
 stn_layer(algorithms TICKED
-  SOURCES algorithms/stn/consistency.cpp algorithms/stn/dijkstra.cpp algorithms/stn/apsp.cpp
+  SOURCES algorithms/stn/consistency.cpp algorithms/stn/dijkstra.cpp
+          algorithms/stn/monotone_queue.cpp algorithms/stn/apsp.cpp
           algorithms/stn/rigid.cpp algorithms/stn/minimize.cpp algorithms/stn/schedule.cpp
           algorithms/stn/dispatcher.cpp algorithms/stn/executive.cpp algorithms/stn/generate.cpp
           algorithms/stn/generate_stnu.cpp

@@ -63,10 +63,10 @@ std::optional<TimepointId> Dijkstra::step(const DistanceGraph& graph,
 }
 
 std::optional<Ticks> Dijkstra::least_queued() {
-  for (; !heap_.empty(); heap_.pop()) {
+  for (; !heap_.empty(); heap_.pop()) {  // taking out the stale entries on top
     const auto& entry = heap_.top();
     if (RadixHeap::key_of(distance_[entry.node]) == entry.key) return distance_[entry.node];
-  }  // else stale: improved since
+  }
   return std::nullopt;
 }
 
@@ -110,42 +110,6 @@ std::optional<TimepointId> Dijkstra::settle_next() {
     return entry.node;
   }
   return std::nullopt;
-}
-
-void RadixHeap::reset(Ticks least) {
-  if (queued_ > 0) {
-    for (auto& bucket : buckets_) bucket.clear();
-    queued_ = 0;
-  }
-  last_ = key_of(least);
-}
-
-void RadixHeap::spread() {
-  // Take the least key of the first non-empty bucket as the new reference, and spread that
-  // bucket out below it: every entry moves to a lower bucket.
-  std::size_t i = 1;
-  while (buckets_[i].empty()) ++i;
-  auto& spread = buckets_[i];
-  last_ = ~UnsignedTicks{0};
-  for (const auto& entry : spread) last_ = std::min(last_, entry.key);
-  for (const auto& entry : spread) buckets_[bucket_of(entry.key)].push_back(entry);
-  spread.clear();
-}
-
-void BucketQueue::reset(Ticks largest) {
-  const auto buckets =
-      std::max<std::uint32_t>(64, std::bit_ceil(static_cast<std::uint32_t>(largest) + 1));
-  if (buckets != head_.size()) {
-    head_.assign(buckets, kNone);
-    bits_.assign(buckets / 64, 0);
-  } else if (queued_ > 0) {
-    std::fill(head_.begin(), head_.end(), kNone);
-    std::fill(bits_.begin(), bits_.end(), 0);
-  }
-  mask_ = buckets - 1;
-  entries_.clear();
-  queued_ = 0;
-  current_ = 0;
 }
 
 }  // namespace STN_TICKS

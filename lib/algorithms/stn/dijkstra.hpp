@@ -71,6 +71,7 @@ class Dijkstra {
     queue.push(d, v);
     return true;
   }
+  /// Offers each arc's head out of the settled `u` the distance through u.
   template <typename Queue>
   void relax(const DistanceGraph& graph, const ReducedWeights& reduced, TimepointId u,
              Queue& queue) {
