@@ -38,7 +38,8 @@ set(STN_TICKED_TESTS
   test_wide.cpp
 )
 add_executable(stn_tests main.cpp test_input.cpp test_output.cpp test_text_table.cpp test_suggest.cpp
-                         test_progress.cpp test_fresh_memory.cpp ${STN_TICKED_TESTS})
+                         test_progress.cpp test_fresh_memory.cpp test_parallel.cpp
+                         ${STN_TICKED_TESTS})
 add_executable(stn_tests_wide main.cpp ${STN_TICKED_TESTS})
 target_compile_definitions(stn_tests_wide PRIVATE STN_WIDE_TICKS)
 foreach(width 64 128)
