@@ -14,8 +14,8 @@ void write_apsp_json(Output& out, const Network& input, const DistanceMatrix& d,
   const PairNaming naming(input);
   JsonNetworkWriter writer(out, input);
   threads = thread_count(threads);
-  // Pieces of kPieceRows rows, `threads` at a time, formatted at once and written in order.
-  constexpr TimepointId kPieceRows = 32;
+  // Pieces of a band of rows each, `threads` at a time, formatted at once and written in order.
+  constexpr TimepointId kPieceRows = kPairBandRows;
   Unshared<std::string> texts(threads);
   const auto n = d.size();
   for (TimepointId batch = 0; batch < n; batch += threads * kPieceRows) {

@@ -49,17 +49,20 @@ class PairNaming {
   std::vector<std::pair<TimepointId, std::uint32_t>> neighbours_;
 };
 
+/// Rows whose pairs for_each_pair_constraint takes at once: their columns are read as a strip
+/// (see DistanceMatrix::copy_columns).
+inline constexpr TimepointId kPairBandRows = 32;
+
 /// Calls visit(constraint, annotation) for the minimal network's constraint on every pair
 /// i < j with i in [first, last) and a finite bound either way, named by `naming`, in order
 /// of (i, j).
 template <typename Visit>
 void for_each_pair_constraint(const PairNaming& naming, const DistanceMatrix& d, TimepointId first,
                               TimepointId last, Visit visit) {
-  // d(j, i) down column i, for the pairs of a band of rows at once (see copy_columns).
-  constexpr TimepointId kBand = 32;
+  // d(j, i) down column i, for the pairs of a band of rows at once.
   std::vector<Ticks> strip;
-  for (auto band = first; band < last; band += kBand) {
-    const auto rows = std::min(kBand, last - band);
+  for (auto band = first; band < last; band += kPairBandRows) {
+    const auto rows = std::min(kPairBandRows, last - band);
     d.copy_columns(band, rows, strip);
     for (auto i = band; i < band + rows; ++i) {
       for (auto j = i + 1; j < d.size(); ++j) {
