@@ -53,7 +53,8 @@ stn_layer(model TICKED
           model/stn/pair_naming.cpp model/stn/tick_scale.cpp
   TICKED_LINKS ticks)
 stn_layer(io TICKED
-  SOURCES io/stn/json_cursor.cpp io/stn/json_network.cpp io/stn/json_reader.cpp
+  SOURCES io/stn/json_cursor.cpp io/stn/json_network.cpp io/stn/json_handler.cpp
+          io/stn/json_reader.cpp
           io/stn/json_tree.cpp io/stn/dimacs_reader.cpp io/stn/reader.cpp io/stn/json_writer.cpp
           io/stn/dimacs_writer.cpp io/stn/apsp_writer.cpp io/stn/observations.cpp
           io/stn/constraint_source.cpp io/stn/foreign.cpp io/stn/plain_text.cpp

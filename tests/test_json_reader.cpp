@@ -244,24 +244,41 @@ TEST_CASE("json_reader::hostile") {
   }
 }
 
+namespace {
+
+/// How a text was read, in one string: the network written back and its warnings, or the
+/// error. `exactly`: by nlohmann-json alone; else by read_json, with `reading` if given.
+std::string outcome(const std::string& text, bool exactly, JsonReading* reading = nullptr) {
+  const auto input = Input::from_text("test", text);
+  try {
+    const auto result = exactly ? read_json_exactly(input) : read_json(input, nullptr, reading);
+    auto out = test::written([&](Output& o) { write_json(o, result.network); });
+    for (const auto& warning : result.warnings) out += "warning " + warning.located() + "\n";
+    return out;
+  } catch (const Error& e) {
+    return "error " + e.located();
+  } catch (const WiderTicksNeeded&) {
+    return std::string("wider ticks");
+  }
+}
+
+/// The outcome on two threads, the second from the middle of any constraints, however few;
+/// counts the texts where the second thread read some.
+std::string outcome_on_two_threads(const std::string& text, int& pieces_taken) {
+  JsonReading halves{2, 0, 0};
+  auto out = outcome(text, false, &halves);
+  pieces_taken += halves.alongside > 0 ? 1 : 0;
+  return out;
+}
+
+}  // namespace
+
 TEST_CASE("json_reader::read_json: the fast driver reads as nlohmann-json does") {
-  // Each text by both ways in: the same network (written back), the same warnings, or the same
-  // error. Texts: random networks as the writer writes them, respaced, with what the fast
-  // driver leaves to nlohmann (escapes, names beyond ASCII, exponents, a number beyond double),
-  // with keys the reader only warns about, and each with a few random bytes changed.
-  const auto outcome = [](const std::string& text, bool exactly) {
-    const auto input = Input::from_text("test", text);
-    try {
-      const auto result = exactly ? read_json_exactly(input) : read_json(input);
-      auto out = test::written([&](Output& o) { write_json(o, result.network); });
-      for (const auto& warning : result.warnings) out += "warning " + warning.located() + "\n";
-      return out;
-    } catch (const Error& e) {
-      return "error " + e.located();
-    } catch (const WiderTicksNeeded&) {
-      return std::string("wider ticks");
-    }
-  };
+  // Each text by every way in (nlohmann, the fast driver, the fast driver on two threads): the
+  // same network (written back), the same warnings, or the same error. Texts: random networks
+  // as the writer writes them, respaced, with what the fast driver leaves to nlohmann (escapes,
+  // names beyond ASCII, exponents, a number beyond double), with keys the reader only warns
+  // about, and each with a few random bytes changed.
   const std::vector<std::string> insertions{R"("extra": [1, {"a": null}, true], )",
                                             R"("meta": {"k": "caf\u00e9"}, )",
                                             R"("label": "café", )",
@@ -274,7 +291,7 @@ TEST_CASE("json_reader::read_json: the fast driver reads as nlohmann-json does")
       "--1",   "0x10", "Infinity", "NaN",  "1e+2", "-"};
   const std::string alphabet = "{}[],:\"\\ \n0123456789-+.eEatrufnl\x01\xff";
   std::mt19937_64 rng(20261219);
-  int errors = 0, read = 0;
+  int errors = 0, read = 0, pieces_taken = 0;
   for (int round = 0; round < 3000; ++round) {
     test::RandomOptions options;
     options.decimals = round % 2 == 0;
@@ -316,8 +333,62 @@ TEST_CASE("json_reader::read_json: the fast driver reads as nlohmann-json does")
     CAPTURE(text);
     const auto fast = outcome(text, false);
     CHECK(fast == outcome(text, true));
+    CHECK(fast == outcome_on_two_threads(text, pieces_taken));
     (fast.starts_with("error ") ? errors : read) += 1;
   }
   CHECK(errors > 500);
   CHECK(read > 1000);
+  CHECK(pieces_taken > 300);
+}
+
+TEST_CASE("json_reader::read_json: two threads read as one does") {
+  // A network of 60 constraints with one odd constraint at each place in turn, before, at and
+  // after where the second thread starts: what the second thread leaves to the first (a name
+  // not declared, an unknown key, a contingent link, a wait), what it reads itself (ids,
+  // labels, meta, decimals), errors, and text that looks like a cut but is inside a string.
+  const std::vector<std::string> odd{
+      R"({"from": "new", "to": "t1", "bounds": [0, 5]})",
+      R"({"from": "t1", "to": "t2", "bounds": [0, 5], "colour": "red"})",
+      R"({"from": "t1", "to": "t2", "bounds": [1, 5], "contingent": true})",
+      R"({"from": "t1", "to": "t2", "bounds": [0, 5], "wait": "t3"})",
+      R"({"id": "c", "from": "t1", "to": "t2", "bounds": [0, 5], "label": "l", "meta": [1]})",
+      R"({"from": "t1", "to": "t2", "bounds": [0.125, 5]})",
+      R"({"from": "t1", "to": "t2", "bounds": [-9.5, null]})",
+      R"({"from": "t1", "to": "t2", "bounds": [0.0000000001, 9000000000]})",
+      R"({"from": "t1", "to": "t2", "bounds": [9223372036854775807, null]})",
+      R"({"from": "t1", "to": "t2", "bounds": [6, 5]})",
+      R"({"from": "t1", "to": "t2"})",
+      R"({"from": "t1", "to": "t2", "bounds": [0, 5], "bounds": [0, 5]})",
+      R"({"from": "t1", "to": "t2", "bounds": [0, 5]},)",
+      R"({"from": "t1", "to": "t2", "bounds": [0, 5], "label": "}, {"})",
+      R"({"from": "t1", "to": "t2", "bounds": [0, 5], "label": "}, {\"from\": \"t9\"}"})",
+      R"({"from": "t1", "to": "t2", "bounds": [0, 5], "meta": {"a": [{}, {}]}})"};
+  std::mt19937_64 rng(20261220);
+  int pieces_taken = 0, errors = 0;
+  for (std::size_t kind = 0; kind < odd.size(); ++kind) {
+    for (int at = 0; at < 60; ++at) {
+      std::string text = R"({"stn": 1, "timepoints": [)";
+      for (int v = 0; v < 12; ++v) text += (v > 0 ? ", \"t" : "\"t") + std::to_string(v) + "\"";
+      text += "],\n\"constraints\": [\n";
+      for (int k = 0; k < 60; ++k) {
+        if (k > 0) text += ",\n";
+        if (k == at) {
+          text += odd[kind];
+          continue;
+        }
+        const auto lower = static_cast<int>(rng() % 100) - 50;
+        text += R"({"from": "t)" + std::to_string(rng() % 12) + R"(", "to": "t)" +
+                std::to_string(rng() % 12) + R"(", "bounds": [)" + std::to_string(lower) + ", " +
+                std::to_string(lower + static_cast<int>(rng() % 20)) + "]}";
+      }
+      text += "\n], \"meta\": {\"after\": [{}, {}]}}";
+      CAPTURE(text);
+      const auto exact = outcome(text, true);
+      CHECK(outcome(text, false) == exact);
+      CHECK(outcome_on_two_threads(text, pieces_taken) == exact);
+      errors += exact.starts_with("error ") ? 1 : 0;
+    }
+  }
+  CHECK(errors > 200);
+  CHECK(pieces_taken > 450);
 }

@@ -1,6 +1,8 @@
 #include "stn/json_network.hpp"
 
 #include <algorithm>
+#include <iterator>
+#include <utility>
 
 #include "stn/suggest.hpp"
 
@@ -15,6 +17,12 @@ JsonNetworkBuilder::JsonNetworkBuilder(std::string_view text, bool undeclared_al
   // The shortest constraint, {"from":"a","to":"b","bounds":[0,0]}, takes 36 bytes. Reserving
   // touches nothing: untouched room costs address space (capped at 400 MB), not memory.
   network_.constraints.reserve(std::min<std::size_t>(text.size() / 36, 1 << 24));
+}
+
+JsonNetworkBuilder::JsonNetworkBuilder(std::string_view text, const JsonNetworkBuilder& main)
+    : JsonNetworkBuilder(text, false) {
+  network_.decimals = main.network_.decimals;
+  shared_names_ = &main.network_.timepoints;
 }
 
 void JsonNetworkBuilder::fail(std::size_t offset, const std::string& message) const {
@@ -46,6 +54,11 @@ TimepointId JsonNetworkBuilder::use_timepoint(const std::string& name, std::size
 
 TimepointId JsonNetworkBuilder::use_timepoint(const std::string& name, std::uint32_t hash,
                                               std::size_t at) {
+  if (shared_names_ != nullptr || before_new_name_) {
+    if (const auto id = names().find(name, hash)) return *id;
+    if (shared_names_ != nullptr) throw PieceStop{};
+    std::exchange(before_new_name_, nullptr)();
+  }
   const auto id = network_.timepoints.intern(name, hash);
   if (id == first_use_.size()) first_use_.push_back(at), declared_.push_back(0);
   return id;
@@ -73,12 +86,32 @@ void JsonNetworkBuilder::add_constraint(PendingConstraint& p) {
     fail(p.offset, "too many constraints (at most " + std::to_string(kMaxConstraints) + ")");
   const Constraint c{use_timepoint(p.from, p.from_hash, p.from_offset),
                      use_timepoint(p.to, p.to_hash, p.to_offset), ticks.lower, ticks.upper};
+  if (shared_names_ != nullptr && (p.annotation.contingent || !p.annotation.wait.empty()))
+    throw PieceStop{};
   if (p.annotation.contingent) {
     if (const auto why = contingent_link_problem(network_, c)) fail(p.offset, *why);
     contingent_offsets_.push_back(p.offset);
   }
   if (!p.annotation.wait.empty()) wait_offsets_.emplace_back(network_.constraints.size(), p.offset);
   network_.add(c, std::move(p.annotation));
+}
+
+bool JsonNetworkBuilder::take(JsonNetworkBuilder& piece) {
+  auto& mine = network_;
+  auto& theirs = piece.network_;
+  if (theirs.constraints.size() > kMaxConstraints - mine.constraints.size()) return false;
+  const int places = std::max(mine.decimals, theirs.decimals);
+  if (theirs.rescale(places) || mine.rescale(places)) return false;
+  if (!mine.annotations.empty() || !theirs.annotations.empty()) {
+    mine.annotations.resize(mine.constraints.size());
+    theirs.annotations.resize(theirs.constraints.size());
+    mine.annotations.insert(mine.annotations.end(),
+                            std::make_move_iterator(theirs.annotations.begin()),
+                            std::make_move_iterator(theirs.annotations.end()));
+  }
+  mine.constraints.insert(mine.constraints.end(), theirs.constraints.begin(),
+                          theirs.constraints.end());
+  return true;
 }
 
 /// Gives timepoints the ids of their order in "timepoints", which may differ from first use.
@@ -131,6 +164,7 @@ void JsonNetworkBuilder::not_a_network() const {
 constexpr std::size_t kMaxUnknownKeys = 16;
 
 void JsonNetworkBuilder::ignore_unknown_key(const std::string& name, std::size_t at) {
+  if (shared_names_ != nullptr) throw PieceStop{};
   for (auto& key : unknown_keys_) {
     if (key.name == name) return void(++key.count);
   }

@@ -3,6 +3,7 @@
 /// their bounds in one tick scale, and the checks that need the whole file. Internal to the
 /// JSON readers; every error carries its place in the text.
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -29,11 +30,19 @@ struct PendingConstraint {
   Annotation annotation;
 };
 
+/// Thrown by a piece's builder where only the main builder can go on (see below).
+struct PieceStop {};
+
 class JsonNetworkBuilder {
  public:
   /// With `undeclared_allowed`, names missing from "timepoints" are kept for take_undeclared()
   /// rather than refused.
   JsonNetworkBuilder(std::string_view text, bool undeclared_allowed);
+  /// The builder of a piece of `main`'s constraints (read on another thread): it names them
+  /// by `main`'s timepoints, at `main`'s decimals, and refuses what only `main` can add (a
+  /// name not declared, a key it does not know, a contingent link or a wait). REQUIRES: `main`
+  /// adds no timepoint while this one reads them (see call_before_new_name).
+  JsonNetworkBuilder(std::string_view text, const JsonNetworkBuilder& main);
 
   /// The file lists its timepoints: every name used must be among them.
   void expect_declarations() { has_timepoint_list_ = true; }
@@ -41,8 +50,14 @@ class JsonNetworkBuilder {
   void declare_timepoint(const std::string& name, std::size_t at);
   /// The hash of a timepoint name just read, its lookup started (see Timepoints::prefetch).
   [[nodiscard]] std::uint32_t prefetch_timepoint(const std::string& name) const {
-    return network_.timepoints.prefetch(name);
+    return names().prefetch(name);
   }
+  /// `call` runs once, before a timepoint is next added (nullptr: nothing does).
+  void call_before_new_name(std::function<void()> call) { before_new_name_ = std::move(call); }
+  /// Adds the constraints of `piece` (which read what follows ours) after ours, both raised to
+  /// the decimals of either; false when that cannot be done (too many constraints, a bound
+  /// that would leave the ticks), and then nothing changed.
+  [[nodiscard]] bool take(JsonNetworkBuilder& piece);
   /// Adds `value` (at `at`) as the next bound; `null` is nothing.
   static void add_bound(PendingConstraint& pending, std::optional<Decimal> value, std::size_t at);
   /// Checks the constraint (names, bounds present, lower <= upper) and adds it.
@@ -67,6 +82,9 @@ class JsonNetworkBuilder {
   TimepointId use_timepoint(const std::string& name, std::size_t at);
   TimepointId use_timepoint(const std::string& name, std::uint32_t hash, std::size_t at);
   void renumber_in_declared_order();
+  [[nodiscard]] const Timepoints& names() const {
+    return shared_names_ != nullptr ? *shared_names_ : network_.timepoints;
+  }
 
   std::string_view text_;
   Network network_;
@@ -77,6 +95,8 @@ class JsonNetworkBuilder {
   std::vector<std::size_t> contingent_offsets_;  // where each contingent link starts
   std::vector<std::pair<std::size_t, std::size_t>> wait_offsets_;  // (wait, where it starts)
   bool undeclared_allowed_;
+  const Timepoints* shared_names_ = nullptr;  // a piece's: the main builder's
+  std::function<void()> before_new_name_;
   std::vector<std::pair<TimepointId, std::size_t>> undeclared_;
   struct UnknownKey {
     std::string name;

@@ -1,470 +1,104 @@
 #include "stn/json_reader.hpp"
 
-#include <algorithm>
-#include <iterator>
-#include <nlohmann/json.hpp>
-#include <utility>
+#include <optional>
+#include <stop_token>
+#include <thread>
 
 #include "stn/json_cursor.hpp"
-#include "stn/json_network.hpp"
+#include "stn/json_handler.hpp"
 #include "stn/plain_json.hpp"
-
-#include "stn/distance_graph.hpp"
 
 namespace stn {
 inline namespace STN_TICKS {
 
 namespace {
 
-enum class State {
-  start,
-  top,
-  top_value,
-  timepoints,
-  constraints,
-  constraint,
-  constraint_value,
-  bounds,
-  done
-};
-
-enum class Key : std::uint16_t {
-  stn = 1 << 0,
-  name = 1 << 1,
-  units = 1 << 2,
-  origin = 1 << 3,
-  timepoints = 1 << 4,
-  constraints = 1 << 5,
-  meta = 1 << 6,
-  id = 1 << 7,
-  from = 1 << 8,
-  to = 1 << 9,
-  bounds = 1 << 10,
-  label = 1 << 11,
-  unknown = 1 << 12,
-  extension = 1 << 13,  ///< a key that a JsonExtension reads
-  contingent = 1 << 14,
-  wait = 1 << 15,
-};
-
-Key top_key(std::string_view k) {
-  if (k == "stn") return Key::stn;
-  if (k == "name") return Key::name;
-  if (k == "units") return Key::units;
-  if (k == "origin") return Key::origin;
-  if (k == "timepoints") return Key::timepoints;
-  if (k == "constraints") return Key::constraints;
-  if (k == "meta") return Key::meta;
-  return Key::unknown;
-}
-
-Key constraint_key(std::string_view k) {
-  if (k == "id") return Key::id;
-  if (k == "from") return Key::from;
-  if (k == "to") return Key::to;
-  if (k == "bounds") return Key::bounds;
-  if (k == "label") return Key::label;
-  if (k == "meta") return Key::meta;
-  if (k == "contingent") return Key::contingent;
-  if (k == "wait") return Key::wait;
-  return Key::unknown;
-}
-
-class Handler : public nlohmann::json_sax<nlohmann::json> {
- public:
-  Handler(const Input& input, JsonExtension* extension)
-      : text_(input.text()),
-        cursor_(text_.data()),
-        release_(input.page_release()),
-        extension_(extension),
-        builder_(text_, extension != nullptr) {}
-
-  const char** cursor() { return &cursor_; }
-  ParseResult finish();
-
-  bool null() override;
-  bool boolean(bool b) override;
-  bool number_integer(number_integer_t value) override { return number(std::to_string(value)); }
-  bool number_unsigned(number_unsigned_t value) override { return number(std::to_string(value)); }
-  bool number_float(number_float_t, const string_t& text) override { return number(text); }
-  bool string(string_t& value) override;
-  bool binary(binary_t&) override { return scalar("binary data", offset() - 1); }
-  bool start_object(std::size_t) override;
-  bool key(string_t& key) override;
-  bool end_object() override;
-  bool start_array(std::size_t) override;
-  bool end_array() override;
-  bool parse_error(std::size_t position, const std::string& last_token,
-                   const nlohmann::detail::exception& ex) override;
-
- private:
-  [[noreturn]] void fail(std::size_t offset, const std::string& message) const {
-    throw Error(message, place_at(text_, offset));
-  }
-  std::size_t offset() const { return static_cast<std::size_t>(cursor_ - text_.data()); }
-  std::size_t number_start() const;
-  std::size_t string_start() const;
-  bool scalar(const char* what, std::size_t start);
-  [[nodiscard]] bool is_extension_key(std::string_view key) const;
-  bool number(const std::string& text);
-  void value_done();
-  void begin_skip(std::size_t start, bool capture);
-  bool skipping_scalar(std::size_t start);
-  void see_key(Key key, std::uint16_t& seen, const std::string& name);
-  [[noreturn]] void unexpected(const char* got, std::size_t at) const;
-  void store_meta(std::size_t start);
-
-  std::string_view text_;
-  const char* cursor_;
-  const PageRelease& release_;
-  JsonExtension* extension_;
-  State state_ = State::start;
-  Key key_ = Key::unknown;
-  std::string key_name_;
-  std::size_t key_offset_ = 0;
-  std::uint16_t top_seen_ = 0;
-  PendingConstraint pending_;
-  std::uint16_t pending_seen_ = 0;  // keys seen in the constraint object
-  // Skipping (unknown keys) and capturing (meta) nested values.
-  int skip_depth_ = 0;
-  bool capture_ = false;
-  std::size_t capture_start_ = 0;
-  std::string origin_name_;
-  std::size_t origin_offset_ = 0;
-  JsonNetworkBuilder builder_;
-};
-
-std::size_t Handler::number_start() const {
-  return json_number_start(text_, offset());
-}
-
-std::size_t Handler::string_start() const {
-  return json_string_start(text_, offset());
-}
-
-void Handler::unexpected(const char* got, std::size_t at) const {
-  const char* what = "a string";
-  switch (state_) {
-    case State::start:
-      what = "an STN JSON object";
-      break;
-    case State::timepoints:
-      what = "a timepoint name (a string)";
-      break;
-    case State::constraints:
-      what = "a constraint object";
-      break;
-    case State::bounds:
-      what = "a number or null";
-      break;
-    case State::top_value:
-      if (key_ == Key::stn) what = "the number 1";
-      if (key_ == Key::timepoints) what = "an array of timepoint names";
-      if (key_ == Key::constraints) what = "an array of constraints";
-      break;
-    case State::constraint_value:
-      if (key_ == Key::bounds) what = "an array [lower, upper]";
-      if (key_ == Key::contingent) what = "true or false";
-      break;
-    default:
-      break;
-  }
-  const auto context = state_ == State::top_value || state_ == State::constraint_value
-                           ? " for " + quote_name(key_name_)
-                           : "";
-  fail(at, std::string("expected ") + what + context + ", got " + got);
-}
-
-/// Valid JSON text without the blanks between tokens; iterative, so any depth is fine.
-std::string compact_json(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  bool in_string = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (in_string) {
-      out += c;
-      if (c == '\\' && i + 1 < text.size())
-        out += text[++i];
-      else if (c == '"')
-        in_string = false;
-    } else if (c == '"') {
-      in_string = true;
-      out += c;
-    } else if (c != ' ' && c != '\t' && c != '\n' && c != '\r') {
-      out += c;
+/// Where the rest of the constraints from `from` may be cut: just after a `}` that a `,` and a
+/// `{` follow, past the middle. A string may hold such text too; then the main reader never
+/// stops there, and drops the piece when it reads past it.
+std::optional<std::size_t> piece_start_in(std::string_view text, std::size_t from) {
+  const auto blank = [&](std::size_t at) {
+    while (at < text.size() &&
+           (text[at] == ' ' || text[at] == '\n' || text[at] == '\t' || text[at] == '\r'))
+      ++at;
+    return at;
+  };
+  for (auto at = text.find('}', from + (text.size() - from) / 2); at != std::string_view::npos;
+       at = text.find('}', at + 1)) {
+    const auto comma = blank(at + 1);
+    if (comma < text.size() && text[comma] == ',') {
+      const auto next = blank(comma + 1);
+      if (next < text.size() && text[next] == '{') return at + 1;
     }
   }
-  return out;
+  return std::nullopt;
 }
 
-/// Keeps the text from `start` to here as the meta value of the network or the constraint,
-/// or hands it to the extension.
-void Handler::store_meta(std::size_t start) {
-  // A number ends where its characters do (the parser has read one past it), any other value
-  // where the parser is.
-  const auto number_end = json_number_end(text_, start);
-  const auto value = text_.substr(start, (number_end > start ? number_end : offset()) - start);
-  if (key_ == Key::extension) {
-    extension_->sections.push_back({key_name_, value, start});
-    return;
-  }
-  auto compact = compact_json(value);
-  (state_ == State::top_value ? builder_.network().meta : pending_.annotation.meta) =
-      std::move(compact);
-}
-
-void Handler::see_key(Key key, std::uint16_t& seen, const std::string& name) {
-  const auto bit = static_cast<std::uint16_t>(key);
-  const auto named = [&](const JsonExtension::Section& s) { return s.key == name; };
-  const bool again = key == Key::extension ? std::any_of(extension_->sections.begin(),
-                                                         extension_->sections.end(), named)
-                                           : key != Key::unknown && (seen & bit) != 0;
-  if (again) fail(key_offset_, "duplicate key " + quote_name(name));
-  seen |= bit;
-}
-
-void Handler::begin_skip(std::size_t start, bool capture) {
-  skip_depth_ = 1;
-  capture_ = capture;
-  capture_start_ = start;
-}
-
-/// A scalar value where a key's value was expected, inside a skipped or captured value.
-bool Handler::skipping_scalar(std::size_t start) {
-  if (skip_depth_ > 0) return true;
-  if (state_ != State::top_value && state_ != State::constraint_value) return false;
-  if (key_ != Key::meta && key_ != Key::unknown && key_ != Key::extension) return false;
-  if (key_ != Key::unknown) store_meta(start);
-  value_done();
-  return true;
-}
-
-void Handler::value_done() {
-  if (state_ == State::top_value) state_ = State::top;
-  if (state_ == State::constraint_value) state_ = State::constraint;
-}
-
-bool Handler::scalar(const char* what, std::size_t start) {
-  if (skipping_scalar(start)) return true;
-  unexpected(what, start);
-}
-
-bool Handler::boolean(bool b) {
-  const auto start = offset() - (b ? 4 : 5);
-  if (state_ == State::constraint_value && key_ == Key::contingent && skip_depth_ == 0) {
-    pending_.annotation.contingent = b;
-    value_done();
-    return true;
-  }
-  return scalar("a boolean", start);
-}
-
-bool Handler::null() {
-  const auto start = offset() - 4;
-  if (skipping_scalar(start)) return true;
-  if (state_ != State::bounds) unexpected("null", start);
-  if (pending_.bound_count >= 2) fail(start, "\"bounds\" has more than two entries");
-  builder_.add_bound(pending_, std::nullopt, start);
-  return true;
-}
-
-bool Handler::number(const std::string& text) {
-  const auto start = number_start();
-  if (skipping_scalar(start)) return true;
-  if (state_ == State::top_value && key_ == Key::stn) {
-    if (text != "1")
-      fail(start, "unsupported \"stn\" version " + text + " (this stn reads version 1)");
-    value_done();
-    return true;
-  }
-  if (state_ != State::bounds) unexpected("a number", start);
-  if (pending_.bound_count >= 2) fail(start, "\"bounds\" has more than two entries");
-  const auto parsed = parse_decimal(text);
-  if (!parsed.value) fail(start, "bound " + text + " is " + parsed.error);
-  builder_.add_bound(pending_, *parsed.value, start);
-  return true;
-}
-
-bool Handler::string(string_t& value) {
-  const auto start = string_start();
-  if (skipping_scalar(start)) return true;
-  if (state_ == State::timepoints) {
-    builder_.declare_timepoint(value, string_start());
-    return true;
-  }
-  if (state_ == State::top_value) {
-    if (key_ == Key::name)
-      builder_.network().name = value;
-    else if (key_ == Key::units)
-      builder_.network().units = value;
-    else if (key_ == Key::origin)
-      origin_name_ = value, origin_offset_ = start;
-    else
-      unexpected("a string", start);
-    value_done();
-    return true;
-  }
-  if (state_ == State::constraint_value) {
-    if (key_ == Key::id)
-      pending_.annotation.id = value;
-    else if (key_ == Key::label)
-      pending_.annotation.label = value;
-    else if (key_ == Key::wait)
-      pending_.annotation.wait = value;
-    else if (key_ == Key::from)
-      pending_.from_hash = builder_.prefetch_timepoint(value), pending_.from = value,
-      pending_.from_offset = start;
-    else if (key_ == Key::to)
-      pending_.to_hash = builder_.prefetch_timepoint(value), pending_.to = value,
-      pending_.to_offset = start;
-    else
-      unexpected("a string", start);
-    value_done();
-    return true;
-  }
-  unexpected("a string", start);
-}
-
-bool Handler::start_object(std::size_t) {
-  const auto start = offset() - 1;
-  if (skip_depth_ > 0) return ++skip_depth_, true;
-  switch (state_) {
-    case State::start:
-      state_ = State::top;
-      return true;
-    case State::constraints:
-      pending_ = PendingConstraint{};
-      pending_seen_ = 0;
-      pending_.offset = start;
-      state_ = State::constraint;
-      return true;
-    case State::top_value:
-    case State::constraint_value:
-      if (key_ == Key::meta || key_ == Key::unknown || key_ == Key::extension)
-        return begin_skip(start, key_ != Key::unknown), true;
-      break;
-    default:
-      break;
-  }
-  unexpected("an object", start);
-}
-
-bool Handler::start_array(std::size_t) {
-  const auto start = offset() - 1;
-  if (skip_depth_ > 0) return ++skip_depth_, true;
-  if (state_ == State::top_value && key_ == Key::timepoints) {
-    builder_.expect_declarations();
-    state_ = State::timepoints;
-    return true;
-  }
-  if (state_ == State::top_value && key_ == Key::constraints)
-    return state_ = State::constraints, true;
-  if (state_ == State::constraint_value && key_ == Key::bounds) {
-    pending_.bounds_offset = start;
-    return state_ = State::bounds, true;
-  }
-  if ((state_ == State::top_value || state_ == State::constraint_value) &&
-      (key_ == Key::meta || key_ == Key::unknown || key_ == Key::extension)) {
-    return begin_skip(start, key_ != Key::unknown), true;
-  }
-  unexpected("an array", start);
-}
-
-bool Handler::key(string_t& key) {
-  if (skip_depth_ > 0) return true;
-  key_offset_ = string_start();
-  key_name_ = key;
-  if (state_ == State::top) {
-    key_ = top_key(key);
-    if (key_ == Key::unknown && is_extension_key(key)) key_ = Key::extension;
-    if (key_ != Key::extension) builder_.see_top_key(key, key_offset_);
-    see_key(key_, top_seen_, key);
-    state_ = State::top_value;
-  } else {
-    key_ = constraint_key(key);
-    see_key(key_, pending_seen_, key);
-    state_ = State::constraint_value;
-  }
-  if (key_ == Key::unknown) builder_.ignore_unknown_key(key, key_offset_);
-  return true;
-}
-
-bool Handler::end_object() {
-  release_.passed(offset());
-  if (skip_depth_ > 0 && --skip_depth_ > 0) return true;
-  if (std::exchange(capture_, false)) store_meta(capture_start_);
-  if (state_ == State::top_value || state_ == State::constraint_value) return value_done(), true;
-  if (state_ == State::constraint) {
-    pending_.has_from = (pending_seen_ & static_cast<std::uint16_t>(Key::from)) != 0;
-    pending_.has_to = (pending_seen_ & static_cast<std::uint16_t>(Key::to)) != 0;
-    pending_.has_bounds = (pending_seen_ & static_cast<std::uint16_t>(Key::bounds)) != 0;
-    builder_.add_constraint(pending_);
-    state_ = State::constraints;
-    return true;
-  }
-  state_ = State::done;
-  return true;
-}
-
-bool Handler::end_array() {
-  if (skip_depth_ > 0 && --skip_depth_ > 0) return true;
-  if (std::exchange(capture_, false)) store_meta(capture_start_);
-  if (state_ == State::bounds) {
-    if (pending_.bound_count != 2)
-      fail(pending_.bounds_offset, "\"bounds\" needs two entries, [lower, upper]");
-    state_ = State::constraint;
-    return true;
-  }
-  if (state_ == State::top_value || state_ == State::constraint_value) return value_done(), true;
-  state_ = State::top;  // end of "timepoints" or "constraints"
-  return true;
-}
-
-bool Handler::parse_error(std::size_t position, const std::string& last_token,
-                          const nlohmann::detail::exception& ex) {
-  if (ex.id == 406) {  // out_of_range.406: a number beyond double, such as 1e400
-    const auto start = position >= last_token.size() ? position - last_token.size() : 0;
-    fail(start, "number " + last_token + " is out of range");
-  }
-  std::string message = ex.what();
-  if (const auto colon = message.find(": "); colon != std::string::npos)
-    message.erase(0, colon + 2);
-  std::string printable;
-  for (const char c : message)
-    printable += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? '?' : c;
-  fail(position > 0 ? position - 1 : 0, "JSON " + printable);
-}
-
-bool Handler::is_extension_key(std::string_view key) const {
-  return extension_ != nullptr &&
-         std::find(extension_->keys.begin(), extension_->keys.end(), key) != extension_->keys.end();
-}
-
-ParseResult Handler::finish() {
-  if (state_ != State::done) fail(text_.size(), "unexpected end of input");
-  std::optional<std::pair<std::string, std::size_t>> origin;
-  if ((top_seen_ & static_cast<std::uint16_t>(Key::origin)) != 0)
-    origin.emplace(origin_name_, origin_offset_);
-  const bool network = (top_seen_ & static_cast<std::uint16_t>(Key::stn)) != 0 ||
-                       (top_seen_ & static_cast<std::uint16_t>(Key::constraints)) != 0 ||
-                       (extension_ != nullptr && !extension_->sections.empty());
-  if (!network) builder_.not_a_network();
-  auto result = builder_.finish(std::move(origin));
-  if (extension_ != nullptr) extension_->undeclared = builder_.take_undeclared();
-  return result;
+/// The least length of constraints worth a second thread, or none: when one thread is asked
+/// for or all there is, or when the input is released as it is read (the second thread would
+/// keep its half in memory).
+std::size_t second_thread_from(const Input& input, const JsonReading& reading) {
+  const bool two =
+      reading.threads == 0 ? std::thread::hardware_concurrency() >= 2 : reading.threads >= 2;
+  return two && !input.page_release().active() ? reading.worth_a_thread : SIZE_MAX;
 }
 
 }  // namespace
 
-ParseResult read_json(const Input& input, JsonExtension* extension) {
-  const auto text = input.text();
+// The part of JsonHandler that shares the reading with a second thread.
+
+void JsonHandler::start_piece(std::size_t constraints_start) {
+  if (text_.size() - constraints_start < second_thread_from_) return;
+  const auto start = piece_start_in(text_, constraints_start);
+  if (!start) return;
+  piece_ = std::make_unique<JsonPiece>();
+  piece_start_ = *start;
+  auto& handler = piece_->handler.emplace(input_, builder_, *start, piece_->stop.get_token());
+  // The piece reads the timepoints while this reader reads on: a name new here must wait.
+  builder_.call_before_new_name([this] { drop_piece(); });
+  piece_->thread = std::thread([&handler, text = text_, from = *start] {
+    try {
+      (void)PlainJson<JsonHandler>(text, handler.cursor(), handler).parse_array_from(from);
+    } catch (const std::bad_alloc&) {
+      handler.give_up();  // perhaps in the middle of adding a constraint
+    } catch (...) {
+      // Anything else stops the piece before the constraint at fault, which the main reader
+      // then reads itself, and explains.
+    }
+  });
+}
+
+void JsonHandler::drop_piece() {
+  piece_.reset();
+  piece_start_ = SIZE_MAX;
+  builder_.call_before_new_name(nullptr);
+}
+
+std::size_t JsonHandler::resume(std::size_t at) {
+  const auto piece = std::move(piece_);
+  drop_piece();
+  if (state_ != State::constraints || skip_depth_ != 0) return at;
+  piece->thread.join();
+  auto& handler = piece->handler;
+  if (handler->gave_up()) return at;
+  const auto taken = handler->builder().network().constraints.size();
+  if (!builder_.take(handler->builder())) return at;
+  taken_from_piece_ += taken;
+  return handler->taken_up_to();
+}
+
+ParseResult read_json(const Input& input, JsonExtension* extension, JsonReading* reading) {
   if (extension == nullptr) {
     // Plain JSON by the fast driver; anything else, or any error, by nlohmann-json from the
     // start, whose answer or error is the exact one.
     try {
-      Handler handler(input, nullptr);
-      if (PlainJson<Handler>(text, handler.cursor(), handler).parse()) return handler.finish();
+      JsonHandler handler(input, nullptr,
+                          second_thread_from(input, reading != nullptr ? *reading : JsonReading{}));
+      if (PlainJson<JsonHandler>(input.text(), handler.cursor(), handler).parse()) {
+        auto result = handler.finish();
+        if (reading != nullptr) reading->alongside = handler.taken_from_piece();
+        return result;
+      }
     } catch (const Error&) {
     }
   }
@@ -473,7 +107,7 @@ ParseResult read_json(const Input& input, JsonExtension* extension) {
 
 ParseResult read_json_exactly(const Input& input, JsonExtension* extension) {
   const auto text = input.text();
-  Handler handler(input, extension);
+  JsonHandler handler(input, extension);
   const TrackingIterator first(text.data(), handler.cursor());
   const TrackingIterator last(text.data() + text.size(), handler.cursor());
   nlohmann::json::sax_parse(first, last, &handler);

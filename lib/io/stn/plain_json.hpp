@@ -7,6 +7,10 @@
 /// refuse or read as a double that overflows, any syntax error) it leaves to nlohmann: it
 /// returns false, and the caller reads the text again from the start with nlohmann-json,
 /// which then gives the answer or the exact error.
+///
+/// A handler may have part of the text read by another thread: where `sax.piece_start()`
+/// says (just after a value in a container), the driver asks `sax.resume(offset)` where to go
+/// on. A piece's own driver starts there with parse_array_from().
 
 #include <charconv>
 #include <cstddef>
@@ -35,6 +39,17 @@ class PlainJson {
     }
     skip_blanks();
     return pos_ == text_.size();
+  }
+
+  /// Drives the handler through the rest of an array from `from`, just after one of its
+  /// values, to its end; false as parse().
+  bool parse_array_from(std::size_t from) {
+    pos_ = from;
+    stack_.assign(1, Open{']', false});
+    while (!stack_.empty()) {
+      if (!next_in_container()) return false;
+    }
+    return true;
   }
 
  private:
@@ -130,6 +145,7 @@ class PlainJson {
   /// In the innermost container: its end, or a separator (a key in an object) and a value.
   bool next_in_container() {
     auto& open = stack_.back();
+    if (pos_ == sax_.piece_start()) read_to(pos_ = sax_.resume(pos_));
     skip_blanks();
     if (pos_ == text_.size()) return false;
     if (text_[pos_] == open.close) {

@@ -130,8 +130,12 @@ TimepointId Timepoints::append_new(std::string name) {
 }
 
 std::optional<TimepointId> Timepoints::find(std::string_view name) const {
+  return find(name, hash_name(name));
+}
+
+std::optional<TimepointId> Timepoints::find(std::string_view name, std::uint32_t hash) const {
   index();
-  return lookup(name, hash_name(name));
+  return lookup(name, hash);
 }
 
 std::optional<TimepointId> Timepoints::find_once(std::string_view name) const {

@@ -45,6 +45,9 @@ class Timepoints {
   /// Adds `name`. REQUIRES: no timepoint has that name yet (the caller knows it is new).
   TimepointId append_new(std::string name);
   [[nodiscard]] std::optional<TimepointId> find(std::string_view name) const;
+  /// The same, with `hash` from prefetch(name). Only reads, once every name is indexed (after
+  /// intern, prefetch or find): threads may call it together while no name is added.
+  [[nodiscard]] std::optional<TimepointId> find(std::string_view name, std::uint32_t hash) const;
   /// The same without building the index when there is none yet: a pass over the names, far
   /// cheaper for a name or two of a large network read without one (from DIMACS, say).
   [[nodiscard]] std::optional<TimepointId> find_once(std::string_view name) const;
