@@ -55,6 +55,24 @@ TEST_CASE("ticks::parse_decimal") {
     CHECK(error_of("1e400") == "out of range");
     CHECK(error_of("0.0000000000000000001") == "more than 18 decimal places");
   }
+  SUBCASE("integers of every length, short ones by the fast path, as the general one reads") {
+    // Digits summed in 128 bits by the test; the same integer with an exponent goes the
+    // general way.
+    std::mt19937_64 rng(20261220);
+    for (int round = 0; round < 20000; ++round) {
+      std::string digits(static_cast<std::size_t>(rng() % 4 == 0 ? rng() % 3 : 0), '0');
+      const auto length = 1 + rng() % 22;
+      for (std::size_t k = 0; k < length; ++k) digits += static_cast<char>('0' + rng() % 10);
+      const bool negative = rng() % 2 == 0;
+      const auto text = (negative ? "-" : "") + digits;
+      Int128 value = 0;
+      for (const char c : digits) value = value * 10 + (c - '0');
+      CAPTURE(text);
+      CHECK(decimal(text).mantissa == (negative ? -value : value));
+      CHECK(decimal(text).places == 0);
+      CHECK(decimal(text + "e0").mantissa == decimal(text).mantissa);
+    }
+  }
   SUBCASE("malformed text") {
     for (const char* bad : {"", "-", "1.", ".5", "1e", "NaN", "inf", "1x", "--1", "1e+"}) {
       CHECK_MESSAGE(error_of(bad) == "not a number", bad);

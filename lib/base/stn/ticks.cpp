@@ -80,6 +80,14 @@ std::optional<Ticks> checked_scale(Int128 a, int k) {
 }
 
 DecimalParse parse_decimal(std::string_view text) {
+  // An integer of up to 18 digits, what most files hold, at once.
+  const auto digits = text.substr(!text.empty() && text[0] == '-' ? 1 : 0);
+  if (!digits.empty() && digits.size() <= 18 &&
+      std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+    std::int64_t value = 0;
+    for (const char c : digits) value = value * 10 + (c - '0');
+    return {Decimal{digits.size() < text.size() ? -value : value, 0}, {}};
+  }
   bool negative = false;
   DigitForm form;
   if (!split_number(text, negative, form)) return {std::nullopt, "not a number"};

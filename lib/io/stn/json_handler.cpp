@@ -1,6 +1,7 @@
 #include "stn/json_handler.hpp"
 
 #include <algorithm>
+#include <memory>
 #include <optional>
 #include <utility>
 
@@ -268,7 +269,9 @@ bool JsonHandler::start_object(std::size_t) {
       state_ = State::top;
       return true;
     case State::constraints:
-      pending_ = PendingConstraint{};
+      // Made anew in place: assigning a temporary stalls on reading back what zeroed it.
+      std::destroy_at(&pending_);
+      std::construct_at(&pending_);
       pending_seen_ = 0;
       pending_.offset = start;
       state_ = State::constraint;

@@ -181,6 +181,7 @@ void Network::append_interval(std::string& out, std::optional<Ticks> lower,
 
 std::optional<std::size_t> Network::rescale(int new_decimals) {
   const int extra = new_decimals - decimals;
+  if (extra == 0) return std::nullopt;
   const auto scaled = [extra](std::optional<Ticks> bound) -> std::optional<std::optional<Ticks>> {
     if (!bound) return std::optional<Ticks>{};
     const auto value = checked_scale(*bound, extra);
