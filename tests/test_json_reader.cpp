@@ -215,6 +215,45 @@ TEST_CASE("json_reader::errors") {
             .starts_with("1:1: this is an answer of `stn check --format json`"));
 }
 
+TEST_CASE("json_reader::a name listed twice is the first error, wherever the list's others are") {
+  // Lists of up to 40 names with one name listed again and a number placed at random, before
+  // or after the second listing, or a list left open: the error is the one that comes first in
+  // the text, its place counted here, in both readers.
+  const auto exact_error_of = [](const std::string& text) {
+    try {
+      (void)read_json_exactly(Input::from_text("test", text));
+    } catch (const Error& e) {
+      return e.located();
+    }
+    return std::string("no error");
+  };
+  const auto place = [](std::size_t at) { return "1:" + std::to_string(at + 1); };
+  std::mt19937_64 rng(20261220);
+  for (int round = 0; round < 400; ++round) {
+    const auto count = 2 + rng() % 39;
+    const auto later = 1 + rng() % (count - 1), earlier = rng() % later;
+    const auto number = rng() % (count + 1);  // the number comes before this name; count: none
+    const bool open = rng() % 4 == 0;
+    std::string text = R"({"stn": 1, "timepoints": [)";
+    std::size_t earlier_at = 0, later_at = 0, number_at = 0;
+    for (std::size_t k = 0; k < count; ++k) {
+      if (k > 0) text += ", ";
+      if (k == number && !open) number_at = text.size(), text += "7, ";
+      if (k == earlier) earlier_at = text.size();
+      if (k == later) later_at = text.size();
+      text += "\"t" + std::to_string(k == later ? earlier : k) + "\"";
+    }
+    if (!open) text += "]}";
+    auto expected = place(later_at) + ": duplicate timepoint \"t" + std::to_string(earlier) +
+                    "\" (listed first at " + place(earlier_at) + ")";
+    if (!open && number <= later)
+      expected = place(number_at) + ": expected a timepoint name (a string), got a number";
+    CAPTURE(text);
+    CHECK(error_of(text) == expected);
+    CHECK(exact_error_of(text) == expected);
+  }
+}
+
 TEST_CASE("json_reader::hostile") {
   SUBCASE("deep nesting does not overflow the stack") {
     const std::string deep =

@@ -1,5 +1,6 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <map>
 #include <random>
 
@@ -69,6 +70,37 @@ TEST_CASE("network::Timepoints against a map") {
     }
     REQUIRE(timepoints.size() == oracle.size());
     for (const auto& [name, id] : oracle) CHECK(timepoints.name(id) == name);
+  }
+}
+
+TEST_CASE("network::Timepoints::first_repeat against a scan of every pair") {
+  // Names appended unchecked, some again, short and long (held in the index or not), up to
+  // thousands (the index grows once, and fetches ahead): the first later name equal to an
+  // earlier one, found by comparing each with all before it; every name then found at its
+  // first place.
+  std::mt19937_64 rng(20261220);
+  for (int round = 0; round < 300; ++round) {
+    const auto count = round % 10 == 0 ? 3000 + rng() % 3000 : rng() % 60;
+    const auto kinds = 1 + count * (1 + rng() % 20);  // few kinds: repeats likely
+    Timepoints timepoints;
+    std::vector<std::string> names;
+    for (std::size_t k = 0; k < count; ++k) {
+      const auto kind = rng() % kinds;
+      names.push_back((kind % 2 == 0 ? "t" : "a longer name ") + std::to_string(kind));
+      (void)timepoints.append_new(names.back());
+    }
+    std::optional<std::pair<TimepointId, TimepointId>> expected;
+    for (TimepointId later = 0; later < count && !expected; ++later) {
+      for (TimepointId earlier = 0; earlier < later && !expected; ++earlier) {
+        if (names[earlier] == names[later]) expected.emplace(earlier, later);
+      }
+    }
+    CAPTURE(count);
+    CHECK(timepoints.first_repeat() == expected);
+    for (std::size_t k = 0; k < count; ++k) {
+      const auto first = std::find(names.begin(), names.end(), names[k]) - names.begin();
+      CHECK(timepoints.find(names[k]) == static_cast<TimepointId>(first));
+    }
   }
 }
 

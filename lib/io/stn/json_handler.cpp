@@ -89,6 +89,7 @@ JsonHandler::JsonHandler(const Input& input, const JsonNetworkBuilder& main, std
 JsonHandler::~JsonHandler() = default;
 
 void JsonHandler::fail(std::size_t offset, const std::string& message) const {
+  builder_.fail_on_repeat();
   throw Error(message, place_at(text_, offset));
 }
 
@@ -362,6 +363,7 @@ bool JsonHandler::end_array() {
     return true;
   }
   if (state_ == State::top_value || state_ == State::constraint_value) return value_done(), true;
+  if (state_ == State::timepoints) builder_.end_declarations();
   state_ = State::top;  // end of "timepoints" or "constraints"
   return true;
 }

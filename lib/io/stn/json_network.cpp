@@ -26,6 +26,7 @@ JsonNetworkBuilder::JsonNetworkBuilder(std::string_view text, const JsonNetworkB
 }
 
 void JsonNetworkBuilder::fail(std::size_t offset, const std::string& message) const {
+  fail_on_repeat();
   throw Error(message, place_at(text_, offset));
 }
 
@@ -36,16 +37,35 @@ void JsonNetworkBuilder::add_bound(PendingConstraint& pending, std::optional<Dec
   ++pending.bound_count;
 }
 
+void JsonNetworkBuilder::expect_declarations() {
+  has_timepoint_list_ = true;
+  listing_ = network_.timepoints.size() == 0;
+}
+
 void JsonNetworkBuilder::declare_timepoint(const std::string& name, std::size_t start) {
+  if (listing_) {  // checked for repeats when the list ends
+    declared_order_.push_back(network_.timepoints.append_new(name));
+    first_use_.push_back(start), declared_.push_back(start + 1);
+    return;
+  }
   const auto id = network_.timepoints.intern(name);
   if (id == first_use_.size()) first_use_.push_back(start), declared_.push_back(0);
-  if (declared_[id] != 0) {
-    const auto first = place_at(text_, declared_[id] - 1);
-    fail(start, "duplicate timepoint " + quote_name(name) + " (listed first at " +
-                    std::to_string(first.line) + ":" + std::to_string(first.column) + ")");
-  }
+  if (declared_[id] != 0) listed_twice(id, start);
   declared_[id] = start + 1;
   declared_order_.push_back(id);
+}
+
+void JsonNetworkBuilder::listed_twice(TimepointId earlier, std::size_t at) const {
+  const auto first = place_at(text_, declared_[earlier] - 1);
+  fail(at, "duplicate timepoint " + quote_name(network_.timepoints.name(earlier)) +
+               " (listed first at " + std::to_string(first.line) + ":" +
+               std::to_string(first.column) + ")");
+}
+
+void JsonNetworkBuilder::fail_on_repeat() const {
+  if (!std::exchange(listing_, false)) return;
+  if (const auto repeat = network_.timepoints.first_repeat())
+    listed_twice(repeat->first, declared_[repeat->second] - 1);
 }
 
 TimepointId JsonNetworkBuilder::use_timepoint(const std::string& name, std::size_t at) {

@@ -45,9 +45,15 @@ class JsonNetworkBuilder {
   JsonNetworkBuilder(std::string_view text, const JsonNetworkBuilder& main);
 
   /// The file lists its timepoints: every name used must be among them.
-  void expect_declarations() { has_timepoint_list_ = true; }
-  /// A name in "timepoints" at `at`: an error when listed twice.
+  void expect_declarations();
+  /// A name in "timepoints" at `at`: an error when listed twice. The names of a list that
+  /// comes first are checked at its end, all at once (far faster than one by one).
   void declare_timepoint(const std::string& name, std::size_t at);
+  /// The end of "timepoints": the error of a name listed twice.
+  void end_declarations() const { fail_on_repeat(); }
+  /// Before any other error while "timepoints" is being read: the error of a name listed twice
+  /// so far, which comes first in the text.
+  void fail_on_repeat() const;
   /// The hash of a timepoint name just read, its lookup started (see Timepoints::prefetch).
   [[nodiscard]] std::uint32_t prefetch_timepoint(const std::string& name) const {
     return names().prefetch(name);
@@ -79,6 +85,7 @@ class JsonNetworkBuilder {
 
  private:
   [[noreturn]] void fail(std::size_t offset, const std::string& message) const;
+  [[noreturn]] void listed_twice(TimepointId earlier, std::size_t at) const;
   TimepointId use_timepoint(const std::string& name, std::size_t at);
   TimepointId use_timepoint(const std::string& name, std::uint32_t hash, std::size_t at);
   void renumber_in_declared_order();
@@ -89,6 +96,7 @@ class JsonNetworkBuilder {
   std::string_view text_;
   Network network_;
   bool has_timepoint_list_ = false;
+  mutable bool listing_ = false;             // names listed, not yet checked for repeats
   std::vector<std::size_t> first_use_;       // per timepoint: offset of its first use
   std::vector<std::size_t> declared_;        // per timepoint: 1 + its offset in "timepoints", or 0
   std::vector<TimepointId> declared_order_;  // ids in the order "timepoints" lists them

@@ -14,8 +14,9 @@ inline namespace STN_TICKS {
 namespace {
 
 /// Where the rest of the constraints from `from` may be cut: just after a `}` that a `,` and a
-/// `{` follow, past the middle. A string may hold such text too; then the main reader never
-/// stops there, and drops the piece when it reads past it.
+/// `{` follow, at 45% of the rest (the first thread goes on to add the piece's constraints to
+/// its own, and was measured slower per constraint meanwhile). A string may hold such text
+/// too; then the main reader never stops there, and drops the piece when it reads past it.
 std::optional<std::size_t> piece_start_in(std::string_view text, std::size_t from) {
   const auto blank = [&](std::size_t at) {
     while (at < text.size() &&
@@ -23,8 +24,8 @@ std::optional<std::size_t> piece_start_in(std::string_view text, std::size_t fro
       ++at;
     return at;
   };
-  for (auto at = text.find('}', from + (text.size() - from) / 2); at != std::string_view::npos;
-       at = text.find('}', at + 1)) {
+  for (auto at = text.find('}', from + (text.size() - from) / 100 * 45);
+       at != std::string_view::npos; at = text.find('}', at + 1)) {
     const auto comma = blank(at + 1);
     if (comma < text.size() && text[comma] == ',') {
       const auto next = blank(comma + 1);

@@ -92,15 +92,30 @@ void Timepoints::grow() const {
   }
 }
 
-void Timepoints::index() const {
-  if (indexed_ == names_.size()) return;
+std::optional<std::pair<TimepointId, TimepointId>> Timepoints::index_rest() const {
   grow();
-  for (; indexed_ < names_.size(); ++indexed_) {
+  // Every probe misses the cache: the slots of the names a few ahead are fetched meanwhile.
+  constexpr std::size_t kAhead = 16;
+  std::vector<std::uint32_t> hashes(names_.size() - indexed_);
+  for (std::size_t i = 0; i < hashes.size(); ++i) hashes[i] = hash_name(names_[indexed_ + i]);
+  const auto mask = slots_.size() - 1;
+  std::optional<std::pair<TimepointId, TimepointId>> repeat;
+  for (std::size_t i = 0; i < hashes.size(); ++i, ++indexed_) {
+    if (i + kAhead < hashes.size()) __builtin_prefetch(&slots_[hashes[i + kAhead] & mask]);
     const auto& name = names_[indexed_];
-    const auto hash = hash_name(name);
+    const auto id = static_cast<TimepointId>(indexed_);
     // Keeps the first of equal names, as interning would have.
-    if (!lookup(name, hash)) insert(Slot{key_of(name), hash, static_cast<TimepointId>(indexed_)});
+    if (const auto earlier = lookup(name, hashes[i])) {
+      if (!repeat) repeat.emplace(*earlier, id);
+    } else {
+      insert(Slot{key_of(name), hashes[i], id});
+    }
   }
+  return repeat;
+}
+
+std::optional<std::pair<TimepointId, TimepointId>> Timepoints::first_repeat() const {
+  return indexed_ < names_.size() ? index_rest() : std::nullopt;
 }
 
 std::uint32_t Timepoints::prefetch(std::string_view name) const {

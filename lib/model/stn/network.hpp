@@ -42,8 +42,13 @@ class Timepoints {
   /// The hash of `name` for intern, and the index's slot for it fetched into the cache
   /// meanwhile: a reader that sees a name before it needs the id hides a cache miss.
   [[nodiscard]] std::uint32_t prefetch(std::string_view name) const;
-  /// Adds `name`. REQUIRES: no timepoint has that name yet (the caller knows it is new).
+  /// Adds `name`. REQUIRES: no timepoint has that name yet (the caller knows it is new), or
+  /// first_repeat() is asked before any other lookup.
   TimepointId append_new(std::string name);
+  /// The first timepoint whose name an earlier one has, with that earlier one: (earlier,
+  /// later), or nothing. For names added by append_new without knowing them new; it indexes
+  /// every name at once, far faster than interning them one by one.
+  [[nodiscard]] std::optional<std::pair<TimepointId, TimepointId>> first_repeat() const;
   [[nodiscard]] std::optional<TimepointId> find(std::string_view name) const;
   /// The same, with `hash` from prefetch(name). Only reads, once every name is indexed (after
   /// intern, prefetch or find): threads may call it together while no name is added.
@@ -55,7 +60,12 @@ class Timepoints {
   [[nodiscard]] std::size_t size() const { return names_.size(); }
 
  private:
-  void index() const;
+  /// Indexes the names not yet indexed, if any (inline: every lookup asks).
+  void index() const {
+    if (indexed_ < names_.size()) (void)index_rest();
+  }
+  /// Indexes the names not yet indexed; returns the first that repeats one indexed before.
+  std::optional<std::pair<TimepointId, TimepointId>> index_rest() const;
   void grow() const;
   /// A slot of the index: names of up to 7 bytes are held in it whole (their bytes and length
   /// in `key`), so that finding one reads only the slot; longer ones are compared in names_.
