@@ -94,11 +94,19 @@ void JsonHandler::fail(std::size_t offset, const std::string& message) const {
 }
 
 std::size_t JsonHandler::number_start() const {
-  return json_number_start(text_, offset());
+  return token_ != nullptr ? static_cast<std::size_t>(token_ - text_.data())
+                           : json_number_start(text_, offset());
 }
 
 std::size_t JsonHandler::string_start() const {
-  return json_string_start(text_, offset());
+  return token_ != nullptr ? static_cast<std::size_t>(token_ - text_.data())
+                           : json_string_start(text_, offset());
+}
+
+std::string_view JsonHandler::kept(const std::string& value, std::string& room) const {
+  if (token_ != nullptr) return text_.substr(string_start() + 1, value.size());
+  room = value;
+  return room;
 }
 
 void JsonHandler::unexpected(const char* got, std::size_t at) const {
@@ -142,7 +150,7 @@ void JsonHandler::store_meta(std::size_t start) {
   const auto number_end = json_number_end(text_, start);
   const auto value = text_.substr(start, (number_end > start ? number_end : offset()) - start);
   if (key_ == Key::extension) {
-    extension_->sections.push_back({key_name_, value, start});
+    extension_->sections.push_back({std::string(key_name_), value, start});
     return;
   }
   auto compact = compact_json(value);
@@ -249,11 +257,11 @@ bool JsonHandler::string(string_t& value) {
     else if (key_ == Key::wait)
       pending_.annotation.wait = value;
     else if (key_ == Key::from)
-      pending_.from_hash = builder_.prefetch_timepoint(value), pending_.from = value,
-      pending_.from_offset = start;
+      pending_.from_hash = builder_.prefetch_timepoint(value),
+      pending_.from = kept(value, pending_.from_room), pending_.from_offset = start;
     else if (key_ == Key::to)
-      pending_.to_hash = builder_.prefetch_timepoint(value), pending_.to = value,
-      pending_.to_offset = start;
+      pending_.to_hash = builder_.prefetch_timepoint(value),
+      pending_.to = kept(value, pending_.to_room), pending_.to_offset = start;
     else
       unexpected("a string", start);
     value_done();
@@ -315,7 +323,7 @@ bool JsonHandler::start_array(std::size_t) {
 bool JsonHandler::key(string_t& key) {
   if (skip_depth_ > 0) return true;
   key_offset_ = string_start();
-  key_name_ = key;
+  key_name_ = kept(key, key_room_);
   if (state_ == State::top) {
     key_ = top_key(key);
     if (key_ == Key::unknown && is_extension_key(key)) key_ = Key::extension;

@@ -36,6 +36,9 @@ class JsonHandler : public nlohmann::json_sax<nlohmann::json> {
   ~JsonHandler() override;
 
   const char** cursor() { return &cursor_; }
+  /// Where the plain-JSON driver publishes the start of each string and number token: its
+  /// strings are then the input's own text.
+  const char** token() { return &token_; }
   ParseResult finish();
 
   /// Where a piece is being read: the driver calls resume() when it gets there, just after a
@@ -114,6 +117,9 @@ class JsonHandler : public nlohmann::json_sax<nlohmann::json> {
   void see_key(Key key, std::uint16_t& seen, const std::string& name);
   [[noreturn]] void unexpected(const char* got, std::size_t at) const;
   void store_meta(std::size_t start);
+  /// The text of the string just read: the input's own when the driver says where it is,
+  /// else a copy in `room`.
+  std::string_view kept(const std::string& value, std::string& room) const;
   bool end_constraint();
   void start_piece(std::size_t constraints_start);
   void drop_piece();
@@ -121,11 +127,13 @@ class JsonHandler : public nlohmann::json_sax<nlohmann::json> {
   const Input& input_;
   std::string_view text_;
   const char* cursor_;
+  const char* token_ = nullptr;
   const PageRelease& release_;
   JsonExtension* extension_;
   State state_ = State::start;
   Key key_ = Key::unknown;
-  std::string key_name_;
+  std::string_view key_name_;
+  std::string key_room_;
   std::size_t key_offset_ = 0;
   std::uint16_t top_seen_ = 0;
   PendingConstraint pending_;

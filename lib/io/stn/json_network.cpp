@@ -68,11 +68,11 @@ void JsonNetworkBuilder::fail_on_repeat() const {
     listed_twice(repeat->first, declared_[repeat->second] - 1);
 }
 
-TimepointId JsonNetworkBuilder::use_timepoint(const std::string& name, std::size_t at) {
+TimepointId JsonNetworkBuilder::use_timepoint(std::string_view name, std::size_t at) {
   return use_timepoint(name, network_.timepoints.prefetch(name), at);
 }
 
-TimepointId JsonNetworkBuilder::use_timepoint(const std::string& name, std::uint32_t hash,
+TimepointId JsonNetworkBuilder::use_timepoint(std::string_view name, std::uint32_t hash,
                                               std::size_t at) {
   if (shared_names_ != nullptr || before_new_name_) {
     if (const auto id = names().find(name, hash)) return *id;

@@ -21,7 +21,8 @@ struct PendingConstraint {
   std::size_t offset = 0;
   std::size_t bounds_offset = 0;
   std::size_t bound_offset[2] = {0, 0};
-  std::string from, to;
+  std::string_view from, to;
+  std::string from_room, to_room;  // from and to, where the reader's text does not hold them
   std::uint32_t from_hash = 0, to_hash = 0;  // from Timepoints::prefetch
   std::size_t from_offset = 0, to_offset = 0;
   bool has_from = false, has_to = false, has_bounds = false;
@@ -55,7 +56,7 @@ class JsonNetworkBuilder {
   /// so far, which comes first in the text.
   void fail_on_repeat() const;
   /// The hash of a timepoint name just read, its lookup started (see Timepoints::prefetch).
-  [[nodiscard]] std::uint32_t prefetch_timepoint(const std::string& name) const {
+  [[nodiscard]] std::uint32_t prefetch_timepoint(std::string_view name) const {
     return names().prefetch(name);
   }
   /// `call` runs once, before a timepoint is next added (nullptr: nothing does).
@@ -86,8 +87,8 @@ class JsonNetworkBuilder {
  private:
   [[noreturn]] void fail(std::size_t offset, const std::string& message) const;
   [[noreturn]] void listed_twice(TimepointId earlier, std::size_t at) const;
-  TimepointId use_timepoint(const std::string& name, std::size_t at);
-  TimepointId use_timepoint(const std::string& name, std::uint32_t hash, std::size_t at);
+  TimepointId use_timepoint(std::string_view name, std::size_t at);
+  TimepointId use_timepoint(std::string_view name, std::uint32_t hash, std::size_t at);
   void renumber_in_declared_order();
   [[nodiscard]] const Timepoints& names() const {
     return shared_names_ != nullptr ? *shared_names_ : network_.timepoints;

@@ -59,7 +59,8 @@ void JsonHandler::start_piece(std::size_t constraints_start) {
   builder_.call_before_new_name([this] { drop_piece(); });
   piece_->thread = std::thread([&handler, text = text_, from = *start] {
     try {
-      (void)PlainJson<JsonHandler>(text, handler.cursor(), handler).parse_array_from(from);
+      (void)PlainJson<JsonHandler>(text, handler.cursor(), handler.token(), handler)
+          .parse_array_from(from);
     } catch (const std::bad_alloc&) {
       handler.give_up();  // perhaps in the middle of adding a constraint
     } catch (...) {
@@ -95,7 +96,8 @@ ParseResult read_json(const Input& input, JsonExtension* extension, JsonReading*
     try {
       JsonHandler handler(input, nullptr,
                           second_thread_from(input, reading != nullptr ? *reading : JsonReading{}));
-      if (PlainJson<JsonHandler>(input.text(), handler.cursor(), handler).parse()) {
+      if (PlainJson<JsonHandler>(input.text(), handler.cursor(), handler.token(), handler)
+              .parse()) {
         auto result = handler.finish();
         if (reading != nullptr) reading->alongside = handler.taken_from_piece();
         return result;

@@ -2,7 +2,9 @@
 /// A fast SAX driver for the JSON that programs write: strings of printable ASCII without
 /// escapes, numbers, literals. It calls a handler of nlohmann-json's SAX interface as
 /// nlohmann::json::sax_parse does, with the reading cursor (json_cursor.hpp) where nlohmann's
-/// would be at each event, so that the handler finds the same places. Anything else (an
+/// would be at each event, so that the handler finds the same places, and the start of each
+/// string and number token it hands over, so that the handler need not look for it (and may
+/// take a string's text from the input itself, where it is as it reads). Anything else (an
 /// escape, a byte outside printable ASCII, a byte order mark, a number that nlohmann would
 /// refuse or read as a double that overflows, any syntax error) it leaves to nlohmann: it
 /// returns false, and the caller reads the text again from the start with nlohmann-json,
@@ -26,8 +28,8 @@ inline namespace STN_TICKS {
 template <typename Sax>
 class PlainJson {
  public:
-  PlainJson(std::string_view text, const char** cursor, Sax& sax)
-      : text_(text), cursor_(cursor), sax_(sax) {}
+  PlainJson(std::string_view text, const char** cursor, const char** token, Sax& sax)
+      : text_(text), cursor_(cursor), token_(token), sax_(sax) {}
 
   /// Drives the handler through the whole text; false when the text is not plain JSON (or the
   /// handler returns false, as a SAX handler may).
@@ -71,6 +73,7 @@ class PlainJson {
     }
     if (pos_ == text_.size()) return false;
     out.assign(text_.data() + first, pos_ - first);
+    *token_ = text_.data() + first - 1;
     read_to(++pos_);
     return true;
   }
@@ -105,6 +108,7 @@ class PlainJson {
       if (ec != std::errc{} || end != token.data() + token.size()) return false;
     }
     read_to(pos_ < text_.size() ? pos_ + 1 : pos_);
+    *token_ = token.data();
     scratch_.assign(token);
     return sax_.number_float(0.0, scratch_);
   }
@@ -176,6 +180,7 @@ class PlainJson {
   };
   std::string_view text_;
   const char** cursor_;
+  const char** token_;
   Sax& sax_;
   std::size_t pos_ = 0;
   std::vector<Open> stack_;
