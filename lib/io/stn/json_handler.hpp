@@ -22,9 +22,9 @@ struct JsonPiece;
 
 class JsonHandler : public nlohmann::json_sax<nlohmann::json> {
  public:
-  /// The handler of a whole text. With `second_thread_from`, once the constraints begin, a
-  /// second thread reads the part of them that starts past that many bytes of them (when
-  /// there are that many), for resume() to take over.
+  /// The handler of a whole text. When the constraints, and what follows them, take at least
+  /// `second_thread_from` bytes, a second thread reads them from 45% of those on (a piece),
+  /// for resume() to take when this one gets there.
   JsonHandler(const Input& input, JsonExtension* extension,
               std::size_t second_thread_from = SIZE_MAX);
   /// The handler of a piece: constraints from `start` (just after a constraint's `}`) on, with
