@@ -44,16 +44,29 @@ ParseResult written_and_read(const Network& network, FileFormat format, Dropped&
   return read_network(Input::from_text("back", text), FileFormat::automatic, {.edges_only = true});
 }
 
-/// HEATlab numbers nodes from 1 and its loader adds a root 0 (constraining nothing, as the
-/// writer gives every node an unbounded domain): the network that reading back must give.
+/// The HEATlab node of each timepoint: the origin is the loader's root 0, the others are
+/// numbered from 1 in order.
+std::vector<TimepointId> heatlab_nodes(const Network& network) {
+  std::vector<TimepointId> node(network.timepoints.size());
+  TimepointId next = 1;
+  for (TimepointId v = 0; v < node.size(); ++v) node[v] = network.origin == v ? 0 : next++;
+  return node;
+}
+
+/// What reading back a HEATlab file must give: the root 0 is the origin, whose constraints
+/// were the nodes' domains; without an origin, the loader's default domain [0, inf) puts the
+/// root before every node, as a virtual origin does.
 Network with_heatlab_root(const Network& network) {
+  const auto node = heatlab_nodes(network);
   Network expected;
   expected.decimals = network.decimals;
   expected.timepoints.intern("0");
-  for (TimepointId v = 0; v < network.timepoints.size(); ++v)
-    expected.timepoints.intern(std::to_string(v + 1));
+  for (TimepointId k = 1; k < (network.origin ? node.size() : node.size() + 1); ++k)
+    expected.timepoints.intern(std::to_string(k));
+  for (TimepointId v = 0; v < node.size() && !network.origin; ++v)
+    expected.constraints.push_back({0, node[v], Ticks{0}, Bound{}});
   for (const auto& c : network.constraints)
-    expected.constraints.push_back({c.from + 1, c.to + 1, c.lower, c.upper});
+    expected.constraints.push_back({node[c.from], node[c.to], c.lower, c.upper});
   return expected;
 }
 
@@ -85,10 +98,11 @@ TEST_CASE("foreign: random networks through every writer and back") {
       const auto back = written_and_read(network, format.format, dropped).network;
       if (format.format == FileFormat::heatlab) {
         CHECK(same_distances_at_one_scale(with_heatlab_root(network), back));
+        const auto node = heatlab_nodes(network);
         std::set<Link> renamed;
         for (const auto& [from, to, l, u] : links_of(network)) {
-          renamed.emplace(std::to_string(std::stoi(from.substr(1)) + 1),
-                          std::to_string(std::stoi(to.substr(1)) + 1), l, u);
+          renamed.emplace(std::to_string(node[*network.timepoints.find(from)]),
+                          std::to_string(node[*network.timepoints.find(to)]), l, u);
         }
         CHECK(links_of(back) == renamed);
         continue;
@@ -158,7 +172,7 @@ TEST_CASE("foreign: plain text errors") {
   CHECK(error_of(head + "# Ordinary Edges\n# Contingent Links\n'A' 2 5 'C'\n") ==
         "f:6:1: the file declares 1 ordinary edges, it has 0");
   CHECK(error_of(head + "# Ordinary Edges\n'C' 1 'Z'\n# Contingent Links\n'A' 5 2 'C'\n") ==
-        "f:14:1: a contingent link has bounds 0 <= l <= u, not [5, 2]");
+        "f:14:1: contingent link \"A\" -> \"C\": a link has bounds 0 <= l <= u, not [5, 2]");
   CHECK(error_of(head + "# Ordinary Edges\n'C' x 'Z'\n") == "f:12:5: expected a number, got \"x\"");
   CHECK(error_of("# KIND OF NETWORK\nCSTN\n") ==
         "f:2:1: this is a network of kind \"CSTN\", not an STN or STNU (conditional networks "

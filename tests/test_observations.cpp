@@ -36,7 +36,7 @@ TEST_CASE("observations::ObservationReader") {
   CHECK(error_of("A 0\nX 1\n", network) == "obs:2:1: unknown event \"X\"");
   CHECK(error_of("A zero\n", network) == "obs:1:3: the time \"zero\" is not a number");
   CHECK(error_of("A 1.25\n", network) ==
-        "obs:1:3: the time 1.25 has more decimal places than the network's 1");
+        "obs:1:3: the time 1.25 has more decimal places than the 1 it works at (--decimals)");
   CHECK(error_of("  A\n", network) == "obs:1:3: expected `EVENT TIME`, got \"  A\"");
 }
 
@@ -50,5 +50,5 @@ TEST_CASE("observations::parse_delay and parse_time") {
                     "--delay \"B=+x\": the delay \"x\" is not a number");
   CHECK(parse_time("0.5", network, "--noise") == 5);
   CHECK_THROWS_WITH((void)parse_time("0.55", network, "--noise"),
-                    "--noise: 0.55 has more decimal places than the network's 1");
+                    "--noise: 0.55 has more decimal places than the 1 it works at (--decimals)");
 }

@@ -46,5 +46,5 @@ TEST_CASE("reader::detects the formats of other tools") {
   CHECK(detect_format(R"({"constraints": [{"from": "a", "first_node": 1}]})") == FileFormat::json);
   CHECK(detect_format("<tpns><tpn>") == FileFormat::tpn);
   CHECK_THROWS_WITH((void)detect_format("<garbage"),
-                    "this is XML, but neither GraphML (<graphml>) nor MIT TPN (<tpns>)");
+                    "this is XML, but neither GraphML (<graphml>) nor MIT TPN (<tpns>, <CCTP>)");
 }

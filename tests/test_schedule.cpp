@@ -8,13 +8,30 @@ using namespace stn;
 
 namespace {
 
-/// The windows that the definition gives, from the oracle's matrix.
+/// Whether a chain of constraints with a bound, in either direction, joins each timepoint to
+/// the origin: a fixpoint over the constraints.
+std::vector<bool> joined_to_origin(const Network& network) {
+  std::vector<bool> joined(network.timepoints.size(), false);
+  joined[*network.origin] = true;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const auto& c : network.constraints) {
+      if ((c.lower || c.upper) && joined[c.from] != joined[c.to])
+        joined[c.from] = joined[c.to] = changed = true;
+    }
+  }
+  return joined;
+}
+
+/// The windows that the definition gives, from the oracle's matrix: relative to the origin, or
+/// to a virtual one for what nothing joins to the origin.
 std::vector<Window> oracle_windows(const Network& network) {
   const auto d = test::floyd_warshall(network).d;
   const auto n = network.timepoints.size();
+  const auto joined = network.origin ? joined_to_origin(network) : std::vector<bool>(n, false);
   std::vector<Window> windows(n);
   for (std::size_t v = 0; v < n; ++v) {
-    if (network.origin) {
+    if (joined[v]) {
       const auto o = *network.origin;
       if (d[v][o]) windows[v].earliest = static_cast<Ticks>(-*d[v][o]);
       if (d[o][v]) windows[v].latest = static_cast<Ticks>(*d[o][v]);

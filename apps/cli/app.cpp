@@ -49,10 +49,35 @@ std::vector<std::string> option_names(const CLI::App& command) {
   return names;
 }
 
+/// CLI11's words for a repeated option or a value outside its choices, in ours; others as
+/// they are.
+std::string in_our_words(const std::string& message) {
+  const auto colon = message.find(": ");
+  const auto name = message.substr(0, colon);
+  const auto rest = colon == std::string::npos ? std::string() : message.substr(colon + 2);
+  if (rest.starts_with("At Most ") && rest.find(" but received ") != std::string::npos) {
+    return name + " is given " + rest.substr(rest.rfind(' ') + 1) +
+           " times: it takes one value (give it once)";
+  }
+  if (const auto in = rest.find(" not in {"); in != std::string::npos && rest.ends_with("}")) {
+    auto allowed = rest.substr(in + 9, rest.size() - in - 10);
+    for (std::size_t comma = 0; (comma = allowed.find(',', comma)) != std::string::npos;)
+      allowed.replace(comma, 1, ", "), comma += 2;
+    return name + ": " + stn::quote_name(rest.substr(0, in)) + " is not one of " + allowed;
+  }
+  return message;
+}
+
 /// What went wrong on the command line, in words a person can act on, and where to look.
 int usage_error(const CLI::App& app, const CLI::ParseError& e, int argc, char** argv) {
   if (argc == 1) {
     std::cerr << "stn: error: a command is required\n(try `stn --help`)\n";
+    return kExitUsage;
+  }
+  if (argv[1][0] == '-') {
+    std::cerr << "stn: error: " << stn::quote_name(argv[1])
+              << " before the command: options go after it, as in `stn check --format json "
+                 "FILE`\n(try `stn --help`)\n";
     return kExitUsage;
   }
   const auto* command = argv[1][0] == '-' ? nullptr : find_command(app, argv[1]);
@@ -61,7 +86,7 @@ int usage_error(const CLI::App& app, const CLI::ParseError& e, int argc, char** 
               << stn::did_you_mean(argv[1], subcommand_names(app)) << "\n(try `stn --help`)\n";
     return kExitUsage;
   }
-  std::string message = e.what();
+  std::string message = in_our_words(e.what());
   if (command != nullptr && dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr) {
     const auto extras = command->remaining();
     if (!extras.empty()) {
@@ -101,8 +126,8 @@ void describe_ticks128(CLI::App& app, int& status) {
 void describe_ticks64(CLI::App& app, int& status) {
 #endif
   app.description(
-      "stn: Simple Temporal Networks from the shell: check, apsp, minimize, schedule, dispatch, "
-      "dot, explain.");
+      "Simple Temporal Networks from the shell: check, apsp, minimize, schedule, dispatch, dot, "
+      "explain, compile, convert, gen.");
   app.name("stn");
   app.set_version_flag("--version", std::string("stn ") + STN_VERSION + " (source " + STN_REVISION +
                                         "; " + STN_CGRAPH_BUILT + ")");

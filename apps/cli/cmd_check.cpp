@@ -24,6 +24,8 @@ struct CheckOptions {
   bool witness = false;
   Controllability controllability = Controllability::dynamic;
   stn::DcAlgorithm algorithm = stn::DcAlgorithm::rul;
+  /// The options about contingent links, when given: a note on a file that has none.
+  std::vector<const CLI::Option*> stnu_options;
 };
 
 std::string consistent_text(const stn::Network& network, const stn::DistanceGraph& graph,
@@ -70,11 +72,21 @@ Answer check_controllability(const stn::Network& network, const stn::DistanceGra
           json ? dynamic_json(network, answer) : dynamic_text(network, answer)};
 }
 
+/// How check reads foreign files: with --controllability none, links as plain constraints.
+stn::ForeignOptions foreign_of(const CheckOptions& options) {
+  auto foreign = options.foreign;
+  foreign.links_as_plain = options.controllability == Controllability::none;
+  return foreign;
+}
+
 Answer check_one(const InputOptions& input, const CheckOptions& options) {
   const auto network = load_network(input, Use::stnu);
   const auto graph = stn::distance_graph(network);
   if (options.controllability != Controllability::none && network.contingent_count() > 0)
     return check_controllability(network, graph, options);
+  // --controllability none reads links as plain constraints: it applies to any network.
+  if (network.contingent_count() == 0 && options.controllability != Controllability::none)
+    note_without_links(input.file, options.stnu_options);
   const auto result = stn::check_network(network, graph);
   const bool json = options.format == OutputFormat::json;
   if (!result.consistent()) {
@@ -98,7 +110,7 @@ int check_each(const CheckOptions& options, std::string& out) {
   for (const auto& file : options.files) {
     Answer answer;
     try {
-      answer = check_one({file, options.from, options.foreign}, options);
+      answer = check_one({file, options.from, foreign_of(options)}, options);
     } catch (const stn::Error& e) {
       std::cerr << "stn: error: " << e.located() << "\n";
       answer = {kExitUsage, stn::JsonBuilder::object().string("error", e.located()).text()};
@@ -126,7 +138,7 @@ int run_check(const CheckOptions& options) {
     status = check_each(options, report);
   } else {
     const auto file = options.files.empty() ? std::string("-") : options.files[0];
-    auto answer = check_one({file, options.from, options.foreign}, options);
+    auto answer = check_one({file, options.from, foreign_of(options)}, options);
     report = std::move(answer.report);
     status = answer.status;
   }
@@ -168,16 +180,18 @@ void setup_check(CLI::App& stn, int& status) {
       "--witness", options->witness,
       "when consistent (or strongly controllable), print a schedule that satisfies every "
       "constraint (origin at 0)");
-  add_choice(*command, "--controllability", options->controllability,
-             {{"dynamic", Controllability::dynamic},
-              {"strong", Controllability::strong},
-              {"none", Controllability::none}},
-             "with contingent links: dynamic (a strategy that reacts to durations), strong (one "
-             "schedule for every duration), none (the links as plain constraints)");
-  add_choice(*command, "--algorithm", options->algorithm,
-             {{"rul", stn::DcAlgorithm::rul}, {"morris2014", stn::DcAlgorithm::morris2014}},
-             "the dynamic controllability checker: rul (a search per contingent link, after "
-             "RUL-) or morris2014 (a search per negative node); the same answers");
+  options->stnu_options.push_back(add_choice(
+      *command, "--controllability", options->controllability,
+      {{"dynamic", Controllability::dynamic},
+       {"strong", Controllability::strong},
+       {"none", Controllability::none}},
+      "with contingent links: dynamic (a strategy that reacts to durations), strong (one "
+      "schedule for every duration), none (the links as plain constraints)"));
+  options->stnu_options.push_back(
+      add_choice(*command, "--algorithm", options->algorithm,
+                 {{"rul", stn::DcAlgorithm::rul}, {"morris2014", stn::DcAlgorithm::morris2014}},
+                 "the dynamic controllability checker: rul (a search per contingent link, after "
+                 "RUL-) or morris2014 (a search per negative node); the same answers"));
   on_run(*command, options, status, run_check);
 }
 

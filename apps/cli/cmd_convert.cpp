@@ -46,10 +46,17 @@ void setup_convert(CLI::App& stn, int& status) {
       "             "
       "<to-event>B</to-event><duration><bounded-duration><lower-bound>1</lower-bound>\n"
       "             <upper-bound>10</upper-bound></bounded-duration></duration>...</tpns>\n"
-      "In plain and GraphML a timepoint named Z is the origin and every timepoint is read as at\n"
-      "or after it, as the CSTNU Tool does (--edges-only: the edges alone); they hold integers,\n"
-      "so decimal bounds are written in ticks. HEATlab's loader adds a root 0 before every node;\n"
-      "so does stn. What a format cannot hold is named on standard error.\n\n"
+      "             (also read: the MIT cdru tools' CCTP, <CCTP>, when it has no choices)\n"
+      "Each writer targets its home tool's reader. In plain and GraphML (the CSTNU Tool) a\n"
+      "timepoint named Z is the origin and every timepoint is read as at or after it, as the\n"
+      "Tool does (--edges-only: the edges alone); they hold integers, so decimal bounds are\n"
+      "written in ticks. GraphML files the Tool saved after a check hold the edges it derived\n"
+      "(Type derived or internal): left out with a note (--keep-derived reads them, waits\n"
+      "included). HEATlab's loader adds a root 0 before every node, as stn does: the writer\n"
+      "makes the origin that root and its constraints the nodes' domains, so a round trip adds\n"
+      "no timepoint. TPN requires an id per constraint: those without one get a new one that\n"
+      "repeats none; a start event is written only for an origin. What a format cannot hold (or\n"
+      "what the writer had to add) is named on standard error.\n\n"
       "Exit status: 0 success, 2 bad usage or input, 3 internal error.");
   add_input_options(*command, options->input);
   add_to_option(*command, options->to);

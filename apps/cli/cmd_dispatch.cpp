@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cstdio>
 #include <functional>
 #include <iostream>
 
@@ -28,6 +29,7 @@ struct DispatchOptions {
   PickOptions pick;
   stn::Pick nature = stn::Pick::random;  ///< with contingent links: nature's durations
   const CLI::Option* nature_option = nullptr;
+  const CLI::Option* seed_option = nullptr;
   std::vector<std::string> delays;
   std::string noise;
   std::string observe;
@@ -93,6 +95,13 @@ int observe(const DispatchOptions& options, const stn::DispatchableForm& form,
   int status = kExitOk;
   trace.enabled();
   while (const auto observed = observations.next()) {
+    // Subsystems each report their own member of a rigid unit, at the unit's time.
+    if (dispatcher.executed(observed->event) &&
+        dispatcher.time(observed->event) == observed->time &&
+        dispatcher.unit(observed->event).size() > 1) {
+      trace.ran_with_unit(observed->event);
+      continue;
+    }
     const auto window = trace.window(observed->event);
     if (const auto refusal = execute(observed->event, observed->time)) {
       // The state stays as it was: the run goes on.
@@ -129,15 +138,23 @@ std::string nature_note(const stn::StnuExecutive& executive, const stn::Network&
 /// A network with contingent links: its dispatchable form run by the STNU executive, nature
 /// simulated by --nature or observed.
 int dispatch_stnu(const DispatchOptions& options, const stn::Network& network) {
-  if (!options.delays.empty() || !options.noise.empty() || options.realtime)
+  if (options.realtime) {
     throw stn::Error(
-        std::string(options.realtime          ? "--realtime"
-                    : !options.delays.empty() ? "--delay"
-                                              : "--noise") +
-        ": not for a network with contingent links (nature's durations come from --nature, or "
-        "from --observe)");
+        "--realtime: not for a network with contingent links: the executive must observe when "
+        "nature ends each link, which a run on the clock alone cannot (--simulate draws nature's "
+        "durations with --nature; --observe reads them)");
+  }
+  if (!options.delays.empty() || !options.noise.empty()) {
+    throw stn::Error(std::string(!options.delays.empty() ? "--delay" : "--noise") +
+                     ": not for a network with contingent links: the durations that vary are "
+                     "nature's (--nature picks them, or --observe reads them)");
+  }
+  const auto graph = stn::distance_graph(network);
+  // A form that `stn minimize` wrote runs as it is; a plan is made dispatchable first.
   auto dispatchable =
-      require_dispatchable_stnu(network, stn::distance_graph(network), options.threads);
+      network.dispatchable
+          ? (require_consistent(network, graph) ? std::optional(network) : std::nullopt)
+          : require_dispatchable_stnu(network, graph, options.threads);
   if (!dispatchable) return kExitNo;
   auto form = stn::runnable_stnu(std::move(*dispatchable));
   // Observed times may have decimals; nature simulated picks in the file's own units.
@@ -179,16 +196,29 @@ int run_dispatch(const DispatchOptions& options) {
         "--observe -: the plan is read from standard input; give one of them as a file");
   if (options.decimals > stn::kMaxDecimals)
     throw stn::Error("--decimals: at most " + std::to_string(stn::kMaxDecimals));
-  if (options.time_scale <= 0) throw stn::Error("--time-scale must be positive");
+  // At most a day of wall clock per time unit: a run must end, and its sleeps must be clocks'.
+  if (!(options.time_scale > 0 && options.time_scale <= 86400)) {
+    char written[32];
+    std::snprintf(written, sizeof written, "%g", options.time_scale);
+    throw stn::Error(std::string("--time-scale: expected seconds per time unit, more than 0 and "
+                                 "at most 86400, got ") +
+                     written);
+  }
   const auto network = load_network(options.input, Use::stnu, options.decimals);
   if (network.contingent_count() > 0) return dispatch_stnu(options, network);
-  if (options.nature_option->count() > 0)
-    throw stn::Error("--nature: the network has no contingent links (no durations for nature)");
+  note_without_links(options.input.file, {options.nature_option});
+  if (options.seed_option->count() > 0 && options.pick.pick != stn::Pick::random &&
+      options.noise.empty()) {
+    std::cerr << "stn: note: --seed: nothing is drawn at random here (--pick random and --noise "
+                 "draw, and --nature on a network with contingent links)\n";
+  }
   const auto graph = stn::distance_graph(network);
   auto plan = require_windows(network, graph);
   if (!plan) return kExitNo;
-  auto form = stn::dispatchable_form(network, graph, plan->consistency.potential,
-                                     std::move(plan->windows), options.threads);
+  auto form = network.dispatchable
+                  ? stn::with_origin(network, std::move(plan->windows))
+                  : stn::dispatchable_form(network, graph, plan->consistency.potential,
+                                           std::move(plan->windows), options.threads);
   if (const auto why = stn::raise_decimals(form, options.decimals))
     throw stn::Error("--decimals " + std::to_string(options.decimals) + ": " + *why);
   stn::Dispatcher dispatcher(form.network, form.windows);
@@ -216,7 +246,9 @@ void setup_dispatch(CLI::App& stn, int& status) {
       "The dispatcher of Muscettola, Morris & Tsamardinos (1998) on the minimal dispatchable\n"
       "network: an event runs only when enabled (every event it must follow over a negative edge\n"
       "has run) and active (now is inside its window); each run is propagated to its neighbours.\n"
-      "Simultaneous events (joined by [0, 0]) run together. Times are relative to the origin\n"
+      "Simultaneous events (joined by [0, 0]: a rigid unit) run together; with --observe, each\n"
+      "member may be reported at the unit's time (separate subsystems do), and a unit joined to\n"
+      "a contingent end runs when nature ends the link. Times are relative to the origin\n"
       "(at 0); without an origin, a virtual one precedes every event.\n"
       "  --simulate (default)  a clock runs the plan; --pick chooses times, --delay and --noise\n"
       "                        perturb them to show what the flexibility absorbs\n"
@@ -235,13 +267,17 @@ void setup_dispatch(CLI::App& stn, int& status) {
       "or the wait is over); contingent events are nature's: --nature picks their durations in\n"
       "--simulate, and in --observe they are read like any event, refused outside their link's\n"
       "bounds or before its activation. Nature's events of a tick come before the executive's.\n"
-      "A network that is not dynamically controllable exits 1 with the certificate.\n\n"
+      "A network that is not dynamically controllable exits 1 with the certificate. A form\n"
+      "that `stn minimize` wrote (\"form\": \"dispatchable\") runs as it is, not derived again.\n"
+      "Options about contingent links on a network without any (--nature) are a note, not an\n"
+      "error, so that one command line runs over a folder of files.\n\n"
       "Exit status: 0 success, 1 inconsistent plan, a refused execution (the violated\n"
       "constraint is named) or an unfinished plan, 2 bad usage or input, 3 internal error.");
   add_input_options(*command, options->input);
   auto* simulate = command->add_flag("--simulate", options->simulate,
                                      "run the plan on a simulated clock (the default)");
   add_pick_options(*command, options->pick);
+  options->seed_option = command->get_option("--seed");
   options->nature_option = add_choice(*command, "--nature", options->nature,
                                       {{"earliest", stn::Pick::earliest},
                                        {"latest", stn::Pick::latest},

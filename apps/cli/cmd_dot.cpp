@@ -58,10 +58,29 @@ std::optional<stn::Drawing> consistent_stage(const stn::Network& network,
   return drawing;
 }
 
+/// The steps of a certificate of "not dynamically controllable" as the arcs of a cycle, so
+/// that a drawing highlights its constraints as it does a negative cycle's.
+stn::NegativeCycle certificate_cycle(const stn::SemiReducibleCycle& certificate) {
+  stn::NegativeCycle cycle{{}, certificate.sum};
+  for (const auto& step : certificate.steps) {
+    cycle.arcs.push_back({step.from, step.to, step.weight,
+                          step.lower ? stn::ArcSource::lower_of(step.constraint)
+                                     : stn::ArcSource::upper_of(step.constraint)});
+  }
+  return cycle;
+}
+
 /// The input or distance stage, drawn even when inconsistent (the cycle highlighted); in time
-/// order when consistent.
+/// order when consistent. The input stage of an STNU that is not dynamically controllable
+/// highlights the certificate.
 stn::Drawing input_stage(const stn::Network& network, bool distance) {
   const auto graph = stn::distance_graph(network);
+  if (!distance && network.contingent_count() > 0) {
+    const auto dc = stn::check_dynamic_controllability(network, graph);
+    if (dc.cycle)
+      return stn::input_drawing(network, certificate_cycle(*dc.cycle), "input",
+                                "not dynamically controllable");
+  }
   const auto consistency = stn::check_network(network, graph);
   auto drawing = distance ? stn::distance_drawing(network, consistency.cycle)
                           : stn::input_drawing(network, consistency.cycle);
@@ -86,9 +105,15 @@ int run_dot(const DotOptions& options) {
   using Stage = DotOptions::Stage;
   // The input stage draws contingent links as such, the minimal stage an STNU's dispatchable
   // form; the others compute on them as plain.
-  const bool stnu_stage = options.stage == Stage::input || options.stage == Stage::minimal;
+  const bool stnu_stage = options.stage != Stage::distance && options.stage != Stage::apsp;
   const auto network = load_network(options.input, stnu_stage ? Use::stnu : Use::compute);
   std::optional<stn::Drawing> drawing;
+  if (options.stage == Stage::schedule && network.contingent_count() > 0) {
+    throw stn::Error(
+        "--stage schedule: a network with contingent links has no one schedule to draw (nature "
+        "chooses the durations; `stn schedule` says whether a fixed one exists); --stage input "
+        "draws the network and its certificate, --stage minimal the form an executive runs");
+  }
   if (options.stage == Stage::minimal && network.contingent_count() > 0) {
     drawing = dispatchable_stage(network, options.threads);
     if (!drawing) return kExitNo;
@@ -122,8 +147,12 @@ void setup_dot(CLI::App& stn, int& status) {
       "are ranked by their earliest time (those at one time stacked); the origin is a double\n"
       "circle. An inconsistent network is drawn at the input and distance stages with its\n"
       "negative cycle in red; the other stages exit 1 with the conflict, as check does.\n"
-      "Contingent links are drawn dashed and double-headed; with them, the minimal stage is the\n"
-      "dispatchable form (stn minimize), its waits dotted purple (`>= w unless C`).\n\n"
+      "Contingent links are drawn dashed and double-headed; with them, the input stage of a\n"
+      "network that is not dynamically controllable has its certificate in red (check's\n"
+      "semi-reducible cycle), the minimal stage is the dispatchable form (stn minimize), its\n"
+      "waits dotted purple (`>= w unless C`), and the schedule stage is refused: nature's\n"
+      "durations leave no one schedule to draw (`stn schedule` says whether a fixed one exists).\n"
+      "The drawing is of the graph; a timeline of the times is `stn schedule`'s table.\n\n"
       "Exit status: 0 success, 1 inconsistent (later stages), 2 bad usage or input, 3 internal "
       "error.");
   add_input_options(*command, options->input);

@@ -1,5 +1,7 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
+#include "cli/controllability_report.hpp"
+#include "stn/controllability.hpp"
 #include "stn/explain.hpp"
 #include "stn/json_writer.hpp"
 #include "stn/parallel.hpp"
@@ -114,14 +116,44 @@ std::string chain_json(const stn::Network& network, const std::optional<stn::Cha
       .text();
 }
 
+/// An STNU that is consistent when the executive picks every duration: its certificate when it
+/// is not dynamically controllable (what explain can say of it), the plain answer when it is;
+/// nothing when it is not even consistent (explained as any inconsistent network).
+std::optional<int> explain_controllability(const stn::Network& network,
+                                           const stn::DistanceGraph& graph,
+                                           const ExplainOptions& options) {
+  const auto answer = stn::check_dynamic_controllability(network, graph);
+  if (answer.inconsistent) return std::nullopt;
+  stn::Output out(options.output);
+  if (options.format == OutputFormat::json) {
+    out << dynamic_json(network, answer) << "\n";
+  } else {
+    out << dynamic_text(network, answer)
+        << (answer.controllable()
+                ? "nothing to repair (name two timepoints to see why a bound holds, or one for "
+                  "its window)\n"
+                : "explain repairs plain consistency, which holds here: what defeats the plan "
+                  "are nature's durations marked above; loosen a bound of the cycle, or narrow a "
+                  "link it crosses\n");
+  }
+  out.commit();
+  return answer.controllable() ? kExitOk : kExitNo;
+}
+
 int run_explain(const ExplainOptions& options) {
   if (options.arguments.size() > 3)
     throw stn::Error("expected FILE and at most two timepoints, got " +
                      std::to_string(options.arguments.size()) + " arguments");
   InputOptions input{options.arguments.empty() ? "-" : options.arguments[0], options.from,
                      options.foreign};
-  const auto network = load_network(input);
+  // Without timepoints named, an STNU is explained as check decides it; a bound or window is
+  // explained with its links read as plain constraints (load_network says so).
+  const bool whole = options.arguments.size() <= 1;
+  const auto network = load_network(input, whole ? Use::stnu : Use::compute);
   const auto graph = stn::distance_graph(network);
+  if (whole && network.contingent_count() > 0) {
+    if (const auto status = explain_controllability(network, graph, options)) return *status;
+  }
   // Both answers search the reversed graph too: a second core builds it during the check.
   stn::DistanceGraph into;
   stn::Consistency consistency;
@@ -224,8 +256,16 @@ void setup_explain(CLI::App& stn, int& status) {
   command->add_flag("--all", options->all,
                     "on an inconsistent network, every minimal conflict (each a different "
                     "negative cycle), up to --limit");
-  command->add_option("--limit", options->limit, "how many conflicts --all lists at most")
+  command
+      ->add_option("--limit", options->limit, "how many conflicts --all lists at most (1 or more)")
       ->check(non_negative())
+      ->check(CLI::Validator(
+          [](const std::string& text) {
+            return text.find_first_not_of("0+") == std::string::npos
+                       ? std::string("expected 1 or more, got ") + text
+                       : std::string();
+          },
+          "", "positive"))
       ->capture_default_str();
   on_run(*command, options, status, run_explain);
 }

@@ -1,5 +1,7 @@
 #include "stn/generate.hpp"
 
+#include <iostream>
+
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
 #include "stn/dimacs_writer.hpp"
@@ -65,6 +67,13 @@ int run_gen(GenOptions options) {
   if (options.dc || options.not_dc) options.generate.controllable = options.dc;
   validate(options.generate);
   const auto network = stn::generate(options.generate);
+  const auto asked = options.generate.constraints;
+  if (options.generate.family == stn::Family::random && network.constraints.size() < asked &&
+      options.generate.inconsistent == 0) {
+    std::cerr << "stn: note: gen: " << network.constraints.size() << " constraints of the " << asked
+              << " drawn: a pair drawn twice is one constraint, and a timepoint drawn with "
+                 "itself none\n";
+  }
   if (!options.shuffle_arcs) {
     write_network(network, options.to, options.output);
     return kExitOk;

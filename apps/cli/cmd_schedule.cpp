@@ -147,6 +147,14 @@ int run_schedule(const ScheduleOptions& options) {
   if (!plan) return kExitNo;
   const stn::ScheduleInput input{graph, plan->consistency.potential, network.origin};
   const auto& windows = plan->windows;
+  if (network.origin) {
+    if (const auto apart = stn::apart_from_origin(graph, *network.origin).size(); apart > 0) {
+      std::cerr << "stn: note: " << apart << (apart == 1 ? " timepoint is" : " timepoints are")
+                << " joined to the origin "
+                << stn::quote_name(network.timepoints.name(*network.origin))
+                << " by no constraint: placed at or after it, as with a virtual origin\n";
+    }
+  }
   std::vector<stn::Ticks> times;
   using Policy = ScheduleOptions::Policy;
   if (options.policy == Policy::greedy) {
@@ -174,7 +182,9 @@ void setup_schedule(CLI::App& stn, int& status) {
   command->footer(
       "Windows are relative to the origin (at 0): [-d(v, origin), d(origin, v)], from two\n"
       "single-source shortest paths. Without an origin, a virtual one precedes every timepoint:\n"
-      "windows start at the earliest possible time and are open-ended.\n"
+      "windows start at the earliest possible time and are open-ended. A timepoint that no\n"
+      "chain of constraints joins to the origin is at or after it, as with a virtual one (as\n"
+      "the CSTNU Tool and HEATlab read their files); a note says how many.\n"
       "Policies: earliest (every timepoint at its earliest), latest (at its latest, within the\n"
       "earliest schedule's makespan), greedy (the lecture's offline scheduling on the minimal\n"
       "dispatchable network: each event in turn at the time --pick chooses in its window).\n"

@@ -26,6 +26,10 @@ void add_foreign_options(CLI::App& command, stn::ForeignOptions& options) {
   command.add_flag("--edges-only", options.edges_only,
                    "GraphML and plain text: read the edges alone (by default, as the CSTNU "
                    "Tool does, every timepoint is at or after the one named Z)");
+  command.add_flag("--keep-derived", options.keep_derived,
+                   "GraphML: also read the edges the CSTNU Tool derived and saved (Type derived "
+                   "or internal; by default left out, with a note): ordinary ones as "
+                   "constraints, upper-case ones as waits, so that dispatch runs the Tool's form");
 }
 
 namespace {
@@ -90,6 +94,27 @@ void add_to_option(CLI::App& command, stn::FileFormat& format) {
   add_choice(command, "--format,--to", format, network_format_choices(), "output format");
 }
 
+namespace {
+
+/// A constraint from a timepoint to itself says nothing when its bounds hold 0 (and is a
+/// conflict, which the commands report, when they do not): a typo, most likely.
+void warn_of_self_loops(const stn::Network& network, const std::string& name) {
+  std::size_t loops = 0, first = 0;
+  for (std::size_t i = 0; i < network.constraints.size(); ++i) {
+    const auto& c = network.constraints[i];
+    const bool holds_zero = (!c.lower || *c.lower <= 0) && (!c.upper || *c.upper >= 0);
+    if (c.from != c.to || network.is_wait(i) || !holds_zero) continue;
+    if (loops++ == 0) first = i;
+  }
+  if (loops == 0) return;
+  std::cerr << "stn: warning: " << name << ": constraint " << network.describe(first)
+            << " joins a timepoint to itself"
+            << (loops > 1 ? " (and " + std::to_string(loops - 1) + " more)" : std::string())
+            << ": t - t is 0, which its bounds allow, so it says nothing\n";
+}
+
+}  // namespace
+
 stn::Network load_network(const InputOptions& options, Use use, int decimals) {
   const auto input = stn::Input::open(options.file);
   auto parsed = [&] {
@@ -106,6 +131,9 @@ stn::Network load_network(const InputOptions& options, Use use, int decimals) {
   stn::Input::forget_standard_input();  // read in the ticks it needs: not again
   for (const auto& warning : parsed.warnings)
     std::cerr << "stn: warning: " << warning.located() << "\n";
+  for (const auto& note : parsed.notes)
+    std::cerr << "stn: note: " << input.name() << ": " << note << "\n";
+  warn_of_self_loops(parsed.network, input.name());
   if (use == Use::compute) {
     if (const auto links = parsed.network.contingent_count(); links > 0) {
       std::cerr << "stn: note: " << input.name() << ": "
@@ -117,6 +145,15 @@ stn::Network load_network(const InputOptions& options, Use use, int decimals) {
     }
   }
   return std::move(parsed.network);
+}
+
+void note_without_links(const std::string& file, const std::vector<const CLI::Option*>& given) {
+  for (const auto* option : given) {
+    if (option->count() == 0) continue;
+    std::cerr << "stn: note: " << (stn::is_standard_input(file) ? "<stdin>" : file) << ": "
+              << option->get_name()
+              << ": the network has no contingent links, so it does not apply\n";
+  }
 }
 
 void add_resource_options(CLI::App& command, ResourceOptions& options) {

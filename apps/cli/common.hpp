@@ -62,9 +62,9 @@ struct InputOptions {
 /// What a command prints: `--format`, or the network format of `--to`.
 enum class OutputFormat { text, json, table };
 
-/// Adds `[FILE]`, `--from` and `--edges-only`.
+/// Adds `[FILE]`, `--from`, `--edges-only` and `--keep-derived`.
 void add_input_options(CLI::App& command, InputOptions& options);
-/// Adds `--edges-only`.
+/// Adds `--edges-only` and `--keep-derived`.
 void add_foreign_options(CLI::App& command, stn::ForeignOptions& options);
 /// Adds `--from`.
 void add_from_option(CLI::App& command, stn::FileFormat& from);
@@ -159,6 +159,11 @@ struct PickOptions {
   std::uint64_t seed = 1;
 };
 void add_pick_options(CLI::App& command, PickOptions& options);
+
+/// Options about contingent links that are meaningful for the command but have nothing to act
+/// on in `file`, which has none: a note each on standard error for those given (a script that
+/// runs one command line over many files goes on).
+void note_without_links(const std::string& file, const std::vector<const CLI::Option*>& given);
 
 /// Registers a subcommand whose callback stores run()'s exit status in `status`.
 template <typename Options, typename Run>

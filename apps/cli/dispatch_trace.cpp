@@ -111,6 +111,22 @@ void Trace::refused(const std::string& event, stn::Ticks time, const stn::Refusa
        (constraints.empty() ? "" : " (violates " + constraints + ")"));
 }
 
+void Trace::ran_with_unit(stn::TimepointId event) {
+  const auto at = form_.network.decimal_text(*dispatcher_.time(event));
+  std::string unit;
+  auto members = stn::JsonBuilder::array();
+  for (const auto m : dispatcher_.unit(event)) {
+    unit += (unit.empty() ? "" : "+") + name(m);
+    members.item(stn::json_quote(name(m)));
+  }
+  line(json_ ? stn::JsonBuilder::object()
+                   .raw("time", at)
+                   .string("reported", name(event))
+                   .raw("ran_with", members.text())
+                   .text()
+             : at + "  " + name(event) + "  ran with its rigid unit " + unit);
+}
+
 void Trace::due(stn::TimepointId event, stn::Ticks time) {
   const auto at = form_.network.decimal_text(time);
   for (const auto m : dispatcher_.unit(event)) {

@@ -44,6 +44,8 @@ class Trace {
             Enabled enabled);
   void refused(const std::string& event, stn::Ticks time, const stn::Refusal& refusal);
   void enabled();
+  /// A member of a rigid unit reported at the time the unit ran: a confirmation, not an error.
+  void ran_with_unit(stn::TimepointId event);
   void due(stn::TimepointId event, stn::Ticks time);
 
  private:

@@ -246,14 +246,18 @@ std::string bash_completion(const CLI::App& stn) {
       "    mapfile -t COMPREPLY < <(compgen -W \"$commands help --help --version\" -- \"$cur\")\n"
       "    return\n"
       "  fi\n"
-      "  local options=\"\"\n"
+      "  local options=\"\" values=\"\"\n"
       "  case \"${COMP_WORDS[1]}\" in\n"
       "    help) mapfile -t COMPREPLY < <(compgen -W \"$commands\" -- \"$cur\"); return ;;\n";
   for (const auto* command : commands_of(stn)) {
     script += "    " + command->get_name() + ")\n      case \"$prev\" in\n";
-    std::vector<std::string> all;
+    std::vector<std::string> all, values;
     for (const auto* option : options_of(*command)) {
-      if (option->get_positional()) continue;
+      if (option->get_positional()) {
+        const auto list = choices(*option);  // a family, say, rather than a file
+        values.insert(values.end(), list.begin(), list.end());
+        continue;
+      }
       const auto names = names_of(*option);
       all.insert(all.end(), names.begin(), names.end());
       if (!takes_value(*option)) continue;
@@ -270,12 +274,15 @@ std::string bash_completion(const CLI::App& stn) {
         script += "        " + pattern + ") return ;;\n";
       }
     }
-    script += "      esac\n      options=\"" + words(all) + "\" ;;\n";
+    script += "      esac\n      options=\"" + words(all) + "\"" +
+              (values.empty() ? "" : " values=\"" + words(values) + "\"") + " ;;\n";
   }
   script +=
       "  esac\n"
       "  if [[ $cur == -* ]]; then\n"
       "    mapfile -t COMPREPLY < <(compgen -W \"$options\" -- \"$cur\")\n"
+      "  elif [[ -n $values ]]; then\n"
+      "    mapfile -t COMPREPLY < <(compgen -W \"$values\" -- \"$cur\")\n"
       "  else\n"
       "    mapfile -t COMPREPLY < <(compgen -f -- \"$cur\")\n"
       "  fi\n"

@@ -186,6 +186,7 @@ DispatchableArcs minimize_filter(const DistanceMatrix& d) {
 
 Network dispatchable_network(const Network& input, const DispatchableArcs& minimal) {
   auto result = with_header_of(input);
+  result.dispatchable = true;
   const PairNaming naming(input);
   // Pair each arc with its reverse, if kept; the first of the two to appear places the pair.
   // The arcs are sorted by (from, to): the reverse of a -> b is looked for among those from b.

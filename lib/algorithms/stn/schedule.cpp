@@ -73,6 +73,23 @@ std::vector<Window> windows_without_origin(const DistanceGraph& graph) {
   return windows;
 }
 
+std::vector<TimepointId> apart_from_origin(const DistanceGraph& graph, TimepointId origin) {
+  std::vector<TimepointId> root(graph.size());
+  for (TimepointId v = 0; v < graph.size(); ++v) root[v] = v;
+  const auto find = [&](TimepointId v) {
+    while (root[v] != v) v = root[v] = root[root[v]];
+    return v;
+  };
+  for (TimepointId u = 0; u < graph.size(); ++u) {
+    for (const auto& arc : graph.out(u)) root[find(u)] = find(arc.head);
+  }
+  std::vector<TimepointId> apart;
+  for (TimepointId v = 0; v < graph.size(); ++v) {
+    if (find(v) != find(origin)) apart.push_back(v);
+  }
+  return apart;
+}
+
 std::vector<Window> execution_windows(const ScheduleInput& input) {
   const auto n = input.graph.size();
   std::vector<Window> windows(n);
@@ -83,6 +100,11 @@ std::vector<Window> execution_windows(const ScheduleInput& input) {
   for (TimepointId v = 0; v < n; ++v) {
     if (to_origin[v]) windows[v].earliest = negate(*to_origin[v]);
     windows[v].latest = from_origin[v];
+  }
+  // No constraint relates them to the origin: they follow it, as they would a virtual one.
+  if (const auto apart = apart_from_origin(input.graph, *input.origin); !apart.empty()) {
+    const auto after_all = windows_without_origin(input.graph);
+    for (const auto v : apart) windows[v] = after_all[v];
   }
   return windows;
 }

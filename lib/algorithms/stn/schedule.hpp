@@ -27,8 +27,14 @@ struct ScheduleInput {
 };
 
 /// Each timepoint's window: with an origin O, [-d(v,O), d(O,v)]; without one, earliest is the
-/// longest chain of lower bounds that must come before v (>= 0) and latest is unbounded.
+/// longest chain of lower bounds that must come before v (>= 0) and latest is unbounded. A
+/// timepoint that no chain of constraints joins to O (apart_from_origin) is at or after O: its
+/// window is the one without an origin, as the CSTNU Tool and HEATlab read their files.
 [[nodiscard]] std::vector<Window> execution_windows(const ScheduleInput& input);
+
+/// The timepoints that no chain of arcs, in either direction, joins to `origin`.
+[[nodiscard]] std::vector<TimepointId> apart_from_origin(const DistanceGraph& graph,
+                                                         TimepointId origin);
 
 /// execution_windows without an origin. They need no potentials: a caller may compute them
 /// beside the consistency check. Throws std::logic_error when the graph is inconsistent.

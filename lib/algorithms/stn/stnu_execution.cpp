@@ -239,10 +239,11 @@ std::optional<std::uint32_t> StnuExecutive::link_ending_at(TimepointId v) const 
 std::optional<Ticks> StnuExecutive::past_waits(TimepointId v, Ticks start,
                                                std::optional<Refusal>* why) const {
   const auto& net = form_.network;
-  for (const auto member : dispatcher_.unit(v)) {
+  const auto unit = dispatcher_.unit(v);
+  for (const auto member : unit) {
     for (const auto& wait : waits_[member]) {
       const auto& link = links_[wait.link];
-      if (dispatcher_.executed(link.contingent)) continue;
+      if (dispatcher_.executed(link.contingent) || in_unit(unit, link.contingent)) continue;
       const auto activated = dispatcher_.time(link.activation);
       if (!activated || add(*activated, wait.lower) > start) {
         if (why != nullptr) {
@@ -263,23 +264,29 @@ std::optional<Ticks> StnuExecutive::past_waits(TimepointId v, Ticks start,
   return start;
 }
 
+bool StnuExecutive::in_unit(std::span<const TimepointId> unit, TimepointId v) {
+  return std::find(unit.begin(), unit.end(), v) != unit.end();
+}
+
 std::optional<TimepointId> StnuExecutive::nature_decides(TimepointId v) const {
   const auto unit = dispatcher_.unit(v);
   for (const auto member : unit) {
     if (link_of_end_[member] == kNoLink) continue;
-    const auto a = links_[link_of_end_[member]].activation;
-    if (std::find(unit.begin(), unit.end(), a) == unit.end()) return member;
+    if (!in_unit(unit, links_[link_of_end_[member]].activation)) return member;
   }
   return std::nullopt;
 }
 
 Window StnuExecutive::window(TimepointId v) const {
   auto w = dispatcher_.window(v);
-  for (const auto member : dispatcher_.unit(v)) {
+  const auto unit = dispatcher_.unit(v);
+  for (const auto member : unit) {
     for (const auto& wait : waits_[member]) {
       const auto& link = links_[wait.link];
       const auto activated = dispatcher_.time(link.activation);
-      if (!activated || dispatcher_.executed(link.contingent)) continue;
+      // A wait for a member of the unit ends as the unit runs.
+      if (!activated || dispatcher_.executed(link.contingent) || in_unit(unit, link.contingent))
+        continue;
       const auto end = add(*activated, wait.lower);
       if (!w.earliest || *w.earliest < end) w.earliest = end;
     }

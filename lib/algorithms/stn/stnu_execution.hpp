@@ -17,6 +17,7 @@
 #include <optional>
 #include <queue>
 #include <random>
+#include <span>
 #include <vector>
 
 #include "stn/controllability.hpp"
@@ -92,6 +93,7 @@ class StnuExecutive {
   /// A member of v's unit that nature decides: a contingent end whose activation is in
   /// another unit (a link of [0, 0] ends with its activation, in its unit).
   [[nodiscard]] std::optional<TimepointId> nature_decides(TimepointId v) const;
+  [[nodiscard]] static bool in_unit(std::span<const TimepointId> unit, TimepointId v);
   /// When v's unit can run, from now on, if the executive chose it: nothing when it has run,
   /// is not enabled, is nature's, waits for an activation, or its waits pass its deadline.
   [[nodiscard]] std::optional<Ticks> start_of(TimepointId v) const;

@@ -138,30 +138,30 @@ std::string integer_text(Ticks ticks) {
   return ticks_text(ticks, 0);
 }
 
-void append_ticks(std::string& out, Ticks ticks, int decimals) {
-  // No trailing zeros: they go before the digits are made (most times are whole numbers).
-  for (; decimals > 0 && ticks % 10 == 0; --decimals) ticks /= 10;
-  char buffer[48];
-#ifdef STN_WIDE_TICKS
-  // std::to_chars knows no __int128: digits from the magnitude, last first.
-  auto magnitude = ticks < 0 ? UnsignedTicks{0} - static_cast<UnsignedTicks>(ticks)
-                             : static_cast<UnsignedTicks>(ticks);
+namespace {
+
+/// The digits of `value` (a '-' first when negative) at the start of `buffer`; returns their
+/// end. std::to_chars knows no __int128: digits from the magnitude, last first.
+char* int128_digits(Int128 value, char (&buffer)[48]) {
+  __extension__ using Unsigned = unsigned __int128;
+  auto magnitude =
+      value < 0 ? Unsigned{0} - static_cast<Unsigned>(value) : static_cast<Unsigned>(value);
   char* end = buffer + sizeof buffer;
   char* begin = end;
   do {
     *--begin = static_cast<char>('0' + static_cast<int>(magnitude % 10));
     magnitude /= 10;
   } while (magnitude != 0);
-  if (ticks < 0) *--begin = '-';
+  if (value < 0) *--begin = '-';
   std::memmove(buffer, begin, static_cast<std::size_t>(end - begin));
-  end = buffer + (end - begin);
-#else
-  const auto end = std::to_chars(buffer, buffer + sizeof buffer, ticks).ptr;
-#endif
-  if (decimals == 0) return void(out.append(buffer, end));
-  const bool negative = ticks < 0;
-  std::string_view digits(buffer + (negative ? 1 : 0), end);
-  if (negative) out += '-';
+  return buffer + (end - begin);
+}
+
+/// `digits` (a '-' first when negative) read with `decimals` places, without trailing zeros.
+void append_places(std::string& out, std::string_view digits, int decimals) {
+  if (decimals == 0) return void(out.append(digits));
+  const bool negative = digits.front() == '-';
+  if (negative) out += '-', digits.remove_prefix(1);
   const auto places = static_cast<std::size_t>(decimals);
   if (digits.size() <= places) {
     out += "0.";
@@ -171,6 +171,29 @@ void append_ticks(std::string& out, Ticks ticks, int decimals) {
     out += '.';
   }
   out.append(digits.substr(digits.size() > places ? digits.size() - places : 0));
+}
+
+}  // namespace
+
+void append_ticks(std::string& out, Ticks ticks, int decimals) {
+  // No trailing zeros: they go before the digits are made (most times are whole numbers).
+  for (; decimals > 0 && ticks % 10 == 0; --decimals) ticks /= 10;
+  char buffer[48];
+#ifdef STN_WIDE_TICKS
+  const auto end = int128_digits(ticks, buffer);
+#else
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, ticks).ptr;
+#endif
+  append_places(out, std::string_view(buffer, static_cast<std::size_t>(end - buffer)), decimals);
+}
+
+std::string decimal_text(Decimal value) {
+  char buffer[48];
+  const auto end = int128_digits(value.mantissa, buffer);
+  std::string out;
+  append_places(out, std::string_view(buffer, static_cast<std::size_t>(end - buffer)),
+                value.places);
+  return out;
 }
 
 }  // namespace STN_TICKS

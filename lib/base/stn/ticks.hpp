@@ -99,6 +99,8 @@ struct DecimalParse {
   std::string error;
 };
 [[nodiscard]] DecimalParse parse_decimal(std::string_view text);
+/// A decimal as text, all its digits (messages about numbers that fit no ticks).
+[[nodiscard]] std::string decimal_text(Decimal value);
 
 /// Ticks back to file units: 1250 with 3 decimals is "1.25"; no trailing zeros.
 [[nodiscard]] std::string ticks_text(Ticks ticks, int decimals);

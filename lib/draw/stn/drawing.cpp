@@ -46,7 +46,7 @@ std::set<std::uint32_t> cycle_sources(const std::optional<NegativeCycle>& cycle)
 }  // namespace
 
 Drawing input_drawing(const Network& network, const std::optional<NegativeCycle>& cycle,
-                      const std::string& stage) {
+                      const std::string& stage, const std::string& verdict) {
   Drawing d{
       counts(network, stage, network.constraints.size(), "constraints"), nodes_of(network), {}, {}};
   const auto in_cycle = cycle_sources(cycle);
@@ -68,7 +68,8 @@ Drawing input_drawing(const Network& network, const std::optional<NegativeCycle>
         {c.from, c.to, network.interval_text(c.lower, c.upper), tooltip_of(network, i),
          network.is_contingent(i) ? EdgeKind::contingent : EdgeKind::constraint, used});
   }
-  if (cycle) d.title += "; inconsistent: the red cycle sums to " + network.decimal_text(cycle->sum);
+  if (cycle)
+    d.title += "; " + verdict + ": the red cycle sums to " + network.decimal_text(cycle->sum);
   return d;
 }
 

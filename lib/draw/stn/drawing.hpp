@@ -41,10 +41,12 @@ struct Drawing {
 };
 
 /// One edge per constraint, labelled [l, u], contingent links distinct; the cycle's constraints
-/// highlighted.
+/// highlighted, and the title says `verdict` of it ("inconsistent", "not dynamically
+/// controllable").
 [[nodiscard]] Drawing input_drawing(const Network& network,
                                     const std::optional<NegativeCycle>& cycle,
-                                    const std::string& stage = "input");
+                                    const std::string& stage = "input",
+                                    const std::string& verdict = "inconsistent");
 
 /// The distance graph: upper arcs solid, lower arcs dashed (no effect on the left-to-right
 /// order of time); the cycle's arcs highlighted.

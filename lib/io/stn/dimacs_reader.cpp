@@ -409,7 +409,7 @@ ParseResult read_dimacs(const Input& input) {
   }
   if (numbering.joinable()) numbering.join();
   name_nodes(state, std::move(numbers));
-  return {std::move(state.network), {}};
+  return {std::move(state.network), {}, {}};
 }
 
 }  // namespace STN_TICKS

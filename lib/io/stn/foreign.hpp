@@ -32,6 +32,12 @@ struct ForeignOptions {
   /// GraphML and plain text: the edges alone, without the CSTNU Tool's rule that every
   /// timepoint is at or after `Z`.
   bool edges_only = false;
+  /// GraphML: also the edges that the CSTNU Tool derived and saved (Type derived or internal):
+  /// ordinary ones as constraints, upper-case ones as waits. By default they are left out.
+  bool keep_derived = false;
+  /// HEATlab, GraphML and plain text: contingent links read as plain constraints (`check
+  /// --controllability none`), so that a link the STNU model refuses is read too.
+  bool links_as_plain = false;
 };
 
 /// The CSTNU Tool's rule: a timepoint named `Z` is the origin and every other timepoint is at

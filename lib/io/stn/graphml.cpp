@@ -110,13 +110,38 @@ class GraphmlReader {
     const auto& type = data["Type"];
     const auto& value = data["Value"];
     const auto& labelled = data["LabeledValue"];
-    if (type == "contingent") return contingent_edge(from, to, value, labelled, place);
-    if (!labelled.empty())
-      throw Error("a labelled value " + quote_name(labelled) + " on an edge of type " +
-                      quote_name(type) + ": a conditional network, not an STN",
+    if (!labelled.empty() && !labelled.starts_with("LC(") && !labelled.starts_with("UC(")) {
+      throw Error("a labelled value " + quote_name(labelled) +
+                      " with propositional labels: a conditional network, not an STN",
                   place);
-    if (value.empty()) throw Error("edge " + source + " -> " + target + " has no Value", place);
-    add(from, to, {std::nullopt, number(value, place)}, place.line, false);
+    }
+    if (type == "contingent") return contingent_edge(from, to, value, labelled, place);
+    const bool derived = type == "derived" || type == "internal";
+    if (!derived && type != "requirement" && !type.empty()) {
+      throw Error("edge " + source + " -> " + target + " has the unknown Type " + quote_name(type) +
+                      " (the CSTNU Tool's types: requirement, contingent, derived, internal)",
+                  place);
+    }
+    if (derived && !options_.keep_derived) {
+      ++derived_left_out_;
+      return;
+    }
+    if (value.empty() && labelled.empty())
+      throw Error("edge " + source + " -> " + target + " has no Value", place);
+    if (!value.empty()) add(from, to, {std::nullopt, number(value, place)}, place.line, false);
+    if (!labelled.empty()) wait_edge(from, to, labelled, place);
+  }
+
+  /// `UC(C):-w` on X -> A: X waits until C has come or w has passed since A (the CSTNU Tool's
+  /// wait), read as the wait `A -> X [w, null]` that `stn minimize` writes.
+  void wait_edge(TimepointId from, TimepointId to, const std::string& labelled, Place place) {
+    const auto [node, value] = label_parts(labelled, place);
+    if (!labelled.starts_with("UC(")) {
+      throw Error("a lower-case value " + quote_name(labelled) +
+                      " on an edge that is not contingent (only a contingent link has one)",
+                  place);
+    }
+    waits_.push_back({to, from, negated(*value, place), node, place.line});
   }
 
   /// `LC(C):x` or `UC(C):-y`: the node named and the number.
@@ -196,7 +221,8 @@ class GraphmlReader {
   }
 
   void add(TimepointId from, TimepointId to, const WrittenInterval& written, std::uint64_t line,
-           bool contingent) {
+           bool link) {
+    const bool contingent = link && !options_.links_as_plain;
     const auto ticks = to_ticks(network_, written);
     if (!ticks.why.empty()) throw Error(ticks.why, Place{line, 1});
     const Constraint c{from, to, ticks.lower, ticks.upper};
@@ -220,16 +246,50 @@ class GraphmlReader {
     }
     if (const auto shared = shared_contingent_end(network_))
       throw Error(shared->message, Place{lines_[shared->later], 1});
+    add_waits();
     if (network_.timepoints.size() == 0) throw Error("a graph without nodes", places_.of(graph));
     apply_z_rule(network_, options_);
     lines_.resize(network_.constraints.size(), 0);
     network_.source = recorded_lines(input_.name(), std::move(lines_));
-    return {std::move(network_), {}};
+    ParseResult result{std::move(network_), {}, {}};
+    if (derived_left_out_ > 0) {
+      result.notes.push_back(
+          std::to_string(derived_left_out_) +
+          (derived_left_out_ == 1 ? " edge that the CSTNU Tool derived is"
+                                  : " edges that the CSTNU Tool derived are") +
+          " left out (Type derived or internal): the answers are those of the network as "
+          "written before its check (--keep-derived reads them)");
+    }
+    return result;
+  }
+
+  /// The waits, after the links they name.
+  void add_waits() {
+    for (const auto& wait : waits_) {
+      const auto contingent = network_.timepoints.find(wait.contingent);
+      if (!contingent) {
+        throw Error("UC(" + wait.contingent + ") names no node", Place{wait.line, 1});
+      }
+      const auto ticks = to_ticks(network_, {wait.lower, std::nullopt});
+      if (!ticks.why.empty()) throw Error(ticks.why, Place{wait.line, 1});
+      Annotation annotation;
+      annotation.wait = wait.contingent;
+      network_.add({wait.activation, wait.waiter, ticks.lower, Bound{}}, std::move(annotation));
+      lines_.push_back(wait.line);
+      if (const auto why = wait_problem(network_, network_.constraints.size() - 1))
+        throw Error("UC(" + wait.contingent + "): " + *why, Place{wait.line, 1});
+    }
   }
 
   struct PlainEdge {
     TimepointId from, to;
     Decimal value;
+    std::uint64_t line;
+  };
+  struct WaitEdge {
+    TimepointId activation, waiter;
+    Decimal lower;
+    std::string contingent;
     std::uint64_t line;
   };
 
@@ -243,6 +303,8 @@ class GraphmlReader {
   DeclaredNames names_declared_;
   std::map<std::pair<TimepointId, TimepointId>, LinkParts> links_;  // (activation, contingent)
   std::vector<PlainEdge> plain_contingent_;
+  std::vector<WaitEdge> waits_;
+  std::size_t derived_left_out_ = 0;
   std::vector<std::uint64_t> lines_;
 };
 

@@ -37,8 +37,11 @@ std::string without_bare_infinity(std::string_view text) {
 
 class HeatlabReader {
  public:
-  explicit HeatlabReader(const Input& input)
-      : input_(input), text_(without_bare_infinity(input.text())), places_(text_) {}
+  HeatlabReader(const Input& input, const ForeignOptions& options)
+      : input_(input),
+        options_(options),
+        text_(without_bare_infinity(input.text())),
+        places_(text_) {}
 
   ParseResult read() {
     const auto start = byte_order_mark(text_);
@@ -57,7 +60,7 @@ class HeatlabReader {
     if (const auto shared = shared_contingent_end(network_))
       fail_at(lines_[shared->later], shared->message);
     network_.source = recorded_lines(input_.name(), std::move(lines_));
-    return {std::move(network_), {}};
+    return {std::move(network_), {}, {}};
   }
 
  private:
@@ -136,8 +139,8 @@ class HeatlabReader {
     const auto from = endpoint("first_node");
     const auto to = endpoint("second_node");
     const auto* type = c.member("type");
-    const bool contingent =
-        c.member("distribution") != nullptr || (type != nullptr && type->text == "stcu");
+    const bool contingent = !options_.links_as_plain && (c.member("distribution") != nullptr ||
+                                                         (type != nullptr && type->text == "stcu"));
     if (type != nullptr && type->text != "stc" && type->text != "stcu")
       fail(*type, "unknown constraint type " + quote_name(type->text) + " (expected stc or stcu)");
     const auto* low = c.member("min_duration");
@@ -149,6 +152,7 @@ class HeatlabReader {
   }
 
   const Input& input_;
+  const ForeignOptions& options_;
   std::string text_;
   PlaceCounter places_;
   Network network_;
@@ -157,52 +161,114 @@ class HeatlabReader {
   std::vector<std::uint64_t> lines_;
 };
 
-/// The node numbers: the names when every name is a number from 1 written without leading
-/// zeros (0 is the loader's root).
+/// The node numbers: the origin is the loader's root 0; the others keep their names when every
+/// one is a number from 1 written without leading zeros, else they are numbered in order.
 std::vector<std::string> node_numbers(const Network& network, Dropped& dropped) {
-  std::vector<std::string> numbers;
+  const auto is_root = [&](TimepointId v) { return network.origin == v; };
   bool all = true;
   for (TimepointId v = 0; v < network.timepoints.size() && all; ++v) {
+    if (is_root(v)) continue;
     const auto& name = network.timepoints.name(v);
     std::uint64_t k = 0;
     const auto [end, ec] = std::from_chars(name.data(), name.data() + name.size(), k);
     all = ec == std::errc{} && end == name.data() + name.size() && name[0] != '0';
   }
-  for (TimepointId v = 0; v < network.timepoints.size(); ++v)
-    numbers.push_back(all ? network.timepoints.name(v) : std::to_string(v + 1));
-  if (!all && network.timepoints.size() > 0)
-    left_out(dropped, "the timepoint names (HEATlab numbers its nodes: 1 is " +
-                          quote_name(network.timepoints.name(0)) + ", in order)");
+  std::vector<std::string> numbers;
+  std::size_t next = 1;
+  for (TimepointId v = 0; v < network.timepoints.size(); ++v) {
+    if (is_root(v))
+      numbers.push_back("0");
+    else
+      numbers.push_back(all ? network.timepoints.name(v) : std::to_string(next++));
+  }
+  if (!all && network.timepoints.size() > (network.origin ? 1U : 0U)) {
+    left_out(dropped, "the timepoint names (HEATlab numbers its nodes from 1, in order" +
+                          std::string(network.origin ? ", the origin is its root 0" : "") + ")");
+  } else if (network.origin && network.timepoints.name(*network.origin) != "0") {
+    left_out(dropped, "the origin's name " + quote_name(network.timepoints.name(*network.origin)) +
+                          " (it is HEATlab's root 0)");
+  }
   return numbers;
+}
+
+/// Each timepoint's domain: its window relative to the origin that the origin's own
+/// constraints with it give (intersected), or nothing when none does.
+struct Domains {
+  std::vector<std::optional<std::pair<Bound, Bound>>> of;  ///< by timepoint
+  std::vector<bool> in_domain;                             ///< by constraint
+  std::size_t merged = 0;
+};
+
+Domains domains_of(const Network& network) {
+  Domains domains{std::vector<std::optional<std::pair<Bound, Bound>>>(network.timepoints.size()),
+                  std::vector<bool>(network.constraints.size(), false), 0};
+  if (!network.origin) return domains;
+  const auto root = *network.origin;
+  for (std::size_t i = 0; i < network.constraints.size(); ++i) {
+    const auto& c = network.constraints[i];
+    if (network.is_contingent(i) || network.is_wait(i) || (c.from == root) == (c.to == root))
+      continue;
+    const bool forward = c.from == root;
+    const auto v = forward ? c.to : c.from;
+    const Bound lower = forward ? c.lower : c.upper ? Bound(negate(*c.upper)) : Bound();
+    const Bound upper = forward ? c.upper : c.lower ? Bound(negate(*c.lower)) : Bound();
+    auto& domain = domains.of[v];
+    if (domain) {
+      ++domains.merged;
+      if (lower && (!domain->first || *lower > *domain->first)) domain->first = lower;
+      if (upper && (!domain->second || *upper < *domain->second)) domain->second = upper;
+    } else {
+      domain.emplace(lower, upper);
+    }
+    domains.in_domain[i] = true;
+  }
+  return domains;
 }
 
 }  // namespace
 
-ParseResult read_heatlab(const Input& input) {
-  return HeatlabReader(input).read();
+ParseResult read_heatlab(const Input& input, const ForeignOptions& options) {
+  return HeatlabReader(input, options).read();
 }
 
 Dropped write_heatlab(Output& out, const Network& network) {
   auto dropped = dropped_annotations(network, Holds{.contingent = true});
-  if (network.origin) left_out(dropped, "the origin (HEATlab's loader adds its own root 0)");
   const auto numbers = node_numbers(network, dropped);
-  // Each node's domain is unbounded: the root that the loader adds then constrains nothing.
+  const auto domains = domains_of(network);
+  if (domains.merged > 0) {
+    left_out(dropped, std::to_string(domains.merged) +
+                          " constraints with the origin as separate constraints (each node has "
+                          "one domain: they are merged into it, the tightest bounds kept)");
+  }
+  const auto number = [&](const Bound& b, const char* infinite) {
+    return b ? network.decimal_text(*b) : "\"" + std::string(infinite) + "\"";
+  };
+  // The loader adds the root 0 and gives every node the domain [0, inf) unless it has one:
+  // without an origin, that is the virtual origin's rule; with one, the origin is that root.
   std::string text = "{\"nodes\": [";
+  bool first = true;
   for (TimepointId v = 0; v < network.timepoints.size(); ++v) {
-    text += (v > 0 ? ", " : "") + std::string("{\"node_id\": ") + numbers[v] +
-            ", \"min_domain\": \"-inf\"}";
+    if (network.origin == v) continue;
+    text += (first ? "" : ", ") + std::string("{\"node_id\": ") + numbers[v];
+    first = false;
+    if (network.origin) {
+      const auto domain = domains.of[v].value_or(std::pair<Bound, Bound>{});
+      text += ", \"min_domain\": " + number(domain.first, "-inf") +
+              ", \"max_domain\": " + number(domain.second, "inf");
+    }
+    text += "}";
   }
   text += "], \"constraints\": [";
+  first = true;
   for (std::size_t i = 0; i < network.constraints.size(); ++i) {
+    if (domains.in_domain[i]) continue;
     const auto& c = network.constraints[i];
-    const auto side = [&](const Bound& b, const char* infinite) {
-      return b ? network.decimal_text(*b) : std::string(infinite);
-    };
-    text += (i > 0 ? ",\n  " : "\n  ") + std::string("{\"first_node\": ") + numbers[c.from] +
+    text += (first ? "\n  " : ",\n  ") + std::string("{\"first_node\": ") + numbers[c.from] +
             ", \"second_node\": " + numbers[c.to] + ", \"type\": \"" +
             (network.is_contingent(i) ? "stcu" : "stc") +
-            "\", \"min_duration\": " + side(c.lower, "\"-inf\"") +
-            ", \"max_duration\": " + side(c.upper, "\"inf\"") + "}";
+            "\", \"min_duration\": " + number(c.lower, "-inf") +
+            ", \"max_duration\": " + number(c.upper, "inf") + "}";
+    first = false;
   }
   out << text << "]}\n";
   return dropped;

@@ -20,7 +20,7 @@ inline namespace STN_TICKS {
 
 /// Reads HEATlab JSON; bounds may be `Infinity`, `"inf"`, `"Infinity"` (and negated). Throws
 /// stn::Error with the place (no file name).
-[[nodiscard]] ParseResult read_heatlab(const Input& input);
+[[nodiscard]] ParseResult read_heatlab(const Input& input, const ForeignOptions& options = {});
 
 /// Writes `network` as HEATlab JSON, nodes numbered from 1 (their names when all are such
 /// numbers), each with an unbounded domain so that the loader's root constrains nothing.

@@ -49,6 +49,7 @@ JsonHandler::Key JsonHandler::top_key(std::string_view k) {
   if (k == "timepoints") return Key::timepoints;
   if (k == "constraints") return Key::constraints;
   if (k == "meta") return Key::meta;
+  if (k == "form") return Key::form;
   return Key::unknown;
 }
 
@@ -158,8 +159,8 @@ void JsonHandler::store_meta(std::size_t start) {
       std::move(compact);
 }
 
-void JsonHandler::see_key(Key key, std::uint16_t& seen, const std::string& name) {
-  const auto bit = static_cast<std::uint16_t>(key);
+void JsonHandler::see_key(Key key, std::uint32_t& seen, const std::string& name) {
+  const auto bit = static_cast<std::uint32_t>(key);
   const auto named = [&](const JsonExtension::Section& s) { return s.key == name; };
   const bool again = key == Key::extension ? std::any_of(extension_->sections.begin(),
                                                          extension_->sections.end(), named)
@@ -244,6 +245,11 @@ bool JsonHandler::string(string_t& value) {
       builder_.network().units = value;
     else if (key_ == Key::origin)
       origin_name_ = value, origin_offset_ = start;
+    else if (key_ == Key::form && value == "dispatchable")
+      builder_.network().dispatchable = true;
+    else if (key_ == Key::form)
+      fail(start, "\"form\" is \"dispatchable\" (a form written by stn minimize), not " +
+                      quote_name(value));
     else
       unexpected("a string", start);
     value_done();
@@ -306,7 +312,7 @@ bool JsonHandler::start_array(std::size_t) {
   }
   if (state_ == State::top_value && key_ == Key::constraints) {
     state_ = State::constraints;
-    if ((top_seen_ & static_cast<std::uint16_t>(Key::timepoints)) != 0) start_piece(start + 1);
+    if ((top_seen_ & static_cast<std::uint32_t>(Key::timepoints)) != 0) start_piece(start + 1);
     return true;
   }
   if (state_ == State::constraint_value && key_ == Key::bounds) {
@@ -350,9 +356,9 @@ bool JsonHandler::end_object() {
 }
 
 bool JsonHandler::end_constraint() {
-  pending_.has_from = (pending_seen_ & static_cast<std::uint16_t>(Key::from)) != 0;
-  pending_.has_to = (pending_seen_ & static_cast<std::uint16_t>(Key::to)) != 0;
-  pending_.has_bounds = (pending_seen_ & static_cast<std::uint16_t>(Key::bounds)) != 0;
+  pending_.has_from = (pending_seen_ & static_cast<std::uint32_t>(Key::from)) != 0;
+  pending_.has_to = (pending_seen_ & static_cast<std::uint32_t>(Key::to)) != 0;
+  pending_.has_bounds = (pending_seen_ & static_cast<std::uint32_t>(Key::bounds)) != 0;
   builder_.add_constraint(pending_);
   state_ = State::constraints;
   if (offset() > piece_start_) drop_piece();  // read past it inside a value: the piece is wrong
@@ -400,10 +406,10 @@ ParseResult JsonHandler::finish() {
   drop_piece();
   if (state_ != State::done) fail(text_.size(), "unexpected end of input");
   std::optional<std::pair<std::string, std::size_t>> origin;
-  if ((top_seen_ & static_cast<std::uint16_t>(Key::origin)) != 0)
+  if ((top_seen_ & static_cast<std::uint32_t>(Key::origin)) != 0)
     origin.emplace(origin_name_, origin_offset_);
-  const bool network = (top_seen_ & static_cast<std::uint16_t>(Key::stn)) != 0 ||
-                       (top_seen_ & static_cast<std::uint16_t>(Key::constraints)) != 0 ||
+  const bool network = (top_seen_ & static_cast<std::uint32_t>(Key::stn)) != 0 ||
+                       (top_seen_ & static_cast<std::uint32_t>(Key::constraints)) != 0 ||
                        (extension_ != nullptr && !extension_->sections.empty());
   if (!network) builder_.not_a_network();
   auto result = builder_.finish(std::move(origin));

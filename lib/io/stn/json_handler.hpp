@@ -83,7 +83,7 @@ class JsonHandler : public nlohmann::json_sax<nlohmann::json> {
     bounds,
     done
   };
-  enum class Key : std::uint16_t {
+  enum class Key : std::uint32_t {
     stn = 1 << 0,
     name = 1 << 1,
     units = 1 << 2,
@@ -100,6 +100,7 @@ class JsonHandler : public nlohmann::json_sax<nlohmann::json> {
     extension = 1 << 13,  ///< a key that a JsonExtension reads
     contingent = 1 << 14,
     wait = 1 << 15,
+    form = 1 << 16,  ///< top level: "dispatchable", a form written by `stn minimize`
   };
   [[nodiscard]] static Key top_key(std::string_view k);
   [[nodiscard]] static Key constraint_key(std::string_view k);
@@ -114,7 +115,7 @@ class JsonHandler : public nlohmann::json_sax<nlohmann::json> {
   void value_done();
   void begin_skip(std::size_t start, bool capture);
   bool skipping_scalar(std::size_t start);
-  void see_key(Key key, std::uint16_t& seen, const std::string& name);
+  void see_key(Key key, std::uint32_t& seen, const std::string& name);
   [[noreturn]] void unexpected(const char* got, std::size_t at) const;
   void store_meta(std::size_t start);
   /// The text of the string just read: the input's own when the driver says where it is,
@@ -135,9 +136,9 @@ class JsonHandler : public nlohmann::json_sax<nlohmann::json> {
   std::string_view key_name_;
   std::string key_room_;
   std::size_t key_offset_ = 0;
-  std::uint16_t top_seen_ = 0;
+  std::uint32_t top_seen_ = 0;
   PendingConstraint pending_;
-  std::uint16_t pending_seen_ = 0;  // keys seen in the constraint object
+  std::uint32_t pending_seen_ = 0;  // keys seen in the constraint object
   // Skipping (unknown keys) and capturing (meta) nested values.
   int skip_depth_ = 0;
   bool capture_ = false;

@@ -197,8 +197,8 @@ std::vector<Error> JsonNetworkBuilder::unknown_key_warnings() const {
   PlaceCounter places(text_);  // first uses are in text order
   for (const auto& key : unknown_keys_) {
     static const std::vector<std::string> known{
-        "stn", "name", "units", "origin", "timepoints", "constraints", "meta",
-        "id",  "from", "to",    "bounds", "label",      "contingent"};
+        "stn", "name", "units", "origin", "timepoints", "constraints", "meta", "form",
+        "id",  "from", "to",    "bounds", "label",      "contingent",  "wait"};
     const auto suggestion = did_you_mean(key.name, known);
     auto message = "unknown key " + quote_name(key.name) + " ignored" +
                    (suggestion.empty() ? " (keep extra data under \"meta\")" : suggestion);
@@ -242,7 +242,7 @@ ParseResult JsonNetworkBuilder::finish(std::optional<std::pair<std::string, std:
   for (const auto& [c, offset] : wait_offsets_) {
     if (const auto why = wait_problem(network_, c)) fail(offset, *why);
   }
-  return {std::move(network_), unknown_key_warnings()};
+  return {std::move(network_), unknown_key_warnings(), {}};
 }
 
 }  // namespace STN_TICKS

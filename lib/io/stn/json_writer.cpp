@@ -94,6 +94,7 @@ JsonNetworkWriter::JsonNetworkWriter(Output& out, const Network& header)
   if (!header.units.empty()) out_ << ",\n  \"units\": " << json_quote(header.units);
   if (header.origin)
     out_ << ",\n  \"origin\": " << json_quote(header.timepoints.name(*header.origin));
+  if (header.dispatchable) out_ << ",\n  \"form\": \"dispatchable\"";
   out_ << ",\n  \"timepoints\": [";
   for (TimepointId v = 0; v < header.timepoints.size(); ++v) {
     out_ << (v == 0 ? "" : ", ") << json_quote(header.timepoints.name(v));

@@ -12,7 +12,12 @@ namespace {
 TicksOrWhy time_of(std::string_view text, const Network& network) {
   const auto parsed = parse_decimal(text);
   if (!parsed.value) return {std::nullopt, quote_name(text) + " is " + parsed.error};
-  return ticks_at_scale(network, *parsed.value, "");
+  if (parsed.value->places > network.decimals) {
+    // The executive works at the places of --decimals (or the file's, when more).
+    return {std::nullopt, std::string(text) + " has more decimal places than the " +
+                              std::to_string(network.decimals) + " it works at (--decimals)"};
+  }
+  return ticks_at_scale(network, *parsed.value, "", text);
 }
 
 }  // namespace

@@ -150,7 +150,8 @@ class PlainReader {
   }
 
   void add(TimepointId from, TimepointId to, const WrittenInterval& written, Place place,
-           std::size_t failed_word, const std::vector<Word>& words, bool contingent) {
+           std::size_t failed_word, const std::vector<Word>& words, bool link) {
+    const bool contingent = link && !options_.links_as_plain;
     const auto ticks = to_ticks(network_, written);
     if (!ticks.why.empty())
       throw Error(ticks.why, words[ticks.failed_upper ? failed_word : 1].place);
@@ -201,7 +202,7 @@ class PlainReader {
     apply_z_rule(network_, options_);
     lines_.resize(network_.constraints.size(), 0);
     network_.source = recorded_lines(input_.name(), std::move(lines_));
-    return {std::move(network_), std::move(warnings_)};
+    return {std::move(network_), std::move(warnings_), {}};
   }
 
   const Input& input_;

@@ -29,11 +29,32 @@ const std::vector<FormatName>& network_formats() {
 
 namespace {
 
-/// HEATlab JSON: numbered nodes ("node_id"), constraints between them ("first_node").
+bool is_word_char(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+}
+
+/// `[5, 10] drive` or `[5, 10] {Sequence` starts an RMPL plan; any other `[` a JSON array
+/// (which is no STN: the JSON reader says so).
+FileFormat json_array_or_rmpl(std::string_view rest) {
+  const auto close = rest.find(']');
+  if (close == std::string_view::npos) return FileFormat::json;
+  const auto inside = rest.substr(1, close - 1);
+  const bool bounds = !inside.empty() &&
+                      inside.find_first_not_of("0123456789.,eE+- \t\r\n") == std::string_view::npos;
+  const auto after = rest.find_first_not_of(" \t\r\n", close + 1);
+  return bounds && after != std::string_view::npos &&
+                 (is_word_char(rest[after]) || rest[after] == '{')
+             ? FileFormat::rmpl
+             : FileFormat::json;
+}
+
+/// HEATlab JSON: numbered nodes ("nodes", "node_id"), constraints between them ("first_node").
 bool is_heatlab(std::string_view json) {
   const auto head = json.substr(0, 1 << 16);
   const auto has = [&](std::string_view key) { return head.find(key) != std::string_view::npos; };
-  return (has("\"first_node\"") || has("\"node_id\"")) && !has("\"from\"");
+  return (has("\"first_node\"") || has("\"node_id\"") ||
+          (has("\"nodes\"") && has("\"constraints\""))) &&
+         !has("\"from\"");
 }
 
 }  // namespace
@@ -51,25 +72,26 @@ FileFormat detect_format(std::string_view text) {
   const auto after_word = rest.find_first_not_of(" \t\r\n", word.size());
   const auto next = after_word == std::string_view::npos ? '\0' : rest[after_word];
   if (rest[0] == '{') {
+    // JSON objects start with a key or end at once; RMPL blocks with a keyword ({Sequence ...}).
     const auto first_inner = rest.find_first_not_of(" \t\r\n", 1);
-    const bool block = first_inner != std::string_view::npos &&
-                       (rest.substr(first_inner).starts_with("Sequence") ||
-                        rest.substr(first_inner).starts_with("Parallel"));
+    const bool block = first_inner != std::string_view::npos && rest[first_inner] >= 'A' &&
+                       rest[first_inner] <= 'Z';
     return block ? FileFormat::rmpl : is_heatlab(rest) ? FileFormat::heatlab : FileFormat::json;
   }
+  if (rest[0] == '[') return json_array_or_rmpl(rest);
   if (rest[0] == '<') {
     const auto head = rest.substr(0, 4096);
     if (head.find("<graphml") != std::string_view::npos) return FileFormat::graphml;
-    if (head.find("<tpn") != std::string_view::npos) return FileFormat::tpn;
-    throw Error("this is XML, but neither GraphML (<graphml>) nor MIT TPN (<tpns>)",
+    if (head.find("<tpn") != std::string_view::npos || head.find("<CCTP") != std::string_view::npos)
+      return FileFormat::tpn;
+    throw Error("this is XML, but neither GraphML (<graphml>) nor MIT TPN (<tpns>, <CCTP>)",
                 place_at(text, first));
   }
   if (rest[0] == '#') return FileFormat::plain;
   if (word.size() == 1 && std::string_view("cpan").find(word[0]) != std::string_view::npos &&
       (rest.size() == 1 || blank(rest[1])))
     return FileFormat::dimacs;
-  if (rest[0] == '[' || rest.starts_with("//") || rest.starts_with("/*") ||
-      (!word.empty() && next == '('))
+  if (rest.starts_with("//") || rest.starts_with("/*") || (!word.empty() && next == '('))
     return FileFormat::rmpl;
   throw Error(
       "unrecognized input: expected STN JSON or HEATlab JSON ('{'), DIMACS ('c', 'p' lines), "
@@ -90,9 +112,10 @@ ParseResult read_format(const Input& input, FileFormat format, const ForeignOpti
     case FileFormat::graphml:
       return read_graphml(input, options);
     case FileFormat::heatlab:
-      return read_heatlab(input);
+      return read_heatlab(input, options);
     case FileFormat::tpn:
-      return read_tpn(input);
+      return input.text().substr(0, 4096).find("<CCTP") != std::string_view::npos ? read_cctp(input)
+                                                                                  : read_tpn(input);
     case FileFormat::automatic:
     case FileFormat::rmpl:
       break;

@@ -31,6 +31,7 @@ struct FormatName {
 struct ParseResult {
   Network network;
   std::vector<Error> warnings;
+  std::vector<std::string> notes;  ///< what the reader left out or ignored, for the user
 };
 
 /// The format of `text` from how it starts; throws on empty or unrecognized input.

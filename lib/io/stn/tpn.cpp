@@ -1,5 +1,8 @@
 #include "stn/tpn.hpp"
 
+#include <unordered_map>
+#include <unordered_set>
+
 #include "stn/tick_scale.hpp"
 #include "stn/xml.hpp"
 
@@ -38,15 +41,17 @@ class TpnReader {
     const auto tpn = local_name(root) == "tpn" ? root : child(root, "tpn");
     if (!tpn) throw Error("no <tpn> in <tpns>", place(root));
     if (const auto name = child(tpn, "name")) network_.name = text_of(name);
-    for (const auto& event : child(tpn, "events").children()) read_event(event);
+    const auto events = child(tpn, "events");
+    count_event_names(events);
+    for (const auto& event : events.children()) read_event(event);
     for (const auto& c : child(tpn, "temporal-constraints").children()) read_constraint(c);
     for (const auto& e : child(tpn, "episodes").children()) read_constraint(e);
     if (const auto start = child(tpn, "start-event"))
-      network_.origin = DeclaredNames::find(network_, text_of(start), place(start));
+      network_.origin = event(text_of(start), place(start));
     if (const auto shared = shared_contingent_end(network_))
       throw Error(shared->message, Place{lines_[shared->later], 1});
     network_.source = recorded_lines(input_.name(), std::move(lines_));
-    return {std::move(network_), {}};
+    return {std::move(network_), {}, {}};
   }
 
  private:
@@ -65,12 +70,33 @@ class TpnReader {
     }
   }
 
+  /// How many events carry each <name>: a name held by one event names its timepoint.
+  void count_event_names(const pugi::xml_node& events) {
+    for (const auto& event : events.children()) {
+      if (event.type() != pugi::node_element) continue;
+      if (const auto name = child(event, "name"); name && !text_of(name).empty())
+        ++name_uses_[text_of(name)];
+      if (const auto id = child(event, "id")) ++name_uses_[text_of(id)];
+    }
+  }
+
   void read_event(const pugi::xml_node& event) {
     if (event.type() != pugi::node_element) return;
     require_unconditional(event);
     const auto id = child(event, "id");
     if (!id || text_of(id).empty()) throw Error("an event without an <id>", place(event));
-    names_.declare(network_, text_of(id), place(id));
+    const auto name = child(event, "name");
+    const auto named = name ? text_of(name) : std::string();
+    const bool unique = !named.empty() && (name_uses_[named] == 1 || named == text_of(id));
+    const auto [it, first] = ids_.emplace(text_of(id), unique ? named : text_of(id));
+    if (!first) throw Error("event " + quote_name(text_of(id)) + " is declared twice", place(id));
+    names_.declare(network_, it->second, place(id));
+  }
+
+  /// The timepoint of the event whose <id> is `id`.
+  TimepointId event(const std::string& id, Place at) {
+    const auto it = ids_.find(id);
+    return DeclaredNames::find(network_, it == ids_.end() ? id : it->second, at);
   }
 
   /// A bound: a number, or INF / Infinity (nothing).
@@ -98,7 +124,7 @@ class TpnReader {
     const auto endpoint = [&](const char* tag) {
       const auto node = child(element, tag);
       if (!node) throw Error(std::string("no <") + tag + ">", at);
-      return DeclaredNames::find(network_, text_of(node), place(node));
+      return event(text_of(node), place(node));
     };
     const auto from = endpoint("from-event");
     const auto to = endpoint("to-event");
@@ -124,7 +150,14 @@ class TpnReader {
       if (const auto why = contingent_link_problem(network_, c)) throw Error(*why, at);
     }
     Annotation annotation = contingent_mark(contingent);
-    if (const auto id = child(element, "id")) annotation.id = text_of(id);
+    if (const auto id = child(element, "id")) {
+      annotation.id = text_of(id);
+      if (const auto [it, first] = constraint_ids_.emplace(annotation.id, at.line); !first) {
+        throw Error("constraint id " + quote_name(annotation.id) +
+                        " is used twice (first on line " + std::to_string(it->second) + ")",
+                    place(id));
+      }
+    }
     const auto dispatch = child(element, "dispatch");
     const auto name = child(element, "name");
     annotation.label = dispatch ? text_of(dispatch) : name ? text_of(name) : "";
@@ -137,8 +170,36 @@ class TpnReader {
   XmlPlaces places_;
   Network network_;
   DeclaredNames names_;
+  std::unordered_map<std::string, std::size_t> name_uses_;
+  std::unordered_map<std::string, std::string> ids_;  // event id -> timepoint name
+  std::unordered_map<std::string, std::uint64_t> constraint_ids_;
   std::vector<std::uint64_t> lines_;
 };
+
+/// Ids for the constraints that have none (TPN requires one), unlike every id they have.
+std::vector<std::string> constraint_ids(const Network& network, Dropped& dropped) {
+  std::unordered_set<std::string> taken;
+  for (const auto& a : network.annotations) taken.insert(a.id);
+  std::vector<std::string> ids(network.constraints.size());
+  std::size_t made = 0;
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    const auto* annotation = network.annotation(i);
+    if (annotation != nullptr && !annotation->id.empty()) {
+      ids[i] = annotation->id;
+      continue;
+    }
+    auto id = "c" + std::to_string(i);
+    while (taken.count(id) > 0) id += "_";
+    taken.insert(id);
+    ids[i] = std::move(id);
+    ++made;
+  }
+  if (made > 0) {
+    dropped.push_back("written with ids that the network does not have (TPN requires one): " +
+                      std::to_string(made) + (made == 1 ? " constraint" : " constraints"));
+  }
+  return ids;
+}
 
 void add_text(pugi::xml_node& parent, const char* tag, const std::string& text) {
   parent.append_child(tag).text() = text.c_str();
@@ -151,17 +212,16 @@ ParseResult read_tpn(const Input& input) {
 }
 
 Dropped write_tpn(Output& out, const Network& network) {
-  const auto dropped =
+  auto dropped =
       dropped_annotations(network, {.contingent = true, .name = true, .ids = true, .labels = true});
+  const auto ids = constraint_ids(network, dropped);
   pugi::xml_document doc;
   auto root = new_xml_document(doc, "tpns", "http://mers.csail.mit.edu/tpn");
   auto tpn = root.append_child("tpn");
   add_text(tpn, "id", network.name.empty() ? "stn" : network.name);
   add_text(tpn, "name", network.name);
-  if (network.timepoints.size() > 0) {
-    add_text(tpn, "start-event",
-             network.timepoints.name(network.origin ? *network.origin : TimepointId{0}));
-  }
+  // Without an origin, no start event: the reader would make it the origin.
+  if (network.origin) add_text(tpn, "start-event", network.timepoints.name(*network.origin));
   auto events = tpn.append_child("events");
   for (TimepointId v = 0; v < network.timepoints.size(); ++v) {
     auto event = events.append_child("event");
@@ -173,9 +233,7 @@ Dropped write_tpn(Output& out, const Network& network) {
     const auto& c = network.constraints[i];
     const auto* annotation = network.annotation(i);
     auto element = constraints.append_child("temporal-constraint");
-    add_text(element, "id",
-             annotation != nullptr && !annotation->id.empty() ? annotation->id
-                                                              : "c" + std::to_string(i));
+    add_text(element, "id", ids[i]);
     if (annotation != nullptr && !annotation->label.empty())
       add_text(element, "name", annotation->label);
     add_text(element, "from-event", network.timepoints.name(c.from));

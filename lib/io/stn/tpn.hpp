@@ -27,6 +27,12 @@ inline namespace STN_TICKS {
 /// is refused. Throws stn::Error with the place (no file name).
 [[nodiscard]] ParseResult read_tpn(const Input& input);
 
+/// Reads a CCTP of the MIT cdru tools (`<CCTP>`: events by id, constraints, relaxation costs,
+/// decision variables and guards) when it is unconditional: no decision variable, no guard.
+/// Relaxation costs are ignored (a note says so); an uncontrollable constraint is a
+/// contingent link; an event is named by its <NAME> when no other event has it.
+[[nodiscard]] ParseResult read_cctp(const Input& input);
+
 /// Writes `network` as a TPN of temporal constraints. Returns what the format cannot hold.
 [[nodiscard]] Dropped write_tpn(Output& out, const Network& network);
 

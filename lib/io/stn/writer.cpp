@@ -53,11 +53,15 @@ Dropped write_network(Output& out, const Network& network, FileFormat format) {
     return {};
   }
   const auto waits = network.wait_count();
-  if (waits == 0) return write_foreign(out, network, format);
-  auto dropped = write_foreign(out, without_waits(network), format);
-  left_out(dropped, "the waits of " + std::to_string(waits) +
-                        (waits == 1 ? " constraint" : " constraints") +
-                        " (a dispatchable form's: stn minimize derives them again)");
+  auto dropped = waits == 0 ? write_foreign(out, network, format)
+                            : write_foreign(out, without_waits(network), format);
+  if (waits > 0) {
+    left_out(dropped, "the waits of " + std::to_string(waits) +
+                          (waits == 1 ? " constraint" : " constraints") +
+                          " (a dispatchable form's: stn minimize derives them again)");
+  }
+  if (network.dispatchable)
+    left_out(dropped, "the mark of a dispatchable form (dispatch derives the form again)");
   return dropped;
 }
 

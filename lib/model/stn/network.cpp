@@ -251,11 +251,12 @@ std::optional<std::string> wait_problem(const Network& network, std::size_t c) {
 
 std::optional<std::string> contingent_link_problem(const Network& network, const Constraint& c) {
   const auto bounds = network.interval_text(c.lower, c.upper);
-  if (c.from == c.to) return "a contingent link joins two timepoints, not one to itself";
-  if (!c.lower || !c.upper)
-    return "a contingent link has two finite bounds 0 <= l <= u, not " + bounds;
+  const auto link = "contingent link " + quote_name(network.timepoints.name(c.from)) + " -> " +
+                    quote_name(network.timepoints.name(c.to)) + ": ";
+  if (c.from == c.to) return link + "a link joins two timepoints, not one to itself";
+  if (!c.lower || !c.upper) return link + "a link has two finite bounds 0 <= l <= u, not " + bounds;
   if (*c.lower < 0 || *c.lower > *c.upper)
-    return "a contingent link has bounds 0 <= l <= u, not " + bounds;
+    return link + "a link has bounds 0 <= l <= u, not " + bounds;
   return std::nullopt;
 }
 

@@ -168,6 +168,9 @@ struct Network {
   std::vector<Constraint> constraints;
   std::vector<Annotation> annotations;  ///< empty, or one per constraint
   std::string meta;                     ///< compact JSON text of the top-level "meta", or empty
+  /// A dispatchable form as `stn minimize` writes it (STN JSON `"form": "dispatchable"`):
+  /// `dispatch` runs it as it is. Whatever changes the constraints must drop it.
+  bool dispatchable = false;
   /// Set by the readers; a network made otherwise (compiled, derived) has none. Whatever
   /// renumbers the constraints must drop it.
   std::shared_ptr<const ConstraintSource> source;

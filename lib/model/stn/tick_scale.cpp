@@ -7,8 +7,9 @@ inline namespace STN_TICKS {
 
 namespace {
 
-std::string named(std::string_view what, Decimal value) {
-  const auto text = ticks_text(value.mantissa, value.places);
+/// `what` and the number, as written when `written` holds its text.
+std::string named(std::string_view what, Decimal value, std::string_view written = {}) {
+  const auto text = written.empty() ? decimal_text(value) : std::string(written);
   return what.empty() ? text : std::string(what) + " " + text;
 }
 
@@ -52,14 +53,16 @@ std::optional<std::string> raise_decimals(Network& network, int places) {
   return std::nullopt;
 }
 
-TicksOrWhy ticks_at_scale(const Network& network, Decimal value, std::string_view what) {
+TicksOrWhy ticks_at_scale(const Network& network, Decimal value, std::string_view what,
+                          std::string_view written) {
   if (const auto ticks = scaled(network, value)) return {ticks, {}};
   if (value.places > network.decimals) {
-    return {std::nullopt, named(what, value) + " has more decimal places than the network's " +
+    return {std::nullopt, named(what, value, written) +
+                              " has more decimal places than the network's " +
                               std::to_string(network.decimals)};
   }
-  return {std::nullopt, named(what, value) + " does not fit in " + kTicksName + " ticks at " +
-                            std::to_string(network.decimals) + " decimal places"};
+  return {std::nullopt, named(what, value, written) + " does not fit in " + kTicksName +
+                            " ticks at " + std::to_string(network.decimals) + " decimal places"};
 }
 
 TicksOrWhy to_ticks(Network& network, Decimal value, std::string_view what) {

@@ -27,9 +27,10 @@ struct TicksOrWhy {
 /// `value` in ticks of `network` as it is scaled now, without rescaling: or why not
 /// ("bound 1.25 has more decimal places than the network's 1", "... does not fit in int64
 /// ticks at 3 decimal places"). `what` names the number in those words ("bound"; empty: the
-/// number alone).
+/// number alone); `written`, when given, is the number as the user wrote it, said instead.
 [[nodiscard]] TicksOrWhy ticks_at_scale(const Network& network, Decimal value,
-                                        std::string_view what = "bound");
+                                        std::string_view what = "bound",
+                                        std::string_view written = {});
 
 /// `value` in ticks of `network`, raising the network's decimals to the value's first.
 [[nodiscard]] TicksOrWhy to_ticks(Network& network, Decimal value, std::string_view what = "bound");

@@ -1,9 +1,11 @@
 #include "stn/plan.hpp"
 
+#include <algorithm>
 #include <map>
 
 #include "stn/json_reader.hpp"
 #include "stn/json_tree.hpp"
+#include "stn/suggest.hpp"
 #include "stn/tick_scale.hpp"
 
 namespace stn {
@@ -90,12 +92,40 @@ struct Activity {
   TimepointId start, end;
 };
 
-std::map<std::string, Activity> add_activities(PlanReader& reader, Network& network,
-                                               const JsonNode& list) {
+/// Warns of the keys of `object` that are not `known` (with a did-you-mean), each at its value.
+void warn_unknown_keys(const Input& input, const JsonNode& object,
+                       const std::vector<std::string>& known, const std::string& what,
+                       std::vector<Error>& warnings) {
+  for (std::size_t k = 0; k < object.keys.size(); ++k) {
+    const auto& key = object.keys[k];
+    if (std::find(known.begin(), known.end(), key) != known.end()) continue;
+    const auto suggestion = did_you_mean(key, known);
+    warnings.emplace_back(
+        "unknown key " + quote_name(key) + " of " + what + " ignored" +
+            (suggestion.empty() ? " (keep extra data under \"meta\")" : suggestion),
+        place_at(input.text(), object.children[k].offset));
+  }
+}
+
+/// An activity's `"contingent"`: true makes its duration a contingent link.
+bool contingent_activity(const PlanReader& reader, const JsonNode& item) {
+  const auto* contingent = item.member("contingent");
+  if (contingent == nullptr) return false;
+  if (contingent->kind != JsonNode::Kind::boolean)
+    reader.fail(*contingent, std::string("expected true or false for \"contingent\", got ") +
+                                 contingent->what());
+  return contingent->text == "true";
+}
+
+std::map<std::string, Activity> add_activities(PlanReader& reader, const Input& input,
+                                               Network& network, const JsonNode& list,
+                                               std::vector<Error>& warnings) {
+  static const std::vector<std::string> known{"id", "duration", "label", "contingent", "meta"};
   std::map<std::string, Activity> activities;
   for (const auto& item : list.children) {
     if (item.kind != JsonNode::Kind::object)
       reader.fail(item, std::string("expected an activity object, got ") + item.what());
+    warn_unknown_keys(input, item, known, "an activity", warnings);
     const auto& id = reader.require(item, "id", JsonNode::Kind::string, "an activity").text;
     const auto* duration = item.member("duration");
     const auto bounds = duration ? reader.interval(*duration, "activity " + quote_name(id))
@@ -105,8 +135,15 @@ std::map<std::string, Activity> add_activities(PlanReader& reader, Network& netw
     const Activity a{network.timepoints.intern(id + ".start"),
                      network.timepoints.intern(id + ".end")};
     activities.emplace(id, a);
-    network.add({a.start, a.end, bounds.lower, bounds.upper},
-                {id, label && label->kind == JsonNode::Kind::string ? label->text : id, ""});
+    Annotation annotation{id, label && label->kind == JsonNode::Kind::string ? label->text : id,
+                          ""};
+    annotation.contingent = contingent_activity(reader, item);
+    const Constraint c{a.start, a.end, bounds.lower, bounds.upper};
+    if (annotation.contingent) {
+      if (const auto why = contingent_link_problem(network, c))
+        reader.fail(duration ? *duration : item, "activity " + quote_name(id) + ": " + *why);
+    }
+    network.add(c, std::move(annotation));
   }
   return activities;
 }
@@ -191,12 +228,17 @@ ParseResult compile_json_plan(const Input& input, const CompileOptions& options)
                               quote_name(section.key) + ", got " + node.what());
       }
       if (section.key == "activities")
-        activities = add_activities(reader, network, node);
+        activities = add_activities(reader, input, network, node, result.warnings);
       else
         relations.push_back(std::move(node));
     }
-    for (const auto& list : relations)
+    for (const auto& list : relations) {
+      for (const auto& item : list.children) {
+        if (item.kind == JsonNode::Kind::object)
+          warn_unknown_keys(input, item, {"a", "rel", "b", "gap"}, "a relation", result.warnings);
+      }
       add_relations(reader, network, list, activities, std::nullopt);
+    }
     const auto epsilon = epsilon_ticks(options, network);
     for (const auto& list : relations) add_relations(reader, network, list, activities, epsilon);
     for (const auto& [id, at] : plan.undeclared) {

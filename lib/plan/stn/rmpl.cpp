@@ -207,6 +207,10 @@ Compiler::Span Compiler::block(std::optional<Written> given, std::size_t depth) 
     lexer_.fail(token_.offset, "blocks nested deeper than " + std::to_string(kMaxDepth));
   expect("{", "to open a block");
   const auto kind = token_.kind == Token::Kind::name ? token_.text : std::string();
+  if (kind == "Choose")
+    lexer_.fail(token_.offset,
+                "{Choose ...} is a choice between plans (a conditional plan), which an STN "
+                "cannot express: compile each choice as a plan of its own");
   if (kind != "Sequence" && kind != "Parallel") expected("Sequence or Parallel after '{'");
   advance();
   const auto base = depth == 0 ? program_ : kind + "#" + std::to_string(++uses_[kind]);

@@ -43,6 +43,7 @@ The minimal dispatchable network: three constraints, A -> C [0, 9] and the rigid
     "stn": 1,
     "name": "lecture-abcd",
     "origin": "A",
+    "form": "dispatchable",
     "timepoints": ["A", "B", "C", "D"],
     "constraints": [
       {"id": "AC", "from": "A", "to": "C", "bounds": [0, 9]},
@@ -70,6 +71,7 @@ Two rigid components, from the CSTNU Tool's tests.
   {
     "stn": 1,
     "name": "twoRigidComponentsSTN",
+    "form": "dispatchable",
     "timepoints": ["n1", "n6", "n7", "n9", "n2", "n4", "n5", "n3"],
     "constraints": [
       {"from": "n1", "to": "n9", "bounds": [null, -8]},

@@ -88,7 +88,7 @@ Other tools' STNUs, several files at once, and a schedule asked of a dynamic ans
   [2]
 
   $ stn check --controllability sometimes data/stnu/sample.json
-  stn: error: --controllability: sometimes not in {dynamic,strong,none}
+  stn: error: --controllability: "sometimes" is not one of dynamic, strong, none
   (try `stn check --help`)
   [2]
 

@@ -70,7 +70,7 @@ Unknown keys are warnings, not errors.
   [2]
 
   $ stn check --format yaml data/lecture-abcd.json
-  stn: error: --format: yaml not in {text,json}
+  stn: error: --format: "yaml" is not one of text, json
   (try `stn check --help`)
   [2]
 

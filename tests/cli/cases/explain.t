@@ -68,15 +68,15 @@ An inconsistent plan: the conflict, then the least change to each bound alone:
 
 Any format; the mistakes people make:
 
-  $ stn explain data/formats/drive.tpn e4 2>/dev/null
-  t(e4) - t(e1) <= 60, the sum of the chain from e1 to e4:
-    constraint     bound  requires       arc       weight  sum  written at
-    #2 "deadline"  upper  e4 - e1 <= 60  e1 -> e4  60      60   data/formats/drive.tpn:34
-  t(e4) - t(e1) >= 25, the sum of the chain from e4 to e1, negated:
-    constraint                     bound  requires       arc       weight  sum  written at
-    #3 "charge" ((charge rover1))  lower  e4 - e3 >= 5   e4 -> e3  -5      -5   data/formats/drive.tpn:44
-    #1 "wait"                      lower  e3 - e2 >= 0   e3 -> e2  0       -5   data/formats/drive.tpn:26
-    #0 "drive"                     lower  e2 - e1 >= 20  e2 -> e1  -20     -25  data/formats/drive.tpn:17
+  $ stn explain data/formats/drive.tpn charged 2>/dev/null
+  t(charged) - t(start) <= 60, the sum of the chain from start to charged:
+    constraint     bound  requires               arc               weight  sum  written at
+    #2 "deadline"  upper  charged - start <= 60  start -> charged  60      60   data/formats/drive.tpn:34
+  t(charged) - t(start) >= 25, the sum of the chain from charged to start, negated:
+    constraint                     bound  requires                 arc                  weight  sum  written at
+    #3 "charge" ((charge rover1))  lower  charged - charging >= 5  charged -> charging  -5      -5   data/formats/drive.tpn:44
+    #1 "wait"                      lower  charging - arrived >= 0  charging -> arrived  0       -5   data/formats/drive.tpn:26
+    #0 "drive"                     lower  arrived - start >= 20    arrived -> start     -20     -25  data/formats/drive.tpn:17
   $ stn explain data/lecture-abcd.json
   consistent: nothing to repair (name two timepoints to see why a bound holds, or one for its window)
   $ stn explain data/lecture-abcd.json A X
@@ -86,6 +86,7 @@ Any format; the mistakes people make:
   stn: error: expected FILE and at most two timepoints, got 4 arguments
   [2]
   $ stn gen random -n 20 -m 40 --seed 2 | stn explain - 5
+  stn: note: gen: 38 constraints of the 40 drawn: a pair drawn twice is one constraint, and a timepoint drawn with itself none
   stn: error: the network has no origin to measure "5" from: name two timepoints, `stn explain FILE A B`
   [2]
 

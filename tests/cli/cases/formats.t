@@ -93,8 +93,7 @@ Every writer, and back: the same answer, and what a format cannot hold is said o
   stn: note: heatlab: not written (the format cannot hold it): the ids of 5 constraints
   stn: note: heatlab: not written (the format cannot hold it): the labels of 1 constraint
   stn: note: heatlab: not written (the format cannot hold it): the network's name
-  stn: note: heatlab: not written (the format cannot hold it): the origin (HEATlab's loader adds its own root 0)
-  stn: note: heatlab: not written (the format cannot hold it): the timepoint names (HEATlab numbers its nodes: 1 is "A", in order)
+  stn: note: heatlab: not written (the format cannot hold it): the timepoint names (HEATlab numbers its nodes from 1, in order, the origin is its root 0)
   $ stn convert --to graphml data/formats/rovers.stnu | stn convert --to plain --edges-only | stn convert --edges-only 2>&1 | grep -c contingent
   1
   stn: note: plain: read back as the CSTNU Tool reads it, 3 timepoints are put at or after Z, which this network does not say (read it back with --edges-only to keep the network as it is)
@@ -117,7 +116,7 @@ Forced with --from, and the mistakes people make:
   stn: error: <stdin>:1:82: timepoint "b" ends two contingent links, #0 (a -> b) and #1 (c -> b): nature cannot choose it twice
   [2]
   $ printf '{"constraints": [{"from": "a", "to": "b", "bounds": [1, null], "contingent": true}]}' | stn check
-  stn: error: <stdin>:1:18: a contingent link has two finite bounds 0 <= l <= u, not [1, ∞)
+  stn: error: <stdin>:1:18: contingent link "a" -> "b": a link has two finite bounds 0 <= l <= u, not [1, ∞)
   [2]
 
 MIT TPN XML: episodes are constraints (their dispatch a label), an uncertain duration is a
@@ -125,24 +124,25 @@ contingent link, the start event the origin:
 
   $ stn schedule data/formats/drive.tpn 2>/dev/null
   timepoint  time  window
-  e1         0     [0, 0]
-  e2         20    [20, 40]
-  e3         40    [20, 55]
-  e4         45    [25, 60]
+  start      0     [0, 0]
+  arrived    20    [20, 40]
+  charging   40    [20, 55]
+  charged    45    [25, 60]
   $ stn convert data/formats/drive.tpn 2>/dev/null | jq -c '.constraints[]'
-  {"id":"drive","from":"e1","to":"e2","bounds":[20,40],"contingent":true}
-  {"id":"wait","from":"e2","to":"e3","bounds":[0,null]}
-  {"id":"deadline","from":"e1","to":"e4","bounds":[null,60]}
-  {"id":"charge","from":"e3","to":"e4","bounds":[5,10],"label":"(charge rover1)"}
+  {"id":"drive","from":"start","to":"arrived","bounds":[20,40],"contingent":true}
+  {"id":"wait","from":"arrived","to":"charging","bounds":[0,null]}
+  {"id":"deadline","from":"start","to":"charged","bounds":[null,60]}
+  {"id":"charge","from":"charging","to":"charged","bounds":[5,10],"label":"(charge rover1)"}
   $ stn convert --to tpn data/formats/drive.tpn 2>/dev/null | stn convert --to graphml | stn convert --to tpn | stn schedule 2>/dev/null
   timepoint  time  window
-  e1         0     [0, 0]
-  e2         20    [20, 40]
-  e3         40    [20, 55]
-  e4         45    [25, 60]
+  start      0     [0, ∞)
+  arrived    20    [20, ∞)
+  charging   40    [20, ∞)
+  charged    45    [25, ∞)
   stn: note: graphml: not written (the format cannot hold it): the ids of 4 constraints
   stn: note: graphml: not written (the format cannot hold it): the labels of 1 constraint
-  stn: note: graphml: not written (the format cannot hold it): the origin "e1" (the format's origin is a timepoint named Z)
+  stn: note: graphml: not written (the format cannot hold it): the origin "start" (the format's origin is a timepoint named Z)
+  stn: note: tpn: written with ids that the network does not have (TPN requires one): 5 constraints
 
 Every literature network gives the same answer through every writer and back (the CSTNU
 formats read back with --edges-only, as the network does not say that all is after Z):

@@ -103,6 +103,7 @@ A reader that goes away ends the writer quietly (SIGPIPE, as any Unix filter):
   $ stn gen random -n 100000 -m 1000000 | head -c 10; echo " ${PIPESTATUS[0]}"
   {
     "stn": 141
+  stn: note: gen: 999989 constraints of the 1000000 drawn: a pair drawn twice is one constraint, and a timepoint drawn with itself none
 
 Inputs that the fuzzers found slow (p lines declaring tens of millions of nodes in a few
 bytes) answer at once:

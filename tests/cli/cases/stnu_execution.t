@@ -9,6 +9,7 @@ sample waits for the warm-up to end, or until 8 after the start.
     "stn": 1,
     "name": "sample",
     "units": "minutes",
+    "form": "dispatchable",
     "timepoints": ["start", "warm", "sample"],
     "constraints": [
       {"from": "warm", "to": "start", "bounds": [null, -5]},
@@ -90,11 +91,11 @@ Schedule prints one only when strongly controllable:
 Options that make no sense here are refused:
 
   $ stn dispatch --delay sample=+1 data/stnu/sample.json
-  stn: error: --delay: not for a network with contingent links (nature's durations come from --nature, or from --observe)
+  stn: error: --delay: not for a network with contingent links: the durations that vary are nature's (--nature picks them, or --observe reads them)
   [2]
 
   $ stn dispatch --nature latest data/lecture-abcd.json 2>&1 | head -1
-  stn: error: --nature: the network has no contingent links (no durations for nature)
+  stn: note: data/lecture-abcd.json: --nature: the network has no contingent links, so it does not apply
 
   $ stn minimize --algorithm filter data/stnu/sample.json
   stn: error: --algorithm filter: the dispatchable form of a network with contingent links is made by one algorithm (the default)
@@ -115,7 +116,7 @@ Only STN JSON holds waits; other formats leave them out and say so (the form's o
 constraints are still a plan with the same answer):
 
   $ stn minimize data/stnu/sample.json | stn convert --to plain 2>&1 >/dev/null | tail -1
-  stn: note: plain: not written (the format cannot hold it): the waits of 1 constraint (a dispatchable form's: stn minimize derives them again)
+  stn: note: plain: not written (the format cannot hold it): the mark of a dispatchable form (dispatch derives the form again)
 
   $ stn minimize data/stnu/sample.json | stn convert --to plain 2>/dev/null | stn check --from plain -
   dynamically controllable: 3 timepoints, 1 contingent link, 4 requirement constraints

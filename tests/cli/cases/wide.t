@@ -78,6 +78,7 @@ Sums that int64 ticks cannot hold are held in 128 bits, by every command alike:
   c          9223372036854775808  [9223372036854775808, ∞)
   {
     "stn": 1,
+    "form": "dispatchable",
     "timepoints": ["a", "b", "c"],
     "constraints": [
       {"from": "a", "to": "b", "bounds": [9223372036854775807, 9223372036854775807]},
