@@ -146,6 +146,47 @@ TEST_CASE("stnu execution: every nature, every pick, on random DC STNUs") {
   CHECK(networks > 400);
 }
 
+TEST_CASE("stnu execution: executable timepoints tied [0, 0] to a contingent end") {
+  // The unit of a contingent end runs when nature ends the link: a wait for that end must not
+  // hold its own unit back (the waits of X for C, C in X's unit, end as the unit runs).
+  {
+    Network network;
+    const auto a = network.timepoints.intern("A"), c = network.timepoints.intern("C"),
+               x = network.timepoints.intern("X");
+    Annotation link;
+    link.contingent = true;
+    network.add({a, c, Ticks{1}, Ticks{3}}, link);
+    network.add({c, x, Ticks{0}, Ticks{0}});
+    const auto dispatchable = dispatchable_stnu(network, distance_graph(network));
+    REQUIRE(dispatchable.network);
+    const auto form = runnable_stnu(*dispatchable.network);
+    StnuExecutive executive(form);
+    REQUIRE_FALSE(executive.execute(a, 0));
+    CHECK(executive.window(c) == Window{1, 3});
+    CHECK(executive.window(x) == Window{1, 3});
+    CHECK_FALSE(executive.observe(c, 1));
+    CHECK(executive.dispatcher().time(x) == Ticks{1});
+  }
+  std::mt19937_64 rng(53);
+  int networks = 0;
+  for (int round = 0; round < 1500; ++round) {
+    auto network = test::random_stnu(rng, round % 3 == 0 ? 8 : 5);
+    const auto links = contingent_links(network);
+    if (links.empty()) continue;
+    const auto& link = links[rng() % links.size()];
+    const auto ends = link_ending_at(network.timepoints.size(), links);
+    const auto x = static_cast<TimepointId>(rng() % network.timepoints.size());
+    if (ends[x] != kNoLink || x == link.activation) continue;
+    network.add({link.contingent, x, Ticks{0}, Ticks{0}});
+    if (!test::dc_by_closure(network)) continue;
+    CAPTURE(round);
+    ++networks;
+    run_all(network, natures(links, 40, rng));
+  }
+  MESSAGE(networks << " networks with a rigid tie to a contingent end");
+  CHECK(networks > 100);
+}
+
 TEST_CASE("stnu execution: tiny STNUs the game calls DC run against every nature") {
   std::mt19937_64 rng(43);
   int networks = 0;

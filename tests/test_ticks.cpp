@@ -128,3 +128,17 @@ TEST_CASE("ticks::checked arithmetic") {
   CHECK(checked_scale(Int128{1} << 100, 0).has_value() == (sizeof(Ticks) == 16));
   CHECK_FALSE(checked_add(kTicksMax, 1).has_value());
 }
+
+TEST_CASE("ticks::decimal_text says every digit, beyond the ticks too") {
+  const Int128 big = Int128{99999999999} * 1000000000 + 999999999;  // 20 digits
+  CHECK(decimal_text({big, 0}) == "99999999999999999999");
+  CHECK(decimal_text({-big, 3}) == "-99999999999999999.999");
+  CHECK(decimal_text({Int128{1} << 64, 0}) == "18446744073709551616");
+  CHECK(decimal_text({5, 4}) == "0.0005");
+  CHECK(decimal_text({0, 0}) == "0");
+  for (const auto* text : {"1e25", "-123.456", "18446744073709551617", "0.000000000000000001"}) {
+    const auto parsed = parse_decimal(text);
+    REQUIRE(parsed.value);
+    CHECK(parse_decimal(decimal_text(*parsed.value)).value->mantissa == parsed.value->mantissa);
+  }
+}

@@ -44,13 +44,14 @@ TEST_CASE("json_writer::write_json round trip") {
         test::random_network(rng, {.max_timepoints = 8, .consistent = false, .decimals = true});
     if (network.constraints.empty()) continue;
     network.name = "n\"ame\n";
-    network.annotations.assign(network.constraints.size(),
-                               Annotation{"id\\", "label\t", "{\"k\":[1]}"});
+    network.annotations.clear();
+    for (std::size_t i = 0; i < network.constraints.size(); ++i)  // ids are unique
+      network.annotations.push_back({"id\\" + std::to_string(i), "label\t", "{\"k\":[1]}"});
     const auto text = test::written([&](Output& out) { write_json(out, network); });
     const auto back = test::read_json_text(text).network;
     CHECK(back.name == network.name);
     CHECK(back.origin == network.origin);
-    CHECK(back.annotations[0].id == "id\\");
+    CHECK(back.annotations[0].id == "id\\0");
     CHECK(back.annotations[0].meta == "{\"k\":[1]}");
     CHECK(same_constraints(network, back));
   }

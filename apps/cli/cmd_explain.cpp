@@ -2,6 +2,7 @@
 #include "cli/common.hpp"
 #include "cli/controllability_report.hpp"
 #include "stn/controllability.hpp"
+#include "stn/dijkstra.hpp"
 #include "stn/explain.hpp"
 #include "stn/json_writer.hpp"
 #include "stn/parallel.hpp"
@@ -116,6 +117,44 @@ std::string chain_json(const stn::Network& network, const std::optional<stn::Cha
       .text();
 }
 
+/// The window of `v` after a virtual origin that precedes every timepoint (schedule's and
+/// dispatch's, without an origin): [E, inf), E = -min over u of d(v, u), and the chain from v
+/// to the u that gives it (u can run no earlier than that origin, so v no earlier than E).
+std::string virtual_window(const stn::Network& network, const stn::DistanceGraph& graph,
+                           const stn::DistanceGraph& into, const std::vector<stn::Ticks>& potential,
+                           stn::TimepointId v, bool json) {
+  stn::Dijkstra dijkstra(graph.size());
+  dijkstra.run(graph, stn::reduced_weights(graph, potential), v);
+  stn::TimepointId after = v;
+  stn::Ticks least = 0;
+  for (const auto u : dijkstra.settled()) {
+    const auto d =
+        stn::add(stn::add(dijkstra.distance(u), stn::negate(potential[v])), potential[u]);
+    if (d < least) least = d, after = u;
+  }
+  const auto& name = network.timepoints.name(v);
+  std::optional<stn::Chain> chain;
+  if (after != v) chain = stn::ChainFinder(graph, into, potential).shortest(v, after);
+  const auto places = chain ? arc_places(network, chain->arcs) : std::vector<std::string>{};
+  if (json) {
+    return stn::JsonBuilder::object()
+               .string("timepoint", name)
+               .raw("window", window_json(network, {stn::negate(least), std::nullopt}))
+               .raw("after", chain ? stn::json_quote(network.timepoints.name(after)) : "null")
+               .raw("lower", chain_json(network, chain, places, false))
+               .text() +
+           "\n";
+  }
+  std::string text = name + "'s window is " +
+                     network.interval_text(stn::negate(least), std::nullopt) +
+                     ", after a virtual origin that precedes every timepoint (the network has "
+                     "none); nothing bounds it above";
+  if (!chain) return text + ", and no chain of lower bounds puts anything before it\n";
+  return text + "; " + network.timepoints.name(after) +
+         " runs no earlier than that origin, and:\n" +
+         chain_text(network, after, v, chain, places, false);
+}
+
 /// An STNU that is consistent when the executive picks every duration: its certificate when it
 /// is not dynamically controllable (what explain can say of it), the plain answer when it is;
 /// nothing when it is not even consistent (explained as any inconsistent network).
@@ -190,9 +229,12 @@ int run_explain(const ExplainOptions& options) {
   } else {
     const auto two = options.arguments.size() == 3;
     if (!two && !network.origin) {
-      throw stn::Error("the network has no origin to measure " +
-                       stn::quote_name(options.arguments[1]) +
-                       " from: name two timepoints, `stn explain FILE A B`");
+      answer = virtual_window(network, graph, into, consistency.potential,
+                              named(network, options.arguments[1]), json);
+      stn::Output out(options.output);
+      out << answer;
+      out.commit();
+      return kExitOk;
     }
     const auto from = two ? named(network, options.arguments[1]) : *network.origin;
     const auto to = named(network, options.arguments[two ? 2 : 1]);

@@ -65,10 +65,7 @@ class Trace {
   }
   /// v's window from now on: an event not yet run can run no earlier than now.
   [[nodiscard]] stn::Window window_of(stn::TimepointId v) const {
-    auto w = window(v);
-    if (const auto now = dispatcher_.now(); now && (!w.earliest || *w.earliest < *now))
-      w.earliest = now;
-    return w;
+    return stn::from_now(window(v), dispatcher_.now());
   }
   /// `NAME WINDOW, ...` or the JSON object of names to windows.
   [[nodiscard]] std::string windows_text(const std::vector<stn::TimepointId>& events) const;

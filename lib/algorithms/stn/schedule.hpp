@@ -19,6 +19,12 @@ struct Window {
   friend bool operator==(const Window&, const Window&) = default;
 };
 
+/// `window` from `now` on: an event not yet run can run no earlier than now.
+[[nodiscard]] inline Window from_now(Window window, std::optional<Ticks> now) {
+  if (now && (!window.earliest || *window.earliest < *now)) window.earliest = now;
+  return window;
+}
+
 /// What the schedules are computed from: the graph, feasible potentials, the origin.
 struct ScheduleInput {
   const DistanceGraph& graph;

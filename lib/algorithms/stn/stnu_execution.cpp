@@ -381,10 +381,11 @@ std::optional<StnuStep> StnuSimulation::next() {
   if (!due_.empty() && (!move || due_.top().first <= move->time)) {  // nature first in a tick
     const auto [time, link] = due_.top();
     due_.pop();
-    step = {links[link].contingent, time, d.window(links[link].contingent), true};
+    step = {links[link].contingent, time, from_now(d.window(links[link].contingent), d.now()),
+            true};
     refusal = executive_.observe(step.event, step.time);
   } else if (move) {
-    step = {move->event, move->time, move->window, false};
+    step = {move->event, move->time, from_now(move->window, d.now()), false};
     refusal = executive_.execute(step.event, step.time);
   } else {
     throw std::logic_error("the executive is stuck: no event can run");

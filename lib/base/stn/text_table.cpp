@@ -29,6 +29,18 @@ std::string printable(std::string_view text) {
   return out;
 }
 
+namespace {
+
+/// How many columns a terminal gives `text`: one per UTF-8 character (not per byte: "∞" and
+/// accented names take one), the continuation bytes 10xxxxxx not counted.
+std::size_t display_width(std::string_view text) {
+  return static_cast<std::size_t>(std::count_if(text.begin(), text.end(), [](char c) {
+    return (static_cast<unsigned char>(c) & 0xC0) != 0x80;
+  }));
+}
+
+}  // namespace
+
 Table::Table(std::size_t columns, std::size_t rows) : width_(columns, 0) {
   constexpr std::size_t kTypicalCell = 8;
   ends_.reserve(rows * columns);
@@ -50,7 +62,7 @@ void Table::add_printable(std::string_view cell) {
 void Table::end_cell(std::size_t start) {
   if (!fixed_) {
     auto& width = width_[ends_.size() % width_.size()];
-    width = std::max(width, cells_.size() - start);
+    width = std::max(width, display_width(std::string_view(cells_).substr(start)));
   }
   ends_.push_back(cells_.size());
 }
@@ -74,10 +86,11 @@ std::string Table::text(std::size_t indent, Widths widths) const {
     const auto cells = std::min(columns, ends_.size() - row);
     for (std::size_t column = 0; column < cells; ++column) {
       const auto end = ends_[row + column];
-      const auto length = end - start;
-      out.append(cells_, start, length);
+      const auto cell = std::string_view(cells_).substr(start, end - start);
+      out.append(cell);
+      const auto shown = display_width(cell);
       if (column + 1 < cells)
-        out.append(width[column] > length ? width[column] - length + 2 : 2, ' ');
+        out.append(width[column] > shown ? width[column] - shown + 2 : 2, ' ');
       start = end;
     }
     while (!out.empty() && out.back() == ' ') out.pop_back();

@@ -237,8 +237,10 @@ Dropped write_heatlab(Output& out, const Network& network) {
   const auto domains = domains_of(network);
   if (domains.merged > 0) {
     left_out(dropped, std::to_string(domains.merged) +
-                          " constraints with the origin as separate constraints (each node has "
-                          "one domain: they are merged into it, the tightest bounds kept)");
+                          (domains.merged == 1 ? " constraint" : " constraints") +
+                          " with the origin as a constraint of its own (a node has one domain: "
+                          "a timepoint's constraints with the origin are merged into it, the "
+                          "tightest bounds kept)");
   }
   const auto number = [&](const Bound& b, const char* infinite) {
     return b ? network.decimal_text(*b) : "\"" + std::string(infinite) + "\"";

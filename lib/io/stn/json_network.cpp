@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <iterator>
+#include <unordered_map>
 #include <utility>
 
+#include "stn/constraint_source.hpp"
 #include "stn/suggest.hpp"
 
 #include "stn/distance_graph.hpp"
@@ -25,6 +27,12 @@ JsonNetworkBuilder::JsonNetworkBuilder(std::string_view text, const JsonNetworkB
   shared_names_ = &main.network_.timepoints;
 }
 
+namespace {
+
+constexpr const char* kEmptyName = "an empty timepoint name \"\": every timepoint needs a name";
+
+}  // namespace
+
 void JsonNetworkBuilder::fail(std::size_t offset, const std::string& message) const {
   fail_on_repeat();
   throw Error(message, place_at(text_, offset));
@@ -43,6 +51,7 @@ void JsonNetworkBuilder::expect_declarations() {
 }
 
 void JsonNetworkBuilder::declare_timepoint(const std::string& name, std::size_t start) {
+  if (name.empty()) fail(start, kEmptyName);
   if (listing_) {  // checked for repeats when the list ends
     declared_order_.push_back(network_.timepoints.append_new(name));
     first_use_.push_back(start), declared_.push_back(start + 1);
@@ -80,7 +89,10 @@ TimepointId JsonNetworkBuilder::use_timepoint(std::string_view name, std::uint32
     std::exchange(before_new_name_, nullptr)();
   }
   const auto id = network_.timepoints.intern(name, hash);
-  if (id == first_use_.size()) first_use_.push_back(at), declared_.push_back(0);
+  if (id == first_use_.size()) {
+    if (name.empty()) fail(at, kEmptyName);
+    first_use_.push_back(at), declared_.push_back(0);
+  }
   return id;
 }
 
@@ -213,6 +225,21 @@ std::vector<Error> JsonNetworkBuilder::unknown_key_warnings() const {
   return warnings;
 }
 
+void JsonNetworkBuilder::refuse_repeated_ids() const {
+  if (network_.annotations.empty()) return;
+  std::unordered_map<std::string_view, std::size_t> first;
+  for (std::size_t i = 0; i < network_.annotations.size(); ++i) {
+    const auto& id = network_.annotations[i].id;
+    if (id.empty()) continue;
+    const auto [it, fresh] = first.emplace(id, i);
+    if (fresh) continue;
+    fail(json_constraint_offsets(text_, i + 1)[i],
+         "constraint id " + quote_name(id) + " is used twice, by constraints #" +
+             std::to_string(it->second) + " and #" + std::to_string(i) +
+             ": an id names one constraint");
+  }
+}
+
 ParseResult JsonNetworkBuilder::finish(std::optional<std::pair<std::string, std::size_t>> origin) {
   if (origin) {
     if (!network_.timepoints.find(origin->first)) {
@@ -233,6 +260,7 @@ ParseResult JsonNetworkBuilder::finish(std::optional<std::pair<std::string, std:
     }
     if (undeclared_.empty()) renumber_in_declared_order();
   }
+  refuse_repeated_ids();
   if (const auto shared = shared_contingent_end(network_)) {
     // The later link's place: contingent links are numbered in file order.
     std::size_t k = 0;

@@ -117,6 +117,8 @@ class JsonNetworkBuilder {
   std::size_t other_unknown_keys_ = 0;    // uses of further names
   std::size_t other_unknown_first_ = 0;
   std::vector<Error> unknown_key_warnings() const;
+  /// A constraint id used twice is an error at the second constraint.
+  void refuse_repeated_ids() const;
 };
 
 }  // namespace STN_TICKS

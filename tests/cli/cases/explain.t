@@ -86,9 +86,13 @@ Any format; the mistakes people make:
   stn: error: expected FILE and at most two timepoints, got 4 arguments
   [2]
   $ stn gen random -n 20 -m 40 --seed 2 | stn explain - 5
+  5's window is [201750, ∞), after a virtual origin that precedes every timepoint (the network has none); nothing bounds it above; 7 runs no earlier than that origin, and:
+  t(5) - t(7) >= 201750, the sum of the chain from 5 to 7, negated:
+    constraint  bound  requires           arc       weight   sum      written at
+    #23         upper  19 - 5 <= 626214   5 -> 19   626214   626214   <stdin>:28
+    #17         upper  13 - 19 <= -46823  19 -> 13  -46823   579391   <stdin>:22
+    #26         upper  7 - 13 <= -781141  13 -> 7   -781141  -201750  <stdin>:31
   stn: note: gen: 38 constraints of the 40 drawn: a pair drawn twice is one constraint, and a timepoint drawn with itself none
-  stn: error: the network has no origin to measure "5" from: name two timepoints, `stn explain FILE A B`
-  [2]
 
 Every minimal conflict, not one at a time:
 

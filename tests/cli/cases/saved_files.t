@@ -36,7 +36,7 @@ waits) as the waits `stn minimize` writes. The derived negative self-loop is the
   0  Z  window [0, ∞)  ->  A [0, 4]
   0  A  window [0, 4]  ->  C [2, 5] (nature), X [4, 8]
   4  X  window [4, 8]
-  5  C  window [2, 5]  (nature: 5 after A, in [2, 5])
+  5  C  window [4, 5]  (nature: 5 after A, in [2, 5])
 
 An unknown Type, a conditional label, a lower-case value on an edge that is not contingent:
 
@@ -72,7 +72,7 @@ adds no timepoint:
   {"nodes": [{"node_id": 1, "min_domain": 1, "max_domain": 4}, {"node_id": 2, "min_domain": "-inf", "max_domain": "inf"}], "constraints": [
     {"first_node": 1, "second_node": 2, "type": "stc", "min_duration": 0, "max_duration": 2}]}
   stn: note: heatlab: not written (the format cannot hold it): the timepoint names (HEATlab numbers its nodes from 1, in order, the origin is its root 0)
-  stn: note: heatlab: not written (the format cannot hold it): 1 constraints with the origin as separate constraints (each node has one domain: they are merged into it, the tightest bounds kept)
+  stn: note: heatlab: not written (the format cannot hold it): 1 constraint with the origin as a constraint of its own (a node has one domain: a timepoint's constraints with the origin are merged into it, the tightest bounds kept)
   $ printf '{"origin": "o", "constraints": [{"from": "o", "to": "a", "bounds": [1, 5]}, {"from": "a", "to": "b", "bounds": [0, 2]}]}' | stn convert --to heatlab | stn schedule
   timepoint  time  window
   0          0     [0, 0]
@@ -229,7 +229,7 @@ A form that `stn minimize` wrote is marked, and dispatch runs it as it is:
   dispatchable
   $ stn minimize data/stnu/sample.json | stn dispatch --nature latest | tail -2
   8  sample  window [8, ∞)  ->  warm [8, 10] (nature)
-  10  warm  window [7, 10]  (nature: 10 after start, in [5, 10])
+  10  warm  window [8, 10]  (nature: 10 after start, in [5, 10])
   $ stn minimize data/lecture-abcd.json | stn dispatch | tail -1
   2  D  window [2, 2]
   $ printf '{"form": "minimal", "constraints": []}' | stn check
@@ -299,3 +299,46 @@ goes on:
   $ stn dispatch --realtime --time-scale 1e300 data/lecture-abcd.json
   stn: error: --time-scale: expected seconds per time unit, more than 0 and at most 86400, got 1e+300
   [2]
+
+A constraint id used twice, and an empty timepoint name, are errors; a constraint from a
+timepoint to itself that says nothing is a warning:
+
+  $ printf '{"constraints": [{"id": "c", "from": "a", "to": "b", "bounds": [1, 2]},\n {"id": "c", "from": "b", "to": "c", "bounds": [1, 2]}]}' | stn check
+  stn: error: <stdin>:2:2: constraint id "c" is used twice, by constraints #0 and #1: an id names one constraint
+  [2]
+  $ printf '{"timepoints": ["a", ""], "constraints": []}' | stn check
+  stn: error: <stdin>:1:22: an empty timepoint name "": every timepoint needs a name
+  [2]
+  $ printf '{"constraints": [{"from": "", "to": "b", "bounds": [1, 2]}]}' | stn check
+  stn: error: <stdin>:1:27: an empty timepoint name "": every timepoint needs a name
+  [2]
+  $ printf '{"constraints": [{"id": "loop", "from": "a", "to": "a", "bounds": [0, 5]}]}' | stn check
+  consistent: 1 timepoint, 1 constraint, 2 arcs
+  stn: warning: <stdin>: constraint "loop" joins a timepoint to itself: t - t is 0, which its bounds allow, so it says nothing
+
+A window without an origin is explained after the virtual origin that schedule and dispatch
+use:
+
+  $ stn explain data/stnu/sample.json sample 2>/dev/null
+  sample's window is [6, ∞), after a virtual origin that precedes every timepoint (the network has none); nothing bounds it above; start runs no earlier than that origin, and:
+  t(sample) - t(start) >= 6, the sum of the chain from sample to start, negated:
+    constraint                            bound  requires             arc              weight  sum  written at
+    #1 "settle" (at least 6 after start)  lower  sample - start >= 6  sample -> start  -6      -6   data/stnu/sample.json:8
+  $ printf '{"constraints": [{"from": "a", "to": "b", "bounds": [3, null]}, {"from": "b", "to": "c", "bounds": [2, 4]}]}' | stn explain - c
+  c's window is [5, ∞), after a virtual origin that precedes every timepoint (the network has none); nothing bounds it above; a runs no earlier than that origin, and:
+  t(c) - t(a) >= 5, the sum of the chain from c to a, negated:
+    constraint  bound  requires    arc     weight  sum  written at
+    #1          lower  c - b >= 2  c -> b  -2      -2   <stdin>:1
+    #0          lower  b - a >= 3  b -> a  -3      -5   <stdin>:1
+  $ printf '{"constraints": [{"from": "a", "to": "b", "bounds": [3, null]}]}' | stn explain - a
+  a's window is [0, ∞), after a virtual origin that precedes every timepoint (the network has none); nothing bounds it above, and no chain of lower bounds puts anything before it
+  $ printf '{"constraints": [{"from": "a", "to": "b", "bounds": [3, null]}]}' | stn explain --format json - b
+  {"timepoint": "b", "window": [3, null], "after": "a", "lower": {"bound": 3, "chain": [{"from": "b", "to": "a", "weight": -3, "constraint": 0, "bound": "lower", "line": 1}]}}
+
+Tables align by characters, not bytes:
+
+  $ printf '{"origin": "départ", "constraints": [{"from": "départ", "to": "arrivée", "bounds": [1, 4]}, {"from": "arrivée", "to": "x", "bounds": [0, null]}]}' | stn schedule
+  timepoint  time  window
+  départ     0     [0, 0]
+  arrivée    1     [1, 4]
+  x          1     [1, ∞)

@@ -30,14 +30,14 @@ Nature early: the sample follows the warm-up at once; nature late: the wait ends
   $ stn dispatch --nature latest --format json data/stnu/sample.json
   {"time": 0, "events": ["start"], "window": [0, null], "updates": {"warm": [5, 10]}}
   {"time": 8, "events": ["sample"], "window": [8, null], "updates": {"warm": [8, 10]}}
-  {"time": 10, "events": ["warm"], "window": [7, 10], "nature": true, "note": "nature: 10 after start, in [5, 10]", "updates": {}}
+  {"time": 10, "events": ["warm"], "window": [8, 10], "nature": true, "note": "nature: 10 after start, in [5, 10]", "updates": {}}
 
 The same run from the form itself, through a pipe:
 
   $ stn minimize data/stnu/sample.json | stn dispatch --nature latest -
   0  start  window [0, ∞)  ->  warm [5, 10] (nature)
   8  sample  window [8, ∞)  ->  warm [8, 10] (nature)
-  10  warm  window [7, 10]  (nature: 10 after start, in [5, 10])
+  10  warm  window [8, 10]  (nature: 10 after start, in [5, 10])
 
 Observed: a sample before its wait is over is refused, as is a warm-up outside its bounds;
 the run goes on and exits 1.
