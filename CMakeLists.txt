@@ -12,6 +12,12 @@ endif()
 option(STN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(STN_WERROR "Treat warnings as errors" OFF)
 option(STN_FUZZ "Also build the libFuzzer targets (clang; use with STN_SANITIZE)" OFF)
+option(STN_UNITY "Unity builds: each target's sources compiled a batch at a time (a few units \
+instead of one per file; the heavy headers, CLI11's above all, parsed once a batch)" ON)
+if(STN_UNITY)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
 option(STN_STATIC "stn as one static executable, with libcgraph built from Debian's source package \
 (OFF: linked against the system's shared libraries, for distribution packages)" ON)
 
@@ -56,7 +62,16 @@ else()
 endif()
 
 # Everything that holds ticks is built once per width (lib/base/stn/tick_width.hpp).
-set(STN_TICK_WIDTHS 64 128)
+option(STN_WIDE_TICKS "Also build what holds ticks with 128-bit ticks, for the inputs int64 cannot \
+hold (OFF: int64 only, a developer's quicker build, which refuses those inputs)" ON)
+if(STN_WIDE_TICKS)
+  set(STN_TICK_WIDTHS 64 128)
+else()
+  set(STN_TICK_WIDTHS 64)
+  message(STATUS "stn: int64 ticks only (STN_WIDE_TICKS=OFF): the 128-bit build of the library, "
+                 "the command line and the fuzz targets, and the tests unit128 and cli_wide, are "
+                 "skipped")
+endif()
 add_subdirectory(lib)
 add_subdirectory(apps)
 

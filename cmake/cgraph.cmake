@@ -53,4 +53,5 @@ target_include_directories(stn_cgraph PRIVATE ${generated} ${gv}/cdt ${gv}/cgrap
 target_compile_definitions(stn_cgraph PRIVATE HAVE_CONFIG_H YY_NO_UNISTD_H _BLD_cgraph _BLD_cdt)
 # Not our code: its warnings are graphviz's business.
 target_compile_options(stn_cgraph PRIVATE -w)
-set_target_properties(stn_cgraph PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Graphviz's C files are written one unit each (file-scope statics of the same names).
+set_target_properties(stn_cgraph PROPERTIES POSITION_INDEPENDENT_CODE ON UNITY_BUILD OFF)

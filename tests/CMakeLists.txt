@@ -37,12 +37,21 @@ set(STN_TICKED_TESTS
   test_generate.cpp
   test_wide.cpp
 )
-add_executable(stn_tests main.cpp test_input.cpp test_output.cpp test_text_table.cpp test_suggest.cpp
+# doctest's main, compiled once for both test programs.
+add_library(stn_test_main OBJECT main.cpp)
+target_link_libraries(stn_test_main PRIVATE doctest::doctest stn_options)
+add_executable(stn_tests $<TARGET_OBJECTS:stn_test_main> test_input.cpp test_output.cpp test_text_table.cpp test_suggest.cpp
                          test_progress.cpp test_fresh_memory.cpp test_parallel.cpp
                          ${STN_TICKED_TESTS})
-add_executable(stn_tests_wide main.cpp ${STN_TICKED_TESTS})
-target_compile_definitions(stn_tests_wide PRIVATE STN_WIDE_TICKS)
-foreach(width 64 128)
+set(STN_WIDE_TESTS "")
+if(STN_WIDE_TICKS)
+  set(STN_WIDE_TESTS stn_tests_wide)
+  add_executable(stn_tests_wide $<TARGET_OBJECTS:stn_test_main> ${STN_TICKED_TESTS})
+  target_compile_definitions(stn_tests_wide PRIVATE STN_WIDE_TICKS)
+endif()
+# Larger batches than the library's: every test file parses doctest and most of the library.
+set_target_properties(stn_tests ${STN_WIDE_TESTS} PROPERTIES UNITY_BUILD_BATCH_SIZE 12)
+foreach(width ${STN_TICK_WIDTHS})
   set(tests stn_tests)
   if(width STREQUAL "128")
     set(tests stn_tests_wide)
@@ -54,13 +63,20 @@ foreach(width 64 128)
 endforeach()
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(STN_CLI_WIDTHS "")
+if(NOT STN_WIDE_TICKS)
+  set(STN_CLI_WIDTHS --int64-only)  # the blocks that need 128-bit ticks are skipped
+endif()
 add_test(NAME cli
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/run.py $<TARGET_FILE:stn>
+          ${STN_CLI_WIDTHS}
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 # The same cases with 128-bit ticks from the start: the same answers.
-add_test(NAME cli_wide
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/run.py $<TARGET_FILE:stn> --wide
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+if(STN_WIDE_TICKS)
+  add_test(NAME cli_wide
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/run.py $<TARGET_FILE:stn> --wide
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()
 
 # The static stn needs nothing but itself: every command in an empty root.
 if(STN_STATIC)

@@ -11,6 +11,7 @@
 #include "stn/json_reader.hpp"
 #include "stn/network.hpp"
 #include "stn/output.hpp"
+#include "stn/random_ticks.hpp"
 #include "stn/tick_width.hpp"
 
 namespace stn {

@@ -10,7 +10,7 @@ using namespace stn;
 
 namespace {
 
-std::string error_of(const std::string& text) {
+std::string dimacs_reader_error_of(const std::string& text) {
   try {
     (void)test::read_dimacs_text(text);
   } catch (const Error& e) {
@@ -46,38 +46,49 @@ TEST_CASE("dimacs_reader::read_dimacs") {
 }
 
 TEST_CASE("dimacs_reader::errors") {
-  CHECK(error_of("p sp 3 1\na 1 4 2\n") ==
+  CHECK(dimacs_reader_error_of("p sp 3 1\na 1 4 2\n") ==
         "2:5: node 4 is out of range 1..3 (the p line declares 3 nodes)");
-  CHECK(error_of("p sp 3 1\na 0 1 2\n") ==
+  CHECK(dimacs_reader_error_of("p sp 3 1\na 0 1 2\n") ==
         "2:3: node 0 is out of range 1..3 (the p line declares 3 nodes)");
-  CHECK(error_of("a 1 2 3\n") == "1:1: a line \"a\" before the \"p sp NODES ARCS\" line");
-  CHECK(error_of("p sp 3 1\np sp 3 1\n") == "2:1: a second p line (the first is on line 1)");
-  CHECK(error_of("p max 3 1\n") == "1:3: expected \"p sp NODES ARCS\", got problem type \"max\"");
-  CHECK(error_of("p sp 3\n") == "1:7: expected the number of arcs, got end of line");
-  CHECK(error_of("p sp 2 1\na 1 2 x\n") == "2:7: expected an integer weight, got \"x\"");
-  CHECK(error_of("p sp 2 1\na 1 2 1.5\n") == "2:7: expected an integer weight, got \"1.5\"");
+  CHECK(dimacs_reader_error_of("a 1 2 3\n") ==
+        "1:1: a line \"a\" before the \"p sp NODES ARCS\" line");
+  CHECK(dimacs_reader_error_of("p sp 3 1\np sp 3 1\n") ==
+        "2:1: a second p line (the first is on line 1)");
+  CHECK(dimacs_reader_error_of("p max 3 1\n") ==
+        "1:3: expected \"p sp NODES ARCS\", got problem type \"max\"");
+  CHECK(dimacs_reader_error_of("p sp 3\n") == "1:7: expected the number of arcs, got end of line");
+  CHECK(dimacs_reader_error_of("p sp 2 1\na 1 2 x\n") ==
+        "2:7: expected an integer weight, got \"x\"");
+  CHECK(dimacs_reader_error_of("p sp 2 1\na 1 2 1.5\n") ==
+        "2:7: expected an integer weight, got \"1.5\"");
 #ifdef STN_WIDE_TICKS
-  CHECK(error_of("p sp 2 1\na 1 2 99999999999999999999\n") == "no error");
-  CHECK(error_of("p sp 2 1\na 1 2 " + std::string(39, '9') + "\n") ==
+  CHECK(dimacs_reader_error_of("p sp 2 1\na 1 2 99999999999999999999\n") == "no error");
+  CHECK(dimacs_reader_error_of("p sp 2 1\na 1 2 " + std::string(39, '9') + "\n") ==
         "2:7: weight " + std::string(39, '9') + " does not fit in 128-bit ticks");
 #else
-  CHECK_THROWS_AS((void)error_of("p sp 2 1\na 1 2 99999999999999999999\n"), WiderTicksNeeded);
-  CHECK_THROWS_AS((void)error_of("p sp 2 1\na 1 2 -9223372036854775808\n"), WiderTicksNeeded);
+  CHECK_THROWS_AS((void)dimacs_reader_error_of("p sp 2 1\na 1 2 99999999999999999999\n"),
+                  WiderTicksNeeded);
+  CHECK_THROWS_AS((void)dimacs_reader_error_of("p sp 2 1\na 1 2 -9223372036854775808\n"),
+                  WiderTicksNeeded);
 #endif
-  CHECK(error_of("p sp 2 1\na 1 2 3 4\n") == "2:9: unexpected \"4\" at the end of the line");
-  CHECK(error_of("p sp 2 5\na 1 2 3\n") == "1:1: the p line declares 5 arcs, the file has 1");
-  CHECK(error_of("p sp 2 0\nx 1\n") == "2:1: unknown line type \"x\" (expected c, p, n or a)");
-  CHECK(error_of("p sp 2 0\nn 1 a\nn 2 a\n") ==
+  CHECK(dimacs_reader_error_of("p sp 2 1\na 1 2 3 4\n") ==
+        "2:9: unexpected \"4\" at the end of the line");
+  CHECK(dimacs_reader_error_of("p sp 2 5\na 1 2 3\n") ==
+        "1:1: the p line declares 5 arcs, the file has 1");
+  CHECK(dimacs_reader_error_of("p sp 2 0\nx 1\n") ==
+        "2:1: unknown line type \"x\" (expected c, p, n or a)");
+  CHECK(dimacs_reader_error_of("p sp 2 0\nn 1 a\nn 2 a\n") ==
         "3:1: two nodes are named \"a\": node 1 (line 2) and node 2 (line 3)");
-  CHECK(error_of("c only a comment\n") == "2:1: no \"p sp NODES ARCS\" line");
-  CHECK(error_of("p sp 3 0\nn 1 2\n") ==
+  CHECK(dimacs_reader_error_of("c only a comment\n") == "2:1: no \"p sp NODES ARCS\" line");
+  CHECK(dimacs_reader_error_of("p sp 3 0\nn 1 2\n") ==
         "2:1: two nodes are named \"2\": node 2 (by its number) and node 1 (line 2)");
-  CHECK(error_of("p sp 3 0\nn 1 2\nn 2 x\n") == "no error");  // node 2 is named x: "2" is free
-  CHECK(error_of("p sp 2000000 0\n") ==
+  CHECK(dimacs_reader_error_of("p sp 3 0\nn 1 2\nn 2 x\n") ==
+        "no error");  // node 2 is named x: "2" is free
+  CHECK(dimacs_reader_error_of("p sp 2000000 0\n") ==
         "1:14: the p line declares 2000000 nodes for 0 arcs: past 1048576 nodes, stn wants at "
         "least one arc "
         "per four nodes");
-  CHECK(error_of("p sp 999999999999 0\n") ==
+  CHECK(dimacs_reader_error_of("p sp 999999999999 0\n") ==
         "1:6: too many nodes: 999999999999 (at most 100000000)");
 }
 
@@ -117,7 +128,7 @@ TEST_CASE("dimacs_reader::a file large enough for two threads reads as it is wri
                                       ":5: node 9999 is out of range 1..5000 (the p line "
                                       "declares 5000 nodes)"
                                 : line + ":6: expected weight, got end of line";
-      CHECK(error_of(text) == expected);
+      CHECK(dimacs_reader_error_of(text) == expected);
       continue;
     }
     const auto network = test::read_dimacs_text(text).network;
@@ -191,7 +202,7 @@ TEST_CASE("dimacs_reader::arc lines in every spelling read as a whitespace split
     const auto expected = oracle(line);
     const auto text = "p sp " + std::to_string(kNodes) + " 1\n" + line + "\n";
     if (!expected) {
-      CHECK(error_of(text) != "no error");
+      CHECK(dimacs_reader_error_of(text) != "no error");
       continue;
     }
     ++accepted;

@@ -131,7 +131,7 @@ TEST_CASE("foreign: random networks through every writer and back") {
 
 namespace {
 
-std::string error_of(const std::string& text, FileFormat format = FileFormat::automatic) {
+std::string foreign_error_of(const std::string& text, FileFormat format = FileFormat::automatic) {
   try {
     (void)read_network(Input::from_text("f", text), format);
   } catch (const Error& e) {
@@ -167,19 +167,21 @@ TEST_CASE("foreign: plain text as the generators write it") {
 
 TEST_CASE("foreign: plain text errors") {
   const std::string head = kPlainHead;
-  CHECK(error_of(head + "# Ordinary Edges\n'C' 10 'Q'\n# Contingent Links\n'A' 2 5 'C'\n") ==
-        "f:12:8: timepoint \"Q\" is not declared");
-  CHECK(error_of(head + "# Ordinary Edges\n# Contingent Links\n'A' 2 5 'C'\n") ==
+  CHECK(
+      foreign_error_of(head + "# Ordinary Edges\n'C' 10 'Q'\n# Contingent Links\n'A' 2 5 'C'\n") ==
+      "f:12:8: timepoint \"Q\" is not declared");
+  CHECK(foreign_error_of(head + "# Ordinary Edges\n# Contingent Links\n'A' 2 5 'C'\n") ==
         "f:6:1: the file declares 1 ordinary edges, it has 0");
-  CHECK(error_of(head + "# Ordinary Edges\n'C' 1 'Z'\n# Contingent Links\n'A' 5 2 'C'\n") ==
+  CHECK(foreign_error_of(head + "# Ordinary Edges\n'C' 1 'Z'\n# Contingent Links\n'A' 5 2 'C'\n") ==
         "f:14:1: contingent link \"A\" -> \"C\": a link has bounds 0 <= l <= u, not [5, 2]");
-  CHECK(error_of(head + "# Ordinary Edges\n'C' x 'Z'\n") == "f:12:5: expected a number, got \"x\"");
-  CHECK(error_of("# KIND OF NETWORK\nCSTN\n") ==
+  CHECK(foreign_error_of(head + "# Ordinary Edges\n'C' x 'Z'\n") ==
+        "f:12:5: expected a number, got \"x\"");
+  CHECK(foreign_error_of("# KIND OF NETWORK\nCSTN\n") ==
         "f:2:1: this is a network of kind \"CSTN\", not an STN or STNU (conditional networks "
         "are not read)");
-  CHECK(error_of("# KIND OF NETWORK\nSTN\n# Time-Point Names\n'A' 'B\n") ==
+  CHECK(foreign_error_of("# KIND OF NETWORK\nSTN\n# Time-Point Names\n'A' 'B\n") ==
         "f:4:5: a quoted name is not closed");
-  CHECK(error_of("# KIND OF NETWORK\nSTN\n# Time-Point Names\nA B\nA\n") ==
+  CHECK(foreign_error_of("# KIND OF NETWORK\nSTN\n# Time-Point Names\nA B\nA\n") ==
         "f:5:1: timepoint \"A\" is declared twice (first on line 4)");
 }
 
@@ -200,16 +202,19 @@ TEST_CASE("foreign: GraphML, labelled and plain contingent links") {
                   "<edge source=\"A\" target=\"C\"><data key=\"Type\">contingent</data>"
                   "<data key=\"Value\">5</data></edge></graph></graphml>"));
   CHECK(links_of(plain.network) == std::set<Link>{{"A", "C", 2, 5}});
-  CHECK(error_of(head + "<edge source=\"A\" target=\"C\"><data key=\"Type\">contingent</data>"
-                        "<data key=\"LabeledValue\">LC(C):2</data></edge></graph></graphml>") ==
+  CHECK(foreign_error_of(head +
+                         "<edge source=\"A\" target=\"C\"><data key=\"Type\">contingent</data>"
+                         "<data key=\"LabeledValue\">LC(C):2</data></edge></graph></graphml>") ==
         "f:2:1: contingent link A -> C has only its lower bound (LC and UC edges come in pairs)");
-  CHECK(error_of(head + "<edge source=\"A\" target=\"B\"><data key=\"Value\">1</data></edge>"
-                        "</graph></graphml>") == "f:2:2: timepoint \"B\" is not declared");
-  CHECK(error_of(head + "<edge source=\"A\" target=\"C\">") ==
+  CHECK(foreign_error_of(head +
+                         "<edge source=\"A\" target=\"B\"><data key=\"Value\">1</data></edge>"
+                         "</graph></graphml>") == "f:2:2: timepoint \"B\" is not declared");
+  CHECK(foreign_error_of(head + "<edge source=\"A\" target=\"C\">") ==
         "f:2:28: XML: Start-end tags mismatch");
-  CHECK(error_of("<graphml><graph><data key=\"NetworkType\">CSTN</data></graph></graphml>") ==
-        "f:1:18: this is a network of type \"CSTN\", not an STN or STNU (conditional networks "
-        "are not read)");
+  CHECK(
+      foreign_error_of("<graphml><graph><data key=\"NetworkType\">CSTN</data></graph></graphml>") ==
+      "f:1:18: this is a network of type \"CSTN\", not an STN or STNU (conditional networks "
+      "are not read)");
 }
 
 TEST_CASE("foreign: HEATlab, with its root and its spellings of infinity") {
@@ -224,9 +229,10 @@ TEST_CASE("foreign: HEATlab, with its root and its spellings of infinity") {
   CHECK(n.decimal_text(*n.constraints[2].lower) == "0.26666666666666666");
   CHECK(n.is_contingent(2));
   CHECK_FALSE(n.constraints[0].upper.has_value());
-  CHECK(error_of(R"({"nodes": [], "constraints": [{"first_node": 1, "second_node": 2}]})") ==
-        "f:1:46: timepoint \"1\" is not declared");
-  CHECK(error_of(R"({"nodes": [{"node_id": 1}], "constraints": [{"first_node": 1,
+  CHECK(
+      foreign_error_of(R"({"nodes": [], "constraints": [{"first_node": 1, "second_node": 2}]})") ==
+      "f:1:46: timepoint \"1\" is not declared");
+  CHECK(foreign_error_of(R"({"nodes": [{"node_id": 1}], "constraints": [{"first_node": 1,
     "second_node": 1, "type": "stcx"}]})") ==
         "f:2:31: unknown constraint type \"stcx\" (expected stc or stcu)");
 }
@@ -251,14 +257,16 @@ TEST_CASE("foreign: TPN XML, episodes and uncertain durations") {
                              "<upper-bound>Infinity</upper-bound></bounded-duration></duration>")));
   CHECK_FALSE(open.network.constraints[0].lower.has_value());
   CHECK_FALSE(open.network.constraints[0].upper.has_value());
-  CHECK(
-      error_of(head + constraint("<duration><bounded-duration/></duration><guard><or/></guard>")) ==
-      "f:3:133: a guard other than true: this is a conditional network (a TPN with choices), "
-      "not an STN");
-  CHECK(error_of(head + constraint("<duration><probabilistic-uncertain-duration/></duration>")) ==
+  CHECK(foreign_error_of(
+            head + constraint("<duration><bounded-duration/></duration><guard><or/></guard>")) ==
+        "f:3:133: a guard other than true: this is a conditional network (a TPN with choices), "
+        "not an STN");
+  CHECK(foreign_error_of(head +
+                         constraint("<duration><probabilistic-uncertain-duration/></duration>")) ==
         "f:3:93: a duration other than bounded or set-bounded uncertain (a probabilistic TPN is "
         "not an STN)");
-  CHECK(error_of(head + constraint("<duration><bounded-duration><lower-bound>INF</lower-bound>"
-                                   "</bounded-duration></duration>")) ==
+  CHECK(foreign_error_of(head +
+                         constraint("<duration><bounded-duration><lower-bound>INF</lower-bound>"
+                                    "</bounded-duration></duration>")) ==
         "f:3:121: a lower bound cannot be INF");
 }

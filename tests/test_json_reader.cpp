@@ -12,7 +12,7 @@ using namespace stn;
 namespace {
 
 /// The error that reading `text` raises, as main would print it after the file name.
-std::string error_of(const std::string& text) {
+std::string json_reader_error_of(const std::string& text) {
   try {
     (void)test::read_json_text(text);
   } catch (const Error& e) {
@@ -136,37 +136,41 @@ TEST_CASE("json_reader::read_json") {
 }
 
 TEST_CASE("json_reader::errors") {
-  CHECK(error_of("{\"stn\": 1, \"timepoints\": [\"a\"],\n\"constraints\": [{\"from\": \"a\", "
-                 "\"to\": \"bb\", \"bounds\": [0, 1]}]}") ==
+  CHECK(json_reader_error_of(
+            "{\"stn\": 1, \"timepoints\": [\"a\"],\n\"constraints\": [{\"from\": \"a\", "
+            "\"to\": \"bb\", \"bounds\": [0, 1]}]}") ==
         "2:37: timepoint \"bb\" is not declared in \"timepoints\"");
-  CHECK(error_of(R"({"stn": 1, "timepoints": ["a", "b", "a"]})") ==
+  CHECK(json_reader_error_of(R"({"stn": 1, "timepoints": ["a", "b", "a"]})") ==
         "1:37: duplicate timepoint \"a\" (listed first at 1:27)");
-  CHECK(error_of(R"({"stn": 2})") ==
+  CHECK(json_reader_error_of(R"({"stn": 2})") ==
         "1:9: unsupported \"stn\" version 2 (this stn reads version 1)");
-  CHECK(error_of(R"({"stn": 1, "name": 5})") ==
+  CHECK(json_reader_error_of(R"({"stn": 1, "name": 5})") ==
         "1:20: expected a string for \"name\", got a number");
-  CHECK(error_of(R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": ["1", 2]}]})") ==
+  CHECK(json_reader_error_of(
+            R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": ["1", 2]}]})") ==
         "1:64: expected a number or null, got a string");
-  CHECK(error_of(R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [1]}]})") ==
+  CHECK(json_reader_error_of(
+            R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [1]}]})") ==
         "1:63: \"bounds\" needs two entries, [lower, upper]");
-  CHECK(error_of(R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [1, 2, 3]}]})") ==
+  CHECK(json_reader_error_of(
+            R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [1, 2, 3]}]})") ==
         "1:70: \"bounds\" has more than two entries");
-  CHECK(error_of(R"({"stn": 1, "constraints": [{"from": "a", "bounds": [1, 2]}]})") ==
+  CHECK(json_reader_error_of(R"({"stn": 1, "constraints": [{"from": "a", "bounds": [1, 2]}]})") ==
         "1:28: constraint #0 has no \"to\"");
   CHECK(
-      error_of(
+      json_reader_error_of(
           R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [0, 1], "to": "c"}]})") ==
       "1:71: duplicate key \"to\"");
+  CHECK(json_reader_error_of(
+            R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [0, 1e400]}]})") ==
+        "1:67: number 1e400 is out of range");
   CHECK(
-      error_of(R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [0, 1e400]}]})") ==
-      "1:67: number 1e400 is out of range");
-  CHECK(
-      error_of(
+      json_reader_error_of(
           R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [0, 1234567890123456789012345678901234567890]}]})") ==
       "1:67: bound 1234567890123456789012345678901234567890 is out of range");
 #ifdef STN_WIDE_TICKS
   CHECK(
-      error_of(
+      json_reader_error_of(
           R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [0, 90000000000000000000000000000000000000]},
     {"from": "a", "to": "b", "bounds": [0.5, 1]}]})") ==
       "2:41: with 1 decimal places, a bound of constraint #0 (a -> b) no longer fits in 128-bit "
@@ -174,44 +178,45 @@ TEST_CASE("json_reader::errors") {
 #else
   // Beyond int64 ticks, the reader hands the text to the 128-bit build.
   CHECK_THROWS_AS(
-      (void)error_of(
+      (void)json_reader_error_of(
           R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [0, 9223372036854775807]},
     {"from": "a", "to": "b", "bounds": [0.5, 1]}]})"),
       WiderTicksNeeded);
   CHECK_THROWS_AS(
-      (void)error_of(
+      (void)json_reader_error_of(
           R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [-9223372036854775808, 0]}]})"),
       WiderTicksNeeded);
   CHECK_THROWS_AS(
-      (void)error_of(
+      (void)json_reader_error_of(
           R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [0, 12345678901234567890123]}]})"),
       WiderTicksNeeded);
 #endif
   CHECK(
-      error_of(R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [NaN, 1]}]})") ==
+      json_reader_error_of(
+          R"({"stn": 1, "constraints": [{"from": "a", "to": "b", "bounds": [NaN, 1]}]})") ==
       "1:64: JSON syntax error while parsing value - invalid literal; last read: '\"bounds\": [N'");
-  CHECK(error_of(R"({"stn": 1, "constraints": [}]})") ==
+  CHECK(json_reader_error_of(R"({"stn": 1, "constraints": [}]})") ==
         "1:28: JSON syntax error while parsing value - unexpected '}'; expected '[', '{', or a "
         "literal");
-  CHECK(error_of(R"([1, 2])") == "1:1: expected an STN JSON object, got an array");
-  CHECK(error_of(R"({"stn": 1, "activities": []})") ==
+  CHECK(json_reader_error_of(R"([1, 2])") == "1:1: expected an STN JSON object, got an array");
+  CHECK(json_reader_error_of(R"({"stn": 1, "activities": []})") ==
         "1:12: this is a plan (\"activities\"): compile it first with `stn compile`");
-  CHECK(error_of("{\"stn\": 1,") ==
+  CHECK(json_reader_error_of("{\"stn\": 1,") ==
         "1:11: JSON syntax error while parsing object key - unexpected end of input; expected "
         "string literal");
-  CHECK(error_of(R"({"stn": 1, "origin": "z", "timepoints": ["a"]})") ==
+  CHECK(json_reader_error_of(R"({"stn": 1, "origin": "z", "timepoints": ["a"]})") ==
         "1:22: origin \"z\" is not a timepoint of the network");
-  CHECK(error_of(R"({"stn": 1, "origin": "strat", "timepoints": ["start"]})") ==
+  CHECK(json_reader_error_of(R"({"stn": 1, "origin": "strat", "timepoints": ["start"]})") ==
         "1:22: origin \"strat\" is not a timepoint of the network (did you mean start?)");
-  CHECK(error_of("{}") ==
+  CHECK(json_reader_error_of("{}") ==
         "1:1: no \"constraints\": is this an STN? (STN JSON has "
         "\"constraints\", possibly empty, or \"stn\": 1)");
-  CHECK(error_of(R"({"schedule": {"A": 0}, "windows": {"A": [0, 0]}})") ==
+  CHECK(json_reader_error_of(R"({"schedule": {"A": 0}, "windows": {"A": [0, 0]}})") ==
         "1:1: this is a schedule (what `stn schedule --format json` prints), not a network");
-  CHECK(error_of(R"({"directed": true, "nodes": [], "links": []})") ==
+  CHECK(json_reader_error_of(R"({"directed": true, "nodes": [], "links": []})") ==
         "1:1: this is another tool's graph (\"nodes\" and \"links\"), not STN JSON, whose "
         "constraints are under \"constraints\"");
-  CHECK(error_of(R"({"consistent": true, "timepoints": 4})")
+  CHECK(json_reader_error_of(R"({"consistent": true, "timepoints": 4})")
             .starts_with("1:1: this is an answer of `stn check --format json`"));
 }
 
@@ -249,7 +254,7 @@ TEST_CASE("json_reader::a name listed twice is the first error, wherever the lis
     if (!open && number <= later)
       expected = place(number_at) + ": expected a timepoint name (a string), got a number";
     CAPTURE(text);
-    CHECK(error_of(text) == expected);
+    CHECK(json_reader_error_of(text) == expected);
     CHECK(exact_error_of(text) == expected);
   }
 }

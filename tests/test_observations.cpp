@@ -7,7 +7,7 @@ using namespace stn;
 
 namespace {
 
-std::string error_of(const std::string& text, const Network& network) {
+std::string observations_error_of(const std::string& text, const Network& network) {
   auto lines = LineStream::from_text("obs", text);
   ObservationReader reader(lines, network);
   try {
@@ -33,11 +33,11 @@ TEST_CASE("observations::ObservationReader") {
   CHECK(end->time == 30);
   CHECK_FALSE(reader.next().has_value());
 
-  CHECK(error_of("A 0\nX 1\n", network) == "obs:2:1: unknown event \"X\"");
-  CHECK(error_of("A zero\n", network) == "obs:1:3: the time \"zero\" is not a number");
-  CHECK(error_of("A 1.25\n", network) ==
+  CHECK(observations_error_of("A 0\nX 1\n", network) == "obs:2:1: unknown event \"X\"");
+  CHECK(observations_error_of("A zero\n", network) == "obs:1:3: the time \"zero\" is not a number");
+  CHECK(observations_error_of("A 1.25\n", network) ==
         "obs:1:3: the time 1.25 has more decimal places than the 1 it works at (--decimals)");
-  CHECK(error_of("  A\n", network) == "obs:1:3: expected `EVENT TIME`, got \"  A\"");
+  CHECK(observations_error_of("  A\n", network) == "obs:1:3: expected `EVENT TIME`, got \"  A\"");
 }
 
 TEST_CASE("observations::parse_delay and parse_time") {

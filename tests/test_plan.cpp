@@ -13,7 +13,7 @@ using namespace stn;
 
 namespace {
 
-std::string error_of(const std::string& text, const CompileOptions& options = {}) {
+std::string plan_error_of(const std::string& text, const CompileOptions& options = {}) {
   try {
     (void)compile_json_plan(Input::from_text("plan.json", text), options);
   } catch (const Error& e) {
@@ -100,31 +100,31 @@ TEST_CASE("plan::mixed with timepoints and constraints") {
 
 TEST_CASE("plan::errors") {
   CHECK(
-      error_of(
+      plan_error_of(
           R"({"stn": 1, "activities": [{"id": "A"}, {"id": "B"}], "relations": [{"a": "A", "rel": "disjoint", "b": "B"}]})") ==
       "plan.json:1:86: \"disjoint\" (before or after) is a disjunction, which an STN cannot "
       "express; choose \"before\" or \"after\"");
   CHECK(
-      error_of(
+      plan_error_of(
           R"({"stn": 1, "activities": [{"id": "A"}], "relations": [{"a": "A", "rel": "near", "b": "A"}]})")
           .starts_with("plan.json:1:73: unknown relation \"near\""));
   CHECK(
-      error_of(
+      plan_error_of(
           R"({"stn": 1, "activities": [{"id": "A"}], "relations": [{"a": "A", "rel": "meets", "b": "Z"}]})") ==
       "plan.json:1:87: unknown activity \"Z\"");
-  CHECK(error_of(R"({"stn": 1, "activities": [{"duration": [1, 2]}]})") ==
+  CHECK(plan_error_of(R"({"stn": 1, "activities": [{"duration": [1, 2]}]})") ==
         "plan.json:1:27: an activity has no \"id\"");
-  CHECK(error_of(R"({"stn": 1, "activities": [{"id": "A"}, {"id": "A"}]})") ==
+  CHECK(plan_error_of(R"({"stn": 1, "activities": [{"id": "A"}, {"id": "A"}]})") ==
         "plan.json:1:40: duplicate activity \"A\"");
   CHECK(
-      error_of(
+      plan_error_of(
           R"({"stn": 1, "activities": [{"id": "A"}, {"id": "B"}], "relations": [{"a": "A", "rel": "meets", "b": "B", "gap": [1, 2]}]})") ==
       "plan.json:1:112: \"gap\" applies to before and after only");
   CHECK(
-      error_of(
+      plan_error_of(
           R"({"stn": 1, "timepoints": ["x"], "constraints": [{"from": "x", "to": "y", "bounds": [0, 1]}]})") ==
       "plan.json:1:69: timepoint \"y\" is not declared in \"timepoints\" nor by an activity");
-  CHECK(error_of(R"({"stn": 1, "activities": {}})") ==
+  CHECK(plan_error_of(R"({"stn": 1, "activities": {}})") ==
         "plan.json:1:26: expected an array of activities for \"activities\", got an object");
 }
 

@@ -35,7 +35,7 @@ Network compile(const std::string& text) {
   return compile_rmpl(Input::from_text("plan.rmpl", text));
 }
 
-std::string error_of(const std::string& text) {
+std::string rmpl_error_of(const std::string& text) {
   try {
     (void)compile(text);
   } catch (const Error& e) {
@@ -110,24 +110,24 @@ TEST_CASE("rmpl::nesting, repeats, comments, bounds") {
 }
 
 TEST_CASE("rmpl::errors") {
-  CHECK(error_of("p()\n{Sequence\n  [1, 2] a.b()\n  }") ==
+  CHECK(rmpl_error_of("p()\n{Sequence\n  [1, 2] a.b()\n  }") ==
         "plan.rmpl:4:3: expected ';' after activity, got '}'");
-  CHECK(error_of("p() {Serial }") ==
+  CHECK(rmpl_error_of("p() {Serial }") ==
         "plan.rmpl:1:6: expected Sequence or Parallel after '{', got name \"Serial\"");
-  CHECK(error_of("p() {Sequence [x, 1] a(); }") ==
+  CHECK(rmpl_error_of("p() {Sequence [x, 1] a(); }") ==
         "plan.rmpl:1:16: expected a number, got name \"x\"");
-  CHECK(error_of("p() {Sequence a();") ==
+  CHECK(rmpl_error_of("p() {Sequence a();") ==
         "plan.rmpl:1:19: expected '}' to close the Sequence block, got end of input");
-  CHECK(error_of("p() {Sequence } extra") ==
+  CHECK(rmpl_error_of("p() {Sequence } extra") ==
         "plan.rmpl:1:17: expected the end of the program, got name \"extra\"");
-  CHECK(error_of("p( {Sequence }") == "plan.rmpl:1:4: expected a parameter name, got '{'");
-  CHECK(error_of("/* open") == "plan.rmpl:1:1: unterminated comment: '/*' without '*/'");
-  CHECK(error_of("p() {Sequence a(); @ }") == "plan.rmpl:1:20: unexpected character \"@\"");
-  CHECK(error_of("") ==
+  CHECK(rmpl_error_of("p( {Sequence }") == "plan.rmpl:1:4: expected a parameter name, got '{'");
+  CHECK(rmpl_error_of("/* open") == "plan.rmpl:1:1: unterminated comment: '/*' without '*/'");
+  CHECK(rmpl_error_of("p() {Sequence a(); @ }") == "plan.rmpl:1:20: unexpected character \"@\"");
+  CHECK(rmpl_error_of("") ==
         "plan.rmpl:1:1: expected '{' to open the program's block, got end of input");
   std::string deep = "p() ";
   for (int i = 0; i < 5000; ++i) deep += "{Sequence ";
-  CHECK(error_of(deep).find("nested deeper than 1000") != std::string::npos);
+  CHECK(rmpl_error_of(deep).find("nested deeper than 1000") != std::string::npos);
 }
 
 TEST_CASE("rmpl::bounds of mixed decimal places compile to exactly what is written") {

@@ -2,7 +2,10 @@
 /// The command line, built once per tick width (stn/tick_width.hpp): main() runs the int64
 /// one, and the 128-bit one when a network needs it.
 
-#include <CLI/CLI.hpp>
+// CLI11 is the slowest header of the build: main() needs only the two runs.
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace stn_cli {
 

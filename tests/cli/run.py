@@ -9,6 +9,8 @@ README's examples (`    $ ...`, indented four spaces) are checked the same way.
 
 `--wide` runs every command with 128-bit ticks from the start (STN_TICKS=128): the answers
 must be the same, but for the blocks whose comment says `[int64 ticks]` (memory sizes).
+`--int64-only` is for a build without 128-bit ticks (-DSTN_WIDE_TICKS=OFF): a block whose
+command says that it needs them is counted as skipped, not failed.
 """
 import concurrent.futures
 import difflib
@@ -65,11 +67,13 @@ def readme_examples(path):
     return examples
 
 
-def check_readme(root, env):
+def check_readme(root, env, int64_only=False):
     """Every example in the README prints what the README shows (exit statuses aside)."""
     failures = 0
     for command, shown in readme_examples(root / "README.md"):
         actual = [line for line in run(command, env, root) if not (line.startswith("[") and line.endswith("]"))]
+        if int64_only and any(NEEDS_WIDE in line for line in actual):
+            continue
         if actual != shown:
             failures += 1
             print(f"FAIL README.md: $ {command}")
@@ -78,7 +82,10 @@ def check_readme(root, env):
     return failures
 
 
-def check_case(case, env, root, update, wide):
+NEEDS_WIDE = "which this build of stn leaves out (configured with -DSTN_WIDE_TICKS=OFF)"
+
+
+def check_case(case, env, root, update, wide, int64_only=False):
     """Runs one case file in a scratch folder of its own: (failures, report text)."""
     blocks, trailing = parse(case)
     out, report, failures = [], [], 0
@@ -87,6 +94,8 @@ def check_case(case, env, root, update, wide):
         for prose, command, expected in blocks:
             skipped = wide and any("[int64 ticks]" in line for line in prose)
             actual = expected if skipped else run(command, env, root)
+            if int64_only and any(NEEDS_WIDE in line for line in actual):
+                actual = expected
             if actual != expected and not update:
                 failures += 1
                 report.append(f"FAIL {case.name}: $ {command}\n")
@@ -104,6 +113,7 @@ def main():
     stn = Path(sys.argv[1]).resolve()
     update = "--update" in sys.argv
     wide = "--wide" in sys.argv
+    int64_only = "--int64-only" in sys.argv
     root = Path(__file__).resolve().parents[2]
     env = dict(os.environ, PATH=f"{stn.parent}:{os.environ['PATH']}", LC_ALL="C")
     if wide:
@@ -112,11 +122,12 @@ def main():
     cases = sorted((root / "tests/cli/cases").glob("*.t"))
     # The case files run side by side (each in its own scratch folder), reported in order.
     with concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
-        for case_failures, report in pool.map(lambda case: check_case(case, env, root, update, wide), cases):
+        for case_failures, report in pool.map(
+                lambda case: check_case(case, env, root, update, wide, int64_only), cases):
             failures += case_failures
             sys.stdout.write(report)
     with tempfile.TemporaryDirectory() as scratch:
-        failures += check_readme(root, dict(env, SCRATCH=scratch))
+        failures += check_readme(root, dict(env, SCRATCH=scratch), int64_only)
     return 1 if failures else 0
 
 

@@ -12,7 +12,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     stn_fuzz::one_ticks64(text);
   } catch (const stn::WiderTicksNeeded&) {
+#ifdef STN_WITH_WIDE_TICKS
     stn_fuzz::one_ticks128(text);
+#endif
   }
   return 0;
 }

@@ -6,6 +6,7 @@
 
 #include "stn/consistency.hpp"
 #include "stn/minimize.hpp"
+#include "stn/random_ticks.hpp"
 #include "stn/schedule.hpp"
 #include "stn/tick_scale.hpp"
 

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "stn/error.hpp"
+#include "stn/random_ticks.hpp"
 
 namespace stn {
 inline namespace STN_TICKS {

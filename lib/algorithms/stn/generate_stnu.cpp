@@ -14,6 +14,7 @@
 #include "stn/distance_graph.hpp"
 #include "stn/error.hpp"
 #include "stn/generate.hpp"
+#include "stn/random_ticks.hpp"
 
 namespace stn {
 inline namespace STN_TICKS {

@@ -22,6 +22,8 @@
 namespace stn {
 inline namespace STN_TICKS {
 
+// Named, so that a unity build can hold this file beside the other checker (both have an Edge).
+namespace morris {
 namespace {
 
 constexpr std::uint32_t kNone = UINT32_MAX;
@@ -321,11 +323,12 @@ void Morris2014::expand_to_input(const std::vector<EdgeRef>& edges) {
 }
 
 }  // namespace
+}  // namespace morris
 
 std::optional<std::vector<CycleStep>> morris2014_cycle(const Network& network,
                                                        const DistanceGraph& graph,
                                                        const std::vector<ContingentLink>& links) {
-  return Morris2014(network, graph, links).run();
+  return morris::Morris2014(network, graph, links).run();
 }
 
 }  // namespace STN_TICKS

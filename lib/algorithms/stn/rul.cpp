@@ -24,6 +24,8 @@
 namespace stn {
 inline namespace STN_TICKS {
 
+// Named, so that a unity build can hold this file beside the other checker (both have an Edge).
+namespace rul {
 namespace {
 
 constexpr std::uint32_t kNone = UINT32_MAX;
@@ -449,15 +451,16 @@ void Rul::expand(std::vector<Item> items) {
 }
 
 }  // namespace
+}  // namespace rul
 
 std::optional<std::vector<CycleStep>> rul_cycle(const Network& network, const DistanceGraph& graph,
                                                 std::vector<ContingentLink> links) {
-  return Rul(network, graph, std::move(links)).run();
+  return rul::Rul(network, graph, std::move(links)).run();
 }
 
 RulDerivation rul_derivation(const Network& network, const DistanceGraph& graph,
                              std::vector<ContingentLink> links) {
-  Rul rul(network, graph, std::move(links));
+  rul::Rul rul(network, graph, std::move(links));
   if (rul.run()) throw std::logic_error("rul_derivation: the network is not controllable");
   return std::move(rul).derivation();
 }

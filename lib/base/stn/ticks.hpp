@@ -4,7 +4,6 @@
 
 #include <cstdint>
 #include <optional>
-#include <random>
 #include <string>
 #include <string_view>
 
@@ -62,27 +61,6 @@ inline constexpr int kMaxDecimals = 18;
 }
 /// a * 10^k for 0 <= k <= kMaxDecimals, or nothing when it leaves Ticks.
 [[nodiscard]] std::optional<Ticks> checked_scale(Int128 a, int k);
-
-/// A uniform draw from [lo, hi] by a 64-bit engine: the offset from lo by
-/// std::uniform_int_distribution, so that both widths draw the same values for the same seed
-/// when the range fits in 64 bits (wider ranges: 128-bit draws, the excess rejected).
-template <typename Engine>
-[[nodiscard]] Ticks uniform_ticks(Engine& engine, Ticks lo, Ticks hi) {
-  const auto range = static_cast<UnsignedTicks>(hi) - static_cast<UnsignedTicks>(lo);
-  UnsignedTicks offset = 0;
-  if (range <= UnsignedTicks{UINT64_MAX}) {
-    offset =
-        std::uniform_int_distribution<std::uint64_t>(0, static_cast<std::uint64_t>(range))(engine);
-  } else {
-    auto mask = range;
-    for (unsigned shift = 1; shift < sizeof(UnsignedTicks) * 8; shift *= 2) mask |= mask >> shift;
-    do {
-      const UnsignedTicks high = engine();
-      offset = ((high << 32 << 32) | UnsignedTicks{engine()}) & mask;
-    } while (offset > range);
-  }
-  return static_cast<Ticks>(static_cast<UnsignedTicks>(lo) + offset);
-}
 
 /// A decimal number read from its text: value = mantissa * 10^-places, places >= 0, minimal.
 /// Its digits are held in 128 bits in both builds: whether it fits the ticks is for the rule

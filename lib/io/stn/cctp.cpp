@@ -1,5 +1,3 @@
-#include <unordered_map>
-
 #include "stn/tick_scale.hpp"
 #include "stn/tpn.hpp"
 #include "stn/xml.hpp"
@@ -8,10 +6,6 @@ namespace stn {
 inline namespace STN_TICKS {
 
 namespace {
-
-std::string text_of(const pugi::xml_node& node) {
-  return std::string(trimmed(node.text().get()));
-}
 
 /// A CCTP of the MIT cdru tools: events by <ID> (named by a unique <NAME>), constraints between
 /// them, relaxation costs (ignored), and guards with decision variables (refused).
@@ -48,27 +42,17 @@ class CctpReader {
  private:
   /// Each event's timepoint name: its <NAME> when no other event has it, else its <ID>.
   void name_events(const pugi::xml_node& root) {
-    std::unordered_map<std::string, std::size_t> uses;
-    for (const auto& e : root.children("EVENT")) {
-      ++uses[text_of(e.child("NAME"))];
-      ++uses[text_of(e.child("ID"))];
-    }
+    for (const auto& e : root.children("EVENT"))
+      names_.count(text_of(e.child("ID")), text_of(e.child("NAME")));
     for (const auto& e : root.children("EVENT")) {
       const auto id = text_of(e.child("ID"));
       if (id.empty()) throw Error("an <EVENT> without an <ID>", places_.of(e));
-      const auto name = text_of(e.child("NAME"));
-      const bool unique = !name.empty() && (uses[name] == 1 || name == id);
-      if (!names_.emplace(id, unique ? name : id).second)
-        throw Error("event " + quote_name(id) + " is declared twice", places_.of(e));
-      network_.timepoints.intern(names_[id]);
+      network_.timepoints.intern(names_.declare(id, text_of(e.child("NAME")), places_.of(e)));
     }
   }
 
   /// The timepoint of event `id`; an event that no <EVENT> lists is named by its id.
-  TimepointId event(const std::string& id) {
-    const auto it = names_.find(id);
-    return network_.timepoints.intern(it == names_.end() ? id : it->second);
-  }
+  TimepointId event(const std::string& id) { return network_.timepoints.intern(names_.of(id)); }
 
   std::optional<Decimal> bound(const pugi::xml_node& node, bool upper) {
     const auto text = text_of(node);
@@ -111,13 +95,7 @@ class CctpReader {
     Annotation annotation = contingent_mark(contingent);
     annotation.id = id;
     annotation.label = text_of(element.child("NAME"));
-    if (!id.empty()) {
-      if (const auto [it, first] = ids_.emplace(id, at.line); !first) {
-        throw Error("constraint id " + quote_name(id) + " is used twice (first on line " +
-                        std::to_string(it->second) + ")",
-                    at);
-      }
-    }
+    if (!id.empty()) ids_.add(id, at);
     network_.add(c, std::move(annotation));
     lines_.push_back(at.line);
   }
@@ -126,8 +104,8 @@ class CctpReader {
   pugi::xml_document doc_;
   XmlPlaces places_;
   Network network_;
-  std::unordered_map<std::string, std::string> names_;  // event id -> timepoint name
-  std::unordered_map<std::string, std::uint64_t> ids_;
+  EventNames names_;
+  ConstraintIds ids_;
   std::size_t relaxable_ = 0;
   std::vector<std::uint64_t> lines_;
 };

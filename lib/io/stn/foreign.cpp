@@ -63,6 +63,33 @@ std::shared_ptr<const ConstraintSource> recorded_lines(std::string name,
   return std::make_shared<RecordedLines>(std::move(name), std::move(lines));
 }
 
+void EventNames::count(const std::string& id, const std::string& name) {
+  ++uses_[id];
+  if (!name.empty() && name != id) ++uses_[name];
+}
+
+const std::string& EventNames::declare(const std::string& id, const std::string& name,
+                                       Place place) {
+  const bool unique = !name.empty() && (name == id || uses_[name] == 1);
+  const auto [it, first] = names_.emplace(id, unique ? name : id);
+  if (!first) throw Error("event " + quote_name(id) + " is declared twice", place);
+  return it->second;
+}
+
+const std::string& EventNames::of(const std::string& id) const {
+  const auto it = names_.find(id);
+  return it == names_.end() ? id : it->second;
+}
+
+void ConstraintIds::add(const std::string& id, Place place) {
+  const auto [it, first] = lines_.emplace(id, place.line);
+  if (!first) {
+    throw Error("constraint id " + quote_name(id) + " is used twice (first on line " +
+                    std::to_string(it->second) + ")",
+                place);
+  }
+}
+
 TimepointId DeclaredNames::declare(Network& network, const std::string& name, Place place) {
   const auto [it, first] = lines_.emplace(name, place.line);
   if (!first) {

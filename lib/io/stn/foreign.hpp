@@ -65,6 +65,32 @@ class DeclaredNames {
   std::unordered_map<std::string, std::uint64_t> lines_;
 };
 
+/// The timepoints of events that a file gives by id and by name (TPN, CCTP): an event is named
+/// by its name when no other event has that name or id, else by its id.
+class EventNames {
+ public:
+  /// Counts an event's id and name: every event's, before the first declare.
+  void count(const std::string& id, const std::string& name);
+  /// Records event `id` (at `place`): its timepoint's name. An id declared twice is an error.
+  const std::string& declare(const std::string& id, const std::string& name, Place place);
+  /// The timepoint name of event `id`: as declared, or the id itself when it was not.
+  [[nodiscard]] const std::string& of(const std::string& id) const;
+
+ private:
+  std::unordered_map<std::string, std::size_t> uses_;
+  std::unordered_map<std::string, std::string> names_;
+};
+
+/// Constraint ids as a file gives them (TPN, CCTP), each once.
+class ConstraintIds {
+ public:
+  /// Records `id`, at `place`; an id used twice is an error naming the first one's line.
+  void add(const std::string& id, Place place);
+
+ private:
+  std::unordered_map<std::string, std::uint64_t> lines_;
+};
+
 /// What writing a network in a format that holds less than STN JSON left out or changed, as
 /// sentences for the user ("not written (the format cannot hold it): the ids of 3 constraints").
 using Dropped = std::vector<std::string>;

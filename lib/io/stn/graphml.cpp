@@ -47,8 +47,7 @@ class GraphmlReader {
       const std::string name = key.attribute("attr.name") ? key.attribute("attr.name").value() : id;
       names_[id] = name;
       if (const auto value = key.child("default"))
-        defaults_[std::string(key.attribute("for").value()) + ":" + name] =
-            std::string(trimmed(value.text().get()));
+        defaults_[std::string(key.attribute("for").value()) + ":" + name] = text_of(value);
     }
   }
 
@@ -62,7 +61,7 @@ class GraphmlReader {
     for (const auto& data : element.children("data")) {
       const std::string key = data.attribute("key").value();
       const auto named = names_.find(key);
-      values[named == names_.end() ? key : named->second] = std::string(trimmed(data.text().get()));
+      values[named == names_.end() ? key : named->second] = text_of(data);
     }
     return values;
   }
@@ -71,7 +70,7 @@ class GraphmlReader {
     const std::string key = data.attribute("key").value();
     const auto named = names_.find(key);
     const auto name = named == names_.end() ? key : named->second;
-    const std::string value(trimmed(data.text().get()));
+    const auto value = text_of(data);
     if (name == "Name") network_.name = value;
     if (name == "NetworkType" && value != "STN" && value != "STNU") {
       throw Error("this is a network of type " + quote_name(value) +

@@ -1,6 +1,5 @@
 #include "stn/tpn.hpp"
 
-#include <unordered_map>
 #include <unordered_set>
 
 #include "stn/tick_scale.hpp"
@@ -23,10 +22,6 @@ pugi::xml_node child(const pugi::xml_node& node, std::string_view name) {
     if (c.type() == pugi::node_element && local_name(c) == name) return c;
   }
   return {};
-}
-
-std::string text_of(const pugi::xml_node& node) {
-  return std::string(trimmed(node.text().get()));
 }
 
 class TpnReader {
@@ -70,13 +65,11 @@ class TpnReader {
     }
   }
 
-  /// How many events carry each <name>: a name held by one event names its timepoint.
+  /// Every event's id and <name>: a name held by one event names its timepoint.
   void count_event_names(const pugi::xml_node& events) {
     for (const auto& event : events.children()) {
-      if (event.type() != pugi::node_element) continue;
-      if (const auto name = child(event, "name"); name && !text_of(name).empty())
-        ++name_uses_[text_of(name)];
-      if (const auto id = child(event, "id")) ++name_uses_[text_of(id)];
+      if (event.type() == pugi::node_element)
+        events_.count(text_of(child(event, "id")), text_of(child(event, "name")));
     }
   }
 
@@ -85,18 +78,13 @@ class TpnReader {
     require_unconditional(event);
     const auto id = child(event, "id");
     if (!id || text_of(id).empty()) throw Error("an event without an <id>", place(event));
-    const auto name = child(event, "name");
-    const auto named = name ? text_of(name) : std::string();
-    const bool unique = !named.empty() && (name_uses_[named] == 1 || named == text_of(id));
-    const auto [it, first] = ids_.emplace(text_of(id), unique ? named : text_of(id));
-    if (!first) throw Error("event " + quote_name(text_of(id)) + " is declared twice", place(id));
-    names_.declare(network_, it->second, place(id));
+    const auto& name = events_.declare(text_of(id), text_of(child(event, "name")), place(id));
+    names_.declare(network_, name, place(id));
   }
 
   /// The timepoint of the event whose <id> is `id`.
   TimepointId event(const std::string& id, Place at) {
-    const auto it = ids_.find(id);
-    return DeclaredNames::find(network_, it == ids_.end() ? id : it->second, at);
+    return DeclaredNames::find(network_, events_.of(id), at);
   }
 
   /// A bound: a number, or INF / Infinity (nothing).
@@ -152,11 +140,7 @@ class TpnReader {
     Annotation annotation = contingent_mark(contingent);
     if (const auto id = child(element, "id")) {
       annotation.id = text_of(id);
-      if (const auto [it, first] = constraint_ids_.emplace(annotation.id, at.line); !first) {
-        throw Error("constraint id " + quote_name(annotation.id) +
-                        " is used twice (first on line " + std::to_string(it->second) + ")",
-                    place(id));
-      }
+      constraint_ids_.add(annotation.id, place(id));
     }
     const auto dispatch = child(element, "dispatch");
     const auto name = child(element, "name");
@@ -170,9 +154,8 @@ class TpnReader {
   XmlPlaces places_;
   Network network_;
   DeclaredNames names_;
-  std::unordered_map<std::string, std::size_t> name_uses_;
-  std::unordered_map<std::string, std::string> ids_;  // event id -> timepoint name
-  std::unordered_map<std::string, std::uint64_t> constraint_ids_;
+  EventNames events_;
+  ConstraintIds constraint_ids_;
   std::vector<std::uint64_t> lines_;
 };
 

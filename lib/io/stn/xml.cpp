@@ -15,6 +15,10 @@ void load_xml(pugi::xml_document& doc, std::string_view text, unsigned options) 
   }
 }
 
+std::string text_of(const pugi::xml_node& node) {
+  return std::string(trimmed(node.text().get()));
+}
+
 Place XmlPlaces::of(const pugi::xml_node& node) {
   const auto offset = node.offset_debug();
   return offset < 0 ? Place{} : counter_.at(static_cast<std::size_t>(offset));

@@ -3,8 +3,10 @@
 /// places of elements, a new document, and writing one out.
 
 #include <pugixml.hpp>
+#include <string>
 #include <string_view>
 
+#include "stn/foreign.hpp"
 #include "stn/input.hpp"
 #include "stn/output.hpp"
 #include "stn/tick_width.hpp"
@@ -15,6 +17,9 @@ inline namespace STN_TICKS {
 /// Parses `text` into `doc` (which then points into `text`'s copy); throws stn::Error with the
 /// place of the first syntax error.
 void load_xml(pugi::xml_document& doc, std::string_view text, unsigned options);
+
+/// An element's text without the blanks at its ends.
+[[nodiscard]] std::string text_of(const pugi::xml_node& node);
 
 /// Places of elements, asked mostly in document order.
 class XmlPlaces {
