@@ -44,7 +44,7 @@ struct Candidate {
 
 class Dispatcher {
  public:
-  /// REQUIRES: `network` dispatchable (stn::minimal_network output) and outliving the
+  /// REQUIRES: `network` dispatchable (stn::dispatchable_network's output) and outliving the
   /// dispatcher; `windows` its windows relative to the origin (stn::execution_windows).
   Dispatcher(const Network& network, const std::vector<Window>& windows);
   Dispatcher(const Dispatcher&) = delete;

@@ -1,5 +1,5 @@
 #pragma once
-/// STN JSON v1 reader (DESIGN.md section 5), streaming through nlohmann-json's SAX interface,
+/// STN JSON v1 reader (README "Formats"), streaming through nlohmann-json's SAX interface,
 /// or through a faster driver of the same interface for the plain JSON that programs write.
 
 #include <string>
@@ -36,7 +36,7 @@ struct JsonReading {
 };
 
 /// Parses STN JSON v1. Throws stn::Error with the place of the offending value (no file name).
-/// Plain JSON (plain_json.hpp) goes through a fast driver, the second half of its constraints
+/// Plain JSON (plain_json.hpp) goes through a fast driver, its constraints from 45% on read
 /// on a second thread when they are many; anything else through read_json_exactly. The
 /// answer, its warnings and its errors are the same in every way.
 [[nodiscard]] ParseResult read_json(const Input& input, JsonExtension* extension = nullptr,
