@@ -29,7 +29,7 @@ void add_foreign_options(CLI::App& command, stn::ForeignOptions& options) {
   command.add_flag("--keep-derived", options.keep_derived,
                    "GraphML: also read the edges the CSTNU Tool derived and saved (Type derived "
                    "or internal; by default left out, with a note): ordinary ones as "
-                   "constraints, upper-case ones as waits, so that dispatch runs the Tool's form");
+                   "constraints, upper-case ones as waits (dispatch still derives its own form)");
 }
 
 namespace {

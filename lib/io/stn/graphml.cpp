@@ -265,10 +265,6 @@ class GraphmlReader {
   /// The waits, after the links they name.
   void add_waits() {
     for (const auto& wait : waits_) {
-      const auto contingent = network_.timepoints.find(wait.contingent);
-      if (!contingent) {
-        throw Error("UC(" + wait.contingent + ") names no node", Place{wait.line, 1});
-      }
       const auto ticks = to_ticks(network_, {wait.lower, std::nullopt});
       if (!ticks.why.empty()) throw Error(ticks.why, Place{wait.line, 1});
       Annotation annotation;
