@@ -4,13 +4,11 @@ set(STN_CLI_SOURCES
   cli/app.cpp
   cli/common.cpp
   cli/cmd_check.cpp
-  cli/controllability_report.cpp
   cli/cmd_explain.cpp
   cli/cmd_apsp.cpp
   cli/cmd_minimize.cpp
   cli/cmd_schedule.cpp
   cli/cmd_dispatch.cpp
-  cli/dispatch_trace.cpp
   cli/cmd_dot.cpp
   cli/cmd_compile.cpp
   cli/cmd_convert.cpp

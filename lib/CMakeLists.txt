@@ -3,6 +3,7 @@
 #
 #   base  <-  ticks  <-  model  <-  io  <-  plan
 #                               <-  algorithms  <-  draw
+#                         io, algorithms  <-  report
 #
 # Every layer from `ticks` up holds or computes ticks, and is built once per tick width
 # (stn/tick_width.hpp): stn_model64 with int64 ticks, stn_model128 with 128-bit ticks, and so
@@ -75,6 +76,10 @@ stn_layer(algorithms TICKED
 stn_layer(plan TICKED
   SOURCES plan/stn/plan.cpp plan/stn/rmpl.cpp
   TICKED_LINKS io)
+stn_layer(report TICKED
+  SOURCES report/stn/report.cpp report/stn/controllability_report.cpp
+          report/stn/dispatch_trace.cpp
+  TICKED_LINKS io algorithms)
 stn_layer(draw TICKED
   SOURCES draw/stn/drawing.cpp draw/stn/dot_writer.cpp
   TICKED_LINKS algorithms
@@ -85,7 +90,8 @@ stn_layer(draw TICKED
 # (STN_WIDE_TICKS for 128).
 foreach(width ${STN_TICK_WIDTHS})
   add_library(stn_core${width} INTERFACE)
-  target_link_libraries(stn_core${width} INTERFACE stn_plan${width} stn_draw${width})
+  target_link_libraries(stn_core${width} INTERFACE stn_plan${width} stn_report${width}
+                                                   stn_draw${width})
 endforeach()
 
 # The installed library: the int64 build of every layer, as the CMake package `stn` whose
@@ -93,13 +99,14 @@ endforeach()
 # and the headers under include/stn/.
 include(CMakePackageConfigHelpers)
 set_target_properties(stn_core64 PROPERTIES EXPORT_NAME stn)
-set(STN_INSTALLED stn_base stn_ticks64 stn_model64 stn_io64 stn_algorithms64 stn_plan64 stn_draw64
+set(STN_INSTALLED stn_base stn_ticks64 stn_model64 stn_io64 stn_algorithms64 stn_plan64 stn_report64
+                  stn_draw64
                   stn_core64)
 if(STN_STATIC)
   list(APPEND STN_INSTALLED stn_cgraph)
 endif()
 install(TARGETS ${STN_INSTALLED} EXPORT stnTargets ARCHIVE DESTINATION lib)
-foreach(folder base model io algorithms plan draw)
+foreach(folder base model io algorithms plan report draw)
   install(DIRECTORY ${folder}/stn/ DESTINATION include/stn FILES_MATCHING PATTERN "*.hpp")
 endforeach()
 install(EXPORT stnTargets NAMESPACE stn:: DESTINATION lib/cmake/stn)

@@ -2,7 +2,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
-#include "cli/controllability_report.hpp"
+#include "stn/controllability_report.hpp"
 #include "stn/json_writer.hpp"
 #include "stn/text_table.hpp"
 
@@ -28,25 +28,6 @@ struct CheckOptions {
   std::vector<const CLI::Option*> stnu_options;
 };
 
-std::string consistent_text(const stn::Network& network, const stn::DistanceGraph& graph,
-                            const std::vector<stn::Ticks>& schedule) {
-  std::string text = "consistent: " + stn::counted(network.timepoints.size(), "timepoint") + ", " +
-                     stn::counted(network.constraints.size(), "constraint") + ", " +
-                     stn::counted(graph.arcs.size(), "arc") + "\n";
-  if (schedule.empty()) return text;
-  return text + "a schedule that satisfies every constraint:\n" + schedule_table(network, schedule);
-}
-
-std::string consistent_json(const stn::Network& network, const stn::DistanceGraph& graph,
-                            const std::vector<stn::Ticks>& schedule) {
-  std::string text =
-      "{\"consistent\": true, \"timepoints\": " + std::to_string(network.timepoints.size()) +
-      ", \"constraints\": " + std::to_string(network.constraints.size()) +
-      ", \"arcs\": " + std::to_string(graph.arcs.size());
-  if (!schedule.empty()) text += ", \"schedule\": " + schedule_object(network, schedule);
-  return text + "}\n";
-}
-
 /// The answer for one network: the exit status, and the report (text or JSON).
 struct Answer {
   int status = kExitOk;
@@ -59,8 +40,8 @@ Answer check_controllability(const stn::Network& network, const stn::DistanceGra
   if (options.controllability == Controllability::strong) {
     const auto answer = stn::check_strong_controllability(network);
     return {answer.controllable() ? kExitOk : kExitNo,
-            json ? strong_json(network, answer, options.witness)
-                 : strong_text(network, answer, options.witness)};
+            json ? stn::strong_json(network, answer, options.witness)
+                 : stn::strong_text(network, answer, options.witness)};
   }
   if (options.witness)
     throw stn::Error(
@@ -69,7 +50,7 @@ Answer check_controllability(const stn::Network& network, const stn::DistanceGra
         "there is one)");
   const auto answer = stn::check_dynamic_controllability(network, graph, options.algorithm);
   return {answer.controllable() ? kExitOk : kExitNo,
-          json ? dynamic_json(network, answer) : dynamic_text(network, answer)};
+          json ? stn::dynamic_json(network, answer) : stn::dynamic_text(network, answer)};
 }
 
 /// How check reads foreign files: with --controllability none, links as plain constraints.
@@ -88,17 +69,13 @@ Answer check_one(const InputOptions& input, const CheckOptions& options) {
   if (network.contingent_count() == 0 && options.controllability != Controllability::none)
     note_without_links(input.file, options.stnu_options);
   const auto result = stn::check_network(network, graph);
-  const bool json = options.format == OutputFormat::json;
-  if (!result.consistent()) {
-    return {kExitNo, json ? "{\"consistent\": false, \"negative_cycle\": " +
-                                conflict_json(network, *result.cycle) + "}\n"
-                          : conflict_text(network, *result.cycle)};
-  }
-  const auto schedule = options.witness
-                            ? stn::schedule_from_potentials(result.potential, network.origin)
-                            : std::vector<stn::Ticks>{};
-  return {kExitOk, json ? consistent_json(network, graph, schedule)
-                        : consistent_text(network, graph, schedule)};
+  const auto witness = result.consistent() && options.witness
+                           ? stn::schedule_from_potentials(result.potential, network.origin)
+                           : std::vector<stn::Ticks>{};
+  return {result.consistent() ? kExitOk : kExitNo,
+          options.format == OutputFormat::json
+              ? stn::consistency_json(network, graph, result, witness)
+              : stn::consistency_text(network, graph, result, witness)};
 }
 
 /// Several files, as grep does: a line each (its report's first line) or one JSON array,

@@ -8,8 +8,8 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
-#include "cli/controllability_report.hpp"
-#include "cli/dispatch_trace.hpp"
+#include "stn/controllability_report.hpp"
+#include "stn/dispatch_trace.hpp"
 #include "stn/error.hpp"
 #include "stn/executive.hpp"
 #include "stn/input.hpp"
@@ -35,7 +35,7 @@ struct DispatchOptions {
   std::string observe;
   bool realtime = false;
   bool partial = false;
-  Enabled enabled = Enabled::changes;  ///< after each observation
+  stn::Enabled enabled = stn::Enabled::changes;  ///< after each observation
   std::string output;
   double time_scale = 1.0;
   int decimals = 3;
@@ -64,7 +64,7 @@ stn::SimulationOptions simulation_options(const DispatchOptions& options,
 }
 
 int simulate(const DispatchOptions& options, const stn::DispatchableForm& form,
-             stn::Dispatcher& dispatcher, Trace& trace) {
+             stn::Dispatcher& dispatcher, stn::Trace& trace) {
   stn::Simulation simulation(dispatcher, form.network, form.origin,
                              simulation_options(options, form.network));
   // A trace printed as it goes to the terminal, or a run in real time, is its own progress.
@@ -80,7 +80,7 @@ int simulate(const DispatchOptions& options, const stn::DispatchableForm& form,
     if (options.realtime)
       trace.due(step->planned.event, step->time);
     else
-      trace.step(step->planned.event, step->planned.window, step->note, Enabled::none);
+      trace.step(step->planned.event, step->planned.window, step->note, stn::Enabled::none);
   }
   return kExitOk;
 }
@@ -89,7 +89,7 @@ int simulate(const DispatchOptions& options, const stn::DispatchableForm& form,
 using Execute = std::function<std::optional<stn::Refusal>(stn::TimepointId, stn::Ticks)>;
 
 int observe(const DispatchOptions& options, const stn::DispatchableForm& form,
-            const stn::Dispatcher& dispatcher, const Execute& execute, Trace& trace) {
+            const stn::Dispatcher& dispatcher, const Execute& execute, stn::Trace& trace) {
   stn::LineStream lines(options.observe);
   stn::ObservationReader observations(lines, form.network);
   int status = kExitOk;
@@ -164,8 +164,8 @@ int dispatch_stnu(const DispatchOptions& options, const stn::Network& network) {
   }
   stn::StnuExecutive executive(form);
   const auto& dispatcher = executive.dispatcher();
-  Trace trace(form, dispatcher, options.format == OutputFormat::json, options.output,
-              !options.observe.empty());
+  stn::Trace trace(form, dispatcher, options.format == OutputFormat::json, options.output,
+                   !options.observe.empty());
   trace.set_executive(executive);
   int status = kExitOk;
   if (options.observe.empty()) {
@@ -176,7 +176,7 @@ int dispatch_stnu(const DispatchOptions& options, const stn::Network& network) {
     while (const auto step = simulation.next()) {
       trace.step(step->event, step->window,
                  step->nature ? nature_note(executive, form.network, step->event) : "",
-                 Enabled::none);
+                 stn::Enabled::none);
     }
   } else {
     status = observe(
@@ -223,7 +223,8 @@ int run_dispatch(const DispatchOptions& options) {
     throw stn::Error("--decimals " + std::to_string(options.decimals) + ": " + *why);
   stn::Dispatcher dispatcher(form.network, form.windows);
   const bool interactive = options.realtime || !options.observe.empty();
-  Trace trace(form, dispatcher, options.format == OutputFormat::json, options.output, interactive);
+  stn::Trace trace(form, dispatcher, options.format == OutputFormat::json, options.output,
+                   interactive);
   if (form.virtual_origin)
     (void)dispatcher.execute(form.origin, 0);  // it precedes everything, at 0
   const auto status =
@@ -303,7 +304,7 @@ void setup_dispatch(CLI::App& stn, int& status) {
   auto* partial = command->add_flag("--partial", options->partial,
                                     "with --observe: events may be left unexecuted at the end");
   auto* enabled = add_choice(*command, "--enabled", options->enabled,
-                             {{"new", Enabled::changes}, {"all", Enabled::all}},
+                             {{"new", stn::Enabled::changes}, {"all", stn::Enabled::all}},
                              "with --observe: after each event, the events it enabled (new), or "
                              "every enabled event (all)");
   auto* realtime = command->add_flag("--realtime", options->realtime,

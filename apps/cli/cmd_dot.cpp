@@ -4,8 +4,8 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
-#include "cli/controllability_report.hpp"
 #include "stn/apsp.hpp"
+#include "stn/controllability_report.hpp"
 #include "stn/error.hpp"
 #include "stn/minimize.hpp"
 #include "stn/pair_naming.hpp"

@@ -1,7 +1,7 @@
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
-#include "cli/controllability_report.hpp"
 #include "stn/controllability.hpp"
+#include "stn/controllability_report.hpp"
 #include "stn/dijkstra.hpp"
 #include "stn/explain.hpp"
 #include "stn/json_writer.hpp"

@@ -2,7 +2,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
-#include "cli/controllability_report.hpp"
+#include "stn/controllability_report.hpp"
 #include "stn/error.hpp"
 #include "stn/json_writer.hpp"
 

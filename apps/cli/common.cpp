@@ -1,12 +1,13 @@
 #include "cli/common.hpp"
 
-#include <algorithm>
 #include <future>
 #include <iostream>
 
 #include "stn/apsp.hpp"
+#include "stn/controllability_report.hpp"
 #include "stn/json_writer.hpp"
 #include "stn/reader.hpp"
+#include "stn/stnu_execution.hpp"
 #include "stn/text_table.hpp"
 #include "stn/tick_scale.hpp"
 #include "stn/writer.hpp"
@@ -213,106 +214,6 @@ void require_matrix_fits(const stn::Network& network, const ResourceOptions& opt
   }
 }
 
-std::string arc_meaning(const stn::Network& network, const stn::CycleArc& arc) {
-  const auto& c = network.constraints[arc.source.constraint()];
-  const auto difference = network.timepoints.name(c.to) + " - " + network.timepoints.name(c.from);
-  return arc.source.is_lower() ? difference + " >= " + network.decimal_text(*c.lower)
-                               : difference + " <= " + network.decimal_text(*c.upper);
-}
-
-std::string schedule_table(const stn::Network& network, const std::vector<stn::Ticks>& schedule) {
-  stn::Table table(2, schedule.size() + 1);
-  table.add_row({"timepoint", "time"});
-  for (stn::TimepointId v = 0; v < schedule.size(); ++v)
-    table.add_row({network.timepoints.name(v), network.decimal_text(schedule[v])});
-  return table.text(2);
-}
-
-std::string schedule_object(const stn::Network& network, const std::vector<stn::Ticks>& schedule) {
-  auto object = stn::JsonBuilder::object();
-  for (stn::TimepointId v = 0; v < schedule.size(); ++v)
-    object.raw(network.timepoints.name(v), network.decimal_text(schedule[v]));
-  return object.text();
-}
-
-std::vector<std::string> arc_places(const stn::Network& network,
-                                    std::span<const stn::CycleArc> arcs) {
-  if (!network.source) return std::vector<std::string>(arcs.size());
-  std::vector<std::uint32_t> constraints;
-  for (const auto& arc : arcs) constraints.push_back(arc.source.constraint());
-  return network.source->where(constraints);
-}
-
-std::string constraint_column(const stn::Network& network, std::uint32_t constraint) {
-  const auto* annotation = network.annotation(constraint);
-  std::string text = "#" + std::to_string(constraint);
-  if (annotation != nullptr && !annotation->id.empty())
-    text += " " + stn::quote_name(annotation->id);
-  if (annotation != nullptr && !annotation->label.empty()) text += " (" + annotation->label + ")";
-  return text;
-}
-
-std::string arcs_text(const stn::Network& network, std::span<const stn::CycleArc> arcs,
-                      std::span<const std::string> places, bool running_sum) {
-  const bool placed = std::any_of(places.begin(), places.end(), [](auto& p) { return !p.empty(); });
-  stn::Table table(5 + (running_sum ? 1 : 0) + (placed ? 1 : 0));
-  for (const auto* head : {"constraint", "bound", "requires", "arc", "weight"}) table.add(head);
-  if (running_sum) table.add("sum");
-  if (placed) table.add("written at");
-  stn::Ticks sum = 0;
-  for (std::size_t i = 0; i < arcs.size(); ++i) {
-    const auto& arc = arcs[i];
-    table.add(constraint_column(network, arc.source.constraint()));
-    table.add(arc.source.is_lower() ? "lower" : "upper");
-    table.add(arc_meaning(network, arc));
-    table.add(network.timepoints.name(arc.from) + " -> " + network.timepoints.name(arc.to));
-    table.add(network.decimal_text(arc.weight));
-    sum += arc.weight;  // a prefix of a shortest path: its sum is representable
-    if (running_sum) table.add(network.decimal_text(sum));
-    if (placed) table.add(places[i]);
-  }
-  return table.text(2);
-}
-
-std::string arcs_json(const stn::Network& network, std::span<const stn::CycleArc> arcs,
-                      std::span<const std::string> places) {
-  auto list = stn::JsonBuilder::array();
-  for (std::size_t i = 0; i < arcs.size(); ++i) {
-    const auto& arc = arcs[i];
-    const auto* annotation = network.annotation(arc.source.constraint());
-    auto object = stn::JsonBuilder::object();
-    object.string("from", network.timepoints.name(arc.from))
-        .string("to", network.timepoints.name(arc.to))
-        .raw("weight", network.decimal_text(arc.weight))
-        .raw("constraint", std::to_string(arc.source.constraint()));
-    if (annotation != nullptr && !annotation->id.empty()) object.string("id", annotation->id);
-    object.string("bound", arc.source.is_lower() ? "lower" : "upper");
-    if (!places[i].empty()) object.raw("line", places[i].substr(places[i].rfind(':') + 1));
-    list.item(object.text());
-  }
-  return list.text();
-}
-
-std::string conflict_text(const stn::Network& network, const stn::NegativeCycle& cycle) {
-  const auto count = cycle.arcs.size();
-  return "inconsistent: " + std::to_string(count) +
-         (count == 1 ? " bound conflicts" : " bounds conflict") +
-         ": their arcs form a cycle of weight " + network.decimal_text(cycle.sum) + " < 0\n" +
-         arcs_text(network, cycle.arcs, arc_places(network, cycle.arcs), false);
-}
-
-std::string conflict_json(const stn::Network& network, const stn::NegativeCycle& cycle) {
-  return stn::JsonBuilder::object()
-      .raw("sum", network.decimal_text(cycle.sum))
-      .raw("arcs", arcs_json(network, cycle.arcs, arc_places(network, cycle.arcs)))
-      .text();
-}
-
-std::string window_json(const stn::Network& network, const stn::Window& window) {
-  return "[" + stn::json_bound(network, window.earliest) + ", " +
-         stn::json_bound(network, window.latest) + "]";
-}
-
 void add_pick_options(CLI::App& command, PickOptions& options) {
   add_choice(command, "--pick", options.pick,
              {{"earliest", stn::Pick::earliest},
@@ -330,7 +231,7 @@ std::optional<stn::Consistency> require_consistent(const stn::Network& network,
   auto result = stn::check_network(network, graph);
   if (result.consistent()) return result;
   // The evidence goes to standard error: standard output carries only what was asked for.
-  std::cerr << conflict_text(network, *result.cycle);
+  std::cerr << stn::conflict_text(network, *result.cycle);
   return std::nullopt;
 }
 
@@ -346,6 +247,14 @@ std::optional<ConsistentPlan> require_windows(const stn::Network& network,
                      ? ahead.get()
                      : stn::execution_windows({graph, consistency->potential, network.origin});
   return ConsistentPlan{std::move(*consistency), std::move(windows)};
+}
+
+std::optional<stn::Network> require_dispatchable_stnu(const stn::Network& network,
+                                                      const stn::DistanceGraph& graph,
+                                                      unsigned threads) {
+  auto dispatchable = stn::dispatchable_stnu(network, graph, threads);
+  if (!dispatchable.network) std::cerr << dynamic_text(network, dispatchable.controllability);
+  return std::move(dispatchable.network);
 }
 
 }  // namespace STN_TICKS

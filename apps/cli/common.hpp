@@ -2,7 +2,6 @@
 /// What the subcommands share: input and output options, loading, and the conflict report.
 
 #include <CLI/CLI.hpp>
-#include <span>
 #include <string>
 
 #include "stn/consistency.hpp"
@@ -10,6 +9,7 @@
 #include "stn/network.hpp"
 #include "stn/output.hpp"
 #include "stn/reader.hpp"
+#include "stn/report.hpp"
 #include "stn/schedule.hpp"
 #include "stn/tick_width.hpp"
 
@@ -106,37 +106,6 @@ enum class Use { compute, stnu, convert };
 [[nodiscard]] stn::Network load_network(const InputOptions& options, Use use = Use::compute,
                                         int decimals = 0);
 
-/// The inequality an arc stands for, as the user wrote its constraint: `B - A <= 10`.
-[[nodiscard]] std::string arc_meaning(const stn::Network& network, const stn::CycleArc& arc);
-/// A schedule as a table (timepoint, time), indented by two; as a JSON object by name.
-[[nodiscard]] std::string schedule_table(const stn::Network& network,
-                                         const std::vector<stn::Ticks>& schedule);
-[[nodiscard]] std::string schedule_object(const stn::Network& network,
-                                          const std::vector<stn::Ticks>& schedule);
-
-/// How the conflict tables name a constraint: `#3 "id" (label)`.
-[[nodiscard]] std::string constraint_column(const stn::Network& network, std::uint32_t constraint);
-/// `FILE:LINE` where each arc's constraint is written, or empty strings: a scan of the input,
-/// so a command that prints several lists asks once for all of their arcs.
-[[nodiscard]] std::vector<std::string> arc_places(const stn::Network& network,
-                                                  std::span<const stn::CycleArc> arcs);
-/// Arcs as a table (constraint, bound, the inequality, the arc, its weight, the running sum
-/// when asked, and where the constraint is written: `places`, one per arc), indented by two.
-[[nodiscard]] std::string arcs_text(const stn::Network& network,
-                                    std::span<const stn::CycleArc> arcs,
-                                    std::span<const std::string> places, bool running_sum);
-/// The same as a JSON array of arcs ({"from", "to", "weight", "constraint", "id", "bound",
-/// "line"}).
-[[nodiscard]] std::string arcs_json(const stn::Network& network,
-                                    std::span<const stn::CycleArc> arcs,
-                                    std::span<const std::string> places);
-
-/// The conflict evidence of `stn check`: text lines or the JSON `negative_cycle` object.
-[[nodiscard]] std::string conflict_text(const stn::Network& network,
-                                        const stn::NegativeCycle& cycle);
-[[nodiscard]] std::string conflict_json(const stn::Network& network,
-                                        const stn::NegativeCycle& cycle);
-
 /// Checks consistency; when inconsistent, prints check's conflict text on standard error
 /// and returns nothing: the command then exits 1.
 [[nodiscard]] std::optional<stn::Consistency> require_consistent(const stn::Network& network,
@@ -150,8 +119,12 @@ struct ConsistentPlan {
 [[nodiscard]] std::optional<ConsistentPlan> require_windows(const stn::Network& network,
                                                             const stn::DistanceGraph& graph);
 
-/// A window as a JSON pair, `null` for an unbounded side (as text: Network::interval_text).
-[[nodiscard]] std::string window_json(const stn::Network& network, const stn::Window& window);
+/// The dispatchable form of a network with contingent links (stn::dispatchable_stnu); when it
+/// is not dynamically controllable, nothing, after printing why on standard error as check
+/// does.
+[[nodiscard]] std::optional<stn::Network> require_dispatchable_stnu(const stn::Network& network,
+                                                                    const stn::DistanceGraph& graph,
+                                                                    unsigned threads);
 
 /// Adds `--pick` and `--seed`, shared by schedule and dispatch.
 struct PickOptions {

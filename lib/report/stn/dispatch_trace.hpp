@@ -11,7 +11,7 @@
 #include "stn/stnu_execution.hpp"
 #include "stn/text_table.hpp"
 
-namespace stn_cli {
+namespace stn {
 inline namespace STN_TICKS {
 
 /// What the trace says after each observed event about the enabled set.
@@ -27,26 +27,25 @@ enum class Enabled {
 class Trace {
  public:
   /// `interactive`: each line is sent at once (an executive or a pipeline waits for it).
-  Trace(const stn::DispatchableForm& form, const stn::Dispatcher& dispatcher, bool json,
+  Trace(const DispatchableForm& form, const Dispatcher& dispatcher, bool json,
         const std::string& path, bool interactive)
       : form_(form), dispatcher_(dispatcher), json_(json), interactive_(interactive), out_(path) {}
   /// With contingent links: windows as the executive sees them (waits included), and
   /// nature's events marked.
-  void set_executive(const stn::StnuExecutive& executive) { executive_ = &executive; }
+  void set_executive(const StnuExecutive& executive) { executive_ = &executive; }
   /// v's window: the dispatcher's, or with contingent links the executive's.
-  [[nodiscard]] stn::Window window(stn::TimepointId v) const {
+  [[nodiscard]] Window window(TimepointId v) const {
     return executive_ != nullptr ? executive_->window(v) : dispatcher_.window(v);
   }
   /// The trace is complete: a file named by -o appears.
   void commit() { out_.commit(); }
 
-  void step(stn::TimepointId event, const stn::Window& window, const std::string& note,
-            Enabled enabled);
-  void refused(const std::string& event, stn::Ticks time, const stn::Refusal& refusal);
+  void step(TimepointId event, const Window& window, const std::string& note, Enabled enabled);
+  void refused(const std::string& event, Ticks time, const Refusal& refusal);
   void enabled();
   /// A member of a rigid unit reported at the time the unit ran: a confirmation, not an error.
-  void ran_with_unit(stn::TimepointId event);
-  void due(stn::TimepointId event, stn::Ticks time);
+  void ran_with_unit(TimepointId event);
+  void due(TimepointId event, Ticks time);
 
  private:
   void line(std::string_view text) {
@@ -54,35 +53,35 @@ class Trace {
       out_ << text;
     } else {
       printable_.clear();
-      stn::append_printable(printable_, text);
+      append_printable(printable_, text);
       out_ << printable_;
     }
     out_ << "\n";
     if (interactive_) out_.flush();
   }
-  [[nodiscard]] const std::string& name(stn::TimepointId v) const {
+  [[nodiscard]] const std::string& name(TimepointId v) const {
     return form_.network.timepoints.name(v);
   }
   /// v's window from now on: an event not yet run can run no earlier than now.
-  [[nodiscard]] stn::Window window_of(stn::TimepointId v) const {
-    return stn::from_now(window(v), dispatcher_.now());
+  [[nodiscard]] Window window_of(TimepointId v) const {
+    return from_now(window(v), dispatcher_.now());
   }
   /// `NAME WINDOW, ...` or the JSON object of names to windows.
-  [[nodiscard]] std::string windows_text(const std::vector<stn::TimepointId>& events) const;
+  [[nodiscard]] std::string windows_text(const std::vector<TimepointId>& events) const;
   /// The text form of windows_text, appended to `out`.
-  void append_windows(std::string& out, const std::vector<stn::TimepointId>& events) const;
+  void append_windows(std::string& out, const std::vector<TimepointId>& events) const;
   [[nodiscard]] std::string constraint_text(std::uint32_t c) const;
   [[nodiscard]] std::string constraint_json(std::uint32_t c) const;
 
-  const stn::DispatchableForm& form_;
-  const stn::Dispatcher& dispatcher_;
-  const stn::StnuExecutive* executive_ = nullptr;
+  const DispatchableForm& form_;
+  const Dispatcher& dispatcher_;
+  const StnuExecutive* executive_ = nullptr;
   bool json_;
   bool interactive_;
-  stn::Output out_;
+  Output out_;
   std::string text_;       // the line being built (text lines: one buffer, no string per part)
   std::string printable_;  // the line as printed
 };
 
 }  // namespace STN_TICKS
-}  // namespace stn_cli
+}  // namespace stn

@@ -1,14 +1,15 @@
-#include "cli/dispatch_trace.hpp"
+#include "stn/dispatch_trace.hpp"
 
-#include "cli/common.hpp"
+#include "stn/error.hpp"
 #include "stn/json_writer.hpp"
+#include "stn/report.hpp"
 
-namespace stn_cli {
+namespace stn {
 inline namespace STN_TICKS {
 
-std::string Trace::windows_text(const std::vector<stn::TimepointId>& events) const {
+std::string Trace::windows_text(const std::vector<TimepointId>& events) const {
   if (json_) {
-    auto object = stn::JsonBuilder::object();
+    auto object = JsonBuilder::object();
     for (const auto v : events) object.raw(name(v), window_json(form_.network, window_of(v)));
     return object.text();
   }
@@ -17,7 +18,7 @@ std::string Trace::windows_text(const std::vector<stn::TimepointId>& events) con
   return text;
 }
 
-void Trace::append_windows(std::string& out, const std::vector<stn::TimepointId>& events) const {
+void Trace::append_windows(std::string& out, const std::vector<TimepointId>& events) const {
   for (std::size_t i = 0; i < events.size(); ++i) {
     if (i > 0) out += ", ";
     out += name(events[i]);
@@ -32,14 +33,14 @@ std::string Trace::constraint_text(std::uint32_t c) const {
   const auto& net = form_.network;
   const auto& k = net.constraints[c];
   const auto* a = net.annotation(c);
-  const auto id = a != nullptr && !a->id.empty() ? stn::quote_name(a->id) + " " : std::string();
+  const auto id = a != nullptr && !a->id.empty() ? quote_name(a->id) + " " : std::string();
   return id + name(k.from) + " -> " + name(k.to) + " " + net.interval_text(k.lower, k.upper);
 }
 
 std::string Trace::constraint_json(std::uint32_t c) const {
   const auto& net = form_.network;
   const auto& k = net.constraints[c];
-  auto object = stn::JsonBuilder::object();
+  auto object = JsonBuilder::object();
   if (const auto* a = net.annotation(c); a != nullptr && !a->id.empty()) object.string("id", a->id);
   return object.string("from", name(k.from))
       .string("to", name(k.to))
@@ -49,19 +50,19 @@ std::string Trace::constraint_json(std::uint32_t c) const {
 
 void Trace::enabled() {
   const auto text = windows_text(dispatcher_.enabled());
-  line(json_ ? stn::JsonBuilder::object().raw("enabled", text).text() : "enabled: " + text);
+  line(json_ ? JsonBuilder::object().raw("enabled", text).text() : "enabled: " + text);
 }
 
-void Trace::step(stn::TimepointId event, const stn::Window& window, const std::string& note,
+void Trace::step(TimepointId event, const Window& window, const std::string& note,
                  Enabled enabled) {
   const auto& net = form_.network;
   const auto time = net.decimal_text(*dispatcher_.time(event));
   const auto& changed = dispatcher_.narrowed();
   const auto unit = dispatcher_.unit(event);
   if (json_) {
-    auto events = stn::JsonBuilder::array();
-    for (const auto m : unit) events.item(stn::json_quote(name(m)));
-    auto object = stn::JsonBuilder::object();
+    auto events = JsonBuilder::array();
+    for (const auto m : unit) events.item(json_quote(name(m)));
+    auto object = JsonBuilder::object();
     object.raw("time", time).raw("events", events.text()).raw("window", window_json(net, window));
     if (executive_ != nullptr && executive_->link_ending_at(event)) object.raw("nature", "true");
     if (!note.empty()) object.string("note", note);
@@ -92,12 +93,12 @@ void Trace::step(stn::TimepointId event, const stn::Window& window, const std::s
     line("newly enabled: " + windows_text(dispatcher_.newly_enabled()));
 }
 
-void Trace::refused(const std::string& event, stn::Ticks time, const stn::Refusal& refusal) {
+void Trace::refused(const std::string& event, Ticks time, const Refusal& refusal) {
   const auto at = form_.network.decimal_text(time);
   if (json_) {
-    auto violates = stn::JsonBuilder::array();
+    auto violates = JsonBuilder::array();
     for (const auto c : refusal.constraints) violates.item(constraint_json(c));
-    return line(stn::JsonBuilder::object()
+    return line(JsonBuilder::object()
                     .string("refused", event)
                     .raw("time", at)
                     .string("reason", refusal.reason)
@@ -111,15 +112,15 @@ void Trace::refused(const std::string& event, stn::Ticks time, const stn::Refusa
        (constraints.empty() ? "" : " (violates " + constraints + ")"));
 }
 
-void Trace::ran_with_unit(stn::TimepointId event) {
+void Trace::ran_with_unit(TimepointId event) {
   const auto at = form_.network.decimal_text(*dispatcher_.time(event));
   std::string unit;
-  auto members = stn::JsonBuilder::array();
+  auto members = JsonBuilder::array();
   for (const auto m : dispatcher_.unit(event)) {
     unit += (unit.empty() ? "" : "+") + name(m);
-    members.item(stn::json_quote(name(m)));
+    members.item(json_quote(name(m)));
   }
-  line(json_ ? stn::JsonBuilder::object()
+  line(json_ ? JsonBuilder::object()
                    .raw("time", at)
                    .string("reported", name(event))
                    .raw("ran_with", members.text())
@@ -127,13 +128,13 @@ void Trace::ran_with_unit(stn::TimepointId event) {
              : at + "  " + name(event) + "  ran with its rigid unit " + unit);
 }
 
-void Trace::due(stn::TimepointId event, stn::Ticks time) {
+void Trace::due(TimepointId event, Ticks time) {
   const auto at = form_.network.decimal_text(time);
   for (const auto m : dispatcher_.unit(event)) {
-    line(json_ ? stn::JsonBuilder::object().raw("time", at).string("event", name(m)).text()
+    line(json_ ? JsonBuilder::object().raw("time", at).string("event", name(m)).text()
                : at + " " + name(m));
   }
 }
 
 }  // namespace STN_TICKS
-}  // namespace stn_cli
+}  // namespace stn
