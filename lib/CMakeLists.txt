@@ -44,7 +44,7 @@ endfunction()
 stn_layer(base
   SOURCES base/stn/error.cpp base/stn/input.cpp base/stn/output.cpp
           base/stn/text_table.cpp base/stn/suggest.cpp base/stn/progress.cpp
-          base/stn/fresh_memory.cpp
+          base/stn/prefault.cpp
   LINKS Threads::Threads)
 stn_layer(ticks TICKED FOLDER base
   SOURCES base/stn/ticks.cpp
@@ -85,12 +85,12 @@ stn_layer(draw TICKED
   TICKED_LINKS algorithms
   PRIVATE_LINKS ${STN_CGRAPH})
 
-# Everything in one width, for the binary, the tests and the fuzz targets: stn_core64 and
-# stn_core128. A target that links one compiles its own ticked sources in the same width
+# Everything in one width, for the binary, the tests and the fuzz targets: stn_all64 and
+# stn_all128. A target that links one compiles its own ticked sources in the same width
 # (STN_WIDE_TICKS for 128).
 foreach(width ${STN_TICK_WIDTHS})
-  add_library(stn_core${width} INTERFACE)
-  target_link_libraries(stn_core${width} INTERFACE stn_plan${width} stn_report${width}
+  add_library(stn_all${width} INTERFACE)
+  target_link_libraries(stn_all${width} INTERFACE stn_plan${width} stn_report${width}
                                                    stn_draw${width})
 endforeach()
 
@@ -98,10 +98,10 @@ endforeach()
 # target stn::stn is everything (find_package(stn) then target_link_libraries(... stn::stn)),
 # and the headers under include/stn/.
 include(CMakePackageConfigHelpers)
-set_target_properties(stn_core64 PROPERTIES EXPORT_NAME stn)
+set_target_properties(stn_all64 PROPERTIES EXPORT_NAME stn)
 set(STN_INSTALLED stn_base stn_ticks64 stn_model64 stn_io64 stn_algorithms64 stn_plan64 stn_report64
                   stn_draw64
-                  stn_core64)
+                  stn_all64)
 if(STN_STATIC)
   list(APPEND STN_INSTALLED stn_cgraph)
 endif()

@@ -41,7 +41,7 @@ set(STN_TICKED_TESTS
 add_library(stn_test_main OBJECT main.cpp)
 target_link_libraries(stn_test_main PRIVATE doctest::doctest stn_options)
 add_executable(stn_tests $<TARGET_OBJECTS:stn_test_main> test_input.cpp test_output.cpp test_text_table.cpp test_suggest.cpp
-                         test_progress.cpp test_fresh_memory.cpp test_parallel.cpp
+                         test_progress.cpp test_prefault.cpp test_parallel.cpp
                          ${STN_TICKED_TESTS})
 set(STN_WIDE_TESTS "")
 if(STN_WIDE_TICKS)
@@ -57,7 +57,7 @@ foreach(width ${STN_TICK_WIDTHS})
     set(tests stn_tests_wide)
   endif()
   target_compile_definitions(${tests} PRIVATE STN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  target_link_libraries(${tests} PRIVATE stn_core${width} stn_options doctest::doctest
+  target_link_libraries(${tests} PRIVATE stn_all${width} stn_options doctest::doctest
                         ${STN_CGRAPH})
   add_test(NAME unit${width} COMMAND ${tests})
 endforeach()

@@ -3,9 +3,19 @@
 #include <algorithm>
 #include <numeric>
 
+#include "stn/consistency.hpp"
+#include "stn/schedule.hpp"
+
 namespace stn {
 inline namespace STN_TICKS {
 namespace test {
+
+DispatchableForm form_of(const Network& input) {
+  const auto graph = distance_graph(input);
+  const auto consistency = check_consistency(graph);
+  auto windows = execution_windows({graph, consistency.potential, input.origin});
+  return dispatchable_form(input, graph, consistency.potential, std::move(windows), 1);
+}
 
 ReferenceDispatcher::ReferenceDispatcher(const Network& network, const std::vector<Window>& windows)
     : out_(network.timepoints.size()),

@@ -16,6 +16,9 @@ namespace stn {
 inline namespace STN_TICKS {
 namespace test {
 
+/// The dispatchable form of a consistent network, from the network alone, on one thread.
+[[nodiscard]] DispatchableForm form_of(const Network& input);
+
 class ReferenceDispatcher {
  public:
   /// REQUIRES: as stn::Dispatcher.

@@ -121,7 +121,7 @@ TEST_CASE("dispatcher::agrees with the reference executive, step by step") {
   SUBCASE("small random networks, rigid components among them") {
     for (int round = 0; round < 600; ++round) {
       const auto input = test::random_network(rng, test::consistent_options(round, 2, 3, 8));
-      const auto form = dispatchable_form(input, 1);
+      const auto form = test::form_of(input);
       CAPTURE(round);
       for (const auto pick : picks) lockstep(form, form, pick, rng);
     }
@@ -138,7 +138,7 @@ TEST_CASE("dispatcher::agrees with the reference executive, step by step") {
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
       for (auto options : families) {
         options.seed = seed;
-        const auto form = dispatchable_form(generate(options), 1);
+        const auto form = test::form_of(generate(options));
         CAPTURE(seed);
         CAPTURE(static_cast<int>(options.family));
         for (const auto pick : picks) lockstep(form, form, pick, rng);
@@ -149,7 +149,7 @@ TEST_CASE("dispatcher::agrees with the reference executive, step by step") {
     for (const auto& options :
          {GenerateOptions{.family = Family::jobshop, .width = 20, .length = 60},
           GenerateOptions{.family = Family::chains, .width = 40, .length = 50}}) {
-      const auto form = dispatchable_form(generate(options), 1);
+      const auto form = test::form_of(generate(options));
       CAPTURE(static_cast<int>(options.family));
       REQUIRE(form.network.timepoints.size() > 1000);
       lockstep(form, form, Pick::random, rng);
@@ -161,7 +161,7 @@ TEST_CASE("dispatcher::every run satisfies every constraint, whatever the choice
   std::mt19937_64 rng(16412);
   for (int round = 0; round < 1500; ++round) {
     const auto input = test::random_network(rng, test::consistent_options(round, 2, 3, 8));
-    const auto form = dispatchable_form(input, 1);
+    const auto form = test::form_of(input);
     CAPTURE(round);
     for (const auto pick :
          {Pick::earliest, Pick::latest, Pick::middle, Pick::random, Pick::random}) {
@@ -183,7 +183,7 @@ TEST_CASE(
   for (int round = 0; round < 1500; ++round) {
     const auto input = test::random_network(
         rng, {.max_timepoints = 8, .consistent = true, .decimals = false, .rigid = round % 2 == 0});
-    const auto form = dispatchable_form(input, 1);
+    const auto form = test::form_of(input);
     Dispatcher dispatcher(form.network, form.windows);
     while (!dispatcher.finished()) {
       const auto step = next_step(dispatcher, Pick::random, rng);
@@ -227,7 +227,7 @@ TEST_CASE("dispatcher::the lecture's example") {
   auto input = test::make_network(
       {{"A", "B", "1", "10"}, {"C", "B", "1", "1"}, {"B", "D", "1", "1"}, {"A", "C", "0", "-"}});
   input.origin = 0;
-  const auto form = dispatchable_form(input, 1);
+  const auto form = test::form_of(input);
   Dispatcher dispatcher(form.network, form.windows);
   CHECK(dispatcher.enabled() == std::vector<TimepointId>{0, 2});
   REQUIRE_FALSE(dispatcher.execute(0, 0).has_value());
@@ -247,7 +247,7 @@ TEST_CASE("executive::dispatchable_form's virtual origin without arcs runs as on
   for (int round = 0; round < 800; ++round) {
     auto input = test::random_network(rng, test::consistent_options(round, 2, 3, 8));
     input.origin.reset();
-    const auto form = dispatchable_form(input, 1);
+    const auto form = test::form_of(input);
     const auto reference_form = with_origin_arcs(input);
     REQUIRE(form.virtual_origin);
     CHECK(form.origin == reference_form.origin);
@@ -261,7 +261,7 @@ TEST_CASE("executive::dispatchable_form's virtual origin without arcs runs as on
         GenerateOptions{.family = Family::random, .timepoints = 100, .constraints = 300}}) {
     const auto input = generate(options);
     REQUIRE_FALSE(input.origin.has_value());
-    const auto form = dispatchable_form(input, 1);
+    const auto form = test::form_of(input);
     const auto reference_form = with_origin_arcs(input);
     CHECK(form.windows == reference_form.windows);
     for (const auto pick : {Pick::earliest, Pick::latest, Pick::random})

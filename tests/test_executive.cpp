@@ -1,6 +1,7 @@
 #include <doctest/doctest.h>
 
 #include "oracle.hpp"
+#include "reference_executive.hpp"
 #include "stn/executive.hpp"
 #include "stn/schedule.hpp"
 #include "stn/tick_scale.hpp"
@@ -13,7 +14,7 @@ TEST_CASE("executive::greedy_schedule satisfies every constraint, whatever the p
     const auto input = test::random_network(rng, test::consistent_options(round, 2, 3, 8));
     CAPTURE(round);
     for (const auto pick : {Pick::earliest, Pick::latest, Pick::middle, Pick::random}) {
-      const auto times = greedy_schedule(dispatchable_form(input, 1), pick, round);
+      const auto times = greedy_schedule(test::form_of(input), pick, round);
       CHECK(satisfies(input, times));
       if (input.origin) CHECK(times[*input.origin] == 0);
     }
@@ -24,7 +25,7 @@ TEST_CASE("executive::Simulation with noise never fails a consistent plan") {
   std::mt19937_64 rng(6);
   for (int round = 0; round < 400; ++round) {
     const auto input = test::random_network(rng, test::consistent_options(round, 2, 3, 8));
-    const auto form = dispatchable_form(input, 1);
+    const auto form = test::form_of(input);
     CAPTURE(round);
     for (const Ticks noise : {1, 5, 1000}) {
       Dispatcher dispatcher(form.network, form.windows);
@@ -45,7 +46,7 @@ TEST_CASE("executive::Simulation with noise never fails a consistent plan") {
 
 TEST_CASE("executive::Simulation delays what it is told, and says so") {
   const auto input = test::make_network({{"A", "B", "1", "5"}});
-  const auto form = dispatchable_form(input, 1);
+  const auto form = test::form_of(input);
   Dispatcher dispatcher(form.network, form.windows);
   REQUIRE(form.virtual_origin);
   REQUIRE_FALSE(dispatcher.execute(form.origin, 0).has_value());
@@ -79,8 +80,8 @@ TEST_CASE("executive::raise_decimals gives the form of the plan raised: minimizi
     CAPTURE(round);
     auto raised_input = input;
     REQUIRE_FALSE(raise_decimals(raised_input, places));
-    const auto expected = dispatchable_form(raised_input, 1);
-    auto form = dispatchable_form(input, 1);
+    const auto expected = test::form_of(raised_input);
+    auto form = test::form_of(input);
     REQUIRE_FALSE(raise_decimals(form, places));
     CHECK(form.network.decimals == places);
     CHECK(form.origin == expected.origin);
@@ -95,7 +96,7 @@ TEST_CASE("executive::raise_decimals refuses bounds that the raised ticks cannot
   auto input = test::make_network(
       {{"a", "b", "0", "50000000000000000"}, {"b", "c", "0", "50000000000000000"}});
   input.origin = 0;
-  auto form = dispatchable_form(input, 1);
+  auto form = test::form_of(input);
 #ifdef STN_WIDE_TICKS
   CHECK_FALSE(raise_decimals(form, 3));
   CHECK(form.windows[2].latest == Ticks{100'000'000'000'000'000} * 1000);

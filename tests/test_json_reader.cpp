@@ -291,11 +291,14 @@ TEST_CASE("json_reader::hostile") {
 namespace {
 
 /// How a text was read, in one string: the network written back and its warnings, or the
-/// error. `exactly`: by nlohmann-json alone; else by read_json, with `reading` if given.
-std::string outcome(const std::string& text, bool exactly, JsonReading* reading = nullptr) {
+/// error. `exactly`: by nlohmann-json alone; else by read_json on `threads`, counting in
+/// `second_thread_read` what the second one read.
+std::string outcome(const std::string& text, bool exactly, const JsonThreads& threads = {},
+                    std::size_t* second_thread_read = nullptr) {
   const auto input = Input::from_text("test", text);
   try {
-    const auto result = exactly ? read_json_exactly(input) : read_json(input, nullptr, reading);
+    const auto result =
+        exactly ? read_json_exactly(input) : read_json(input, nullptr, threads, second_thread_read);
     auto out = test::written([&](Output& o) { write_json(o, result.network); });
     for (const auto& warning : result.warnings) out += "warning " + warning.located() + "\n";
     return out;
@@ -309,9 +312,9 @@ std::string outcome(const std::string& text, bool exactly, JsonReading* reading 
 /// The outcome on two threads, the second from the middle of any constraints, however few;
 /// counts the texts where the second thread read some.
 std::string outcome_on_two_threads(const std::string& text, int& pieces_taken) {
-  JsonReading halves{2, 0, 0};
-  auto out = outcome(text, false, &halves);
-  pieces_taken += halves.alongside > 0 ? 1 : 0;
+  std::size_t second_thread_read = 0;
+  auto out = outcome(text, false, {2, 0}, &second_thread_read);
+  pieces_taken += second_thread_read > 0 ? 1 : 0;
   return out;
 }
 

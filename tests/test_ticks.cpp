@@ -126,7 +126,6 @@ TEST_CASE("ticks::checked arithmetic") {
   CHECK(checked_scale(5, 3) == 5000);
   CHECK_FALSE(checked_scale(kTicksMax / 5, 1).has_value());
   CHECK(checked_scale(Int128{1} << 100, 0).has_value() == (sizeof(Ticks) == 16));
-  CHECK_FALSE(checked_add(kTicksMax, 1).has_value());
 }
 
 TEST_CASE("ticks::decimal_text says every digit, beyond the ticks too") {

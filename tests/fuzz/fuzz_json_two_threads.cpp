@@ -19,9 +19,8 @@ std::string bound_text(stn::Bound bound) {
 /// Everything a reading gives, as text.
 std::string outcome(const stn::Input& input, bool two_threads) {
   try {
-    stn::JsonReading halves{2, 0, 0};
     const auto result =
-        two_threads ? stn::read_json(input, nullptr, &halves) : stn::read_json_exactly(input);
+        two_threads ? stn::read_json(input, nullptr, {2, 0}) : stn::read_json_exactly(input);
     const auto& n = result.network;
     std::string out = n.name + "\n" + n.units + "\n" + n.meta + "\n" + std::to_string(n.decimals) +
                       " " + (n.origin ? std::to_string(*n.origin) : "-") + "\n";

@@ -141,9 +141,9 @@ Ticks Dispatcher::start_key(std::uint32_t unit) const {
   return unit_window_[unit].earliest.value_or(kTicksMin);
 }
 
-std::optional<Candidate> Dispatcher::first() const {
+std::optional<Candidate> Dispatcher::best_candidate() const {
   if (finished()) return std::nullopt;
-  if (!now_) return first_by_scan();
+  if (!now_) return best_candidate_by_scan();
   std::optional<Candidate> best;
   if (!ready_.empty())
     best = Candidate{members_[unit_start_[ready_.top()]], *now_};
@@ -155,7 +155,7 @@ std::optional<Candidate> Dispatcher::first() const {
 
 /// Before anything has run there is no "now": an event unbounded below starts at 0, or at
 /// the deadline when that is earlier. Asked once, so a scan.
-std::optional<Candidate> Dispatcher::first_by_scan() const {
+std::optional<Candidate> Dispatcher::best_candidate_by_scan() const {
   const auto d = deadline();
   std::optional<Candidate> best;
   for (const auto u : enabled_) {

@@ -61,7 +61,7 @@ class Dispatcher {
   [[nodiscard]] const std::vector<TimepointId>& narrowed() const { return narrowed_; }
   /// The enabled unit that can run first (ties by id), when that is no later than the
   /// deadline; nothing when finished or stuck.
-  [[nodiscard]] std::optional<Candidate> first() const;
+  [[nodiscard]] std::optional<Candidate> best_candidate() const;
   /// The unit's window now: the intersection of its members' windows.
   [[nodiscard]] const Window& window(TimepointId v) const { return unit_window_[unit_of_[v]]; }
   /// The earliest deadline among unexecuted events: time may not pass it.
@@ -75,10 +75,7 @@ class Dispatcher {
   [[nodiscard]] std::optional<Ticks> time(TimepointId v) const { return time_[v]; }
   [[nodiscard]] std::optional<Ticks> now() const { return now_; }
   [[nodiscard]] bool finished() const { return executed_count_ == time_.size(); }
-  /// The bounds of v's window, with their causes, for explanations.
-  [[nodiscard]] const std::optional<BoundCause>& lower_cause(TimepointId v) const {
-    return lower_cause_[v];
-  }
+  /// What set the upper bound of v's window (its lower bound's cause is told in refusals).
   [[nodiscard]] const std::optional<BoundCause>& upper_cause(TimepointId v) const {
     return upper_cause_[v];
   }
@@ -99,7 +96,7 @@ class Dispatcher {
   [[nodiscard]] const Edge* awaited(TimepointId member) const;
   [[nodiscard]] std::optional<Refusal> refusal(TimepointId v, Ticks t) const;
   [[nodiscard]] Ticks start_key(std::uint32_t unit) const;
-  [[nodiscard]] std::optional<Candidate> first_by_scan() const;
+  [[nodiscard]] std::optional<Candidate> best_candidate_by_scan() const;
   void propagate(TimepointId v, Ticks t);
   void tighten_upper(TimepointId v, Ticks bound, BoundCause cause);
   void tighten_lower(TimepointId v, Ticks bound, BoundCause cause);

@@ -42,13 +42,6 @@ DispatchableForm with_origin(Network network, std::vector<Window> windows) {
   return form;
 }
 
-DispatchableForm dispatchable_form(const Network& input, unsigned threads) {
-  const auto graph = distance_graph(input);
-  const auto consistency = check_consistency(graph);
-  auto windows = execution_windows({graph, consistency.potential, input.origin});
-  return dispatchable_form(input, graph, consistency.potential, std::move(windows), threads);
-}
-
 std::optional<std::string> raise_decimals(DispatchableForm& form, int places) {
   const int extra = places - form.network.decimals;
   if (extra <= 0) return std::nullopt;
@@ -78,7 +71,7 @@ Ticks pick_time(Pick pick, Ticks start, Ticks end, std::mt19937_64& rng) {
 }
 
 std::optional<Step> next_step(const Dispatcher& dispatcher, Pick pick, std::mt19937_64& rng) {
-  const auto first = dispatcher.first();
+  const auto first = dispatcher.best_candidate();
   if (!first) return std::nullopt;
   Step step{first->event, first->start, dispatcher.window(first->event)};
   // Every pending deadline bounds the step, and the earliest of them is the tightest.

@@ -34,8 +34,6 @@ struct DispatchableForm {
 /// A dispatchable network with its windows relative to its origin, or to a virtual one added
 /// before every timepoint when it has none (then `windows` are those without an origin).
 [[nodiscard]] DispatchableForm with_origin(Network network, std::vector<Window> windows);
-/// The same from the network alone. REQUIRES: `input` consistent.
-[[nodiscard]] DispatchableForm dispatchable_form(const Network& input, unsigned threads = 0);
 /// Raises the form to `places` decimals when it has fewer: its bounds and windows rescaled
 /// (a minimal dispatchable network scaled is that of the plan scaled, so the minimization can
 /// run on the file's own numbers). Why not, as raise_decimals says. REQUIRES: the plan's sums
@@ -57,7 +55,7 @@ struct Step {
 
 /// The next step: among enabled units that can run before every pending deadline, the one
 /// that can run first (ties by id), at a time chosen by `pick` between that and the earliest
-/// deadline (Dispatcher::first). Nothing when finished or stuck. O(1) but for the draw.
+/// deadline (Dispatcher::best_candidate). Nothing when finished or stuck. O(1) but for the draw.
 [[nodiscard]] std::optional<Step> next_step(const Dispatcher& dispatcher, Pick pick,
                                             std::mt19937_64& rng);
 

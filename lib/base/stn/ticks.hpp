@@ -53,12 +53,6 @@ inline constexpr int kMaxDecimals = 18;
     throw_negation_overflow();
   return result;
 }
-/// a + b, or nothing when the sum leaves int64.
-[[nodiscard]] inline std::optional<Ticks> checked_add(Ticks a, Ticks b) {
-  Ticks sum = 0;
-  if (__builtin_add_overflow(a, b, &sum)) return std::nullopt;
-  return sum;
-}
 /// a * 10^k for 0 <= k <= kMaxDecimals, or nothing when it leaves Ticks.
 [[nodiscard]] std::optional<Ticks> checked_scale(Int128 a, int k);
 

@@ -38,7 +38,7 @@ std::optional<std::size_t> piece_start_in(std::string_view text, std::size_t fro
 /// The least length of constraints worth a second thread, or none: when one thread is asked
 /// for or all there is, or when the input is released as it is read (the second thread would
 /// keep its half in memory).
-std::size_t second_thread_from(const Input& input, const JsonReading& reading) {
+std::size_t second_thread_from(const Input& input, const JsonThreads& reading) {
   const bool two =
       reading.threads == 0 ? std::thread::hardware_concurrency() >= 2 : reading.threads >= 2;
   return two && !input.page_release().active() ? reading.worth_a_thread : SIZE_MAX;
@@ -89,17 +89,17 @@ std::size_t JsonHandler::resume(std::size_t at) {
   return handler->taken_up_to();
 }
 
-ParseResult read_json(const Input& input, JsonExtension* extension, JsonReading* reading) {
+ParseResult read_json(const Input& input, JsonExtension* extension, const JsonThreads& threads,
+                      std::size_t* second_thread_read) {
   if (extension == nullptr) {
     // Plain JSON by the fast driver; anything else, or any error, by nlohmann-json from the
     // start, whose answer or error is the exact one.
     try {
-      JsonHandler handler(input, nullptr,
-                          second_thread_from(input, reading != nullptr ? *reading : JsonReading{}));
+      JsonHandler handler(input, nullptr, second_thread_from(input, threads));
       if (PlainJson<JsonHandler>(input.text(), handler.cursor(), handler.token(), handler)
               .parse()) {
         auto result = handler.finish();
-        if (reading != nullptr) reading->alongside = handler.taken_from_piece();
+        if (second_thread_read != nullptr) *second_thread_read = handler.taken_from_piece();
         return result;
       }
     } catch (const Error&) {

@@ -29,18 +29,19 @@ struct JsonExtension {
 };
 
 /// How read_json shares a large file between two threads (for tests and benchmarks to set).
-struct JsonReading {
+struct JsonThreads {
   unsigned threads = 0;  ///< 1: one thread; 2: two; 0: two when there are two cores
   std::size_t worth_a_thread = std::size_t{1} << 20;  ///< the least bytes of constraints split
-  std::size_t alongside = 0;  ///< set by read_json: the constraints read by the second thread
 };
 
 /// Parses STN JSON v1. Throws stn::Error with the place of the offending value (no file name).
 /// Plain JSON (plain_json.hpp) goes through a fast driver, its constraints from 45% on read
 /// on a second thread when they are many; anything else through read_json_exactly. The
-/// answer, its warnings and its errors are the same in every way.
+/// answer, its warnings and its errors are the same in every way. `second_thread_read`, when
+/// given, is set to the number of constraints the second thread read.
 [[nodiscard]] ParseResult read_json(const Input& input, JsonExtension* extension = nullptr,
-                                    JsonReading* reading = nullptr);
+                                    const JsonThreads& threads = {},
+                                    std::size_t* second_thread_read = nullptr);
 /// The same through nlohmann-json alone.
 [[nodiscard]] ParseResult read_json_exactly(const Input& input, JsonExtension* extension = nullptr);
 

@@ -6,9 +6,9 @@
 #include <utility>
 #include <vector>
 
-#include "stn/fresh_memory.hpp"
 #include "stn/network.hpp"
 #include "stn/parallel.hpp"
+#include "stn/prefault.hpp"
 #include "stn/tick_width.hpp"
 
 namespace stn {

@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "stn/fresh_memory.hpp"
+#include "stn/prefault.hpp"
 
 using namespace stn;
 
@@ -27,7 +27,7 @@ std::pair<std::size_t, std::size_t> resident_pages(const void* data, std::size_t
 
 }  // namespace
 
-TEST_CASE("fresh_memory::populate") {
+TEST_CASE("prefault::populate") {
   for (const std::size_t megabytes : {8, 40}) {  // one thread, then two
     CAPTURE(megabytes);
     const std::size_t bytes = megabytes << 20;
@@ -46,7 +46,7 @@ TEST_CASE("fresh_memory::populate") {
   CHECK_FALSE(populate(small.data(), small.size()));  // small regions are left alone
 }
 
-TEST_CASE("fresh_memory::reserve_populated") {
+TEST_CASE("prefault::reserve_populated") {
   std::vector<std::uint32_t> v;
   reserve_populated(v, 3'000'000);
   CHECK(v.empty());

@@ -1,4 +1,4 @@
-#include "stn/fresh_memory.hpp"
+#include "stn/prefault.hpp"
 
 #include <sys/mman.h>
 
