@@ -28,7 +28,8 @@ foreach(width ${STN_TICK_WIDTHS})
   target_include_directories(stn_cli${width} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(stn_cli${width} PRIVATE STN_VERSION="${PROJECT_VERSION}"
                                                     STN_CGRAPH_BUILT="${STN_CGRAPH_BUILT}")
-  target_link_libraries(stn_cli${width} PUBLIC stn_all${width} stn_options CLI11::CLI11)
+  target_link_libraries(stn_cli${width} PUBLIC stn_all${width} stn_generate${width} stn_options
+                                                CLI11::CLI11)
   # One batch: CLI11, defined in every unit that includes it, is compiled once per width.
   set_target_properties(stn_cli${width} PROPERTIES UNITY_BUILD_BATCH_SIZE 16)
   if(width STREQUAL "128")

@@ -3,7 +3,9 @@
 #
 #   base  <-  ticks  <-  model  <-  io  <-  plan
 #                               <-  algorithms  <-  draw
-#                         io, algorithms  <-  report
+#                                   algorithms  <-  stnu  <-  execution
+#                                                   stnu  <-  generate
+#                                     io, execution  <-  report
 #
 # Every layer from `ticks` up holds or computes ticks, and is built once per tick width
 # (stn/tick_width.hpp): stn_model64 with int64 ticks, stn_model128 with 128-bit ticks, and so
@@ -66,49 +68,72 @@ stn_layer(algorithms TICKED
   SOURCES algorithms/stn/consistency.cpp algorithms/stn/dijkstra.cpp
           algorithms/stn/monotone_queue.cpp algorithms/stn/apsp.cpp
           algorithms/stn/rigid.cpp algorithms/stn/minimize.cpp algorithms/stn/schedule.cpp
-          algorithms/stn/dispatcher.cpp algorithms/stn/executive.cpp algorithms/stn/generate.cpp
-          algorithms/stn/generate_stnu.cpp
-          algorithms/stn/explain.cpp algorithms/stn/controllability.cpp
-          algorithms/stn/morris2014.cpp algorithms/stn/rul.cpp
-          algorithms/stn/semi_reducible.cpp algorithms/stn/strong_controllability.cpp
-          algorithms/stn/stnu_execution.cpp
+          algorithms/stn/explain.cpp
   TICKED_LINKS model)
+stn_layer(stnu TICKED
+  SOURCES stnu/stn/controllability.cpp stnu/stn/morris2014.cpp stnu/stn/rul.cpp
+          stnu/stn/semi_reducible.cpp stnu/stn/strong_controllability.cpp
+  TICKED_LINKS algorithms)
+stn_layer(execution TICKED
+  SOURCES execution/stn/dispatcher.cpp execution/stn/executive.cpp
+          execution/stn/stnu_execution.cpp
+  TICKED_LINKS stnu)
+# The network families of `stn gen`, the tests and the benchmarks: not installed.
+stn_layer(generate TICKED
+  SOURCES generate/stn/generate.cpp generate/stn/generate_stnu.cpp
+  TICKED_LINKS stnu)
 stn_layer(plan TICKED
   SOURCES plan/stn/plan.cpp plan/stn/rmpl.cpp
   TICKED_LINKS io)
 stn_layer(report TICKED
   SOURCES report/stn/report.cpp report/stn/controllability_report.cpp
           report/stn/dispatch_trace.cpp
-  TICKED_LINKS io algorithms)
+  TICKED_LINKS io execution)
 stn_layer(draw TICKED
   SOURCES draw/stn/drawing.cpp draw/stn/dot_writer.cpp
   TICKED_LINKS algorithms
   PRIVATE_LINKS ${STN_CGRAPH})
 
-# Everything in one width, for the binary, the tests and the fuzz targets: stn_all64 and
-# stn_all128. A target that links one compiles its own ticked sources in the same width
-# (STN_WIDE_TICKS for 128).
+# Everything public in one width: stn_all64 and stn_all128 (the binary, the tests and the fuzz
+# targets link the generators too). A target that links one compiles its own ticked sources in
+# the same width (STN_WIDE_TICKS for 128).
 foreach(width ${STN_TICK_WIDTHS})
   add_library(stn_all${width} INTERFACE)
   target_link_libraries(stn_all${width} INTERFACE stn_plan${width} stn_report${width}
                                                    stn_draw${width})
 endforeach()
 
-# The installed library: the int64 build of every layer, as the CMake package `stn` whose
-# target stn::stn is everything (find_package(stn) then target_link_libraries(... stn::stn)),
-# and the headers under include/stn/.
+# The installed library: the int64 build of every layer but the generators, as the CMake package
+# `stn` whose target stn::stn is everything (find_package(stn) then target_link_libraries(...
+# stn::stn)), and the public headers under include/stn/: the network, reading and writing, the
+# algorithms and the answers of each command, the executive, controllability, and what they
+# include. The readers' internals (over nlohmann-json and pugixml, both private), the checkers'
+# internals and the generators are not installed.
 include(CMakePackageConfigHelpers)
 set_target_properties(stn_all64 PROPERTIES EXPORT_NAME stn)
-set(STN_INSTALLED stn_base stn_ticks64 stn_model64 stn_io64 stn_algorithms64 stn_plan64 stn_report64
-                  stn_draw64
-                  stn_all64)
+set(STN_INSTALLED stn_base stn_ticks64 stn_model64 stn_io64 stn_algorithms64 stn_stnu64
+                  stn_execution64 stn_plan64 stn_report64 stn_draw64 stn_all64)
 if(STN_STATIC)
   list(APPEND STN_INSTALLED stn_cgraph)
 endif()
 install(TARGETS ${STN_INSTALLED} EXPORT stnTargets ARCHIVE DESTINATION lib)
-foreach(folder base model io algorithms plan report draw)
-  install(DIRECTORY ${folder}/stn/ DESTINATION include/stn FILES_MATCHING PATTERN "*.hpp")
-endforeach()
+set(STN_PUBLIC_HEADERS
+  base/stn/error.hpp base/stn/input.hpp base/stn/output.hpp base/stn/parallel.hpp
+  base/stn/prefault.hpp base/stn/progress.hpp base/stn/text_table.hpp base/stn/tick_width.hpp
+  base/stn/ticks.hpp
+  model/stn/network.hpp model/stn/distance_graph.hpp model/stn/distance_matrix.hpp
+  model/stn/pair_naming.hpp model/stn/tick_scale.hpp
+  io/stn/reader.hpp io/stn/writer.hpp io/stn/foreign.hpp io/stn/json_writer.hpp
+  io/stn/apsp_writer.hpp io/stn/observations.hpp
+  algorithms/stn/consistency.hpp algorithms/stn/dijkstra.hpp algorithms/stn/monotone_queue.hpp
+  algorithms/stn/apsp.hpp algorithms/stn/rigid.hpp algorithms/stn/minimize.hpp
+  algorithms/stn/schedule.hpp algorithms/stn/explain.hpp
+  stnu/stn/controllability.hpp
+  execution/stn/dispatcher.hpp execution/stn/executive.hpp execution/stn/stnu_execution.hpp
+  plan/stn/plan.hpp plan/stn/rmpl.hpp
+  report/stn/report.hpp report/stn/controllability_report.hpp report/stn/dispatch_trace.hpp
+  draw/stn/drawing.hpp draw/stn/dot_writer.hpp)
+install(FILES ${STN_PUBLIC_HEADERS} DESTINATION include/stn)
 install(EXPORT stnTargets NAMESPACE stn:: DESTINATION lib/cmake/stn)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/stnConfig.cmake.in
                               ${CMAKE_CURRENT_BINARY_DIR}/stnConfig.cmake

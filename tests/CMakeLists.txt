@@ -35,6 +35,7 @@ set(STN_TICKED_TESTS
   test_plan.cpp
   test_rmpl.cpp
   test_generate.cpp
+  test_report.cpp
   test_wide.cpp
 )
 # doctest's main, compiled once for both test programs.
@@ -57,7 +58,7 @@ foreach(width ${STN_TICK_WIDTHS})
     set(tests stn_tests_wide)
   endif()
   target_compile_definitions(${tests} PRIVATE STN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  target_link_libraries(${tests} PRIVATE stn_all${width} stn_options doctest::doctest
+  target_link_libraries(${tests} PRIVATE stn_all${width} stn_generate${width} stn_options doctest::doctest
                         ${STN_CGRAPH})
   add_test(NAME unit${width} COMMAND ${tests})
 endforeach()

@@ -1,9 +1,11 @@
-// consumer FILE: reads a network in any format stn reads, checks it, and prints the answer.
+// consumer FILE: reads a network in any format stn reads, checks it, and prints the answer in
+// the words of `stn check`.
 #include <iostream>
 
 #include "stn/consistency.hpp"
 #include "stn/error.hpp"
 #include "stn/reader.hpp"
+#include "stn/report.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 2) {
@@ -12,13 +14,10 @@ int main(int argc, char** argv) {
   }
   try {
     const auto network = stn::read_network(stn::Input::open(argv[1])).network;
-    const auto result = stn::check_network(network, stn::distance_graph(network));
-    if (result.consistent()) {
-      std::cout << "consistent: " << network.timepoints.size() << " timepoints\n";
-      return 0;
-    }
-    std::cout << "inconsistent: " << result.cycle->arcs.size() << " bounds conflict\n";
-    return 1;
+    const auto graph = stn::distance_graph(network);
+    const auto result = stn::check_network(network, graph);
+    std::cout << stn::consistency_text(network, graph, result, {});
+    return result.consistent() ? 0 : 1;
   } catch (const stn::Error& e) {
     std::cerr << "consumer: " << e.located() << "\n";
     return 2;

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # tests/install/run.sh BUILD: `cmake --install BUILD` into an empty prefix puts everything where
 # a Unix tool's files go; every man page renders; the bash completion completes commands,
-# options and their values; and examples/consumer builds against the installed CMake package
-# and answers.
+# options and their values; only the public headers are installed, each compiles alone; and
+# examples/consumer builds against the installed CMake package and answers as `stn check`.
 set -euo pipefail
 build="$(cd "$1" && pwd)"
 source_dir="$(cd "$(dirname "$0")/../.." && pwd)"
@@ -18,6 +18,14 @@ for file in bin/stn include/stn/consistency.hpp lib/cmake/stn/stnConfig.cmake \
             share/bash-completion/completions/stn share/zsh/site-functions/_stn share/man/man1/stn.1; do
   [ -e "$prefix/usr/$file" ] || fail "$file is not installed"
 done
+# Only the public headers: the readers' internals over nlohmann-json and pugixml, the checkers'
+# internals and the generators stay private. Each public one compiles alone.
+for private in json_handler.hpp xml.hpp plain_json.hpp dc_checkers.hpp generate.hpp; do
+  [ ! -e "$prefix/usr/include/stn/$private" ] || fail "include/stn/$private is installed"
+done
+alone="$(cd "$prefix/usr/include" && ls stn/*.hpp | xargs -P "$(nproc)" -I{} sh -c \
+  'echo "#include \"{}\"" | c++ -std=c++20 -fsyntax-only -I. -x c++ - >/dev/null 2>&1 || echo {}')"
+[ -z "$alone" ] || fail "these installed headers do not compile alone: $alone"
 # A man page for every command, and each renders without a warning.
 for command in $("$prefix/usr/bin/stn" --help | sed -n '/^Subcommands:/,/^$/p' | awk 'NR > 1 && NF {print $1}'); do
   [ -e "$prefix/usr/share/man/man1/stn-$command.1" ] || fail "no man page for stn $command"
@@ -40,7 +48,7 @@ cmake -S "$source_dir/examples/consumer" -B "$prefix/consumer" -DCMAKE_PREFIX_PA
   -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$prefix/consumer" >/dev/null
 answer="$("$prefix/consumer/consumer" "$source_dir/data/lecture-abcd.json")"
-[ "$answer" = "consistent: 4 timepoints" ] || fail "consumer: $answer"
+[ "$answer" = "consistent: 4 timepoints, 4 constraints, 7 arcs" ] || fail "consumer: $answer"
 status=0
 "$prefix/consumer/consumer" "$source_dir/data/lecture-abcd-late.json" >/dev/null || status=$?
 [ "$status" -eq 1 ] || fail "consumer on a conflict: exit $status"
