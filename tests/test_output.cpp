@@ -41,3 +41,15 @@ TEST_CASE("output::Output replaces a file only when complete") {
   std::remove(path);
   CHECK_THROWS_AS(Output("/nonexistent-dir/x"), Error);
 }
+
+TEST_CASE("output::Output into memory keeps every byte, big writes included") {
+  std::string text = "before ";
+  {
+    Output out(&text);
+    out << "a" << std::string(3 << 20, 'x') << "b";
+    out.commit();
+  }
+  CHECK(text.size() == 7 + 2 + (3 << 20));
+  CHECK(text.starts_with("before a"));
+  CHECK(text.ends_with("xb"));
+}

@@ -2,7 +2,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common.hpp"
-#include "stn/controllability_report.hpp"
+#include "stn/answers.hpp"
 #include "stn/json_writer.hpp"
 #include "stn/text_table.hpp"
 
@@ -11,8 +11,7 @@ inline namespace STN_TICKS {
 
 namespace {
 
-/// Which question `check` answers on a network with contingent links.
-enum class Controllability { dynamic, strong, none };
+using stn::Controllability;
 
 struct CheckOptions {
   std::vector<std::string> files;
@@ -28,31 +27,6 @@ struct CheckOptions {
   std::vector<const CLI::Option*> stnu_options;
 };
 
-/// The answer for one network: the exit status, and the report (text or JSON).
-struct Answer {
-  int status = kExitOk;
-  std::string report;
-};
-
-Answer check_controllability(const stn::Network& network, const stn::DistanceGraph& graph,
-                             const CheckOptions& options) {
-  const bool json = options.format == OutputFormat::json;
-  if (options.controllability == Controllability::strong) {
-    const auto answer = stn::check_strong_controllability(network);
-    return {answer.controllable() ? kExitOk : kExitNo,
-            json ? stn::strong_json(network, answer, options.witness)
-                 : stn::strong_text(network, answer, options.witness)};
-  }
-  if (options.witness)
-    throw stn::Error(
-        "--witness: a dynamically controllable network is executed by a strategy that reacts "
-        "to the durations, not by one schedule (--controllability strong prints one when "
-        "there is one)");
-  const auto answer = stn::check_dynamic_controllability(network, graph, options.algorithm);
-  return {answer.controllable() ? kExitOk : kExitNo,
-          json ? stn::dynamic_json(network, answer) : stn::dynamic_text(network, answer)};
-}
-
 /// How check reads foreign files: with --controllability none, links as plain constraints.
 stn::ForeignOptions foreign_of(const CheckOptions& options) {
   auto foreign = options.foreign;
@@ -60,22 +34,13 @@ stn::ForeignOptions foreign_of(const CheckOptions& options) {
   return foreign;
 }
 
-Answer check_one(const InputOptions& input, const CheckOptions& options) {
+stn::Answer check_one(const InputOptions& input, const CheckOptions& options) {
   const auto network = load_network(input, Use::stnu);
-  const auto graph = stn::distance_graph(network);
-  if (options.controllability != Controllability::none && network.contingent_count() > 0)
-    return check_controllability(network, graph, options);
   // --controllability none reads links as plain constraints: it applies to any network.
   if (network.contingent_count() == 0 && options.controllability != Controllability::none)
     note_without_links(input.file, options.stnu_options);
-  const auto result = stn::check_network(network, graph);
-  const auto witness = result.consistent() && options.witness
-                           ? stn::schedule_from_potentials(result.potential, network.origin)
-                           : std::vector<stn::Ticks>{};
-  return {result.consistent() ? kExitOk : kExitNo,
-          options.format == OutputFormat::json
-              ? stn::consistency_json(network, graph, result, witness)
-              : stn::consistency_text(network, graph, result, witness)};
+  return stn::check_answer(network, {options.controllability, options.algorithm, options.witness,
+                                     options.format == OutputFormat::json});
 }
 
 /// Several files, as grep does: a line each (its report's first line) or one JSON array,
@@ -85,7 +50,7 @@ int check_each(const CheckOptions& options, std::string& out) {
   auto array = stn::JsonBuilder::array();
   const bool json = options.format == OutputFormat::json;
   for (const auto& file : options.files) {
-    Answer answer;
+    stn::Answer answer;
     try {
       answer = check_one({file, options.from, foreign_of(options)}, options);
     } catch (const stn::Error& e) {

@@ -48,6 +48,7 @@ void Output::flush() {
 }
 
 void Output::write_through(std::string_view rest) {
+  if (text_ != nullptr) return (void)text_->append(rest);
   while (!rest.empty()) {
     const auto written = ::write(fd_, rest.data(), rest.size());
     if (written < 0 && errno == EINTR) continue;

@@ -12,6 +12,8 @@ class Output {
  public:
   /// Standard output when `path` is empty or "-". Throws stn::Error when it cannot be created.
   explicit Output(const std::string& path);
+  /// Into `text` (appended as it is flushed), for a caller that keeps the answer in memory.
+  explicit Output(std::string* text) : text_(text) {}
   Output(const Output&) = delete;
   Output& operator=(const Output&) = delete;
   ~Output();
@@ -37,6 +39,7 @@ class Output {
   std::string path_;
   std::string temporary_;
   int fd_ = 1;
+  std::string* text_ = nullptr;  ///< the in-memory target, when there is one
   bool committed_ = false;
   std::string buffer_;
 };

@@ -1,0 +1,37 @@
+#pragma once
+/// Whole answers of the commands, as `stn` prints them (text, or the JSON of `--format json`)
+/// with the exit status they give: for the command line and for any embedding program (the
+/// Python module), so that both say the same.
+
+#include <string>
+
+#include "stn/controllability.hpp"
+#include "stn/network.hpp"
+#include "stn/tick_width.hpp"
+
+namespace stn {
+inline namespace STN_TICKS {
+
+/// Which question `check` answers on a network with contingent links.
+enum class Controllability { dynamic, strong, none };
+
+struct CheckQuestion {
+  Controllability controllability = Controllability::dynamic;
+  DcAlgorithm algorithm = DcAlgorithm::rul;
+  bool witness = false;  ///< a schedule when consistent (or strongly controllable)
+  bool json = false;
+};
+
+/// An answer and its exit status: 0 yes, 1 no (the evidence is in `report`).
+struct Answer {
+  int status = 0;
+  std::string report;
+};
+
+/// `stn check` on one network: consistency, or with contingent links (unless the question is
+/// `none`) dynamic or strong controllability. Throws stn::Error for a witness of dynamic
+/// controllability (a strategy, not a schedule).
+[[nodiscard]] Answer check_answer(const Network& network, const CheckQuestion& question);
+
+}  // namespace STN_TICKS
+}  // namespace stn
