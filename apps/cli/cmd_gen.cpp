@@ -48,24 +48,11 @@ void refuse_unused(const GenOptions& options) {
   if (options.dc && options.not_dc) throw stn::Error("--dc and --not-dc: choose one");
 }
 
-void validate(const stn::GenerateOptions& o) {
-  const bool sized = o.family == stn::Family::random || o.family == stn::Family::scalefree ||
-                     o.family == stn::Family::chordal || o.family == stn::Family::workers;
-  if (sized && o.timepoints < 2) throw stn::Error("--timepoints must be at least 2");
-  if (!sized && (o.width == 0 || o.length == 0))
-    throw stn::Error("this family needs --width and --length");
-  const std::uint64_t n =
-      sized ? o.timepoints
-            : std::uint64_t{o.width} * o.length * (o.family == stn::Family::jobshop ? 2 : 1);
-  if (n > 100'000'000 || o.constraints > 1'000'000'000)
-    throw stn::Error("too large: at most 10^8 timepoints and 10^9 constraints");
-}
-
 int run_gen(GenOptions options) {
   refuse_unused(options);
   options.generate.permute = !options.keep_order;
   if (options.dc || options.not_dc) options.generate.controllable = options.dc;
-  validate(options.generate);
+  stn::check_generate_options(options.generate);
   const auto network = stn::generate(options.generate);
   const auto asked = options.generate.constraints;
   if (options.generate.family == stn::Family::random && network.constraints.size() < asked &&

@@ -7,6 +7,7 @@
 #include "cli/commands.hpp"
 
 #include "cli/common.hpp"
+#include "stn/answers.hpp"
 #include "stn/controllability_report.hpp"
 #include "stn/error.hpp"
 #include "stn/executive.hpp"
@@ -21,39 +22,13 @@ namespace {
 
 struct ScheduleOptions {
   InputOptions input;
-  enum class Policy { earliest, latest, greedy } policy = Policy::earliest;
+  stn::SchedulePolicy policy = stn::SchedulePolicy::earliest;
   PickOptions pick;
   std::vector<const CLI::Option*> greedy_only;  ///< options that --policy greedy alone reads
   OutputFormat format = OutputFormat::text;
   std::string output;
   unsigned threads = 0;
 };
-
-std::string schedule_text(const stn::Network& network, const std::vector<stn::Ticks>& times,
-                          const std::vector<stn::Window>& windows) {
-  std::vector<stn::TimepointId> order(times.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return times[a] < times[b]; });
-  stn::Table table(3, order.size() + 1);
-  table.add_row({"timepoint", "time", "window"});
-  std::string time, window;
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    // In time order the rows are scattered over memory: fetch those a few rows ahead.
-    if (constexpr std::size_t kAhead = 16; k + kAhead < order.size()) {
-      const auto later = order[k + kAhead];
-      __builtin_prefetch(&network.timepoints.name(later));
-      __builtin_prefetch(&times[later]);
-      __builtin_prefetch(&windows[later]);
-    }
-    const auto v = order[k];
-    time.clear();
-    stn::append_ticks(time, times[v], network.decimals);
-    window.clear();
-    network.append_interval(window, windows[v].earliest, windows[v].latest);
-    table.add_row({network.timepoints.name(v), time, window});
-  }
-  return table.text();
-}
 
 /// Each timepoint's window, contingent ones marked, indented by two: for the report of "no".
 std::string windows_text(const stn::Network& form, const std::vector<stn::Window>& windows) {
@@ -77,34 +52,11 @@ std::string windows_text(const stn::Network& form, const std::vector<stn::Window
   return indented;
 }
 
-std::string schedule_json(const stn::Network& network, const std::vector<stn::Ticks>& times,
-                          const std::vector<stn::Window>& windows) {
-  // Appended in place: a million timepoints make tens of megabytes of text.
-  std::string out = "{\"schedule\": {";
-  for (stn::TimepointId v = 0; v < times.size(); ++v) {
-    if (v > 0) out += ", ";
-    stn::append_quoted(out, network.timepoints.name(v));
-    out += ": ";
-    stn::append_ticks(out, times[v], network.decimals);
-  }
-  out += "}, \"windows\": {";
-  for (stn::TimepointId v = 0; v < times.size(); ++v) {
-    if (v > 0) out += ", ";
-    stn::append_quoted(out, network.timepoints.name(v));
-    out += ": [";
-    stn::append_json_bound(out, network, windows[v].earliest);
-    out += ", ";
-    stn::append_json_bound(out, network, windows[v].latest);
-    out += ']';
-  }
-  return out + "}}\n";
-}
-
 /// A network with contingent links has one fixed schedule only when strongly controllable:
 /// then its executable times (which hold for every duration) and the windows of its
 /// dispatchable form, the contingent ends at their earliest.
 int schedule_stnu(const ScheduleOptions& options, const stn::Network& network) {
-  if (options.policy != ScheduleOptions::Policy::earliest)
+  if (options.policy != stn::SchedulePolicy::earliest)
     throw stn::Error(
         "--policy: a network with contingent links has the one schedule of strong "
         "controllability, or none");
@@ -129,15 +81,16 @@ int schedule_stnu(const ScheduleOptions& options, const stn::Network& network) {
   std::cerr << "stn: note: strongly controllable: the times of the executable timepoints hold "
                "for every duration; contingent ones are shown at their earliest\n";
   stn::Output out(options.output);
-  out << (options.format == OutputFormat::json ? schedule_json(network, strong.schedule, windows)
-                                               : schedule_text(network, strong.schedule, windows));
+  out << (options.format == OutputFormat::json
+              ? stn::timed_schedule_json(network, strong.schedule, windows)
+              : stn::timed_schedule_text(network, strong.schedule, windows));
   out.commit();
   return kExitOk;
 }
 
 int run_schedule(const ScheduleOptions& options) {
   for (const auto* option : options.greedy_only) {
-    if (option->count() > 0 && options.policy != ScheduleOptions::Policy::greedy)
+    if (option->count() > 0 && options.policy != stn::SchedulePolicy::greedy)
       throw stn::Error(option->get_name() + " applies to --policy greedy only");
   }
   const auto network = load_network(options.input, Use::stnu);
@@ -155,20 +108,11 @@ int run_schedule(const ScheduleOptions& options) {
                 << " by no constraint: placed at or after it, as with a virtual origin\n";
     }
   }
-  std::vector<stn::Ticks> times;
-  using Policy = ScheduleOptions::Policy;
-  if (options.policy == Policy::greedy) {
-    const auto form =
-        stn::dispatchable_form(network, graph, input.potential, windows, options.threads);
-    times = stn::greedy_schedule(form, options.pick.pick, options.pick.seed);
-  } else {
-    times = stn::earliest_schedule(input, windows);
-    if (options.policy == Policy::latest) times = stn::latest_schedule(input, windows, times);
-  }
-  if (!stn::satisfies(network, times)) throw std::logic_error("a schedule violates a constraint");
+  const auto times = stn::schedule_by(network, graph, input.potential, windows, options.policy,
+                                      options.pick.pick, options.pick.seed, options.threads);
   stn::Output out(options.output);
-  out << (options.format == OutputFormat::json ? schedule_json(network, times, windows)
-                                               : schedule_text(network, times, windows));
+  out << (options.format == OutputFormat::json ? stn::timed_schedule_json(network, times, windows)
+                                               : stn::timed_schedule_text(network, times, windows));
   out.commit();
   return kExitOk;
 }
@@ -196,7 +140,7 @@ void setup_schedule(CLI::App& stn, int& status) {
       "Exit status: 0 success, 1 inconsistent (the conflict is printed), 2 bad usage or input,\n"
       "3 internal error.");
   add_input_options(*command, options->input);
-  using Policy = ScheduleOptions::Policy;
+  using Policy = stn::SchedulePolicy;
   add_choice(
       *command, "--policy", options->policy,
       {{"earliest", Policy::earliest}, {"latest", Policy::latest}, {"greedy", Policy::greedy}},

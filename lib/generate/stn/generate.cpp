@@ -194,6 +194,19 @@ Network chordal_family(const GenerateOptions& o) {
 
 }  // namespace
 
+void check_generate_options(const GenerateOptions& o) {
+  const bool sized = o.family == Family::random || o.family == Family::scalefree ||
+                     o.family == Family::chordal || o.family == Family::workers;
+  if (sized && o.timepoints < 2) throw Error("--timepoints must be at least 2");
+  if (!sized && (o.width == 0 || o.length == 0))
+    throw Error("this family needs --width and --length");
+  const std::uint64_t n =
+      sized ? o.timepoints
+            : std::uint64_t{o.width} * o.length * (o.family == Family::jobshop ? 2 : 1);
+  if (n > 100'000'000 || o.constraints > 1'000'000'000)
+    throw Error("too large: at most 10^8 timepoints and 10^9 constraints");
+}
+
 Network generate(const GenerateOptions& options) {
   switch (options.family) {
     case Family::random:

@@ -28,6 +28,8 @@ struct GenerateOptions {
   std::uint64_t seed = 1;
 };
 
+/// Throws stn::Error for sizes a family cannot use (too few, missing, or too many).
+void check_generate_options(const GenerateOptions& options);
 /// A network of the family, consistent by construction around a hidden schedule, plus the
 /// planted negative cycles. Timepoints are named 1..n (permuted unless told otherwise).
 [[nodiscard]] Network generate(const GenerateOptions& options);

@@ -1,5 +1,7 @@
 #include "stn/answers.hpp"
 
+#include <stdexcept>
+
 #include "stn/controllability_report.hpp"
 #include "stn/error.hpp"
 #include "stn/report.hpp"
@@ -40,6 +42,23 @@ Answer check_answer(const Network& network, const CheckQuestion& question) {
   return {result.consistent() ? 0 : 1, question.json
                                            ? consistency_json(network, graph, result, witness)
                                            : consistency_text(network, graph, result, witness)};
+}
+
+std::vector<Ticks> schedule_by(const Network& network, const DistanceGraph& graph,
+                               const std::vector<Ticks>& potential,
+                               const std::vector<Window>& windows, SchedulePolicy policy, Pick pick,
+                               std::uint64_t seed, unsigned threads) {
+  const ScheduleInput input{graph, potential, network.origin};
+  std::vector<Ticks> times;
+  if (policy == SchedulePolicy::greedy) {
+    times =
+        greedy_schedule(dispatchable_form(network, graph, potential, windows, threads), pick, seed);
+  } else {
+    times = earliest_schedule(input, windows);
+    if (policy == SchedulePolicy::latest) times = latest_schedule(input, windows, times);
+  }
+  if (!satisfies(network, times)) throw std::logic_error("a schedule violates a constraint");
+  return times;
 }
 
 }  // namespace STN_TICKS

@@ -6,7 +6,9 @@
 #include <string>
 
 #include "stn/controllability.hpp"
+#include "stn/executive.hpp"
 #include "stn/network.hpp"
+#include "stn/schedule.hpp"
 #include "stn/tick_width.hpp"
 
 namespace stn {
@@ -32,6 +34,18 @@ struct Answer {
 /// `none`) dynamic or strong controllability. Throws stn::Error for a witness of dynamic
 /// controllability (a strategy, not a schedule).
 [[nodiscard]] Answer check_answer(const Network& network, const CheckQuestion& question);
+
+/// How `stn schedule` chooses the times.
+enum class SchedulePolicy { earliest, latest, greedy };
+
+/// A schedule of a consistent network without contingent links (`potential` from its check,
+/// `windows` its execution windows): every timepoint at its earliest or latest time, or as a
+/// greedy executive runs it (`pick` with `seed`). Checked against every constraint.
+[[nodiscard]] std::vector<Ticks> schedule_by(const Network& network, const DistanceGraph& graph,
+                                             const std::vector<Ticks>& potential,
+                                             const std::vector<Window>& windows,
+                                             SchedulePolicy policy, Pick pick, std::uint64_t seed,
+                                             unsigned threads);
 
 }  // namespace STN_TICKS
 }  // namespace stn

@@ -1,6 +1,7 @@
 #include "stn/report.hpp"
 
 #include <algorithm>
+#include <numeric>
 
 #include "stn/error.hpp"
 #include "stn/json_writer.hpp"
@@ -127,6 +128,55 @@ std::string consistency_json(const Network& network, const DistanceGraph& graph,
       ", \"arcs\": " + std::to_string(graph.arcs.size());
   if (!witness.empty()) text += ", \"schedule\": " + schedule_object(network, witness);
   return text + "}\n";
+}
+
+std::string timed_schedule_text(const Network& network, const std::vector<Ticks>& times,
+                                const std::vector<Window>& windows) {
+  std::vector<TimepointId> order(times.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return times[a] < times[b]; });
+  Table table(3, order.size() + 1);
+  table.add_row({"timepoint", "time", "window"});
+  std::string time, window;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    // In time order the rows are scattered over memory: fetch those a few rows ahead.
+    if (constexpr std::size_t kAhead = 16; k + kAhead < order.size()) {
+      const auto later = order[k + kAhead];
+      __builtin_prefetch(&network.timepoints.name(later));
+      __builtin_prefetch(&times[later]);
+      __builtin_prefetch(&windows[later]);
+    }
+    const auto v = order[k];
+    time.clear();
+    append_ticks(time, times[v], network.decimals);
+    window.clear();
+    network.append_interval(window, windows[v].earliest, windows[v].latest);
+    table.add_row({network.timepoints.name(v), time, window});
+  }
+  return table.text();
+}
+
+std::string timed_schedule_json(const Network& network, const std::vector<Ticks>& times,
+                                const std::vector<Window>& windows) {
+  // Appended in place: a million timepoints make tens of megabytes of text.
+  std::string out = "{\"schedule\": {";
+  for (TimepointId v = 0; v < times.size(); ++v) {
+    if (v > 0) out += ", ";
+    append_quoted(out, network.timepoints.name(v));
+    out += ": ";
+    append_ticks(out, times[v], network.decimals);
+  }
+  out += "}, \"windows\": {";
+  for (TimepointId v = 0; v < times.size(); ++v) {
+    if (v > 0) out += ", ";
+    append_quoted(out, network.timepoints.name(v));
+    out += ": [";
+    append_json_bound(out, network, windows[v].earliest);
+    out += ", ";
+    append_json_bound(out, network, windows[v].latest);
+    out += ']';
+  }
+  return out + "}}\n";
 }
 
 std::string window_json(const Network& network, const Window& window) {

@@ -55,6 +55,15 @@ inline namespace STN_TICKS {
                                            const Consistency& result,
                                            const std::vector<Ticks>& witness);
 
+/// `stn schedule`'s answer: each timepoint's time and window, as a table in time order, or as
+/// JSON ({"schedule": {name: time}, "windows": {name: [earliest, latest]}}).
+[[nodiscard]] std::string timed_schedule_text(const Network& network,
+                                              const std::vector<Ticks>& times,
+                                              const std::vector<Window>& windows);
+[[nodiscard]] std::string timed_schedule_json(const Network& network,
+                                              const std::vector<Ticks>& times,
+                                              const std::vector<Window>& windows);
+
 /// A window as a JSON pair, `null` for an unbounded side (as text: Network::interval_text).
 [[nodiscard]] std::string window_json(const Network& network, const Window& window);
 
