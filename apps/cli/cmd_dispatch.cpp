@@ -71,18 +71,10 @@ int simulate(const DispatchOptions& options, const stn::DispatchableForm& form,
   std::optional<stn::ProgressStage> progress;
   if (!options.realtime && ::isatty(STDOUT_FILENO) != 1)
     progress.emplace("dispatch", form.network.timepoints.size(), "events");
-  while (const auto step = simulation.next()) {
-    if (const auto refusal = dispatcher.execute(step->planned.event, step->time)) {
-      trace.refused(form.network.timepoints.name(step->planned.event), step->time, *refusal);
-      return kExitNo;
-    }
-    if (progress) progress->advance(dispatcher.unit(step->planned.event).size());
-    if (options.realtime)
-      trace.due(step->planned.event, step->time);
-    else
-      trace.step(step->planned.event, step->planned.window, step->note, stn::Enabled::none);
-  }
-  return kExitOk;
+  return stn::trace_simulation(simulation, dispatcher, trace, options.realtime,
+                               progress ? &*progress : nullptr)
+             ? kExitOk
+             : kExitNo;
 }
 
 /// Runs an observed event, or says why not.
@@ -124,17 +116,6 @@ int observe(const DispatchOptions& options, const stn::DispatchableForm& form,
   return status;
 }
 
-/// `nature: 7 after A, in [3, 10]`.
-std::string nature_note(const stn::StnuExecutive& executive, const stn::Network& network,
-                        stn::TimepointId contingent) {
-  const auto& link = executive.links()[*executive.link_ending_at(contingent)];
-  const auto start = *executive.dispatcher().time(link.activation);
-  const auto end = *executive.dispatcher().time(contingent);
-  return "nature: " + network.decimal_text(stn::add(end, stn::negate(start))) + " after " +
-         network.timepoints.name(link.activation) + ", in " +
-         network.interval_text(link.lower, link.upper);
-}
-
 /// A network with contingent links: its dispatchable form run by the STNU executive, nature
 /// simulated by --nature or observed.
 int dispatch_stnu(const DispatchOptions& options, const stn::Network& network) {
@@ -173,11 +154,7 @@ int dispatch_stnu(const DispatchOptions& options, const stn::Network& network) {
     stn::StnuSimulation simulation(executive, options.pick.pick,
                                    stn::nature_by(options.nature, options.pick.seed + 1),
                                    options.pick.seed);
-    while (const auto step = simulation.next()) {
-      trace.step(step->event, step->window,
-                 step->nature ? nature_note(executive, form.network, step->event) : "",
-                 stn::Enabled::none);
-    }
+    stn::trace_stnu_simulation(simulation, executive, trace);
   } else {
     status = observe(
         options, form, dispatcher,

@@ -75,6 +75,8 @@ class Dispatcher {
   [[nodiscard]] std::optional<Ticks> time(TimepointId v) const { return time_[v]; }
   [[nodiscard]] std::optional<Ticks> now() const { return now_; }
   [[nodiscard]] bool finished() const { return executed_count_ == time_.size(); }
+  /// The network it dispatches.
+  [[nodiscard]] const Network& network() const { return network_; }
   /// What set the upper bound of v's window (its lower bound's cause is told in refusals).
   [[nodiscard]] const std::optional<BoundCause>& upper_cause(TimepointId v) const {
     return upper_cause_[v];

@@ -64,6 +64,8 @@ class StnuExecutive {
   explicit StnuExecutive(const DispatchableForm& form);
 
   [[nodiscard]] const Dispatcher& dispatcher() const { return dispatcher_; }
+  /// The dispatchable form's network.
+  [[nodiscard]] const Network& network() const { return form_.network; }
   [[nodiscard]] const std::vector<ContingentLink>& links() const { return links_; }
   /// The links that start at `v`.
   [[nodiscard]] const std::vector<std::uint32_t>& links_from(TimepointId v) const {

@@ -136,5 +136,45 @@ void Trace::due(TimepointId event, Ticks time) {
   }
 }
 
+bool trace_simulation(Simulation& simulation, Dispatcher& dispatcher, Trace& trace, bool due,
+                      ProgressStage* progress) {
+  const auto& network = dispatcher.network();
+  while (const auto step = simulation.next()) {
+    if (const auto refusal = dispatcher.execute(step->planned.event, step->time)) {
+      trace.refused(network.timepoints.name(step->planned.event), step->time, *refusal);
+      return false;
+    }
+    if (progress != nullptr) progress->advance(dispatcher.unit(step->planned.event).size());
+    if (due)
+      trace.due(step->planned.event, step->time);
+    else
+      trace.step(step->planned.event, step->planned.window, step->note, Enabled::none);
+  }
+  return true;
+}
+
+namespace {
+
+/// `nature: 7 after A, in [3, 10]`.
+std::string nature_note(const StnuExecutive& executive, TimepointId contingent) {
+  const auto& network = executive.network();
+  const auto& link = executive.links()[*executive.link_ending_at(contingent)];
+  const auto start = *executive.dispatcher().time(link.activation);
+  const auto end = *executive.dispatcher().time(contingent);
+  return "nature: " + network.decimal_text(add(end, negate(start))) + " after " +
+         network.timepoints.name(link.activation) + ", in " +
+         network.interval_text(link.lower, link.upper);
+}
+
+}  // namespace
+
+void trace_stnu_simulation(StnuSimulation& simulation, const StnuExecutive& executive,
+                           Trace& trace) {
+  while (const auto step = simulation.next()) {
+    trace.step(step->event, step->window, step->nature ? nature_note(executive, step->event) : "",
+               Enabled::none);
+  }
+}
+
 }  // namespace STN_TICKS
 }  // namespace stn

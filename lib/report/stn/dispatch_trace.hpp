@@ -8,6 +8,7 @@
 #include "stn/dispatcher.hpp"
 #include "stn/executive.hpp"
 #include "stn/output.hpp"
+#include "stn/progress.hpp"
 #include "stn/stnu_execution.hpp"
 #include "stn/text_table.hpp"
 
@@ -30,6 +31,9 @@ class Trace {
   Trace(const DispatchableForm& form, const Dispatcher& dispatcher, bool json,
         const std::string& path, bool interactive)
       : form_(form), dispatcher_(dispatcher), json_(json), interactive_(interactive), out_(path) {}
+  /// The same into `text`, for a caller that keeps the trace.
+  Trace(const DispatchableForm& form, const Dispatcher& dispatcher, bool json, std::string* text)
+      : form_(form), dispatcher_(dispatcher), json_(json), interactive_(false), out_(text) {}
   /// With contingent links: windows as the executive sees them (waits included), and
   /// nature's events marked.
   void set_executive(const StnuExecutive& executive) { executive_ = &executive; }
@@ -82,6 +86,17 @@ class Trace {
   std::string text_;       // the line being built (text lines: one buffer, no string per part)
   std::string printable_;  // the line as printed
 };
+
+/// Runs `simulation` to its end on `dispatcher`, tracing each step (`due`: as the clock's
+/// `TIME EVENT` lines), `progress` advanced by the events run when given. False when the
+/// dispatcher refused a step, traced as such (a delay beyond what the plan absorbs).
+bool trace_simulation(Simulation& simulation, Dispatcher& dispatcher, Trace& trace, bool due,
+                      ProgressStage* progress);
+
+/// Runs the STNU executive's simulation to its end, tracing each step; nature's ends say the
+/// duration it chose (`nature: 7 after A, in [3, 10]`).
+void trace_stnu_simulation(StnuSimulation& simulation, const StnuExecutive& executive,
+                           Trace& trace);
 
 }  // namespace STN_TICKS
 }  // namespace stn
