@@ -18,12 +18,21 @@ if(STN_UNITY)
   set(CMAKE_UNITY_BUILD ON)
   set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
 endif()
+option(STN_PYTHON "Also build the Python module stn (needs pybind11-dev and python3-dev)" ON)
+if(STN_PYTHON)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG REQUIRED)
+  # The libraries go into a shared module too: position-independent code, which without
+  # semantic interposition compiles as the executable's own (Debian builds PIE by default).
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 option(STN_STATIC "stn as one static executable, with libcgraph built from Debian's source package \
 (OFF: linked against the system's shared libraries, for distribution packages)" ON)
 
 # Warnings and sanitizers travel with this interface target.
 add_library(stn_options INTERFACE)
-target_compile_options(stn_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+target_compile_options(stn_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                                            -fno-semantic-interposition)
 # GCC 12 reports `"literal" + std::string` as overlapping memcpy (GCC bug 105651, a false positive).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(stn_options INTERFACE -Wno-restrict)

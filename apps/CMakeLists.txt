@@ -65,3 +65,8 @@ install(TARGETS stn RUNTIME DESTINATION bin)
 install(DIRECTORY ${STN_DOCS}/man1 DESTINATION share/man)
 install(FILES ${STN_DOCS}/completions/stn DESTINATION share/bash-completion/completions)
 install(FILES ${STN_DOCS}/completions/_stn DESTINATION share/zsh/site-functions)
+
+# The Python module (pybind11 from Debian's pybind11-dev), unless STN_PYTHON is off.
+if(STN_PYTHON)
+  add_subdirectory(python)
+endif()

@@ -1,0 +1,83 @@
+#pragma once
+/// What the Python module asks of the library, the same in both tick widths (bridge.cpp is
+/// compiled once per width, module.cpp once): a network behind a handle, and each command's
+/// answer as the JSON text that `stn COMMAND --format json` prints, with its exit status.
+/// Choices arrive as the command line spells them, checked by the Python layer first.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace stn_python {
+
+/// An answer: 0 yes, 1 no (the evidence in `json`, as the command line prints it).
+struct Reply {
+  int status = 0;
+  std::string json;
+};
+
+struct Simulate {
+  std::string pick = "earliest";
+  std::string nature = "random";
+  std::uint64_t seed = 1;
+  unsigned threads = 0;
+};
+
+class Handle;
+
+/// A network read or built, with what the reader said.
+struct Read {
+  std::unique_ptr<Handle> network;
+  std::vector<std::string> warnings;  ///< located, as the command line prints them
+  std::vector<std::string> notes;
+};
+
+/// A network in one tick width. Every method releases nothing itself: module.cpp releases
+/// the GIL around each call.
+class Handle {
+ public:
+  virtual ~Handle() = default;
+  [[nodiscard]] virtual unsigned tick_bits() const = 0;
+  [[nodiscard]] virtual std::size_t timepoint_count() const = 0;
+  [[nodiscard]] virtual std::size_t constraint_count() const = 0;
+  /// `convert --to FORMAT`: the text, and what the format could not hold.
+  [[nodiscard]] virtual std::string dumps(const std::string& format,
+                                          std::vector<std::string>& dropped) const = 0;
+  /// `check --format json`.
+  [[nodiscard]] virtual Reply check(const std::string& controllability,
+                                    const std::string& algorithm, bool witness) const = 0;
+  /// `apsp --format json`: the minimal network; when inconsistent, check's answer.
+  [[nodiscard]] virtual Reply apsp(const std::string& algorithm, unsigned threads) const = 0;
+  /// `minimize`: the dispatchable network (in `form`); when there is none, the reason.
+  [[nodiscard]] virtual Reply minimize(const std::string& algorithm, unsigned threads,
+                                       std::unique_ptr<Handle>& form) const = 0;
+  /// `schedule --format json`.
+  [[nodiscard]] virtual Reply schedule(const std::string& policy, const std::string& pick,
+                                       std::uint64_t seed, unsigned threads) const = 0;
+  /// `dispatch --simulate --format json`: the trace's lines, then (status 0) the times.
+  [[nodiscard]] virtual Reply simulate(const Simulate& options,
+                                       std::vector<std::string>& trace) const = 0;
+};
+
+/// Each width's entry points: a file, a text, or a generated network. The int64 ones throw
+/// stn::WiderTicksNeeded when the input needs 128-bit ticks.
+struct Width {
+  Read (*read_file)(const std::string& path, const std::string& format, bool edges_only,
+                    bool keep_derived);
+  Read (*read_text)(const std::string& name, std::string text, const std::string& format,
+                    bool edges_only, bool keep_derived);
+  std::unique_ptr<Handle> (*generate)(const std::string& family, std::uint32_t timepoints,
+                                      std::uint64_t constraints, std::uint32_t width,
+                                      std::uint32_t length, std::uint32_t inconsistent,
+                                      bool keep_order, int controllable, std::uint64_t seed);
+};
+
+namespace ticks64 {
+extern const Width width;
+}  // namespace ticks64
+namespace ticks128 {
+extern const Width width;
+}  // namespace ticks128
+
+}  // namespace stn_python

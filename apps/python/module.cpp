@@ -1,0 +1,181 @@
+/// stn._stn: the compiled half of the Python module (the package stn/ is the other). Each
+/// call releases the GIL while the library works; a network that int64 ticks cannot hold is
+/// read again with 128-bit ticks, as the command line does.
+
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cstdlib>
+
+#include "bridge.hpp"
+#include "stn/error.hpp"
+#include "stn/tick_width.hpp"
+
+namespace py = pybind11;
+using stn_python::Handle;
+using stn_python::Read;
+using stn_python::Reply;
+
+namespace {
+
+/// The widths this build has, narrow first.
+const stn_python::Width* wide() {
+#ifdef STN_WITH_WIDE_TICKS
+  return &stn_python::ticks128::width;
+#else
+  return nullptr;
+#endif
+}
+
+/// `read` in int64 ticks, or in 128-bit ones when the input needs them (or STN_TICKS=128).
+template <typename Read>
+auto in_either_width(const Read& read) {
+  const char* forced = std::getenv("STN_TICKS");
+  const bool wide_first = forced != nullptr && std::string_view(forced) == "128";
+  if (!wide_first) {
+    try {
+      return read(stn_python::ticks64::width);
+    } catch (const stn::WiderTicksNeeded&) {
+    }
+  }
+  if (wide() == nullptr)
+    throw stn::Error(
+        "this input needs 128-bit ticks, which this build of stn leaves out "
+        "(configured with -DSTN_WIDE_TICKS=OFF)");
+  return read(*wide());
+}
+
+py::tuple read_reply(Read read) {
+  return py::make_tuple(std::unique_ptr<Handle>(std::move(read.network)), read.warnings,
+                        read.notes);
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_stn, m) {
+  m.doc() = "The compiled half of stn: networks behind handles, answers as the CLI's JSON.";
+  static py::exception<stn::Error> error(m, "Error");
+  py::register_exception_translator([](std::exception_ptr thrown) {
+    try {
+      if (thrown) std::rethrow_exception(thrown);
+    } catch (const stn::Error& e) {
+      error(e.located().c_str());
+    } catch (const stn::WiderTicksNeeded&) {
+      error("this network needs 128-bit ticks here: read it again from its text");
+    }
+  });
+
+  py::class_<Handle>(m, "Handle")
+      .def_property_readonly("tick_bits", &Handle::tick_bits)
+      .def_property_readonly("timepoint_count", &Handle::timepoint_count)
+      .def_property_readonly("constraint_count", &Handle::constraint_count)
+      .def(
+          "dumps",
+          [](const Handle& h, const std::string& format) {
+            std::vector<std::string> dropped;
+            std::string text;
+            {
+              py::gil_scoped_release release;
+              text = h.dumps(format, dropped);
+            }
+            return py::make_tuple(py::bytes(text), dropped);
+          },
+          py::arg("format"))
+      .def(
+          "check",
+          [](const Handle& h, const std::string& controllability, const std::string& algorithm,
+             bool witness) {
+            py::gil_scoped_release release;
+            const auto reply = h.check(controllability, algorithm, witness);
+            return std::make_pair(reply.status, reply.json);
+          },
+          py::arg("controllability"), py::arg("algorithm"), py::arg("witness"))
+      .def(
+          "apsp",
+          [](const Handle& h, const std::string& algorithm, unsigned threads) {
+            py::gil_scoped_release release;
+            const auto reply = h.apsp(algorithm, threads);
+            return std::make_pair(reply.status, reply.json);
+          },
+          py::arg("algorithm"), py::arg("threads"))
+      .def(
+          "minimize",
+          [](const Handle& h, const std::string& algorithm, unsigned threads) {
+            std::unique_ptr<Handle> form;
+            Reply reply;
+            {
+              py::gil_scoped_release release;
+              reply = h.minimize(algorithm, threads, form);
+            }
+            return py::make_tuple(reply.status, reply.json, std::move(form));
+          },
+          py::arg("algorithm"), py::arg("threads"))
+      .def(
+          "schedule",
+          [](const Handle& h, const std::string& policy, const std::string& pick,
+             std::uint64_t seed, unsigned threads) {
+            py::gil_scoped_release release;
+            const auto reply = h.schedule(policy, pick, seed, threads);
+            return std::make_pair(reply.status, reply.json);
+          },
+          py::arg("policy"), py::arg("pick"), py::arg("seed"), py::arg("threads"))
+      .def(
+          "simulate",
+          [](const Handle& h, const std::string& pick, const std::string& nature,
+             std::uint64_t seed, unsigned threads) {
+            std::vector<std::string> trace;
+            Reply reply;
+            {
+              py::gil_scoped_release release;
+              reply = h.simulate({pick, nature, seed, threads}, trace);
+            }
+            return py::make_tuple(reply.status, reply.json, trace);
+          },
+          py::arg("pick"), py::arg("nature"), py::arg("seed"), py::arg("threads"));
+
+  m.def(
+      "read_file",
+      [](const std::string& path, const std::string& format, bool edges_only, bool keep_derived) {
+        Read read;
+        {
+          py::gil_scoped_release release;
+          read = in_either_width([&](const stn_python::Width& width) {
+            return width.read_file(path, format, edges_only, keep_derived);
+          });
+        }
+        return read_reply(std::move(read));
+      },
+      py::arg("path"), py::arg("format"), py::arg("edges_only"), py::arg("keep_derived"));
+  m.def(
+      "read_text",
+      [](const std::string& name, const std::string& text, const std::string& format,
+         bool edges_only, bool keep_derived) {
+        Read read;
+        {
+          py::gil_scoped_release release;
+          read = in_either_width([&](const stn_python::Width& width) {
+            return width.read_text(name, text, format, edges_only, keep_derived);
+          });
+        }
+        return read_reply(std::move(read));
+      },
+      py::arg("name"), py::arg("text"), py::arg("format"), py::arg("edges_only"),
+      py::arg("keep_derived"));
+  m.def(
+      "generate",
+      [](const std::string& family, std::uint32_t timepoints, std::uint64_t constraints,
+         std::uint32_t width, std::uint32_t length, std::uint32_t inconsistent, bool keep_order,
+         int controllable, std::uint64_t seed) {
+        py::gil_scoped_release release;
+        return stn_python::ticks64::width.generate(family, timepoints, constraints, width, length,
+                                                   inconsistent, keep_order, controllable, seed);
+      },
+      py::arg("family"), py::arg("timepoints"), py::arg("constraints"), py::arg("width"),
+      py::arg("length"), py::arg("inconsistent"), py::arg("keep_order"), py::arg("controllable"),
+      py::arg("seed"));
+#ifdef STN_WITH_WIDE_TICKS
+  m.attr("wide_ticks") = true;
+#else
+  m.attr("wide_ticks") = false;
+#endif
+}
