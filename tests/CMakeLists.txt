@@ -89,3 +89,13 @@ endif()
 # Installed: the files where they go, the man pages, the completion, and a project that finds
 # the CMake package and links stn::stn.
 add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/run.sh ${PROJECT_BINARY_DIR})
+
+# The Python module against the command line (tests/python, pytest from Debian's python3-pytest).
+if(STN_PYTHON)
+  add_test(NAME python
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;STN=$<TARGET_FILE:stn>;PYTHONDONTWRITEBYTECODE=1")
+endif()

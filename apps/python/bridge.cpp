@@ -171,6 +171,9 @@ class NetworkHandle final : public Handle {
   [[nodiscard]] Reply simulate(const Simulate& options,
                                std::vector<std::string>& trace) const override {
     computable();
+    if (options.decimals < 0 || options.decimals > stn::kMaxDecimals)
+      throw stn::Error("decimals: from 0 to " + std::to_string(stn::kMaxDecimals));
+    if (const auto why = stn::sums_out_of_range(network_, options.decimals)) throw stn::Error(*why);
     const auto graph = stn::distance_graph(network_);
     std::string text;
     Reply reply;
@@ -196,10 +199,12 @@ class NetworkHandle final : public Handle {
       const auto result = stn::check_network(network_, graph);
       if (!result.consistent()) return conflict(network_, graph, result);
       auto windows = stn::execution_windows({graph, result.potential, network_.origin});
-      const auto form = network_.dispatchable
-                            ? stn::with_origin(network_, std::move(windows))
-                            : stn::dispatchable_form(network_, graph, result.potential,
-                                                     std::move(windows), options.threads);
+      auto form = network_.dispatchable
+                      ? stn::with_origin(network_, std::move(windows))
+                      : stn::dispatchable_form(network_, graph, result.potential,
+                                               std::move(windows), options.threads);
+      if (const auto why = stn::raise_decimals(form, options.decimals))
+        throw stn::Error("decimals " + std::to_string(options.decimals) + ": " + *why);
       stn::Dispatcher dispatcher(form.network, form.windows);
       stn::Trace lines(form, dispatcher, true, &text);
       if (form.virtual_origin) (void)dispatcher.execute(form.origin, 0);
@@ -241,11 +246,12 @@ class NetworkHandle final : public Handle {
 };
 
 Read read_input(const stn::Input& input, const std::string& format, bool edges_only,
-                bool keep_derived) {
+                bool keep_derived, bool placed = true) {
   stn::ForeignOptions foreign;
   foreign.edges_only = edges_only;
   foreign.keep_derived = keep_derived;
   auto parsed = stn::read_network(input, format_of(format), foreign);
+  if (!placed) parsed.network.source.reset();
   Read read;
   for (const auto& warning : parsed.warnings) read.warnings.push_back(warning.located());
   read.notes = std::move(parsed.notes);
@@ -259,8 +265,9 @@ Read read_file(const std::string& path, const std::string& format, bool edges_on
 }
 
 Read read_text(const std::string& name, std::string text, const std::string& format,
-               bool edges_only, bool keep_derived) {
-  return read_input(stn::Input::from_text(name, std::move(text)), format, edges_only, keep_derived);
+               bool edges_only, bool keep_derived, bool placed) {
+  return read_input(stn::Input::from_text(name, std::move(text)), format, edges_only, keep_derived,
+                    placed);
 }
 
 std::unique_ptr<Handle> generate(const std::string& family, std::uint32_t timepoints,

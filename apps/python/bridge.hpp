@@ -22,6 +22,7 @@ struct Simulate {
   std::string nature = "random";
   std::uint64_t seed = 1;
   unsigned threads = 0;
+  int decimals = 3;  ///< the places of the executive's picks, as dispatch's --decimals
 };
 
 class Handle;
@@ -65,8 +66,10 @@ class Handle {
 struct Width {
   Read (*read_file)(const std::string& path, const std::string& format, bool edges_only,
                     bool keep_derived);
+  /// `placed`: answers say where each constraint is written (false for a network built in
+  /// code, whose text the user never saw).
   Read (*read_text)(const std::string& name, std::string text, const std::string& format,
-                    bool edges_only, bool keep_derived);
+                    bool edges_only, bool keep_derived, bool placed);
   std::unique_ptr<Handle> (*generate)(const std::string& family, std::uint32_t timepoints,
                                       std::uint64_t constraints, std::uint32_t width,
                                       std::uint32_t length, std::uint32_t inconsistent,

@@ -45,6 +45,24 @@ auto in_either_width(const Read& read) {
   return read(*wide());
 }
 
+/// `call` on `h`, or, when the int64 network needs wider ticks for it (a computation at more
+/// places than its own), on the same network read again in 128-bit ticks.
+template <typename Call>
+auto widening(const Handle& h, const Call& call) {
+  try {
+    return call(h);
+  } catch (const stn::WiderTicksNeeded&) {
+    if (wide() == nullptr)
+      throw stn::Error(
+          "this computation needs 128-bit ticks, which this build of stn leaves out "
+          "(configured with -DSTN_WIDE_TICKS=OFF)");
+    std::vector<std::string> dropped;
+    const auto again =
+        wide()->read_text("<network>", h.dumps("json", dropped), "json", false, false, false);
+    return call(*again.network);
+  }
+}
+
 py::tuple read_reply(Read read) {
   return py::make_tuple(std::unique_ptr<Handle>(std::move(read.network)), read.warnings,
                         read.notes);
@@ -86,7 +104,8 @@ PYBIND11_MODULE(_stn, m) {
           [](const Handle& h, const std::string& controllability, const std::string& algorithm,
              bool witness) {
             py::gil_scoped_release release;
-            const auto reply = h.check(controllability, algorithm, witness);
+            const auto reply = widening(
+                h, [&](const Handle& n) { return n.check(controllability, algorithm, witness); });
             return std::make_pair(reply.status, reply.json);
           },
           py::arg("controllability"), py::arg("algorithm"), py::arg("witness"))
@@ -94,7 +113,8 @@ PYBIND11_MODULE(_stn, m) {
           "apsp",
           [](const Handle& h, const std::string& algorithm, unsigned threads) {
             py::gil_scoped_release release;
-            const auto reply = h.apsp(algorithm, threads);
+            const auto reply =
+                widening(h, [&](const Handle& n) { return n.apsp(algorithm, threads); });
             return std::make_pair(reply.status, reply.json);
           },
           py::arg("algorithm"), py::arg("threads"))
@@ -105,7 +125,8 @@ PYBIND11_MODULE(_stn, m) {
             Reply reply;
             {
               py::gil_scoped_release release;
-              reply = h.minimize(algorithm, threads, form);
+              reply = widening(
+                  h, [&](const Handle& n) { return n.minimize(algorithm, threads, form); });
             }
             return py::make_tuple(reply.status, reply.json, std::move(form));
           },
@@ -115,23 +136,28 @@ PYBIND11_MODULE(_stn, m) {
           [](const Handle& h, const std::string& policy, const std::string& pick,
              std::uint64_t seed, unsigned threads) {
             py::gil_scoped_release release;
-            const auto reply = h.schedule(policy, pick, seed, threads);
+            const auto reply = widening(
+                h, [&](const Handle& n) { return n.schedule(policy, pick, seed, threads); });
             return std::make_pair(reply.status, reply.json);
           },
           py::arg("policy"), py::arg("pick"), py::arg("seed"), py::arg("threads"))
       .def(
           "simulate",
           [](const Handle& h, const std::string& pick, const std::string& nature,
-             std::uint64_t seed, unsigned threads) {
+             std::uint64_t seed, unsigned threads, int decimals) {
             std::vector<std::string> trace;
             Reply reply;
             {
               py::gil_scoped_release release;
-              reply = h.simulate({pick, nature, seed, threads}, trace);
+              reply = widening(h, [&](const Handle& n) {
+                trace.clear();
+                return n.simulate({pick, nature, seed, threads, decimals}, trace);
+              });
             }
             return py::make_tuple(reply.status, reply.json, trace);
           },
-          py::arg("pick"), py::arg("nature"), py::arg("seed"), py::arg("threads"));
+          py::arg("pick"), py::arg("nature"), py::arg("seed"), py::arg("threads"),
+          py::arg("decimals"));
 
   m.def(
       "read_file",
@@ -149,18 +175,18 @@ PYBIND11_MODULE(_stn, m) {
   m.def(
       "read_text",
       [](const std::string& name, const std::string& text, const std::string& format,
-         bool edges_only, bool keep_derived) {
+         bool edges_only, bool keep_derived, bool placed) {
         Read read;
         {
           py::gil_scoped_release release;
           read = in_either_width([&](const stn_python::Width& width) {
-            return width.read_text(name, text, format, edges_only, keep_derived);
+            return width.read_text(name, text, format, edges_only, keep_derived, placed);
           });
         }
         return read_reply(std::move(read));
       },
       py::arg("name"), py::arg("text"), py::arg("format"), py::arg("edges_only"),
-      py::arg("keep_derived"));
+      py::arg("keep_derived"), py::arg("placed"));
   m.def(
       "generate",
       [](const std::string& family, std::uint32_t timepoints, std::uint64_t constraints,

@@ -185,7 +185,7 @@ class Network:
     def _library(self):
         if self._handle is None:
             self._handle = _stn.read_text("<python>", _json_text(self._doc), "json", False,
-                                          False)[0]
+                                          False, False)[0]
         return self._handle
 
     def _changed(self) -> None:
@@ -325,7 +325,7 @@ def loads(text: Union[str, bytes], format: Optional[str] = None, *, name: str = 
     if not isinstance(text, (bytes, bytearray)):
         raise TypeError(f"loads: expected str or bytes, got {type(text).__name__}")
     handle, warned, notes = _stn.read_text(name, bytes(text), _read_format(format),
-                                          bool(edges_only), bool(keep_derived))
+                                          bool(edges_only), bool(keep_derived), True)
     for warning in warned:
         _warnings.warn(warning, stacklevel=2)
     return Network._of(handle, warned, notes)
@@ -422,14 +422,17 @@ def schedule(net: Network, policy: str = "earliest", pick: str = "earliest", see
 
 
 def simulate(net: Network, pick: str = "earliest", nature: str = "random", seed: int = 1,
-             threads: int = 0) -> dict:
+             threads: int = 0, decimals: int = 3) -> dict:
     """``stn dispatch --simulate --format json``: the executive runs the plan on a simulated
     clock (an STNU's dispatchable form, nature choosing each duration by ``nature``).
     Returns ``{"trace": [...], "schedule": {name: time}}``: the trace's JSON lines and the
-    time every timepoint ran at. Raises Inconsistent or Uncontrollable when it cannot run."""
+    time every timepoint ran at; ``decimals``: the places of the times picked, as dispatch's
+    ``--decimals``. Raises Inconsistent or Uncontrollable when it cannot run."""
+    if isinstance(decimals, bool) or not isinstance(decimals, int):
+        raise TypeError(f"decimals: expected an int, got {decimals!r}")
     status, text, trace = _network(net).simulate(
         _choice("pick", pick, _PICKS), _choice("nature", nature, _PICKS), _seed(seed),
-        _threads(threads))
+        _threads(threads), decimals)
     if status != 0 and not trace:
         _refused(status, text)
     return {"trace": [_parsed(line) for line in trace], "schedule": _parsed(text)}
