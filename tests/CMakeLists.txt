@@ -88,7 +88,8 @@ endif()
 
 # Installed: the files where they go, the man pages, the completion, and a project that finds
 # the CMake package and links stn::stn.
-add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/run.sh ${PROJECT_BINARY_DIR})
+add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/run.sh ${PROJECT_BINARY_DIR}
+                               $<BOOL:${STN_PYTHON}>)
 
 # The Python module against the command line (tests/python, pytest from Debian's python3-pytest).
 if(STN_PYTHON)
@@ -98,4 +99,8 @@ if(STN_PYTHON)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(python PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;STN=$<TARGET_FILE:stn>;PYTHONDONTWRITEBYTECODE=1")
+  # The README's `pip install --no-build-isolation .`, reusing this build.
+  add_test(NAME python_install
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python/pip_install.sh ${Python3_EXECUTABLE}
+                   ${PROJECT_BINARY_DIR})
 endif()

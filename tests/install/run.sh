@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
-# tests/install/run.sh BUILD: `cmake --install BUILD` into an empty prefix puts everything where
+# tests/install/run.sh BUILD [PYTHON]: `cmake --install BUILD` into an empty prefix puts everything where
 # a Unix tool's files go; every man page renders; the bash completion completes commands,
 # options and their values; only the public headers are installed, each compiles alone; and
-# examples/consumer builds against the installed CMake package and answers as `stn check`.
+# examples/consumer builds against the installed CMake package and answers as `stn check`; the
+# Python module is installed and answers.
 set -euo pipefail
 build="$(cd "$1" && pwd)"
+with_python="${2:-1}"  # 0: the build has no Python module
 source_dir="$(cd "$(dirname "$0")/../.." && pwd)"
 prefix="$(mktemp -d)"
 trap 'rm -rf "$prefix"' EXIT
@@ -52,4 +54,16 @@ answer="$("$prefix/consumer/consumer" "$source_dir/data/lecture-abcd.json")"
 status=0
 "$prefix/consumer/consumer" "$source_dir/data/lecture-abcd-late.json" >/dev/null || status=$?
 [ "$status" -eq 1 ] || fail "consumer on a conflict: exit $status"
+# The Python module, where the prefix's Python looks, answers.
+module="$(find "$prefix/usr" -name '_stn*.so' | head -1)"
+if [ "$with_python" = 0 ]; then
+  :
+elif [ -z "$module" ]; then
+  fail "the Python module is not installed"
+else
+  answer="$(cd "$prefix" && PYTHONPATH="$(dirname "$(dirname "$module")")" /usr/bin/python3 -c \
+    'import sys, stn; print(stn.check(stn.read(sys.argv[1]))["consistent"])' \
+    "$source_dir/data/lecture-abcd.json")"
+  [ "$answer" = "True" ] || fail "the installed Python module: $answer"
+fi
 exit "$failed"

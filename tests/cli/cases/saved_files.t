@@ -167,26 +167,26 @@ Timepoints that no constraint joins to the origin are at or after it, as with a 
 The executive and rigid units: an executable timepoint tied [0, 0] to a contingent end runs
 when nature ends the link, and each member of a rigid unit may be reported at its time:
 
-  $ printf '{"constraints": [{"from": "A", "to": "C", "bounds": [1, 3], "contingent": true}, {"from": "C", "to": "X", "bounds": [0, 0]}]}' > rigid.json
-  $ stn dispatch --nature earliest rigid.json
+  $ printf '{"constraints": [{"from": "A", "to": "C", "bounds": [1, 3], "contingent": true}, {"from": "C", "to": "X", "bounds": [0, 0]}]}' > $SCRATCH/rigid.json
+  $ stn dispatch --nature earliest $SCRATCH/rigid.json
   0  A  window [0, ∞)  ->  C [1, 3] (nature), X [1, 3]
   1  C+X  window [1, 3]  (nature: 1 after A, in [1, 3])
-  $ printf 'A 0\nC 1\nX 1\n' | stn dispatch --observe - rigid.json
+  $ printf 'A 0\nC 1\nX 1\n' | stn dispatch --observe - $SCRATCH/rigid.json
   enabled: A [0, ∞)
   0  A  window [0, ∞)  ->  C [1, 3] (nature), X [1, 3]
   newly enabled: C [1, 3] (nature)
   1  C+X  window [1, 3]
   enabled: (all executed)
   1  X  ran with its rigid unit C+X
-  $ printf '{"constraints": [{"from": "A", "to": "B", "bounds": [0, 0]}, {"from": "A", "to": "C", "bounds": [1, 5]}]}' > unit.json
-  $ printf 'A 2\nB 2\nC 4\n' | stn dispatch --observe - unit.json
+  $ printf '{"constraints": [{"from": "A", "to": "B", "bounds": [0, 0]}, {"from": "A", "to": "C", "bounds": [1, 5]}]}' > $SCRATCH/unit.json
+  $ printf 'A 2\nB 2\nC 4\n' | stn dispatch --observe - $SCRATCH/unit.json
   enabled: A [0, ∞)
   2  A+B  window [0, ∞)  ->  C [3, 7]
   newly enabled: C [3, 7]
   2  B  ran with its rigid unit A+B
   4  C  window [3, 7]
   enabled: (all executed)
-  $ printf 'A 2\nB 3\nC 4\n' | stn dispatch --observe - unit.json
+  $ printf 'A 2\nB 3\nC 4\n' | stn dispatch --observe - $SCRATCH/unit.json
   enabled: A [0, ∞)
   2  A+B  window [0, ∞)  ->  C [3, 7]
   newly enabled: C [3, 7]
@@ -197,7 +197,7 @@ when nature ends the link, and each member of a rigid unit may be reported at it
 
 Numbers that fit no ticks are said as written [int64 ticks]:
 
-  $ printf 'A 0\nC 99999999999999999999\n' | stn dispatch --observe - rigid.json
+  $ printf 'A 0\nC 99999999999999999999\n' | stn dispatch --observe - $SCRATCH/rigid.json
   enabled: A [0, ∞)
   0  A  window [0, ∞)  ->  C [1, 3] (nature), X [1, 3]
   newly enabled: C [1, 3] (nature)
@@ -206,19 +206,19 @@ Numbers that fit no ticks are said as written [int64 ticks]:
 
 The same for --noise [int64 ticks]:
 
-  $ stn dispatch --noise 18446744073709551617 unit.json
+  $ stn dispatch --noise 18446744073709551617 $SCRATCH/unit.json
   stn: error: --noise: 18446744073709551617 does not fit in int64 ticks at 3 decimal places
   [2]
 
 And --delay [int64 ticks]:
 
-  $ stn dispatch --delay A=+1e25 unit.json
+  $ stn dispatch --delay A=+1e25 $SCRATCH/unit.json
   stn: error: --delay "A=+1e25": the delay 1e25 does not fit in int64 ticks at 3 decimal places
   [2]
 
 An observed time with more places than --decimals names it:
 
-  $ printf 'A 0.0001\n' | stn dispatch --observe - --decimals 3 unit.json
+  $ printf 'A 0.0001\n' | stn dispatch --observe - --decimals 3 $SCRATCH/unit.json
   enabled: A [0, ∞)
   stn: error: <stdin>:1:3: the time 0.0001 has more decimal places than the 3 it works at (--decimals)
   [2]
