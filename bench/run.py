@@ -9,8 +9,9 @@ Rows "(128-bit ticks)" run stn with STN_TICKS=128: what a file that needs them c
 --baseline BIN adds, for every stn row, the same command run by BIN (an older stn), in the
 same alternation: its ratio column is new / baseline, an A/B of a change. The "execute" rows
 compare dispatch and greedy schedules with minimize on the same file, the "explain" rows explain
-with check on the same file; the last row times one observed event's answer through
-`stn dispatch --observe -` (bench/observe_latency.cpp).
+with check on the same file; a row times one observed event's answer through
+`stn dispatch --observe -` (bench/observe_latency.cpp); the "python" rows time the Python module
+in-process beside the command line as a subprocess (bench/python_calls.py).
 """
 import argparse
 import json
@@ -276,6 +277,12 @@ def main():
             print(row, flush=True)
     if not options.only or any(part in LATENCY["name"] for part in options.only.split(",")):
         for row in observe_latency(LATENCY["quick_gen"] if options.quick else LATENCY["gen"], runs):
+            lines.append(row)
+            print(row, flush=True)
+    if not options.only or "python" in options.only:
+        python = subprocess.run(["/usr/bin/python3", str(ROOT / "bench/python_calls.py"), str(STN.parents[1]),
+                                 *(["--quick"] if options.quick else [])], capture_output=True, text=True)
+        for row in python.stdout.splitlines():
             lines.append(row)
             print(row, flush=True)
     if options.write:

@@ -13,6 +13,7 @@ import pathlib
 import pickle
 import random
 import subprocess
+import sys
 import warnings
 
 import pytest
@@ -327,3 +328,16 @@ def test_threads_check_at_once():
     alone = [stn.check(n) for n in nets]
     with concurrent.futures.ThreadPoolExecutor(2) as pool:
         assert list(pool.map(stn.check, nets)) == alone
+
+
+@pytest.mark.parametrize("example,argument,expected", [
+    ("verdict_and_run.py", "data/formats/rovers.stnu", "dynamically controllable: True"),
+    ("verdict_and_run.py", "data/stnu/deadline.json", "why not: a cycle of weight -10"),
+    ("many_stnus.py", "20", "of 20 drawn STNUs are dynamically controllable"),
+])
+def test_the_examples_run(example, argument, expected):
+    run = subprocess.run([sys.executable,
+                          str(ROOT / "examples" / "python" / example), argument],
+                         capture_output=True, cwd=ROOT, timeout=120, env=os.environ)
+    assert run.returncode == 0, run.stderr.decode()
+    assert expected in run.stdout.decode()
