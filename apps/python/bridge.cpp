@@ -4,6 +4,7 @@
 
 #include "bridge.hpp"
 
+#include <random>
 #include <stdexcept>
 
 #include "stn/answers.hpp"
@@ -15,6 +16,7 @@
 #include "stn/generate.hpp"
 #include "stn/json_writer.hpp"
 #include "stn/minimize.hpp"
+#include "stn/observations.hpp"
 #include "stn/reader.hpp"
 #include "stn/report.hpp"
 #include "stn/stnu_execution.hpp"
@@ -57,6 +59,105 @@ Reply conflict(const stn::Network& network, const stn::DistanceGraph& graph,
                const stn::Consistency& result) {
   return {1, stn::consistency_json(network, graph, result, {})};
 }
+
+/// The executive of one network: the form it runs (owned, first, as the rest refers to it),
+/// the dispatcher or, with contingent links, the STNU executive, and the trace that words
+/// each answer as dispatch does.
+class Executive final : public Execution {
+ public:
+  Executive(stn::DispatchableForm form, bool stnu, stn::Pick pick, std::uint64_t seed)
+      : form_(std::make_unique<stn::DispatchableForm>(std::move(form))), pick_(pick), rng_(seed) {
+    if (stnu) {
+      stnu_ = std::make_unique<stn::StnuExecutive>(*form_);
+    } else {
+      own_ = std::make_unique<stn::Dispatcher>(form_->network, form_->windows);
+      if (form_->virtual_origin) (void)own_->execute(form_->origin, 0);
+    }
+    trace_ = std::make_unique<stn::Trace>(*form_, dispatcher(), true, &line_);
+    if (stnu_) trace_->set_executive(*stnu_);
+  }
+
+  [[nodiscard]] std::vector<std::string> enabled() const override {
+    std::vector<std::string> names;
+    for (const auto v : dispatcher().enabled()) names.push_back(name(v));
+    return names;
+  }
+
+  [[nodiscard]] std::string window(const std::string& event) const override {
+    return stn::window_json(form_->network,
+                            stn::from_now(trace_->window(id(event)), dispatcher().now()));
+  }
+
+  [[nodiscard]] std::string next() const override {
+    const auto step = stnu_ ? stnu_->next(pick_, rng_) : stn::next_step(dispatcher(), pick_, rng_);
+    if (!step) return "null";
+    return stn::JsonBuilder::object()
+        .string("event", name(step->event))
+        .raw("time", form_->network.decimal_text(step->time))
+        .raw("window", stn::window_json(form_->network, step->window))
+        .text();
+  }
+
+  [[nodiscard]] Reply execute(const std::string& event, const std::string& time,
+                              bool observed) override {
+    const auto v = id(event);
+    const auto t = stn::parse_time(time, form_->network, "time");
+    line_.clear();
+    const auto window = trace_->window(v);
+    std::optional<stn::Refusal> refusal;
+    if (stnu_) {
+      const bool nature = stnu_->link_ending_at(v).has_value();
+      if (nature && !observed)
+        throw stn::Error(stn::quote_name(event) +
+                         " is the end of a contingent link: nature decides it (observe it)");
+      refusal = nature ? stnu_->observe(v, t) : stnu_->execute(v, t);
+    } else {
+      refusal = own_->execute(v, t);
+    }
+    if (refusal) {
+      trace_->refused(event, t, *refusal);
+    } else {
+      trace_->step(v, window, "", stn::Enabled::changes);
+    }
+    trace_->commit();
+    return {refusal ? 1 : 0, line_};
+  }
+
+  [[nodiscard]] bool done() const override { return dispatcher().finished(); }
+
+  [[nodiscard]] std::string schedule() const override {
+    auto object = stn::JsonBuilder::object();
+    const auto& network = form_->network;
+    const auto count = network.timepoints.size() - (form_->virtual_origin ? 1 : 0);
+    for (stn::TimepointId v = 0; v < count; ++v) {
+      const auto t = dispatcher().time(v);
+      object.raw(network.timepoints.name(v), t ? network.decimal_text(*t) : "null");
+    }
+    return object.text();
+  }
+
+ private:
+  [[nodiscard]] const stn::Dispatcher& dispatcher() const {
+    return stnu_ ? stnu_->dispatcher() : *own_;
+  }
+  [[nodiscard]] const std::string& name(stn::TimepointId v) const {
+    return form_->network.timepoints.name(v);
+  }
+  [[nodiscard]] stn::TimepointId id(const std::string& event) const {
+    const auto v = form_->network.timepoints.find(event);
+    if (!v || (form_->virtual_origin && *v == form_->origin))
+      throw stn::Error("no event named " + stn::quote_name(event));
+    return *v;
+  }
+
+  std::unique_ptr<stn::DispatchableForm> form_;
+  std::unique_ptr<stn::Dispatcher> own_;
+  std::unique_ptr<stn::StnuExecutive> stnu_;
+  stn::Pick pick_;
+  mutable std::mt19937_64 rng_;
+  std::string line_;  // the trace's answer to the last call
+  std::unique_ptr<stn::Trace> trace_;
+};
 
 class NetworkHandle final : public Handle {
  public:
@@ -166,6 +267,38 @@ class NetworkHandle final : public Handle {
     const auto times = stn::schedule_by(network_, graph, result.potential, windows, chosen,
                                         pick_of("pick", pick), seed, threads);
     return {0, stn::timed_schedule_json(network_, times, windows)};
+  }
+
+  [[nodiscard]] Reply execution(const std::string& pick, std::uint64_t seed, unsigned threads,
+                                int decimals,
+                                std::unique_ptr<Execution>& executive) const override {
+    computable();
+    if (decimals < 0 || decimals > stn::kMaxDecimals)
+      throw stn::Error("decimals: from 0 to " + std::to_string(stn::kMaxDecimals));
+    if (const auto why = stn::sums_out_of_range(network_, decimals)) throw stn::Error(*why);
+    const auto graph = stn::distance_graph(network_);
+    std::optional<stn::DispatchableForm> form;
+    if (network_.contingent_count() > 0) {
+      auto dispatchable = network_.dispatchable
+                              ? std::optional(network_)
+                              : stn::dispatchable_stnu(network_, graph, threads).network;
+      if (!dispatchable)
+        return {1,
+                stn::dynamic_json(network_, stn::check_dynamic_controllability(network_, graph))};
+      form = stn::runnable_stnu(std::move(*dispatchable));
+    } else {
+      const auto result = stn::check_network(network_, graph);
+      if (!result.consistent()) return conflict(network_, graph, result);
+      auto windows = stn::execution_windows({graph, result.potential, network_.origin});
+      form = network_.dispatchable ? stn::with_origin(network_, std::move(windows))
+                                   : stn::dispatchable_form(network_, graph, result.potential,
+                                                            std::move(windows), threads);
+    }
+    if (const auto why = stn::raise_decimals(*form, decimals))
+      throw stn::Error("decimals " + std::to_string(decimals) + ": " + *why);
+    executive = std::make_unique<Executive>(std::move(*form), network_.contingent_count() > 0,
+                                            pick_of("pick", pick), seed);
+    return {};
   }
 
   [[nodiscard]] Reply simulate(const Simulate& options,

@@ -27,6 +27,26 @@ struct Simulate {
 
 class Handle;
 
+/// An executive running a network online (dispatch --observe): each call answers as one of
+/// dispatch's JSON trace lines.
+class Execution {
+ public:
+  virtual ~Execution() = default;
+  /// The enabled events (one member per rigid unit), by name.
+  [[nodiscard]] virtual std::vector<std::string> enabled() const = 0;
+  /// The event's window from now on, as JSON [earliest, latest].
+  [[nodiscard]] virtual std::string window(const std::string& event) const = 0;
+  /// The step the executive would take next, as JSON {"event", "time", "window"}, or "null".
+  [[nodiscard]] virtual std::string next() const = 0;
+  /// Runs (or, `observed`, takes as reported) `event` at `time` (a decimal): 0 and the trace
+  /// line of the step, or 1 and the line of the refusal (the state unchanged).
+  [[nodiscard]] virtual Reply execute(const std::string& event, const std::string& time,
+                                      bool observed) = 0;
+  [[nodiscard]] virtual bool done() const = 0;
+  /// Every event's time so far, as a JSON object (null: not yet).
+  [[nodiscard]] virtual std::string schedule() const = 0;
+};
+
 /// A network read or built, with what the reader said.
 struct Read {
   std::unique_ptr<Handle> network;
@@ -56,6 +76,11 @@ class Handle {
   /// `schedule --format json`.
   [[nodiscard]] virtual Reply schedule(const std::string& policy, const std::string& pick,
                                        std::uint64_t seed, unsigned threads) const = 0;
+  /// An executive for the network (an STNU's dispatchable form, made first), picking times
+  /// by `pick`; status 1 and check's answer when there is none.
+  [[nodiscard]] virtual Reply execution(const std::string& pick, std::uint64_t seed,
+                                        unsigned threads, int decimals,
+                                        std::unique_ptr<Execution>& executive) const = 0;
   /// `dispatch --simulate --format json`: the trace's lines, then (status 0) the times.
   [[nodiscard]] virtual Reply simulate(const Simulate& options,
                                        std::vector<std::string>& trace) const = 0;

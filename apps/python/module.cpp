@@ -83,6 +83,21 @@ PYBIND11_MODULE(_stn, m) {
     }
   });
 
+  py::class_<stn_python::Execution>(m, "Execution")
+      .def("enabled", &stn_python::Execution::enabled)
+      .def("window", &stn_python::Execution::window, py::arg("event"))
+      .def("next", &stn_python::Execution::next)
+      .def(
+          "execute",
+          [](stn_python::Execution& e, const std::string& event, const std::string& time,
+             bool observed) {
+            const auto reply = e.execute(event, time, observed);
+            return std::make_pair(reply.status, reply.json);
+          },
+          py::arg("event"), py::arg("time"), py::arg("observed"))
+      .def_property_readonly("done", &stn_python::Execution::done)
+      .def("schedule", &stn_python::Execution::schedule);
+
   py::class_<Handle>(m, "Handle")
       .def_property_readonly("tick_bits", &Handle::tick_bits)
       .def_property_readonly("timepoint_count", &Handle::timepoint_count)
@@ -141,6 +156,21 @@ PYBIND11_MODULE(_stn, m) {
             return std::make_pair(reply.status, reply.json);
           },
           py::arg("policy"), py::arg("pick"), py::arg("seed"), py::arg("threads"))
+      .def(
+          "execution",
+          [](const Handle& h, const std::string& pick, std::uint64_t seed, unsigned threads,
+             int decimals) {
+            std::unique_ptr<stn_python::Execution> executive;
+            Reply reply;
+            {
+              py::gil_scoped_release release;
+              reply = widening(h, [&](const Handle& n) {
+                return n.execution(pick, seed, threads, decimals, executive);
+              });
+            }
+            return py::make_tuple(reply.status, reply.json, std::move(executive));
+          },
+          py::arg("pick"), py::arg("seed"), py::arg("threads"), py::arg("decimals"))
       .def(
           "simulate",
           [](const Handle& h, const std::string& pick, const std::string& nature,

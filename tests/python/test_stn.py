@@ -341,3 +341,48 @@ def test_the_examples_run(example, argument, expected):
                          capture_output=True, cwd=ROOT, timeout=120, env=os.environ)
     assert run.returncode == 0, run.stderr.decode()
     assert expected in run.stdout.decode()
+
+
+@pytest.mark.parametrize("path", NETWORK_FILES, ids=lambda p: str(p.relative_to(p.parents[1])))
+def test_dispatcher_answers_as_dispatch_observe(path):
+    net = read_or_none(path)
+    if net is None:
+        return
+    status, out, _ = cli("dispatch", "--format", "json", "--nature", "latest", str(path))
+    if status != 0:
+        with pytest.raises((stn.No, stn.Error)):
+            stn.Dispatcher(net)
+        return
+    # The run the simulation made, reported back event by event (the first member of each
+    # unit): each answer is the line `dispatch --observe` prints for it.
+    steps = [parsed(line) for line in out.splitlines()]
+    observed = "".join(f"{s['events'][0]} {s['time']}\n" for s in steps)
+    status, out, err = cli("dispatch", "--format", "json", "--observe", "-", str(path),
+                           stdin=observed.encode())
+    assert status == 0, err
+    expected = [parsed(line) for line in out.splitlines()]
+    executive = stn.Dispatcher(net)
+    assert expected[0] == {"enabled": {name: executive.window(name) for name in executive.enabled()}}
+    answers = [executive.observe(s["events"][0], s["time"]) for s in steps]
+    assert answers == expected[1:len(answers) + 1]
+    assert executive.done
+    assert {k: v for k, v in executive.schedule.items()} == stn.simulate(
+        net, nature="latest")["schedule"]
+
+
+def test_dispatcher_refuses_as_dispatch_does():
+    path = ROOT / "data" / "lecture-abcd.json"
+    executive = stn.Dispatcher(stn.read(path), pick="latest")
+    assert executive.next() == {"event": "A", "time": 0, "window": [0, 0]}
+    executive.execute("A", 0)
+    with pytest.raises(stn.Refused) as raised:
+        executive.execute("B", 12)
+    _, out, _ = cli("dispatch", "--format", "json", "--observe", "-", str(path),
+                    stdin=b"A 0\nB 12\n")
+    assert raised.value.answer == parsed(out.splitlines()[2])
+    assert executive.window("B") == [1, 10]  # unchanged by the refusal
+    with pytest.raises(stn.Error):
+        executive.execute("nobody", 1)
+    step = executive.next()
+    executive.execute(step["event"], step["time"])
+    assert executive.schedule["A"] == 0 and not executive.done

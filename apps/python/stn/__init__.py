@@ -28,7 +28,8 @@ from . import _stn
 
 __all__ = [
     "Error", "No", "Inconsistent", "Uncontrollable", "Network", "Constraint", "read", "loads",
-    "check", "apsp", "minimize", "schedule", "simulate", "generate", "FORMATS",
+    "check", "apsp", "minimize", "schedule", "simulate", "generate", "Dispatcher", "Refused",
+    "FORMATS",
 ]
 
 Error = _stn.Error
@@ -55,6 +56,17 @@ class Inconsistent(No):
 class Uncontrollable(No):
     """The network with contingent links is not controllable as asked; the certificate is in
     ``answer``."""
+
+
+class Refused(Exception):
+    """An execution the plan does not allow (the state is unchanged): ``reason`` in the
+    command line's words, ``answer`` dispatch's JSON line of the refusal (``violates``: the
+    constraints it would break)."""
+
+    def __init__(self, answer: dict):
+        super().__init__(f"refused: {answer['refused']} at {answer['time']}: {answer['reason']}")
+        self.reason = answer["reason"]
+        self.answer = answer
 
 
 class Constraint(NamedTuple):
@@ -436,6 +448,63 @@ def simulate(net: Network, pick: str = "earliest", nature: str = "random", seed:
     if status != 0 and not trace:
         _refused(status, text)
     return {"trace": [_parsed(line) for line in trace], "schedule": _parsed(text)}
+
+
+class Dispatcher:
+    """The online executive of ``stn dispatch --observe``, one call per event: the Muscettola,
+    Morris & Tsamardinos dispatcher on the network's minimal dispatchable form (an STNU's
+    dispatchable form, nature's ends observed). Each execution answers as dispatch's JSON
+    trace line (the windows it narrowed, the events it enabled), or raises Refused. Raises
+    Inconsistent or Uncontrollable when the network cannot be run."""
+
+    def __init__(self, net: Network, *, pick: str = "earliest", seed: int = 1,
+                 threads: int = 0, decimals: int = 3):
+        if isinstance(decimals, bool) or not isinstance(decimals, int):
+            raise TypeError(f"decimals: expected an int, got {decimals!r}")
+        status, text, executive = _network(net).execution(
+            _choice("pick", pick, _PICKS), _seed(seed), _threads(threads), decimals)
+        if status != 0:
+            _refused(status, text)
+        self._executive = executive
+
+    def enabled(self) -> list:
+        """The enabled events (one member of each rigid unit), by name."""
+        return self._executive.enabled()
+
+    def window(self, tp: str) -> list:
+        """The event's window from now on, ``[earliest, latest]`` (None: unbounded)."""
+        return _parsed(self._executive.window(tp))
+
+    def next(self) -> Optional[dict]:
+        """The step the executive would take next, ``{"event", "time", "window"}``, its time
+        chosen by ``pick``; None when every event has run or nothing can run yet."""
+        return _parsed(self._executive.next())
+
+    def _run(self, tp: str, time: Bound, observed: bool) -> dict:
+        status, line = self._executive.execute(tp, _bound_text(time, "time"), observed)
+        answer = _parsed(line)
+        if status != 0:
+            raise Refused(answer)
+        return answer
+
+    def execute(self, tp: str, time: Bound) -> dict:
+        """Runs the executive's event ``tp`` at ``time``: what changed, as dispatch's line."""
+        return self._run(tp, time, False)
+
+    def observe(self, tp: str, time: Bound) -> dict:
+        """Takes ``tp`` as reported at ``time`` (nature's contingent ends, or any event run by
+        others), as ``dispatch --observe`` reads a line."""
+        return self._run(tp, time, True)
+
+    @property
+    def done(self) -> bool:
+        """Every event has run."""
+        return self._executive.done
+
+    @property
+    def schedule(self) -> dict:
+        """The time of every event so far (None: not yet run)."""
+        return _parsed(self._executive.schedule())
 
 
 _FAMILIES = ("random", "chains", "jobshop", "grid", "scalefree", "chordal", "workers")
