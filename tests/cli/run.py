@@ -68,9 +68,12 @@ def readme_examples(path):
 
 
 def check_readme(root, env, int64_only=False):
-    """Every example in the README prints what the README shows (exit statuses aside)."""
+    """Every example in the README prints what the README shows (exit statuses aside); the
+    Python ones when the build has the module."""
     failures = 0
     for command, shown in readme_examples(root / "README.md"):
+        if command.startswith("python3 ") and "PYTHONPATH" not in env:
+            continue
         actual = [line for line in run(command, env, root) if not (line.startswith("[") and line.endswith("]"))]
         if int64_only and any(NEEDS_WIDE in line for line in actual):
             continue
@@ -116,6 +119,10 @@ def main():
     int64_only = "--int64-only" in sys.argv
     root = Path(__file__).resolve().parents[2]
     env = dict(os.environ, PATH=f"{stn.parent}:{os.environ['PATH']}", LC_ALL="C")
+    # The Python module of the same build, for the README's Python examples.
+    python = stn.parents[1] / "python"
+    if python.is_dir():
+        env["PYTHONPATH"] = str(python)
     if wide:
         env["STN_TICKS"] = "128"
     failures = 0
