@@ -22,13 +22,18 @@ if(STN_WIDE_TICKS)
   target_compile_definitions(stn_python PRIVATE STN_WITH_WIDE_TICKS)
 endif()
 
-# The pure-Python half beside it, copied at every build.
+# The pure-Python half beside it, copied whenever it changes.
 set(STN_PYTHON_FILES stn/__init__.py stn/__init__.pyi stn/py.typed)
+set(STN_PYTHON_COPIES "")
 foreach(file ${STN_PYTHON_FILES})
-  add_custom_command(TARGET stn_python POST_BUILD
-                     COMMAND ${CMAKE_COMMAND} -E copy_if_different
-                             ${CMAKE_CURRENT_SOURCE_DIR}/${file} ${PROJECT_BINARY_DIR}/python/${file})
+  add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/python/${file}
+                     COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/${file}
+                             ${PROJECT_BINARY_DIR}/python/${file}
+                     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${file})
+  list(APPEND STN_PYTHON_COPIES ${PROJECT_BINARY_DIR}/python/${file})
 endforeach()
+add_custom_target(stn_python_package ALL DEPENDS ${STN_PYTHON_COPIES})
+add_dependencies(stn_python stn_python_package)
 
 # Installed where the prefix's Python looks (its site-packages or, for Debian's /usr and
 # /usr/local, dist-packages), unless STN_PYTHON_INSTALL_DIR says where.

@@ -13,6 +13,7 @@
 #include "stn/controllability_report.hpp"
 #include "stn/dispatch_trace.hpp"
 #include "stn/error.hpp"
+#include "stn/explain_report.hpp"
 #include "stn/generate.hpp"
 #include "stn/json_writer.hpp"
 #include "stn/minimize.hpp"
@@ -239,6 +240,20 @@ class NetworkHandle final : public Handle {
                              : stn::minimize_fast(graph, result.potential, threads);
     form = std::make_unique<NetworkHandle>(stn::dispatchable_network(network_, minimal));
     return {};
+  }
+
+  [[nodiscard]] Reply explain(const std::string& from, const std::string& to, bool all,
+                              std::size_t limit) const override {
+    computable();
+    if (limit == 0) throw stn::Error("limit: expected 1 or more");
+    stn::ExplainQuestion question;
+    if (!from.empty()) question.from = from;
+    if (!to.empty()) question.to = to;
+    question.all = all;
+    question.limit = limit;
+    question.json = true;
+    const auto answer = stn::explain_answer(network_, question);
+    return {answer.status, answer.report};
   }
 
   [[nodiscard]] Reply schedule(const std::string& policy, const std::string& pick,

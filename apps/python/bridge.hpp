@@ -73,6 +73,9 @@ class Handle {
   /// `minimize`: the dispatchable network (in `form`); when there is none, the reason.
   [[nodiscard]] virtual Reply minimize(const std::string& algorithm, unsigned threads,
                                        std::unique_ptr<Handle>& form) const = 0;
+  /// `explain --format json [A [B]]` (`from` empty: none; `to` empty: A's window).
+  [[nodiscard]] virtual Reply explain(const std::string& from, const std::string& to, bool all,
+                                      std::size_t limit) const = 0;
   /// `schedule --format json`.
   [[nodiscard]] virtual Reply schedule(const std::string& policy, const std::string& pick,
                                        std::uint64_t seed, unsigned threads) const = 0;

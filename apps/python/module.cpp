@@ -147,6 +147,16 @@ PYBIND11_MODULE(_stn, m) {
           },
           py::arg("algorithm"), py::arg("threads"))
       .def(
+          "explain",
+          [](const Handle& h, const std::string& from, const std::string& to, bool all,
+             std::size_t limit) {
+            py::gil_scoped_release release;
+            const auto reply =
+                widening(h, [&](const Handle& n) { return n.explain(from, to, all, limit); });
+            return std::make_pair(reply.status, reply.json);
+          },
+          py::arg("from"), py::arg("to"), py::arg("all"), py::arg("limit"))
+      .def(
           "schedule",
           [](const Handle& h, const std::string& policy, const std::string& pick,
              std::uint64_t seed, unsigned threads) {

@@ -112,6 +112,17 @@ def test_every_file_answers_as_the_command_line(path):
     result = same_as_cli(lambda: stn.schedule(net), ("schedule", "--format", "json"), path)
     if result:
         assert result[2] == parsed(result[1])
+    names = net.timepoints
+    for question in ([], ["--all"], names[:1], names[:2], names[-2:]):
+        status, out, err = cli("explain", "--format", "json", str(path), *question)
+        a, b = (question + [None, None])[:2] if question != ["--all"] else (None, None)
+        call = lambda: stn.explain(net, a, b, all=question == ["--all"])  # noqa: E731
+        if status == 2:
+            with pytest.raises(stn.Error) as raised:
+                call()
+            assert str(raised.value) == error_message(err)
+        else:
+            assert call() == parsed(out), question
     for fmt in stn.FORMATS:
         status, out, err = cli("convert", "--to", fmt, str(path))
         if status == 0:
@@ -173,7 +184,7 @@ def gen_args(family, sizes, seed):
 
 @pytest.mark.parametrize("family,sizes", FAMILIES, ids=lambda x: str(x))
 def test_generated_networks_answer_as_the_command_line(family, sizes, tmp_path):
-    for seed in range(1, 21):
+    for seed in range(1, 61):
         net = stn.generate(family, seed=seed, **sizes)
         status, text, err = cli(*gen_args(family, sizes, seed))
         assert status == 0, err
@@ -187,7 +198,7 @@ def test_generated_networks_answer_as_the_command_line(family, sizes, tmp_path):
         result = same_as_cli(lambda: stn.schedule(net), ("schedule", "--format", "json"), path)
         if result:
             assert result[2] == parsed(result[1])
-        if seed <= 5:
+        if seed <= 10:
             result = same_as_cli(lambda: stn.minimize(net).dumps(), ("minimize",), path)
             if result:
                 assert result[2] == result[1]
@@ -321,6 +332,13 @@ def test_apsp_as_array():
     names, upper, scale = stn.apsp(stn.read(ROOT / "data" / "lecture-abcd.json"), as_array=True)
     assert names == ["A", "B", "C", "D"] and scale == 1
     assert upper[0, 1] == 10 and upper[1, 0] == -1 and upper[0, 3] == 11
+    names, upper, scale = stn.apsp(stn.read(ROOT / "data" / "doubles.json"), as_array=True)
+    assert upper.dtype == object and scale == 10**17
+    answer = stn.apsp(stn.read(ROOT / "data" / "doubles.json"))
+    for c in answer["constraints"]:
+        high = c["bounds"][1]
+        if high is not None:
+            assert upper[names.index(c["from"]), names.index(c["to"])] == high * scale
 
 
 def test_threads_check_at_once():

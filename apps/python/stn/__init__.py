@@ -28,7 +28,8 @@ from . import _stn
 
 __all__ = [
     "Error", "No", "Inconsistent", "Uncontrollable", "Network", "Constraint", "read", "loads",
-    "check", "apsp", "minimize", "schedule", "simulate", "generate", "Dispatcher", "Refused",
+    "check", "apsp", "minimize", "schedule", "simulate", "explain", "generate", "Dispatcher",
+    "Refused",
     "FORMATS",
 ]
 
@@ -376,14 +377,15 @@ def apsp(net: Network, algorithm: str = "auto", threads: int = 0, as_array: bool
     """``stn apsp --format json``: the minimal network, the tightest bound between every two
     timepoints, as STN JSON (a dict). ``as_array``: instead, ``(names, upper, scale)`` with
     ``upper`` a numpy int64 matrix (``upper[i, j]``: t(j) - t(i) <= upper[i, j] / scale;
-    ``numpy.iinfo(numpy.int64).max`` where unbounded). Raises Inconsistent on a conflict."""
+    ``numpy.iinfo(numpy.int64).max`` where unbounded; a matrix of Python ints, dtype object,
+    when the network needs 128-bit ticks). Raises Inconsistent on a conflict."""
     status, text = _network(net).apsp(
         _choice("algorithm", algorithm, ("auto", "johnson", "floyd-warshall")), _threads(threads))
     answer = _refused(status, text)
-    return _as_array(answer) if as_array else answer
+    return _as_array(answer, net.tick_bits) if as_array else answer
 
 
-def _as_array(answer: dict):
+def _as_array(answer: dict, tick_bits: int):
     import numpy
 
     names = answer.get("timepoints") or []
@@ -393,7 +395,8 @@ def _as_array(answer: dict):
                   if isinstance(b, decimal.Decimal)), default=0)
     scale = 10**places
     unbounded = numpy.iinfo(numpy.int64).max
-    upper = numpy.full((len(names), len(names)), unbounded, dtype=numpy.int64)
+    upper = numpy.full((len(names), len(names)), unbounded,
+                       dtype=numpy.int64 if tick_bits == 64 else object)
     numpy.fill_diagonal(upper, 0)
     for c in answer["constraints"]:
         i, j = index[c["from"]], index[c["to"]]
@@ -414,6 +417,24 @@ def minimize(net: Network, algorithm: str = "fast", threads: int = 0) -> Network
     if status != 0:
         _refused(status, text)
     return Network._of(form)
+
+
+def explain(net: Network, a: Optional[str] = None, b: Optional[str] = None, *,
+            all: bool = False, limit: int = 10) -> dict:
+    """``stn explain --format json [A [B]]``: with ``a`` and ``b``, the tightest bounds on
+    t(b) - t(a), each with the chain of input constraints behind it; with ``a`` alone, its
+    window and why; with neither, on an inconsistent network the conflict and the least
+    repair of each of its bounds (``all``: every minimal conflict, up to ``limit``), on an
+    STNU its certificate. An answer, never raised: ``consistent`` or ``controllable`` says."""
+    for name, value in (("a", a), ("b", b)):
+        if value is not None and (not isinstance(value, str) or not value):
+            raise TypeError(f"{name}: expected a timepoint's name, got {value!r}")
+    if b is not None and a is None:
+        raise ValueError("b without a: name a first")
+    if isinstance(limit, bool) or not isinstance(limit, int) or limit < 1:
+        raise ValueError(f"limit: expected an int 1 or more, got {limit!r}")
+    status, text = _network(net).explain(a or "", b or "", bool(all), limit)
+    return _parsed(text)
 
 
 _PICKS = ("earliest", "latest", "middle", "random")
