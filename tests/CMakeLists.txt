@@ -104,3 +104,7 @@ if(STN_PYTHON)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python/pip_install.sh ${Python3_EXECUTABLE}
                    ${PROJECT_BINARY_DIR})
 endif()
+
+# GraphML that the CSTNU Tool reads back: run where STN_CSTNU_TOOL names its jar, else skipped.
+add_test(NAME cstnu_tool COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cstnu_tool.sh $<TARGET_FILE:stn>)
+set_tests_properties(cstnu_tool PROPERTIES SKIP_RETURN_CODE 77)

@@ -78,6 +78,40 @@ bool same_distances_at_one_scale(Network a, Network b) {
   return test::same_distances(test::floyd_warshall(a), test::floyd_warshall(b));
 }
 
+/// GraphML for the CSTNU Tool may add timepoints, each tied at distance 0 to one of the
+/// network's (a second activation, or a requirement moved off a contingent edge): the same
+/// distances among the network's own timepoints, and the same links with each activation
+/// named as the timepoint it is tied to.
+bool same_through_tool_graphml(const Network& network, const Network& back) {
+  const auto d = test::floyd_warshall(network);
+  const auto e = test::floyd_warshall(back);
+  if (d.negative_cycle || e.negative_cycle) return d.negative_cycle == e.negative_cycle;
+  const auto at = [&](TimepointId v) { return *back.timepoints.find(network.timepoints.name(v)); };
+  for (TimepointId i = 0; i < network.timepoints.size(); ++i) {
+    for (TimepointId j = 0; j < network.timepoints.size(); ++j) {
+      if (d.d[i][j] != e.d[at(i)][at(j)]) return false;
+    }
+  }
+  // Each link ends at the same timepoint, from its activation or one tied to it at 0.
+  std::size_t links = 0;
+  for (std::size_t i = 0; i < back.constraints.size(); ++i) {
+    if (!back.is_contingent(i)) continue;
+    ++links;
+    const auto& c = back.constraints[i];
+    const auto end = network.timepoints.find(back.timepoints.name(c.to));
+    if (!end) return false;
+    bool found = false;
+    for (std::size_t k = 0; k < network.constraints.size(); ++k) {
+      const auto& o = network.constraints[k];
+      if (!network.is_contingent(k) || o.to != *end) continue;
+      found = o.lower == c.lower && o.upper == c.upper && e.d[c.from][at(o.from)] == 0 &&
+              e.d[at(o.from)][c.from] == 0;
+    }
+    if (!found) return false;
+  }
+  return links == network.contingent_count();
+}
+
 std::string json_text(const Network& network) {
   return test::written([&](Output& out) { (void)write_network(out, network, FileFormat::json); });
 }
@@ -107,12 +141,15 @@ TEST_CASE("foreign: random networks through every writer and back") {
         CHECK(links_of(back) == renamed);
         continue;
       }
+      if (format.format == FileFormat::graphml) {
+        CHECK(same_through_tool_graphml(network, back));
+        continue;
+      }
       CHECK(back.timepoints.size() == network.timepoints.size());
       // The integer formats hold ticks; the others hold decimals, read back at the fewest
       // places that hold them.
-      const bool integers = format.format == FileFormat::dimacs ||
-                            format.format == FileFormat::plain ||
-                            format.format == FileFormat::graphml;
+      const bool integers =
+          format.format == FileFormat::dimacs || format.format == FileFormat::plain;
       CHECK((integers ? test::same_distances(distances, test::floyd_warshall(back))
                       : same_distances_at_one_scale(network, back)));
       if (format.format == FileFormat::dimacs) {
