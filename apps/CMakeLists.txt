@@ -13,6 +13,7 @@ set(STN_CLI_SOURCES
   cli/cmd_compile.cpp
   cli/cmd_convert.cpp
   cli/cmd_gen.cpp
+  cli/cmd_info.cpp
 )
 # The source revision for `stn --version`, looked up at every build.
 set(STN_GENERATED ${CMAKE_CURRENT_BINARY_DIR}/generated)

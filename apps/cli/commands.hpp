@@ -18,6 +18,7 @@ void setup_dispatch(CLI::App& stn, int& status);
 void setup_dot(CLI::App& stn, int& status);
 void setup_compile(CLI::App& stn, int& status);
 void setup_explain(CLI::App& stn, int& status);
+void setup_info(CLI::App& stn, int& status);
 
 }  // namespace STN_TICKS
 }  // namespace stn_cli
