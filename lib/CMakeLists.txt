@@ -91,7 +91,7 @@ stn_layer(report TICKED
           report/stn/explain_report.cpp report/stn/info_report.cpp
   TICKED_LINKS io execution)
 stn_layer(draw TICKED
-  SOURCES draw/stn/drawing.cpp draw/stn/dot_writer.cpp
+  SOURCES draw/stn/drawing.cpp draw/stn/dot_writer.cpp draw/stn/timeline.cpp
   TICKED_LINKS algorithms
   PRIVATE_LINKS ${STN_CGRAPH})
 
@@ -135,7 +135,7 @@ set(STN_PUBLIC_HEADERS
   report/stn/report.hpp report/stn/controllability_report.hpp report/stn/dispatch_trace.hpp
   report/stn/answers.hpp report/stn/explain_report.hpp
   report/stn/info_report.hpp
-  draw/stn/drawing.hpp draw/stn/dot_writer.hpp)
+  draw/stn/drawing.hpp draw/stn/dot_writer.hpp draw/stn/timeline.hpp)
 install(FILES ${STN_PUBLIC_HEADERS} DESTINATION include/stn)
 install(EXPORT stnTargets NAMESPACE stn:: DESTINATION lib/cmake/stn)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/stnConfig.cmake.in

@@ -14,6 +14,7 @@
 #include "stn/json_writer.hpp"
 #include "stn/stnu_execution.hpp"
 #include "stn/text_table.hpp"
+#include "stn/timeline.hpp"
 
 namespace stn_cli {
 inline namespace STN_TICKS {
@@ -52,6 +53,16 @@ std::string windows_text(const stn::Network& form, const std::vector<stn::Window
   return indented;
 }
 
+/// The schedule as asked: a table in time order, JSON, or the SVG timeline.
+std::string schedule_answer(OutputFormat format, const stn::Network& network,
+                            const std::vector<stn::Ticks>& times,
+                            const std::vector<stn::Window>& windows,
+                            const stn::RigidComponents* rigid) {
+  if (format == OutputFormat::json) return stn::timed_schedule_json(network, times, windows);
+  if (format == OutputFormat::svg) return stn::schedule_svg(network, times, windows, rigid);
+  return stn::timed_schedule_text(network, times, windows);
+}
+
 /// A network with contingent links has one fixed schedule only when strongly controllable:
 /// then its executable times (which hold for every duration) and the windows of its
 /// dispatchable form, the contingent ends at their earliest.
@@ -81,9 +92,7 @@ int schedule_stnu(const ScheduleOptions& options, const stn::Network& network) {
   std::cerr << "stn: note: strongly controllable: the times of the executable timepoints hold "
                "for every duration; contingent ones are shown at their earliest\n";
   stn::Output out(options.output);
-  out << (options.format == OutputFormat::json
-              ? stn::timed_schedule_json(network, strong.schedule, windows)
-              : stn::timed_schedule_text(network, strong.schedule, windows));
+  out << schedule_answer(options.format, network, strong.schedule, windows, nullptr);
   out.commit();
   return kExitOk;
 }
@@ -111,8 +120,10 @@ int run_schedule(const ScheduleOptions& options) {
   const auto times = stn::schedule_by(network, graph, input.potential, windows, options.policy,
                                       options.pick.pick, options.pick.seed, options.threads);
   stn::Output out(options.output);
-  out << (options.format == OutputFormat::json ? stn::timed_schedule_json(network, times, windows)
-                                               : stn::timed_schedule_text(network, times, windows));
+  const auto rigid = options.format == OutputFormat::svg
+                         ? std::optional(stn::rigid_components(graph, input.potential))
+                         : std::nullopt;
+  out << schedule_answer(options.format, network, times, windows, rigid ? &*rigid : nullptr);
   out.commit();
   return kExitOk;
 }
@@ -136,7 +147,12 @@ void setup_schedule(CLI::App& stn, int& status) {
       "With contingent links (an STNU), one fixed schedule exists only when the network is\n"
       "strongly controllable: then it is printed (the executable times hold for every duration;\n"
       "the windows are those of the dispatchable form, which every execution stays in); else\n"
-      "exit 1, saying whether `stn dispatch` can run it with a strategy instead.\n\n"
+      "exit 1, saying whether `stn dispatch` can run it with a strategy instead.\n"
+      "--format svg draws the schedule as a timeline: a row per activity (a plan's X.start and\n"
+      "X.end as one bar) or timepoint, in time order, its window as a lighter band, nature's\n"
+      "choice hatched, rigid groups tagged (the first 2,000 rows; a note says how many more).\n"
+      "The timeline shows timing; `stn dot --stage schedule` shows the network's graph with\n"
+      "the times, for its structure.\n\n"
       "Exit status: 0 success, 1 inconsistent (the conflict is printed), 2 bad usage or input,\n"
       "3 internal error.");
   add_input_options(*command, options->input);
@@ -147,8 +163,9 @@ void setup_schedule(CLI::App& stn, int& status) {
       "how to choose the times");
   add_pick_options(*command, options->pick);
   options->greedy_only = {command->get_option("--pick"), command->get_option("--seed")};
-  add_format_option(*command, options->format,
-                    {{"text", OutputFormat::text}, {"json", OutputFormat::json}});
+  add_format_option(
+      *command, options->format,
+      {{"text", OutputFormat::text}, {"json", OutputFormat::json}, {"svg", OutputFormat::svg}});
   add_output_option(*command, options->output);
   add_threads_option(*command, options->threads, "the dispatchable form");
   on_run(*command, options, status, run_schedule);

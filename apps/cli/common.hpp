@@ -60,7 +60,7 @@ struct InputOptions {
 };
 
 /// What a command prints: `--format`, or the network format of `--to`.
-enum class OutputFormat { text, json, table };
+enum class OutputFormat { text, json, table, svg };
 
 /// Adds `[FILE]`, `--from`, `--edges-only` and `--keep-derived`.
 void add_input_options(CLI::App& command, InputOptions& options);

@@ -1,0 +1,254 @@
+#include "stn/timeline.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <optional>
+
+#include "stn/text_table.hpp"
+
+namespace stn {
+inline namespace STN_TICKS {
+
+namespace {
+
+constexpr double kLeft = 300;   // where the plot starts: the labels are left of it
+constexpr double kWidth = 680;  // the plot's width
+constexpr double kTop = 56;     // the first row's top: the title and the axis above it
+constexpr double kRow = 22;     // a row's height
+
+/// Text for XML: the five special characters escaped, control characters shown, not sent.
+std::string escaped(std::string_view text) {
+  std::string out;
+  for (const char c : printable(text)) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+std::string number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f", x);
+  return text;
+}
+
+/// One row: an activity (start and end) or a timepoint alone (end unset).
+struct Row {
+  std::string label;
+  TimepointId start = 0;
+  std::optional<TimepointId> end;
+  std::optional<std::pair<Ticks, Ticks>> nature;  // the link's [lower, upper] from start
+  std::string rigid;                              // "rigid 2": the group it belongs to
+};
+
+/// The rows: activities where a plan's `X.start` and `X.end` are both there, the rest alone.
+std::vector<Row> rows_of(const Network& network, const std::vector<Ticks>& times,
+                         const RigidComponents* rigid) {
+  const auto& names = network.timepoints;
+  std::vector<bool> taken(names.size(), false);
+  std::map<TimepointId, std::pair<Ticks, Ticks>> link_to;  // a contingent end: its link
+  std::map<TimepointId, TimepointId> activation;
+  for (std::size_t i = 0; i < network.constraints.size(); ++i) {
+    if (!network.is_contingent(i)) continue;
+    const auto& c = network.constraints[i];
+    link_to[c.to] = {*c.lower, *c.upper};
+    activation[c.to] = c.from;
+  }
+  std::map<TimepointId, std::string> tags;
+  if (rigid != nullptr) {
+    const auto groups = rigid->groups();
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      for (const auto v : groups[g]) tags[v] = "rigid " + std::to_string(g + 1);
+    }
+  }
+  std::vector<Row> rows;
+  for (TimepointId v = 0; v < names.size(); ++v) {
+    const auto& name = names.name(v);
+    if (!name.ends_with(".start")) continue;
+    const auto base = name.substr(0, name.size() - 6);
+    const auto end = names.find(base + ".end");
+    if (!end || *end == v) continue;
+    // An activity's tag: its duration is fixed when its start and end are rigid.
+    const bool fixed = rigid != nullptr && rigid->representative[v] == rigid->representative[*end];
+    Row row{base, v, *end, std::nullopt, fixed ? "fixed duration" : std::string()};
+    if (const auto link = link_to.find(*end); link != link_to.end() && activation[*end] == v)
+      row.nature = link->second;
+    taken[v] = taken[*end] = true;
+    rows.push_back(std::move(row));
+  }
+  for (TimepointId v = 0; v < names.size(); ++v) {
+    if (taken[v]) continue;
+    Row row{names.name(v), v, std::nullopt, std::nullopt,
+            tags.count(v) > 0 ? tags[v] : std::string()};
+    if (const auto link = link_to.find(v); link != link_to.end()) {
+      // A contingent end alone: the range nature may choose, from its activation's time.
+      row.nature = {add(times[activation[v]], link->second.first),
+                    add(times[activation[v]], link->second.second)};
+    }
+    rows.push_back(std::move(row));
+  }
+  std::stable_sort(rows.begin(), rows.end(), [&](const Row& a, const Row& b) {
+    if (times[a.start] != times[b.start]) return times[a.start] < times[b.start];
+    return a.label < b.label;
+  });
+  return rows;
+}
+
+/// A step between axis ticks of 1, 2 or 5 times a power of ten, for about eight of them.
+Ticks axis_step(Ticks span) {
+  Ticks step = 1;
+  while (true) {
+    for (const Ticks k : {1, 2, 5}) {
+      if (span / (step * k) <= 8) return step * k;
+    }
+    step *= 10;
+  }
+}
+
+}  // namespace
+
+std::string schedule_svg(const Network& network, const std::vector<Ticks>& times,
+                         const std::vector<Window>& windows, const RigidComponents* rigid) {
+  const auto rows = rows_of(network, times, rigid);
+  const auto drawn = std::min(rows.size(), kTimelineRows);
+  // The time span shown: every time and every finite end of a window or of nature's range.
+  Ticks lo = 0, hi = 0;
+  bool any = false;
+  const auto cover = [&](Ticks t) {
+    lo = any ? std::min(lo, t) : t, hi = any ? std::max(hi, t) : t, any = true;
+  };
+  for (std::size_t r = 0; r < drawn; ++r) {
+    const auto& row = rows[r];
+    for (const auto v : {std::optional(row.start), row.end}) {
+      if (!v) continue;
+      cover(times[*v]);
+      if (windows[*v].earliest) cover(*windows[*v].earliest);
+      if (windows[*v].latest) cover(*windows[*v].latest);
+    }
+    if (row.nature && !row.end) cover(row.nature->second);
+    if (row.nature && row.end) cover(add(times[row.start], row.nature->second));
+  }
+  if (!any || hi == lo) hi = lo + 1;
+  const auto span = static_cast<double>(hi - lo);
+  const auto x = [&](Ticks t) { return kLeft + static_cast<double>(t - lo) / span * kWidth; };
+  const auto right = kLeft + kWidth;
+  const double height = kTop + kRow * static_cast<double>(drawn) + (drawn < rows.size() ? 40 : 20);
+
+  std::string svg = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"1000\" height=\"" + number(height) +
+         "\" viewBox=\"0 0 1000 " + number(height) + "\" font-family=\"sans-serif\" " +
+         "font-size=\"12\">\n";
+  svg +=
+      "<defs><pattern id=\"nature\" width=\"6\" height=\"6\" patternUnits=\"userSpaceOnUse\" "
+      "patternTransform=\"rotate(45)\"><rect width=\"6\" height=\"6\" fill=\"#fbe3c4\"/>"
+      "<line x1=\"0\" y1=\"0\" x2=\"0\" y2=\"6\" stroke=\"#c0782a\" stroke-width=\"2\"/>"
+      "</pattern></defs>\n";
+  svg += "<rect width=\"1000\" height=\"" + number(height) + "\" fill=\"white\"/>\n";
+  const auto title = network.name.empty() ? std::string("schedule") : network.name;
+  svg += "<text x=\"10\" y=\"20\" font-size=\"15\" font-weight=\"bold\">" + escaped(title) +
+         "</text>\n";
+  svg += "<text x=\"" + number(right) + "\" y=\"20\" text-anchor=\"end\" fill=\"#555\">time" +
+         (network.units.empty() ? std::string() : " (" + escaped(network.units) + ")") +
+         "; bar: the schedule, band: the window, hatched: nature's choice</text>\n";
+  // The axis: ticks on nice numbers, exact labels, a light rule down every row.
+  const auto step = axis_step(hi - lo);
+  Ticks first = lo / step * step;
+  if (first < lo) first += step;
+  const auto bottom = kTop + kRow * static_cast<double>(drawn);
+  for (Ticks t = first; t <= hi; t += step) {
+    svg += "<line x1=\"" + number(x(t)) + "\" y1=\"" + number(kTop - 6) + "\" x2=\"" +
+           number(x(t)) + "\" y2=\"" + number(bottom) + "\" stroke=\"#ddd\"/>\n";
+    svg += "<text x=\"" + number(x(t)) + "\" y=\"" + number(kTop - 10) +
+           "\" text-anchor=\"middle\">" + network.decimal_text(t) + "</text>\n";
+  }
+  for (std::size_t r = 0; r < drawn; ++r) {
+    const auto& row = rows[r];
+    const double top = kTop + kRow * static_cast<double>(r);
+    const double middle = top + kRow / 2;
+    if (r % 2 == 1) {
+      svg += "<rect x=\"0\" y=\"" + number(top) + "\" width=\"1000\" height=\"" + number(kRow) +
+             "\" fill=\"#f6f6f6\"/>\n";
+    }
+    svg += "<text x=\"" + number(kLeft - 8) + "\" y=\"" + number(middle + 4) +
+           "\" text-anchor=\"end\">" + escaped(row.label) +
+           (row.rigid.empty() ? std::string() : " [" + row.rigid + "]") + "</text>\n";
+    // The windows, as light bands (an activity's start above, its end below); an open end
+    // runs to the plot's edge with an arrow.
+    for (const auto v : {std::optional(row.start), row.end}) {
+      if (!v) continue;
+      const auto& w = windows[*v];
+      const double from = w.earliest ? x(*w.earliest) : kLeft;
+      const double to = w.latest ? x(*w.latest) : right;
+      const bool half = row.end.has_value();
+      const double y = !half ? top + 4 : v == row.start ? top + 2 : middle + 1;
+      const double band = half ? kRow / 2 - 3 : kRow - 8;
+      svg += "<rect x=\"" + number(from) + "\" y=\"" + number(y) + "\" width=\"" +
+             number(std::max(to - from, 1.0)) + "\" height=\"" + number(band) +
+             "\" fill=\"#cfe0f3\"><title>" + escaped(network.timepoints.name(*v)) + " window " +
+             escaped(network.interval_text(w.earliest, w.latest)) + "</title></rect>\n";
+      if (!w.latest)
+        svg += "<text x=\"" + number(right + 2) + "\" y=\"" + number(middle + 4) +
+               "\">&#8594;</text>\n";
+    }
+    const auto at = times[row.start];
+    if (row.end) {
+      const auto until = times[*row.end];
+      svg += "<rect x=\"" + number(x(at)) + "\" y=\"" + number(top + 7) + "\" width=\"" +
+             number(std::max(x(until) - x(at), 2.0)) + "\" height=\"" + number(kRow - 14) +
+             "\" fill=\"#2b5d8c\"><title>" + escaped(row.label) + " " + network.decimal_text(at) +
+             " to " + network.decimal_text(until) + "</title></rect>\n";
+      if (row.nature) {
+        const double from = x(add(at, row.nature->first));
+        const double to = x(add(at, row.nature->second));
+        svg += "<rect x=\"" + number(from) + "\" y=\"" + number(top + 5) + "\" width=\"" +
+               number(std::max(to - from, 2.0)) + "\" height=\"" + number(kRow - 10) +
+               "\" fill=\"url(#nature)\" stroke=\"#c0782a\"><title>nature ends " +
+               escaped(row.label) + " in " +
+               escaped(network.interval_text(row.nature->first, row.nature->second)) +
+               " after its start</title></rect>\n";
+      }
+      continue;
+    }
+    if (row.nature) {
+      const double from = x(row.nature->first), to = x(row.nature->second);
+      svg += "<rect x=\"" + number(from) + "\" y=\"" + number(top + 5) + "\" width=\"" +
+             number(std::max(to - from, 2.0)) + "\" height=\"" + number(kRow - 10) +
+             "\" fill=\"url(#nature)\" stroke=\"#c0782a\"><title>nature's choice in " +
+             escaped(network.interval_text(row.nature->first, row.nature->second)) +
+             "</title></rect>\n";
+    }
+    // A timepoint alone: a diamond at its time.
+    const double cx = x(at);
+    svg += "<path d=\"M " + number(cx) + " " + number(top + 4) + " L " + number(cx + 6) + " " +
+           number(middle) + " L " + number(cx) + " " + number(top + kRow - 4) + " L " +
+           number(cx - 6) + " " + number(middle) + " Z\" fill=\"#2b5d8c\"><title>" +
+           escaped(row.label) + " at " + network.decimal_text(at) + "</title></path>\n";
+  }
+  if (drawn < rows.size()) {
+    svg += "<text x=\"10\" y=\"" + number(bottom + 24) + "\">" +
+           std::to_string(rows.size() - drawn) + " more rows, not drawn (the first " +
+           std::to_string(drawn) + " in time order are)</text>\n";
+  }
+  return svg + "</svg>\n";
+}
+
+}  // namespace STN_TICKS
+}  // namespace stn

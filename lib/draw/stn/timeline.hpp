@@ -1,0 +1,30 @@
+#pragma once
+/// A schedule as a picture: a timeline in SVG. One row per activity (a plan's `X.start` and
+/// `X.end` joined into a bar from its start to its end) or per timepoint, at its scheduled
+/// time, its window drawn as a lighter band so that slack shows; a contingent link's end as a
+/// range (nature's choice), hatched; rigid groups of timepoints tagged, and activities whose
+/// duration is fixed. Rows in time order, ties by name.
+/// Written by hand (it is text, as DOT), deterministic, names escaped, readable without colour.
+
+#include <string>
+#include <vector>
+
+#include "stn/network.hpp"
+#include "stn/rigid.hpp"
+#include "stn/schedule.hpp"
+#include "stn/tick_width.hpp"
+
+namespace stn {
+inline namespace STN_TICKS {
+
+/// At most this many rows are drawn; the rest are named in a note at the bottom.
+inline constexpr std::size_t kTimelineRows = 2000;
+
+/// The timeline of `times` (one per timepoint) in `windows`; `rigid`, when known, tags the
+/// rows of timepoints at fixed offsets from each other.
+[[nodiscard]] std::string schedule_svg(const Network& network, const std::vector<Ticks>& times,
+                                       const std::vector<Window>& windows,
+                                       const RigidComponents* rigid);
+
+}  // namespace STN_TICKS
+}  // namespace stn
