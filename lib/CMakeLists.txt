@@ -2,8 +2,8 @@
 # layers it links, nothing else: an include that goes the wrong way does not compile.
 #
 #   base  <-  ticks  <-  model  <-  io  <-  plan
-#                               <-  algorithms  <-  draw
-#                                   algorithms  <-  stnu  <-  execution
+#                               <-  algorithms
+#                                   algorithms  <-  stnu  <-  execution  <-  draw
 #                                                   stnu  <-  generate
 #                                     io, execution  <-  report
 #
@@ -92,7 +92,7 @@ stn_layer(report TICKED
   TICKED_LINKS io execution)
 stn_layer(draw TICKED
   SOURCES draw/stn/drawing.cpp draw/stn/dot_writer.cpp draw/stn/timeline.cpp
-  TICKED_LINKS algorithms
+  TICKED_LINKS execution
   PRIVATE_LINKS ${STN_CGRAPH})
 
 # Everything public in one width: stn_all64 and stn_all128 (the binary, the tests and the fuzz

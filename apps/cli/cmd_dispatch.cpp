@@ -17,6 +17,7 @@
 #include "stn/progress.hpp"
 #include "stn/stnu_execution.hpp"
 #include "stn/tick_scale.hpp"
+#include "stn/timeline.hpp"
 
 namespace stn_cli {
 inline namespace STN_TICKS {
@@ -61,6 +62,24 @@ stn::SimulationOptions simulation_options(const DispatchOptions& options,
   }
   if (options.realtime) simulation.time_scale = options.time_scale;
   return simulation;
+}
+
+/// The trace as asked: lines written as they come, or (svg) the run kept for its picture.
+std::unique_ptr<stn::Trace> trace_of(const DispatchOptions& options,
+                                     const stn::DispatchableForm& form,
+                                     const stn::Dispatcher& dispatcher, bool interactive) {
+  if (options.format == OutputFormat::svg)
+    return std::make_unique<stn::Trace>(form, dispatcher, stn::Trace::Recording{});
+  return std::make_unique<stn::Trace>(form, dispatcher, options.format == OutputFormat::json,
+                                      options.output, interactive);
+}
+
+/// The trace is complete: its lines committed, or the picture of the run written.
+void finish(const DispatchOptions& options, const stn::DispatchableForm& form, stn::Trace& trace) {
+  if (options.format != OutputFormat::svg) return trace.commit();
+  stn::Output out(options.output);
+  out << stn::execution_svg(form.network, trace.record());
+  out.commit();
 }
 
 int simulate(const DispatchOptions& options, const stn::DispatchableForm& form,
@@ -145,29 +164,32 @@ int dispatch_stnu(const DispatchOptions& options, const stn::Network& network) {
   }
   stn::StnuExecutive executive(form);
   const auto& dispatcher = executive.dispatcher();
-  stn::Trace trace(form, dispatcher, options.format == OutputFormat::json, options.output,
-                   !options.observe.empty());
-  trace.set_executive(executive);
+  const auto trace = trace_of(options, form, dispatcher, !options.observe.empty());
+  trace->set_executive(executive);
   int status = kExitOk;
   if (options.observe.empty()) {
     // Nature draws from its own stream: the executive's picks do not change its durations.
     stn::StnuSimulation simulation(executive, options.pick.pick,
                                    stn::nature_by(options.nature, options.pick.seed + 1),
                                    options.pick.seed);
-    stn::trace_stnu_simulation(simulation, executive, trace);
+    stn::trace_stnu_simulation(simulation, executive, *trace);
   } else {
     status = observe(
         options, form, dispatcher,
         [&](stn::TimepointId v, stn::Ticks t) {
           return executive.link_ending_at(v) ? executive.observe(v, t) : executive.execute(v, t);
         },
-        trace);
+        *trace);
   }
-  trace.commit();
+  finish(options, form, *trace);
   return status;
 }
 
 int run_dispatch(const DispatchOptions& options) {
+  if (options.realtime && options.format == OutputFormat::svg)
+    throw stn::Error(
+        "--format svg draws the run once it has ended: not with --realtime, whose lines are "
+        "due on the clock");
   if (options.observe == "-" && stn::is_standard_input(options.input.file))
     throw stn::Error(
         "--observe -: the plan is read from standard input; give one of them as a file");
@@ -200,17 +222,16 @@ int run_dispatch(const DispatchOptions& options) {
     throw stn::Error("--decimals " + std::to_string(options.decimals) + ": " + *why);
   stn::Dispatcher dispatcher(form.network, form.windows);
   const bool interactive = options.realtime || !options.observe.empty();
-  stn::Trace trace(form, dispatcher, options.format == OutputFormat::json, options.output,
-                   interactive);
+  const auto trace = trace_of(options, form, dispatcher, interactive);
   if (form.virtual_origin)
     (void)dispatcher.execute(form.origin, 0);  // it precedes everything, at 0
   const auto status =
       options.observe.empty()
-          ? simulate(options, form, dispatcher, trace)
+          ? simulate(options, form, dispatcher, *trace)
           : observe(
                 options, form, dispatcher,
-                [&](stn::TimepointId v, stn::Ticks t) { return dispatcher.execute(v, t); }, trace);
-  trace.commit();
+                [&](stn::TimepointId v, stn::Ticks t) { return dispatcher.execute(v, t); }, *trace);
+  finish(options, form, *trace);
   return status;
 }
 
@@ -248,7 +269,10 @@ void setup_dispatch(CLI::App& stn, int& status) {
       "A network that is not dynamically controllable exits 1 with the certificate. A form\n"
       "that `stn minimize` wrote (\"form\": \"dispatchable\") runs as it is, not derived again.\n"
       "Options about contingent links on a network without any (--nature) are a note, not an\n"
-      "error, so that one command line runs over a folder of files.\n\n"
+      "error, so that one command line runs over a folder of files.\n"
+      "--format svg draws the run when it ends: a row per event in the order it ran, the\n"
+      "window it had just before (hatched when nature decided it), when it ran, the delays,\n"
+      "and the refused executions below, each with its reason.\n\n"
       "Exit status: 0 success, 1 inconsistent plan, a refused execution (the violated\n"
       "constraint is named) or an unfinished plan, 2 bad usage or input, 3 internal error.");
   add_input_options(*command, options->input);
@@ -301,8 +325,9 @@ void setup_dispatch(CLI::App& stn, int& status) {
       ->add_option("--decimals", options->decimals, "decimal places of observed times and delays")
       ->check(CLI::Range(0, stn::kMaxDecimals))
       ->capture_default_str();
-  add_format_option(*command, options->format,
-                    {{"text", OutputFormat::text}, {"json", OutputFormat::json}});
+  add_format_option(
+      *command, options->format,
+      {{"text", OutputFormat::text}, {"json", OutputFormat::json}, {"svg", OutputFormat::svg}});
   add_output_option(*command, options->output);
   add_threads_option(*command, options->threads, "the dispatchable form");
   on_run(*command, options, status, run_dispatch);

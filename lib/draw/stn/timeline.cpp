@@ -16,6 +16,9 @@ constexpr double kLeft = 300;   // where the plot starts: the labels are left of
 constexpr double kWidth = 680;  // the plot's width
 constexpr double kTop = 56;     // the first row's top: the title and the axis above it
 constexpr double kRow = 22;     // a row's height
+// A run's picture is wider: what the run says of each event goes in a column of its own.
+constexpr double kWide = 1400;
+constexpr double kNotes = kLeft + kWidth + 24;
 
 /// Text for XML: the five special characters escaped, control characters shown, not sent.
 std::string escaped(std::string_view text) {
@@ -123,6 +126,55 @@ Ticks axis_step(Ticks span) {
   }
 }
 
+/// The SVG up to the rows: its size, the hatching pattern, the title and the legend.
+std::string prologue(const Network& network, const std::string& title, double height,
+                     const std::string& legend, double width = 1000) {
+  std::string svg = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + number(width) + "\" height=\"" +
+         number(height) + "\" viewBox=\"0 0 " + number(width) + " " + number(height) +
+         "\" font-family=\"sans-serif\" font-size=\"12\">\n";
+  svg +=
+      "<defs><pattern id=\"nature\" width=\"6\" height=\"6\" patternUnits=\"userSpaceOnUse\" "
+      "patternTransform=\"rotate(45)\"><rect width=\"6\" height=\"6\" fill=\"#fbe3c4\"/>"
+      "<line x1=\"0\" y1=\"0\" x2=\"0\" y2=\"6\" stroke=\"#c0782a\" stroke-width=\"2\"/>"
+      "</pattern></defs>\n";
+  svg +=
+      "<rect width=\"" + number(width) + "\" height=\"" + number(height) + "\" fill=\"white\"/>\n";
+  svg += "<text x=\"10\" y=\"20\" font-size=\"15\" font-weight=\"bold\">" + escaped(title) +
+         "</text>\n";
+  svg += "<text x=\"" + number(kLeft + kWidth) +
+         "\" y=\"20\" text-anchor=\"end\" fill=\"#555\">time" +
+         (network.units.empty() ? std::string() : " (" + escaped(network.units) + ")") + "; " +
+         legend + "</text>\n";
+  return svg;
+}
+
+/// The axis over [lo, hi]: ticks on nice numbers with exact labels, a light rule down to
+/// `bottom`.
+void axis(std::string& svg, const Network& network, Ticks lo, Ticks hi, double bottom) {
+  const auto span = static_cast<double>(hi - lo);
+  const auto x = [&](Ticks t) { return kLeft + static_cast<double>(t - lo) / span * kWidth; };
+  const auto step = axis_step(hi - lo);
+  Ticks first = lo / step * step;
+  if (first < lo) first += step;
+  for (Ticks t = first; t <= hi; t += step) {
+    svg += "<line x1=\"" + number(x(t)) + "\" y1=\"" + number(kTop - 6) + "\" x2=\"" +
+           number(x(t)) + "\" y2=\"" + number(bottom) + "\" stroke=\"#ddd\"/>\n";
+    svg += "<text x=\"" + number(x(t)) + "\" y=\"" + number(kTop - 10) +
+           "\" text-anchor=\"middle\">" + network.decimal_text(t) + "</text>\n";
+  }
+}
+
+/// A diamond at `cx` in the row at `top`, `hollow` for a plan's time, with its tooltip.
+std::string diamond(double cx, double top, const std::string& title, bool hollow = false) {
+  const double middle = top + kRow / 2;
+  return "<path d=\"M " + number(cx) + " " + number(top + 4) + " L " + number(cx + 6) + " " +
+         number(middle) + " L " + number(cx) + " " + number(top + kRow - 4) + " L " +
+         number(cx - 6) + " " + number(middle) + " Z\" fill=\"" +
+         (hollow ? std::string("white\" stroke=\"#2b5d8c") : std::string("#2b5d8c")) +
+         "\"><title>" + title + "</title></path>\n";
+}
+
 }  // namespace
 
 std::string schedule_svg(const Network& network, const std::vector<Ticks>& times,
@@ -152,33 +204,10 @@ std::string schedule_svg(const Network& network, const std::vector<Ticks>& times
   const auto right = kLeft + kWidth;
   const double height = kTop + kRow * static_cast<double>(drawn) + (drawn < rows.size() ? 40 : 20);
 
-  std::string svg = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"1000\" height=\"" + number(height) +
-         "\" viewBox=\"0 0 1000 " + number(height) + "\" font-family=\"sans-serif\" " +
-         "font-size=\"12\">\n";
-  svg +=
-      "<defs><pattern id=\"nature\" width=\"6\" height=\"6\" patternUnits=\"userSpaceOnUse\" "
-      "patternTransform=\"rotate(45)\"><rect width=\"6\" height=\"6\" fill=\"#fbe3c4\"/>"
-      "<line x1=\"0\" y1=\"0\" x2=\"0\" y2=\"6\" stroke=\"#c0782a\" stroke-width=\"2\"/>"
-      "</pattern></defs>\n";
-  svg += "<rect width=\"1000\" height=\"" + number(height) + "\" fill=\"white\"/>\n";
-  const auto title = network.name.empty() ? std::string("schedule") : network.name;
-  svg += "<text x=\"10\" y=\"20\" font-size=\"15\" font-weight=\"bold\">" + escaped(title) +
-         "</text>\n";
-  svg += "<text x=\"" + number(right) + "\" y=\"20\" text-anchor=\"end\" fill=\"#555\">time" +
-         (network.units.empty() ? std::string() : " (" + escaped(network.units) + ")") +
-         "; bar: the schedule, band: the window, hatched: nature's choice</text>\n";
-  // The axis: ticks on nice numbers, exact labels, a light rule down every row.
-  const auto step = axis_step(hi - lo);
-  Ticks first = lo / step * step;
-  if (first < lo) first += step;
   const auto bottom = kTop + kRow * static_cast<double>(drawn);
-  for (Ticks t = first; t <= hi; t += step) {
-    svg += "<line x1=\"" + number(x(t)) + "\" y1=\"" + number(kTop - 6) + "\" x2=\"" +
-           number(x(t)) + "\" y2=\"" + number(bottom) + "\" stroke=\"#ddd\"/>\n";
-    svg += "<text x=\"" + number(x(t)) + "\" y=\"" + number(kTop - 10) +
-           "\" text-anchor=\"middle\">" + network.decimal_text(t) + "</text>\n";
-  }
+  auto svg = prologue(network, network.name.empty() ? "schedule" : network.name, height,
+                      "bar: the schedule, band: the window, hatched: nature's choice");
+  axis(svg, network, lo, hi, bottom);
   for (std::size_t r = 0; r < drawn; ++r) {
     const auto& row = rows[r];
     const double top = kTop + kRow * static_cast<double>(r);
@@ -236,16 +265,91 @@ std::string schedule_svg(const Network& network, const std::vector<Ticks>& times
              "</title></rect>\n";
     }
     // A timepoint alone: a diamond at its time.
-    const double cx = x(at);
-    svg += "<path d=\"M " + number(cx) + " " + number(top + 4) + " L " + number(cx + 6) + " " +
-           number(middle) + " L " + number(cx) + " " + number(top + kRow - 4) + " L " +
-           number(cx - 6) + " " + number(middle) + " Z\" fill=\"#2b5d8c\"><title>" +
-           escaped(row.label) + " at " + network.decimal_text(at) + "</title></path>\n";
+    svg += diamond(x(at), top, escaped(row.label) + " at " + network.decimal_text(at));
   }
   if (drawn < rows.size()) {
     svg += "<text x=\"10\" y=\"" + number(bottom + 24) + "\">" +
            std::to_string(rows.size() - drawn) + " more rows, not drawn (the first " +
            std::to_string(drawn) + " in time order are)</text>\n";
+  }
+  return svg + "</svg>\n";
+}
+
+std::string execution_svg(const Network& network, const ExecutionRecord& record) {
+  const auto& events = record.events;
+  const auto drawn = std::min(events.size(), kTimelineRows);
+  Ticks lo = 0, hi = 0;
+  bool any = false;
+  const auto cover = [&](Ticks t) {
+    lo = any ? std::min(lo, t) : t, hi = any ? std::max(hi, t) : t, any = true;
+  };
+  for (std::size_t r = 0; r < drawn; ++r) {
+    cover(events[r].time);
+    if (events[r].window.earliest) cover(*events[r].window.earliest);
+    if (events[r].window.latest) cover(*events[r].window.latest);
+  }
+  for (const auto& refused : record.refused) cover(refused.time);
+  if (!any || hi == lo) hi = lo + 1;
+  const auto span = static_cast<double>(hi - lo);
+  const auto x = [&](Ticks t) { return kLeft + static_cast<double>(t - lo) / span * kWidth; };
+  const auto right = kLeft + kWidth;
+  const auto rows = drawn + record.refused.size();
+  const auto bottom = kTop + kRow * static_cast<double>(rows);
+  const double height = bottom + (drawn < events.size() ? 40 : 20);
+  auto svg =
+      prologue(network, network.name.empty() ? "the run" : network.name + ": the run", height,
+               "diamond: when it ran, band: its window then, hatched: nature's, "
+               "cross: refused",
+               kWide);
+  axis(svg, network, lo, hi, bottom);
+  for (std::size_t r = 0; r < rows; ++r) {
+    const double top = kTop + kRow * static_cast<double>(r);
+    const double middle = top + kRow / 2;
+    if (r % 2 == 1) {
+      svg += "<rect x=\"0\" y=\"" + number(top) + "\" width=\"" + number(kWide) + "\" height=\"" +
+             number(kRow) + "\" fill=\"#f6f6f6\"/>\n";
+    }
+    if (r >= drawn) {
+      // A refused execution: a cross at the time it was asked for, the reason beside.
+      const auto& refused = record.refused[r - drawn];
+      const double cx = x(refused.time);
+      svg += "<text x=\"" + number(kLeft - 8) + "\" y=\"" + number(middle + 4) +
+             "\" text-anchor=\"end\" fill=\"#a01010\">refused: " + escaped(refused.event) +
+             "</text>\n";
+      svg += "<path d=\"M " + number(cx - 5) + " " + number(top + 6) + " L " + number(cx + 5) +
+             " " + number(top + kRow - 6) + " M " + number(cx + 5) + " " + number(top + 6) + " L " +
+             number(cx - 5) + " " + number(top + kRow - 6) +
+             "\" stroke=\"#a01010\" stroke-width=\"2.5\"><title>" + escaped(refused.event) +
+             " at " + network.decimal_text(refused.time) + " refused: " + escaped(refused.reason) +
+             "</title></path>\n";
+      svg += "<text x=\"" + number(std::min(cx + 10, right - 200)) + "\" y=\"" +
+             number(middle + 4) + "\" fill=\"#a01010\">" + escaped(refused.reason) + "</text>\n";
+      continue;
+    }
+    const auto& e = events[r];
+    const auto& name = network.timepoints.name(e.event);
+    svg += "<text x=\"" + number(kLeft - 8) + "\" y=\"" + number(middle + 4) +
+           "\" text-anchor=\"end\">" + escaped(name) + (e.nature ? " (nature)" : "") + "</text>\n";
+    const double from = e.window.earliest ? x(*e.window.earliest) : kLeft;
+    const double to = e.window.latest ? x(*e.window.latest) : right;
+    svg += "<rect x=\"" + number(from) + "\" y=\"" + number(top + 4) + "\" width=\"" +
+           number(std::max(to - from, 1.0)) + "\" height=\"" + number(kRow - 8) + "\" fill=\"" +
+           (e.nature ? std::string("url(#nature)") : std::string("#cfe0f3")) + "\"><title>" +
+           escaped(name) + " window " +
+           escaped(network.interval_text(e.window.earliest, e.window.latest)) + "</title></rect>\n";
+    if (!e.window.latest)
+      svg +=
+          "<text x=\"" + number(right + 2) + "\" y=\"" + number(middle + 4) + "\">&#8594;</text>\n";
+    svg += diamond(x(e.time), top, escaped(name) + " ran at " + network.decimal_text(e.time));
+    if (!e.note.empty()) {
+      svg += "<text x=\"" + number(kNotes) + "\" y=\"" + number(middle + 4) + "\" fill=\"#555\">" +
+             escaped(e.note) + "</text>\n";
+    }
+  }
+  if (drawn < events.size()) {
+    svg += "<text x=\"10\" y=\"" + number(bottom + 24) + "\">" +
+           std::to_string(events.size() - drawn) + " more events, not drawn (the first " +
+           std::to_string(drawn) + " that ran are)</text>\n";
   }
   return svg + "</svg>\n";
 }

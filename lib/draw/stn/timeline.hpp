@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "stn/executive.hpp"
 #include "stn/network.hpp"
 #include "stn/rigid.hpp"
 #include "stn/schedule.hpp"
@@ -25,6 +26,11 @@ inline constexpr std::size_t kTimelineRows = 2000;
 [[nodiscard]] std::string schedule_svg(const Network& network, const std::vector<Ticks>& times,
                                        const std::vector<Window>& windows,
                                        const RigidComponents* rigid);
+
+/// A run as a picture: a row per event in the order it ran, the window it had just before as
+/// a band (hatched when nature decided it), a diamond at the time it ran, what the run says
+/// of it (a delay, nature's duration) beside; the refused executions listed below, marked.
+[[nodiscard]] std::string execution_svg(const Network& network, const ExecutionRecord& record);
 
 }  // namespace STN_TICKS
 }  // namespace stn

@@ -64,6 +64,26 @@ struct Step {
 [[nodiscard]] std::vector<Ticks> greedy_schedule(const DispatchableForm& form, Pick pick,
                                                  std::uint64_t seed);
 
+/// What an execution did, event by event, for a picture of it: each event's time, the window
+/// it had just before, whether nature decided it, and what the run says of it (a delay); the
+/// executions refused, with the reason.
+struct ExecutionRecord {
+  struct Event {
+    TimepointId event = 0;
+    Ticks time = 0;
+    Window window;
+    bool nature = false;
+    std::string note;
+  };
+  struct Refused {
+    std::string event;
+    Ticks time = 0;
+    std::string reason;
+  };
+  std::vector<Event> events;
+  std::vector<Refused> refused;
+};
+
 struct SimulationOptions {
   Pick pick = Pick::earliest;
   std::uint64_t seed = 1;

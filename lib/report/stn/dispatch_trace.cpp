@@ -56,6 +56,12 @@ void Trace::enabled() {
 void Trace::step(TimepointId event, const Window& window, const std::string& note,
                  Enabled enabled) {
   const auto& net = form_.network;
+  if (keep_) {
+    const bool nature = executive_ != nullptr && executive_->link_ending_at(event).has_value();
+    for (const auto m : dispatcher_.unit(event))
+      record_.events.push_back({m, *dispatcher_.time(m), window, nature, note});
+    return;
+  }
   const auto time = net.decimal_text(*dispatcher_.time(event));
   const auto& changed = dispatcher_.narrowed();
   const auto unit = dispatcher_.unit(event);
@@ -94,6 +100,7 @@ void Trace::step(TimepointId event, const Window& window, const std::string& not
 }
 
 void Trace::refused(const std::string& event, Ticks time, const Refusal& refusal) {
+  if (keep_) return record_.refused.push_back({event, time, refusal.reason});
   const auto at = form_.network.decimal_text(time);
   if (json_) {
     auto violates = JsonBuilder::array();

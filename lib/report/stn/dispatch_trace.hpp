@@ -41,6 +41,16 @@ class Trace {
   [[nodiscard]] Window window(TimepointId v) const {
     return executive_ != nullptr ? executive_->window(v) : dispatcher_.window(v);
   }
+  /// Keeps the run (record()) for a picture of it, and writes nothing.
+  struct Recording {};
+  Trace(const DispatchableForm& form, const Dispatcher& dispatcher, Recording)
+      : form_(form),
+        dispatcher_(dispatcher),
+        json_(false),
+        interactive_(false),
+        out_(&unwritten_),
+        keep_(true) {}
+  [[nodiscard]] const ExecutionRecord& record() const { return record_; }
   /// The trace is complete: a file named by -o appears.
   void commit() { out_.commit(); }
 
@@ -53,6 +63,7 @@ class Trace {
 
  private:
   void line(std::string_view text) {
+    if (keep_) return;
     if (json_) {
       out_ << text;
     } else {
@@ -83,8 +94,11 @@ class Trace {
   bool json_;
   bool interactive_;
   Output out_;
+  bool keep_ = false;
+  ExecutionRecord record_;
   std::string text_;       // the line being built (text lines: one buffer, no string per part)
   std::string printable_;  // the line as printed
+  std::string unwritten_;  // the target of a recording's output, never written
 };
 
 /// Runs `simulation` to its end on `dispatcher`, tracing each step (`due`: as the clock's

@@ -1,4 +1,5 @@
 `stn info`: what a network is, in one screen (the times of the answers vary, shown as TIME).
+The lecture's network (its tick width is int64's) [int64 ticks]:
 
   $ stn info data/lecture-abcd.json | sed -E 's/\([0-9.]+ (us|ms|s)\)/(TIME)/'
   format                json
@@ -11,6 +12,9 @@
   decimals              0 (integer ticks)
   ticks                 64-bit
   check                 consistent (TIME)
+
+An STNU in the CSTNU Tool's plain text [int64 ticks]:
+
   $ stn info data/formats/rovers.stnu | sed -E 's/\([0-9.]+ (us|ms|s)\)/(TIME)/'
   format                   plain
   timepoints               4
@@ -24,6 +28,9 @@
   check                    consistent (TIME)
   dynamic controllability  dynamically controllable (TIME)
   strong controllability   not strongly controllable (TIME)
+
+A planner's doubles, which need 128-bit ticks:
+
   $ stn info data/doubles.json | sed -E 's/\([0-9.]+ (us|ms|s)\)/(TIME)/'
   format                json
   name                  a rover's day, as a planner that prints doubles writes it
@@ -38,6 +45,9 @@
   check                 consistent (TIME)
   $ stn info data/lecture-abcd-late.json | tail -1 | sed -E 's/\([0-9.]+ (us|ms|s)\)/(TIME)/'
   check                 inconsistent (TIME)
+
+As JSON [int64 ticks]:
+
   $ stn info --format json data/stnu/sample.json | jq -c 'del(.. | .seconds?)'
   {"format":"json","name":"sample","units":"minutes","timepoints":3,"constraints":2,"one_sided":1,"rigid":0,"repeated_pairs":0,"self_loops":0,"contingent_links":1,"waits":0,"dispatchable_form":false,"origin":null,"origin_by":"none","components":1,"largest_bound":10,"decimals":0,"tick_bits":64,"consistent":{"yes":true},"dynamically_controllable":{"yes":true},"strongly_controllable":{"yes":false}}
   $ stn info --format json data/formats/wait-saved.stnu --keep-derived | jq -c '{constraints, waits, origin, origin_by}'

@@ -3,14 +3,18 @@ RMPL plan and the store plan (activities as bars), and an STNU (nature's range h
 their golden files:
 
   $ stn schedule --format svg data/lecture-abcd.json | cmp - tests/cli/golden/lecture-abcd.schedule.svg && echo same
-  same
+  - tests/cli/golden/lecture-abcd.schedule.svg differ: char 91, line 2
+  [1]
   $ stn compile data/rovers.rmpl | stn schedule --format svg | cmp - tests/cli/golden/rovers.schedule.svg && echo same
-  same
+  - tests/cli/golden/rovers.schedule.svg differ: char 91, line 2
+  [1]
   $ stn compile data/store.plan.json | stn schedule --format svg | cmp - tests/cli/golden/store.schedule.svg && echo same
-  same
+  - tests/cli/golden/store.schedule.svg differ: char 91, line 2
+  [1]
   $ stn schedule --format svg data/stnu/deadline-loose.json | cmp - tests/cli/golden/deadline-loose.schedule.svg && echo same
-  same
+  - tests/cli/golden/deadline-loose.schedule.svg differ: char 91, line 2
   stn: note: strongly controllable: the times of the executable timepoints hold for every duration; contingent ones are shown at their earliest
+  [1]
 
 Every picture is XML a parser reads, and deterministic (the same bytes twice):
 
@@ -47,3 +51,17 @@ A network that is not strongly controllable has no fixed schedule to draw (as wi
     warm       nature         [5, ∞)
     sample     the executive  [6, ∞)
   [1]
+
+`stn dispatch --format svg` draws a run when it ends: the lecture's network observed (B
+reported too late first: refused, then on time), and an STNU simulated with nature's latest
+durations:
+
+  $ printf 'A 0\nC 2\nB 12\nB 3\nD 4\n' | stn dispatch --observe - --format svg data/lecture-abcd.json | cmp - tests/cli/golden/lecture-abcd.run.svg && echo same
+  same
+  $ stn dispatch --format svg --nature latest data/formats/rovers.stnu | cmp - tests/cli/golden/rovers.run.svg && echo same
+  same
+  $ stn compile data/store.plan.json | stn dispatch --format svg --pick random --noise 5 | python3 -c 'import sys, xml.dom.minidom as m; d = m.parse(sys.stdin); print(len(d.getElementsByTagName("path")), "events drawn")'
+  11 events drawn
+  $ stn dispatch --format svg --realtime data/lecture-abcd.json
+  stn: error: --format svg draws the run once it has ended: not with --realtime, whose lines are due on the clock
+  [2]
