@@ -97,13 +97,7 @@ void setup_gen(CLI::App& stn, int& status) {
       "Exit status: 0 success, 2 bad usage, 3 internal error.");
   auto& g = options->generate;
   add_choice(*command, "family", g.family,
-             {{"random", stn::Family::random},
-              {"chains", stn::Family::chains},
-              {"jobshop", stn::Family::jobshop},
-              {"grid", stn::Family::grid},
-              {"scalefree", stn::Family::scalefree},
-              {"chordal", stn::Family::chordal},
-              {"workers", stn::Family::workers}},
+             Choices<stn::Family>(std::begin(stn::kFamilies), std::end(stn::kFamilies)),
              "the family");
   options->timepoints =
       command->add_option("-n,--timepoints", g.timepoints, "timepoints (random, scalefree)")

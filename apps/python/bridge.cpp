@@ -4,6 +4,7 @@
 
 #include "bridge.hpp"
 
+#include <algorithm>
 #include <random>
 #include <stdexcept>
 
@@ -423,14 +424,11 @@ std::unique_ptr<Handle> generate(const std::string& family, std::uint32_t timepo
                                  std::uint32_t length, std::uint32_t inconsistent, bool keep_order,
                                  int controllable, std::uint64_t seed) {
   stn::GenerateOptions options;
-  options.family = choice<stn::Family>("family", family,
-                                       {{"random", stn::Family::random},
-                                        {"chains", stn::Family::chains},
-                                        {"jobshop", stn::Family::jobshop},
-                                        {"grid", stn::Family::grid},
-                                        {"scalefree", stn::Family::scalefree},
-                                        {"chordal", stn::Family::chordal},
-                                        {"workers", stn::Family::workers}});
+  const auto* named = std::find_if(std::begin(stn::kFamilies), std::end(stn::kFamilies),
+                                   [&](const auto& f) { return family == f.first; });
+  if (named == std::end(stn::kFamilies))
+    throw stn::Error("family: " + stn::quote_name(family) + " is not one of its choices");
+  options.family = named->second;
   options.timepoints = timepoints;
   options.constraints = constraints;
   options.width = width;

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "stn/network.hpp"
 #include "stn/tick_width.hpp"
@@ -12,6 +13,11 @@ namespace stn {
 inline namespace STN_TICKS {
 
 enum class Family { random, chains, jobshop, grid, scalefree, chordal, workers };
+/// Each family with the name `stn gen` gives it, in order.
+inline constexpr std::pair<const char*, Family> kFamilies[] = {
+    {"random", Family::random},  {"chains", Family::chains},       {"jobshop", Family::jobshop},
+    {"grid", Family::grid},      {"scalefree", Family::scalefree}, {"chordal", Family::chordal},
+    {"workers", Family::workers}};
 
 struct GenerateOptions {
   Family family = Family::random;
