@@ -152,7 +152,9 @@ void setup_dot(CLI::App& stn, int& status) {
       "semi-reducible cycle), the minimal stage is the dispatchable form (stn minimize), its\n"
       "waits dotted purple (`>= w unless C`), and the schedule stage is refused: nature's\n"
       "durations leave no one schedule to draw (`stn schedule` says whether a fixed one exists).\n"
-      "The drawing is of the graph; a timeline of the times is `stn schedule`'s table.\n\n"
+      "The drawing is of the graph, for its structure; for the timing (when each event happens,\n"
+      "how far it may slide), draw the timeline: `stn schedule --format svg`, and a run's\n"
+      "`stn dispatch --format svg`.\n\n"
       "Exit status: 0 success, 1 inconsistent (later stages), 2 bad usage or input, 3 internal "
       "error.");
   add_input_options(*command, options->input);
