@@ -105,7 +105,18 @@ int observe(const DispatchOptions& options, const stn::DispatchableForm& form,
   stn::ObservationReader observations(lines, form.network);
   int status = kExitOk;
   trace.enabled();
-  while (const auto observed = observations.next()) {
+  while (true) {
+    std::optional<stn::Observation> observed;
+    try {
+      observed = observations.next();
+    } catch (const stn::Error& e) {
+      // A bad line (malformed, an unknown event, a time that is not one) is answered and
+      // the run goes on: the exit status at the end says whether the plan was met.
+      std::cerr << "stn: error: " << e.located() << "\n";
+      trace.bad_line(e.located());
+      continue;
+    }
+    if (!observed) break;
     // Subsystems each report their own member of a rigid unit, at the unit's time.
     if (dispatcher.executed(observed->event) &&
         dispatcher.time(observed->event) == observed->time &&
@@ -255,8 +266,10 @@ void setup_dispatch(CLI::App& stn, int& status) {
       "                        as it arrives: the windows it narrowed and the events it enabled\n"
       "                        (every enabled event and its window from now on with --enabled\n"
       "                        all; the whole set is printed once at the start); a refused one\n"
-      "                        changes nothing (the run goes on and exits 1); events left\n"
-      "                        unexecuted at the end are listed and exit 1, unless --partial\n"
+      "                        changes nothing (the run goes on and exits 1); a bad line (an\n"
+      "                        unknown event, no time) is an error on standard error and in\n"
+      "                        the JSON trace, and the run goes on; events left unexecuted\n"
+      "                        at the end are listed and exit 1, unless --partial\n"
       "  --realtime            prints `TIME EVENT` when each event is due on the wall clock\n"
       "                        (--time-scale seconds per unit), for pipelines to act on\n"
       "The modes exclude each other, and options of one mode are refused in another. One event\n"

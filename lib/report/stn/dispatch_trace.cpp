@@ -119,6 +119,10 @@ void Trace::refused(const std::string& event, Ticks time, const Refusal& refusal
        (constraints.empty() ? "" : " (violates " + constraints + ")"));
 }
 
+void Trace::bad_line(const std::string& message) {
+  if (json_) line(JsonBuilder::object().string("error", message).text());
+}
+
 void Trace::ran_with_unit(TimepointId event) {
   const auto at = form_.network.decimal_text(*dispatcher_.time(event));
   std::string unit;

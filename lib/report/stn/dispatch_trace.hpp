@@ -57,6 +57,8 @@ class Trace {
   void step(TimepointId event, const Window& window, const std::string& note, Enabled enabled);
   void refused(const std::string& event, Ticks time, const Refusal& refusal);
   void enabled();
+  /// A line of observations that could not be read (`message`, located): in the JSON trace.
+  void bad_line(const std::string& message);
   /// A member of a rigid unit reported at the time the unit ran: a confirmation, not an error.
   void ran_with_unit(TimepointId event);
   void due(TimepointId event, Ticks time);

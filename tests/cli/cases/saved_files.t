@@ -202,7 +202,8 @@ Numbers that fit no ticks are said as written [int64 ticks]:
   0  A  window [0, ∞)  ->  C [1, 3] (nature), X [1, 3]
   newly enabled: C [1, 3] (nature)
   stn: error: <stdin>:2:3: the time 99999999999999999999 does not fit in int64 ticks at 3 decimal places
-  [2]
+  stn: unfinished: the observations end with events not executed: C, X (--partial if that is meant)
+  [1]
 
 The same for --noise [int64 ticks]:
 
@@ -221,7 +222,8 @@ An observed time with more places than --decimals names it:
   $ printf 'A 0.0001\n' | stn dispatch --observe - --decimals 3 $SCRATCH/unit.json
   enabled: A [0, ∞)
   stn: error: <stdin>:1:3: the time 0.0001 has more decimal places than the 3 it works at (--decimals)
-  [2]
+  stn: unfinished: the observations end with events not executed: A, B, C (--partial if that is meant)
+  [1]
 
 A form that `stn minimize` wrote is marked, and dispatch runs it as it is:
 

@@ -110,23 +110,33 @@ Simulation, with a delay the plan absorbs and one it does not:
   1 B
   2 D
 
-Bad observations are errors with their place:
+A bad observation is an error with its place, and the run goes on (a script's misspelled
+event does not end the execution); the exit status at the end says whether the plan was met:
 
-  $ printf 'A 0\nX 1\n' | stn dispatch --observe - data/lecture-abcd.json
+  $ printf 'A 0\nX 1\nC 2\nB 3\nD 4\n' | stn dispatch --observe - data/lecture-abcd.json
   enabled: A [0, 0], C [0, 9]
   0  A  window [0, 0]
+  2  C  window [0, 9]  ->  B [3, 3]
+  newly enabled: B [3, 3]
+  3  B  window [3, 3]  ->  D [4, 4]
+  newly enabled: D [4, 4]
+  4  D  window [4, 4]
+  enabled: (all executed)
   stn: error: <stdin>:2:1: unknown event "X"
-  [2]
 
+  $ printf 'A 0\nX 1\nC 2\nB 3\nD 4\n' | stn dispatch --observe - --format json data/lecture-abcd.json 2>/dev/null | grep error
+  {"error": "<stdin>:2:1: unknown event \"X\""}
   $ printf 'A zero\n' | stn dispatch --observe - data/lecture-abcd.json
   enabled: A [0, 0], C [0, 9]
   stn: error: <stdin>:1:3: the time "zero" is not a number
-  [2]
+  stn: unfinished: the observations end with events not executed: A, B, C, D (--partial if that is meant)
+  [1]
 
   $ printf 'A\n' | stn dispatch --observe - data/lecture-abcd.json
   enabled: A [0, 0], C [0, 9]
   stn: error: <stdin>:1:1: expected `EVENT TIME`, got "A"
-  [2]
+  stn: unfinished: the observations end with events not executed: A, B, C, D (--partial if that is meant)
+  [1]
 
   $ stn dispatch --delay Q=+1 data/lecture-abcd.json
   stn: error: --delay: unknown event "Q"
