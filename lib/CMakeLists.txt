@@ -61,7 +61,7 @@ stn_layer(io TICKED
           io/stn/json_tree.cpp io/stn/dimacs_reader.cpp io/stn/reader.cpp io/stn/json_writer.cpp
           io/stn/dimacs_writer.cpp io/stn/apsp_writer.cpp io/stn/observations.cpp
           io/stn/constraint_source.cpp io/stn/foreign.cpp io/stn/plain_text.cpp
-          io/stn/graphml.cpp io/stn/heatlab.cpp io/stn/tpn.cpp io/stn/cctp.cpp io/stn/xml.cpp io/stn/writer.cpp
+          io/stn/graphml.cpp io/stn/graphml_writer.cpp io/stn/heatlab.cpp io/stn/tpn.cpp io/stn/cctp.cpp io/stn/xml.cpp io/stn/writer.cpp
   TICKED_LINKS model
   PRIVATE_LINKS nlohmann_json::nlohmann_json ${STN_PUGIXML})
 stn_layer(algorithms TICKED
