@@ -288,30 +288,9 @@ class NetworkHandle final : public Handle {
   [[nodiscard]] Reply execution(const std::string& pick, std::uint64_t seed, unsigned threads,
                                 int decimals,
                                 std::unique_ptr<Execution>& executive) const override {
-    computable();
-    if (decimals < 0 || decimals > stn::kMaxDecimals)
-      throw stn::Error("decimals: from 0 to " + std::to_string(stn::kMaxDecimals));
-    if (const auto why = stn::sums_out_of_range(network_, decimals)) throw stn::Error(*why);
-    const auto graph = stn::distance_graph(network_);
-    std::optional<stn::DispatchableForm> form;
-    if (network_.contingent_count() > 0) {
-      auto dispatchable = network_.dispatchable
-                              ? std::optional(network_)
-                              : stn::dispatchable_stnu(network_, graph, threads).network;
-      if (!dispatchable)
-        return {1,
-                stn::dynamic_json(network_, stn::check_dynamic_controllability(network_, graph))};
-      form = stn::runnable_stnu(std::move(*dispatchable));
-    } else {
-      const auto result = stn::check_network(network_, graph);
-      if (!result.consistent()) return conflict(network_, graph, result);
-      auto windows = stn::execution_windows({graph, result.potential, network_.origin});
-      form = network_.dispatchable ? stn::with_origin(network_, std::move(windows))
-                                   : stn::dispatchable_form(network_, graph, result.potential,
-                                                            std::move(windows), threads);
-    }
-    if (const auto why = stn::raise_decimals(*form, decimals))
-      throw stn::Error("decimals " + std::to_string(decimals) + ": " + *why);
+    Reply no;
+    auto form = runnable(threads, decimals, true, no);
+    if (!form) return no;
     executive = std::make_unique<Executive>(std::move(*form), network_.contingent_count() > 0,
                                             pick_of("pick", pick), seed);
     return {};
@@ -319,51 +298,33 @@ class NetworkHandle final : public Handle {
 
   [[nodiscard]] Reply simulate(const Simulate& options,
                                std::vector<std::string>& trace) const override {
-    computable();
-    if (options.decimals < 0 || options.decimals > stn::kMaxDecimals)
-      throw stn::Error("decimals: from 0 to " + std::to_string(stn::kMaxDecimals));
-    if (const auto why = stn::sums_out_of_range(network_, options.decimals)) throw stn::Error(*why);
-    const auto graph = stn::distance_graph(network_);
-    std::string text;
+    // Nature simulated picks in the file's own units, as dispatch does.
+    const bool stnu = network_.contingent_count() > 0;
     Reply reply;
-    if (network_.contingent_count() > 0) {
-      auto dispatchable = network_.dispatchable
-                              ? std::optional(network_)
-                              : stn::dispatchable_stnu(network_, graph, options.threads).network;
-      if (!dispatchable) {
-        const auto answer = stn::check_dynamic_controllability(network_, graph);
-        return {1, stn::dynamic_json(network_, answer)};
-      }
-      const auto form = stn::runnable_stnu(std::move(*dispatchable));
-      stn::StnuExecutive executive(form);
-      stn::Trace lines(form, executive.dispatcher(), true, &text);
+    const auto form = runnable(options.threads, options.decimals, !stnu, reply);
+    if (!form) return reply;
+    std::string text;
+    if (stnu) {
+      stn::StnuExecutive executive(*form);
+      stn::Trace lines(*form, executive.dispatcher(), true, &text);
       lines.set_executive(executive);
       stn::StnuSimulation simulation(
           executive, pick_of("pick", options.pick),
           stn::nature_by(pick_of("nature", options.nature), options.seed + 1), options.seed);
       stn::trace_stnu_simulation(simulation, executive, lines);
       lines.commit();
-      reply.json = times_of(form, executive.dispatcher());
+      reply.json = times_of(*form, executive.dispatcher());
     } else {
-      const auto result = stn::check_network(network_, graph);
-      if (!result.consistent()) return conflict(network_, graph, result);
-      auto windows = stn::execution_windows({graph, result.potential, network_.origin});
-      auto form = network_.dispatchable
-                      ? stn::with_origin(network_, std::move(windows))
-                      : stn::dispatchable_form(network_, graph, result.potential,
-                                               std::move(windows), options.threads);
-      if (const auto why = stn::raise_decimals(form, options.decimals))
-        throw stn::Error("decimals " + std::to_string(options.decimals) + ": " + *why);
-      stn::Dispatcher dispatcher(form.network, form.windows);
-      stn::Trace lines(form, dispatcher, true, &text);
-      if (form.virtual_origin) (void)dispatcher.execute(form.origin, 0);
+      stn::Dispatcher dispatcher(form->network, form->windows);
+      stn::Trace lines(*form, dispatcher, true, &text);
+      if (form->virtual_origin) (void)dispatcher.execute(form->origin, 0);
       stn::SimulationOptions simulation_options;
       simulation_options.pick = pick_of("pick", options.pick);
       simulation_options.seed = options.seed;
-      stn::Simulation simulation(dispatcher, form.network, form.origin, simulation_options);
+      stn::Simulation simulation(dispatcher, form->network, form->origin, simulation_options);
       const bool done = stn::trace_simulation(simulation, dispatcher, lines, false, nullptr);
       lines.commit();
-      reply = {done ? 0 : 1, times_of(form, dispatcher)};
+      reply = {done ? 0 : 1, times_of(*form, dispatcher)};
     }
     for (std::size_t at = 0; at < text.size();) {
       const auto end = text.find('\n', at);
@@ -376,6 +337,45 @@ class NetworkHandle final : public Handle {
  private:
   void computable() const {
     if (problem_) throw stn::Error(*problem_);
+  }
+
+  /// The form dispatch runs, as it makes it: an STNU's dispatchable form (or the network
+  /// itself when `stn minimize` wrote it), else the minimal dispatchable network with its
+  /// windows; `raise`: at `decimals` places. Nothing, with check's answer in `no`, when there
+  /// is none.
+  [[nodiscard]] std::optional<stn::DispatchableForm> runnable(unsigned threads, int decimals,
+                                                              bool raise, Reply& no) const {
+    computable();
+    if (decimals < 0 || decimals > stn::kMaxDecimals)
+      throw stn::Error("decimals: from 0 to " + std::to_string(stn::kMaxDecimals));
+    if (const auto why = stn::sums_out_of_range(network_, decimals)) throw stn::Error(*why);
+    const auto graph = stn::distance_graph(network_);
+    std::optional<stn::DispatchableForm> form;
+    if (network_.contingent_count() > 0) {
+      auto dispatchable = network_.dispatchable
+                              ? std::optional(network_)
+                              : stn::dispatchable_stnu(network_, graph, threads).network;
+      if (!dispatchable) {
+        no = {1, stn::dynamic_json(network_, stn::check_dynamic_controllability(network_, graph))};
+        return std::nullopt;
+      }
+      form = stn::runnable_stnu(std::move(*dispatchable));
+    } else {
+      const auto result = stn::check_network(network_, graph);
+      if (!result.consistent()) {
+        no = conflict(network_, graph, result);
+        return std::nullopt;
+      }
+      auto windows = stn::execution_windows({graph, result.potential, network_.origin});
+      form = network_.dispatchable ? stn::with_origin(network_, std::move(windows))
+                                   : stn::dispatchable_form(network_, graph, result.potential,
+                                                            std::move(windows), threads);
+    }
+    if (raise) {
+      if (const auto why = stn::raise_decimals(*form, decimals))
+        throw stn::Error("decimals " + std::to_string(decimals) + ": " + *why);
+    }
+    return form;
   }
 
   /// The time each timepoint of the input ran at, as a JSON object (a virtual origin left out).
