@@ -149,11 +149,34 @@ std::string prologue(const Network& network, const std::string& title, double he
   return svg;
 }
 
-/// The axis over [lo, hi]: ticks on nice numbers with exact labels, a light rule down to
+/// The times a picture shows, [lo, hi], and where a time falls on the plot.
+class Span {
+ public:
+  void cover(Ticks t) {
+    lo_ = any_ ? std::min(lo_, t) : t, hi_ = any_ ? std::max(hi_, t) : t, any_ = true;
+  }
+  /// The finite ends of a window.
+  void cover(const Window& w) {
+    if (w.earliest) cover(*w.earliest);
+    if (w.latest) cover(*w.latest);
+  }
+  [[nodiscard]] Ticks lo() const { return lo_; }
+  /// At least one tick past lo, so that a span of one time has a width.
+  [[nodiscard]] Ticks hi() const { return any_ && hi_ > lo_ ? hi_ : lo_ + 1; }
+  [[nodiscard]] double x(Ticks t) const {
+    return kLeft + static_cast<double>(t - lo_) / static_cast<double>(hi() - lo_) * kWidth;
+  }
+
+ private:
+  Ticks lo_ = 0, hi_ = 0;
+  bool any_ = false;
+};
+
+/// The axis over the span: ticks on nice numbers with exact labels, a light rule down to
 /// `bottom`.
-void axis(std::string& svg, const Network& network, Ticks lo, Ticks hi, double bottom) {
-  const auto span = static_cast<double>(hi - lo);
-  const auto x = [&](Ticks t) { return kLeft + static_cast<double>(t - lo) / span * kWidth; };
+void axis(std::string& svg, const Network& network, const Span& span, double bottom) {
+  const auto lo = span.lo(), hi = span.hi();
+  const auto x = [&](Ticks t) { return span.x(t); };
   const auto step = axis_step(hi - lo);
   Ticks first = lo / step * step;
   if (first < lo) first += step;
@@ -182,32 +205,25 @@ std::string schedule_svg(const Network& network, const std::vector<Ticks>& times
   const auto rows = rows_of(network, times, rigid);
   const auto drawn = std::min(rows.size(), kTimelineRows);
   // The time span shown: every time and every finite end of a window or of nature's range.
-  Ticks lo = 0, hi = 0;
-  bool any = false;
-  const auto cover = [&](Ticks t) {
-    lo = any ? std::min(lo, t) : t, hi = any ? std::max(hi, t) : t, any = true;
-  };
+  Span span;
   for (std::size_t r = 0; r < drawn; ++r) {
     const auto& row = rows[r];
     for (const auto v : {std::optional(row.start), row.end}) {
       if (!v) continue;
-      cover(times[*v]);
-      if (windows[*v].earliest) cover(*windows[*v].earliest);
-      if (windows[*v].latest) cover(*windows[*v].latest);
+      span.cover(times[*v]);
+      span.cover(windows[*v]);
     }
-    if (row.nature && !row.end) cover(row.nature->second);
-    if (row.nature && row.end) cover(add(times[row.start], row.nature->second));
+    if (row.nature && !row.end) span.cover(row.nature->second);
+    if (row.nature && row.end) span.cover(add(times[row.start], row.nature->second));
   }
-  if (!any || hi == lo) hi = lo + 1;
-  const auto span = static_cast<double>(hi - lo);
-  const auto x = [&](Ticks t) { return kLeft + static_cast<double>(t - lo) / span * kWidth; };
+  const auto x = [&](Ticks t) { return span.x(t); };
   const auto right = kLeft + kWidth;
   const double height = kTop + kRow * static_cast<double>(drawn) + (drawn < rows.size() ? 40 : 20);
 
   const auto bottom = kTop + kRow * static_cast<double>(drawn);
   auto svg = prologue(network, network.name.empty() ? "schedule" : network.name, height,
                       "bar: the schedule, band: the window, hatched: nature's choice");
-  axis(svg, network, lo, hi, bottom);
+  axis(svg, network, span, bottom);
   for (std::size_t r = 0; r < drawn; ++r) {
     const auto& row = rows[r];
     const double top = kTop + kRow * static_cast<double>(r);
@@ -278,20 +294,13 @@ std::string schedule_svg(const Network& network, const std::vector<Ticks>& times
 std::string execution_svg(const Network& network, const ExecutionRecord& record) {
   const auto& events = record.events;
   const auto drawn = std::min(events.size(), kTimelineRows);
-  Ticks lo = 0, hi = 0;
-  bool any = false;
-  const auto cover = [&](Ticks t) {
-    lo = any ? std::min(lo, t) : t, hi = any ? std::max(hi, t) : t, any = true;
-  };
+  Span span;
   for (std::size_t r = 0; r < drawn; ++r) {
-    cover(events[r].time);
-    if (events[r].window.earliest) cover(*events[r].window.earliest);
-    if (events[r].window.latest) cover(*events[r].window.latest);
+    span.cover(events[r].time);
+    span.cover(events[r].window);
   }
-  for (const auto& refused : record.refused) cover(refused.time);
-  if (!any || hi == lo) hi = lo + 1;
-  const auto span = static_cast<double>(hi - lo);
-  const auto x = [&](Ticks t) { return kLeft + static_cast<double>(t - lo) / span * kWidth; };
+  for (const auto& refused : record.refused) span.cover(refused.time);
+  const auto x = [&](Ticks t) { return span.x(t); };
   const auto right = kLeft + kWidth;
   const auto rows = drawn + record.refused.size();
   const auto bottom = kTop + kRow * static_cast<double>(rows);
@@ -301,7 +310,7 @@ std::string execution_svg(const Network& network, const ExecutionRecord& record)
                "diamond: when it ran, band: its window then, hatched: nature's, "
                "cross: refused",
                kWide);
-  axis(svg, network, lo, hi, bottom);
+  axis(svg, network, span, bottom);
   for (std::size_t r = 0; r < rows; ++r) {
     const double top = kTop + kRow * static_cast<double>(r);
     const double middle = top + kRow / 2;
