@@ -8,7 +8,9 @@
 #include <vector>
 
 #include "stn/dimacs_reader.hpp"
+#include "stn/distance_graph.hpp"
 #include "stn/json_reader.hpp"
+#include "stn/json_tree.hpp"
 #include "stn/network.hpp"
 #include "stn/output.hpp"
 #include "stn/random_ticks.hpp"
@@ -70,6 +72,17 @@ struct RandomOptions {
 
 /// What `write(Output&)` writes, through a temporary file.
 [[nodiscard]] std::string written(const std::function<void(Output&)>& write);
+
+/// `text` parsed as JSON (a report, an answer).
+[[nodiscard]] inline JsonNode json_of(const std::string& text) {
+  return parse_json_tree(text, 0, text.size());
+}
+
+/// The weight the network gives the arc of `source`.
+[[nodiscard]] inline Ticks weight_of(const Network& network, ArcSource source) {
+  const auto& c = network.constraints[source.constraint()];
+  return source.is_lower() ? -*c.lower : *c.upper;
+}
 
 /// A network from `from to lower upper` rows ("-" is unbounded), timepoints named by rows.
 [[nodiscard]] Network make_network(const std::vector<std::vector<std::string>>& rows,

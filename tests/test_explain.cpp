@@ -11,12 +11,6 @@ using namespace stn;
 
 namespace {
 
-/// The weight the network gives the arc of `source`.
-Ticks weight_of(const Network& network, ArcSource source) {
-  const auto& c = network.constraints[source.constraint()];
-  return source.is_lower() ? -*c.lower : *c.upper;
-}
-
 /// `network` with the bound of `source` set to the arc weight `weight` (or removed).
 Network with_bound(Network network, ArcSource source, std::optional<Ticks> weight) {
   auto& c = network.constraints[source.constraint()];
@@ -56,7 +50,7 @@ TEST_CASE("explain: every chain is a shortest path of the network's own bounds")
         auto at = a;
         for (const auto& arc : chain->arcs) {
           CHECK(arc.from == at);
-          CHECK(arc.weight == weight_of(network, arc.source));
+          CHECK(arc.weight == test::weight_of(network, arc.source));
           sum += arc.weight;
           at = arc.to;
         }
@@ -81,7 +75,7 @@ TEST_CASE("explain: each repair restores consistency, and no smaller change woul
     std::optional<Ticks> last_change;
     bool seen_not_enough = false;
     for (const auto& r : found) {
-      CHECK(r.arc.weight == weight_of(network, r.arc.source));
+      CHECK(r.arc.weight == test::weight_of(network, r.arc.source));
       if (!r.weight) {
         ++not_enough;
         seen_not_enough = true;
@@ -154,7 +148,7 @@ TEST_CASE("explain: --all finds every minimal conflict, each a negative cycle of
       for (std::size_t i = 0; i < cycle.arcs.size(); ++i) {
         const auto& arc = cycle.arcs[i];
         CHECK(arc.to == cycle.arcs[(i + 1) % cycle.arcs.size()].from);
-        CHECK(arc.weight == weight_of(network, arc.source));
+        CHECK(arc.weight == test::weight_of(network, arc.source));
         sum += arc.weight;
         bounds.push_back(arc.source.packed);
       }

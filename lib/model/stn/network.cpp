@@ -144,6 +144,35 @@ TimepointId Timepoints::append_new(std::string name) {
   return static_cast<TimepointId>(names_.size() - 1);
 }
 
+void Timepoints::pop_back() {
+  const auto id = static_cast<TimepointId>(names_.size() - 1);
+  if (indexed_ == names_.size()) unindex(id);
+  names_.pop_back();
+  indexed_ = std::min(indexed_, names_.size());
+}
+
+void Timepoints::unindex(TimepointId id) {
+  if (slots_.empty()) return;
+  const auto mask = slots_.size() - 1;
+  auto hole = hash_name(names_[id]) & mask;
+  while (slots_[hole].id != id) {
+    if (slots_[hole].id == kEmpty) return;  // a name equal to an earlier one is not indexed
+    hole = (hole + 1) & mask;
+  }
+  // Deletion from linear probing by shifting back: each later slot of the run that may live in
+  // the hole moves into it, so that no lookup meets an empty slot before its name.
+  for (auto next = (hole + 1) & mask; slots_[next].id != kEmpty; next = (next + 1) & mask) {
+    const auto home = slots_[next].hash & mask;
+    // It stays when its home lies cyclically in (hole, next].
+    const bool stays = hole <= next ? (hole < home && home <= next) : (hole < home || home <= next);
+    if (!stays) {
+      slots_[hole] = slots_[next];
+      hole = next;
+    }
+  }
+  slots_[hole] = Slot{};
+}
+
 std::optional<TimepointId> Timepoints::find(std::string_view name) const {
   return find(name, hash_name(name));
 }

@@ -45,6 +45,9 @@ class Timepoints {
   /// Adds `name`. REQUIRES: no timepoint has that name yet (the caller knows it is new), or
   /// first_repeat() is asked before any other lookup.
   TimepointId append_new(std::string name);
+  /// Removes the last timepoint (an incremental network undoing its creation).
+  /// REQUIRES: size() > 0.
+  void pop_back();
   /// The first timepoint whose name an earlier one has, with that earlier one: (earlier,
   /// later), or nothing. For names added by append_new without knowing them new; it indexes
   /// every name at once, far faster than interning them one by one.
@@ -79,6 +82,8 @@ class Timepoints {
   [[nodiscard]] static std::uint64_t key_of(std::string_view name);
   [[nodiscard]] std::optional<TimepointId> lookup(std::string_view name, std::uint32_t hash) const;
   void insert(const Slot& slot) const;
+  /// Takes timepoint `id`'s slot out of the index, if it has one.
+  void unindex(TimepointId id);
 
   std::deque<std::string> names_;
   /// Open addressing, at most half full. Slots are found from the hash alone, so growing
