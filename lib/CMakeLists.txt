@@ -68,7 +68,7 @@ stn_layer(algorithms TICKED
   SOURCES algorithms/stn/consistency.cpp algorithms/stn/dijkstra.cpp
           algorithms/stn/monotone_queue.cpp algorithms/stn/apsp.cpp
           algorithms/stn/rigid.cpp algorithms/stn/minimize.cpp algorithms/stn/schedule.cpp
-          algorithms/stn/explain.cpp
+          algorithms/stn/explain.cpp algorithms/stn/incremental.cpp
   TICKED_LINKS model)
 stn_layer(stnu TICKED
   SOURCES stnu/stn/controllability.cpp stnu/stn/morris2014.cpp stnu/stn/rul.cpp
@@ -88,7 +88,7 @@ stn_layer(plan TICKED
 stn_layer(report TICKED
   SOURCES report/stn/report.cpp report/stn/controllability_report.cpp
           report/stn/dispatch_trace.cpp report/stn/answers.cpp
-          report/stn/explain_report.cpp report/stn/info_report.cpp
+          report/stn/explain_report.cpp report/stn/info_report.cpp report/stn/session.cpp
   TICKED_LINKS io execution)
 stn_layer(draw TICKED
   SOURCES draw/stn/drawing.cpp draw/stn/dot_writer.cpp draw/stn/timeline.cpp
@@ -128,13 +128,13 @@ set(STN_PUBLIC_HEADERS
   io/stn/apsp_writer.hpp io/stn/observations.hpp
   algorithms/stn/consistency.hpp algorithms/stn/dijkstra.hpp algorithms/stn/monotone_queue.hpp
   algorithms/stn/apsp.hpp algorithms/stn/rigid.hpp algorithms/stn/minimize.hpp
-  algorithms/stn/schedule.hpp algorithms/stn/explain.hpp
+  algorithms/stn/schedule.hpp algorithms/stn/explain.hpp algorithms/stn/incremental.hpp
   stnu/stn/controllability.hpp
   execution/stn/dispatcher.hpp execution/stn/executive.hpp execution/stn/stnu_execution.hpp
   plan/stn/plan.hpp plan/stn/rmpl.hpp
   report/stn/report.hpp report/stn/controllability_report.hpp report/stn/dispatch_trace.hpp
   report/stn/answers.hpp report/stn/explain_report.hpp
-  report/stn/info_report.hpp
+  report/stn/info_report.hpp report/stn/session.hpp
   draw/stn/drawing.hpp draw/stn/dot_writer.hpp draw/stn/timeline.hpp)
 install(FILES ${STN_PUBLIC_HEADERS} DESTINATION include/stn)
 install(EXPORT stnTargets NAMESPACE stn:: DESTINATION lib/cmake/stn)

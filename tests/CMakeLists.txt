@@ -27,6 +27,8 @@ set(STN_TICKED_TESTS
   test_constraint_source.cpp
   test_foreign.cpp
   test_explain.cpp
+  test_incremental.cpp
+  test_session.cpp
   test_controllability.cpp
   test_stnu_execution.cpp
   test_pair_naming.cpp

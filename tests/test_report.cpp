@@ -11,10 +11,6 @@ using namespace stn;
 
 namespace {
 
-JsonNode parsed(const std::string& text) {
-  return parse_json_tree(text, 0, text.size());
-}
-
 /// The exact ticks of a number the report wrote, in the network's scale.
 Ticks ticks_of(const Network& network, const JsonNode& number) {
   REQUIRE(number.kind == JsonNode::Kind::number);
@@ -33,7 +29,7 @@ TEST_CASE("report::consistency_json says what the oracle says, with evidence tha
     const auto witness = result.consistent()
                              ? schedule_from_potentials(result.potential, network.origin)
                              : std::vector<Ticks>{};
-    const auto answer = parsed(consistency_json(network, graph, result, witness));
+    const auto answer = test::json_of(consistency_json(network, graph, result, witness));
     CAPTURE(round);
     const bool inconsistent = test::floyd_warshall(network).negative_cycle;
     REQUIRE(answer.member("consistent")->text == (inconsistent ? "false" : "true"));
