@@ -13,6 +13,7 @@ set(STN_CLI_SOURCES
   cli/cmd_compile.cpp
   cli/cmd_convert.cpp
   cli/cmd_gen.cpp
+  cli/cmd_session.cpp
   cli/cmd_info.cpp
 )
 # The source revision for `stn --version`, looked up at every build.
@@ -35,6 +36,9 @@ foreach(width ${STN_TICK_WIDTHS})
   set_target_properties(stn_cli${width} PROPERTIES UNITY_BUILD_BATCH_SIZE 16)
   if(width STREQUAL "128")
     target_compile_definitions(stn_cli${width} PRIVATE STN_WIDE_TICKS)
+  endif()
+  if(STN_WIDE_TICKS)
+    target_compile_definitions(stn_cli${width} PRIVATE STN_WITH_WIDE_TICKS)
   endif()
 endforeach()
 

@@ -22,7 +22,7 @@ using Setup = void (*)(CLI::App&, int&);
 constexpr Setup kCommands[] = {
     stn_cli::setup_check,    stn_cli::setup_apsp, stn_cli::setup_minimize, stn_cli::setup_schedule,
     stn_cli::setup_dispatch, stn_cli::setup_dot,  stn_cli::setup_explain,  stn_cli::setup_compile,
-    stn_cli::setup_convert,  stn_cli::setup_gen,  stn_cli::setup_info,
+    stn_cli::setup_convert,  stn_cli::setup_gen,  stn_cli::setup_info,     stn_cli::setup_session,
 };
 
 /// The subcommand called `name`, or nullptr.
@@ -127,7 +127,7 @@ void describe_ticks64(CLI::App& app, int& status) {
 #endif
   app.description(
       "Simple Temporal Networks from the shell: check, apsp, minimize, schedule, dispatch, dot, "
-      "explain, compile, convert, gen, info.");
+      "explain, compile, convert, gen, info, session.");
   app.name("stn");
   app.set_version_flag("--version", std::string("stn ") + STN_VERSION + " (source " + STN_REVISION +
                                         "; " + STN_CGRAPH_BUILT + ")");

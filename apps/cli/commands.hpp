@@ -19,6 +19,7 @@ void setup_dot(CLI::App& stn, int& status);
 void setup_compile(CLI::App& stn, int& status);
 void setup_explain(CLI::App& stn, int& status);
 void setup_info(CLI::App& stn, int& status);
+void setup_session(CLI::App& stn, int& status);
 
 }  // namespace STN_TICKS
 }  // namespace stn_cli

@@ -71,6 +71,10 @@ const std::map<std::string, std::vector<Example>> kExamples = {
     {"info",
      {{"stn info data/formats/rovers.stnu", "what the file holds, and the cheap answers"},
       {"stn info --format json data/lecture-abcd.json | jq .timepoints", "as JSON"}}},
+    {"session",
+     {{"stn session data/lecture-abcd.json < data/session/lecture.jsonl",
+       "changes and questions, one JSON answer per line"},
+      {"stn session --origin start", "start empty, for a planner to talk to on a pipe"}}},
 };
 
 /// For a command whose footer does not say its own.

@@ -21,6 +21,7 @@
 #include "stn/observations.hpp"
 #include "stn/reader.hpp"
 #include "stn/report.hpp"
+#include "stn/session.hpp"
 #include "stn/stnu_execution.hpp"
 #include "stn/tick_scale.hpp"
 #include "stn/writer.hpp"
@@ -161,6 +162,21 @@ class Executive final : public Execution {
   std::unique_ptr<stn::Trace> trace_;
 };
 
+class Session final : public SessionEngine {
+ public:
+  explicit Session(stn::Session session) : session_(std::move(session)) {}
+  [[nodiscard]] std::string answer(const std::string& request, std::uint64_t line) override {
+    return session_.answer(request, line);
+  }
+  [[nodiscard]] const std::vector<std::string>& history() const override {
+    return session_.history();
+  }
+  [[nodiscard]] unsigned tick_bits() const override { return sizeof(stn::Ticks) * 8; }
+
+ private:
+  stn::Session session_;
+};
+
 class NetworkHandle final : public Handle {
  public:
   explicit NetworkHandle(stn::Network network) : network_(std::move(network)) {
@@ -293,6 +309,14 @@ class NetworkHandle final : public Handle {
     if (!form) return no;
     executive = std::make_unique<Executive>(std::move(*form), network_.contingent_count() > 0,
                                             pick_of("pick", pick), seed);
+    return {};
+  }
+
+  [[nodiscard]] Reply session(std::unique_ptr<SessionEngine>& session) const override {
+    computable();
+    auto opened = stn::open_session(network_, true);
+    if (!opened.session) return {opened.refusal.status, opened.refusal.report};
+    session = std::make_unique<Session>(std::move(*opened.session));
     return {};
   }
 

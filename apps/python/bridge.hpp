@@ -47,6 +47,18 @@ class Execution {
   [[nodiscard]] virtual std::string schedule() const = 0;
 };
 
+/// An incremental network (`stn session`): each request a JSON line, each answer one.
+class SessionEngine {
+ public:
+  virtual ~SessionEngine() = default;
+  /// The answer to `request` (`line` counts from 1). Throws stn::WiderTicksNeeded in int64
+  /// ticks when a number of it needs wider ones: replaying history() on a 128-bit session of
+  /// the same network makes the same state.
+  [[nodiscard]] virtual std::string answer(const std::string& request, std::uint64_t line) = 0;
+  [[nodiscard]] virtual const std::vector<std::string>& history() const = 0;
+  [[nodiscard]] virtual unsigned tick_bits() const = 0;
+};
+
 /// A network read or built, with what the reader said.
 struct Read {
   std::unique_ptr<Handle> network;
@@ -84,6 +96,9 @@ class Handle {
   [[nodiscard]] virtual Reply execution(const std::string& pick, std::uint64_t seed,
                                         unsigned threads, int decimals,
                                         std::unique_ptr<Execution>& executive) const = 0;
+  /// A session starting from the network; status 1 and check's answer when it is
+  /// inconsistent.
+  [[nodiscard]] virtual Reply session(std::unique_ptr<SessionEngine>& session) const = 0;
   /// `dispatch --simulate --format json`: the trace's lines, then (status 0) the times.
   [[nodiscard]] virtual Reply simulate(const Simulate& options,
                                        std::vector<std::string>& trace) const = 0;

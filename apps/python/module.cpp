@@ -63,6 +63,33 @@ auto widening(const Handle& h, const Call& call) {
   }
 }
 
+/// A session and what it needs to go on in 128-bit ticks: the network it started from.
+struct Session {
+  std::unique_ptr<stn_python::SessionEngine> engine;
+  std::string start;  ///< STN JSON
+  std::uint64_t line = 0;
+
+  /// The answer to one request; when its numbers need wider ticks, the session goes on in a
+  /// 128-bit one, made from the start by replaying every change so far.
+  std::string answer(const std::string& request) {
+    ++line;
+    try {
+      return engine->answer(request, line);
+    } catch (const stn::WiderTicksNeeded&) {
+      if (wide() == nullptr)
+        throw stn::Error(
+            "this request needs 128-bit ticks, which this build of stn leaves out (configured "
+            "with -DSTN_WIDE_TICKS=OFF)");
+      const auto again = wide()->read_text("<network>", start, "json", false, false, false);
+      std::unique_ptr<stn_python::SessionEngine> wider;
+      (void)again.network->session(wider);  // consistent: the narrow one started
+      for (const auto& change : engine->history()) (void)wider->answer(change, 0);
+      engine = std::move(wider);
+      return engine->answer(request, line);
+    }
+  }
+};
+
 py::tuple read_reply(Read read) {
   return py::make_tuple(std::unique_ptr<Handle>(std::move(read.network)), read.warnings,
                         read.notes);
@@ -97,6 +124,17 @@ PYBIND11_MODULE(_stn, m) {
           py::arg("event"), py::arg("time"), py::arg("observed"))
       .def_property_readonly("done", &stn_python::Execution::done)
       .def("schedule", &stn_python::Execution::schedule);
+
+  py::class_<Session>(m, "Session")
+      .def(
+          "answer",
+          [](Session& session, const std::string& request) {
+            py::gil_scoped_release release;
+            return session.answer(request);
+          },
+          py::arg("request"))
+      .def_property_readonly("tick_bits",
+                             [](const Session& session) { return session.engine->tick_bits(); });
 
   py::class_<Handle>(m, "Handle")
       .def_property_readonly("tick_bits", &Handle::tick_bits)
@@ -181,6 +219,19 @@ PYBIND11_MODULE(_stn, m) {
             return py::make_tuple(reply.status, reply.json, std::move(executive));
           },
           py::arg("pick"), py::arg("seed"), py::arg("threads"), py::arg("decimals"))
+      .def("session",
+           [](const Handle& h) {
+             Session session;
+             Reply reply;
+             {
+               py::gil_scoped_release release;
+               std::vector<std::string> dropped;
+               session.start = h.dumps("json", dropped);
+               reply = h.session(session.engine);
+             }
+             return py::make_tuple(reply.status, reply.json,
+                                   reply.status == 0 ? py::cast(std::move(session)) : py::none());
+           })
       .def(
           "simulate",
           [](const Handle& h, const std::string& pick, const std::string& nature,

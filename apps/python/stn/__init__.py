@@ -29,7 +29,7 @@ from . import _stn
 __all__ = [
     "Error", "No", "Inconsistent", "Uncontrollable", "Network", "Constraint", "read", "loads",
     "check", "apsp", "minimize", "schedule", "simulate", "explain", "generate", "Dispatcher",
-    "Refused",
+    "Refused", "Session",
     "FORMATS",
 ]
 
@@ -526,6 +526,115 @@ class Dispatcher:
     def schedule(self) -> dict:
         """The time of every event so far (None: not yet run)."""
         return _parsed(self._executive.schedule())
+
+
+class Session:
+    """An incremental network, as ``stn session`` keeps one: constraints added, tightened and
+    removed one at a time, ``push``/``pop`` to undo, and questions answered in time
+    proportional to what they touch (a feasible schedule is kept through every change). Each
+    method sends one request of the session protocol and returns its answer (a dict, as the
+    command prints it); ``request`` sends any request as a dict or a JSON line and returns the
+    answer as it is, ``{"ok": false, ...}`` included. The other methods raise ``stn.Error``
+    for a bad request (nothing changed). A constraint that would make the network
+    inconsistent is not added: its answer says ``"consistent": False`` with the conflict.
+    Raises Inconsistent when the network it starts from is."""
+
+    def __init__(self, net: Optional[Network] = None, *, origin: Optional[str] = None):
+        start = Network() if net is None else net
+        if not isinstance(start, Network):
+            raise TypeError(f"expected a stn.Network or None, got {type(start).__name__}")
+        if origin is not None:
+            start = loads(start.dumps("json"))
+            start.origin = origin
+        status, text, session = _network(start).session()
+        if status != 0:
+            _refused(status, text)
+        self._session = session
+
+    @property
+    def tick_bits(self) -> int:
+        """64, or 128 once a number has needed 128-bit ticks."""
+        return self._session.tick_bits
+
+    def request(self, request: Union[dict, str]) -> dict:
+        """Sends one request (a dict, or its JSON text) and returns the answer."""
+        text = request if isinstance(request, str) else _json_text(request)
+        return _parsed(self._session.answer(text))
+
+    def _ask(self, request: dict) -> dict:
+        answer = self.request(request)
+        if not answer["ok"]:
+            raise Error(answer["error"])
+        del answer["ok"]
+        return answer
+
+    @staticmethod
+    def _bounds(lower: Bound, upper: Bound) -> list:
+        return [None if text is None else decimal.Decimal(text)
+                for text in (_bound_text(lower, "lower"), _bound_text(upper, "upper"))]
+
+    def add(self, frm: str, to: str, lower: Bound = None, upper: Bound = None, *,
+            id: Optional[str] = None, contingent: bool = False,
+            label: Optional[str] = None) -> dict:
+        """Adds ``lower <= t(to) - t(frm) <= upper`` unless it conflicts: ``{"consistent":
+        True}``, or ``{"consistent": False, "sum", "conflict": [arcs]}`` (not added)."""
+        request: dict = {"op": "add", "from": frm, "to": to, "bounds": self._bounds(lower, upper)}
+        if id is not None:
+            request["id"] = id
+        if contingent:
+            request["contingent"] = True
+        if label is not None:
+            request["label"] = label
+        return self._ask(request)
+
+    def remove(self, id: str) -> None:
+        """Removes the constraint with this id."""
+        self._ask({"op": "remove", "id": id})
+
+    def tighten(self, id: str, lower: Bound = None, upper: Bound = None) -> dict:
+        """Gives the constraint new bounds (tighter or looser), unless they conflict."""
+        return self._ask({"op": "tighten", "id": id, "bounds": self._bounds(lower, upper)})
+
+    def push(self) -> int:
+        """A point to return to; returns the depth."""
+        return self._ask({"op": "push"})["depth"]
+
+    def pop(self) -> int:
+        """Undoes every change since the last push; returns the depth."""
+        return self._ask({"op": "pop"})["depth"]
+
+    def bound(self, frm: str, to: str) -> list:
+        """The tightest bounds ``[lower, upper]`` on ``t(to) - t(frm)`` (None: unbounded)."""
+        return self._ask({"op": "bound", "from": frm, "to": to})["bounds"]
+
+    def window(self, tp: str) -> list:
+        """The timepoint's window ``[earliest, latest]`` from the origin (as stn schedule)."""
+        return self._ask({"op": "window", "timepoint": tp})["window"]
+
+    def schedule(self) -> dict:
+        """A time for every timepoint that meets every constraint."""
+        return self._ask({"op": "schedule"})["schedule"]
+
+    def explain(self, frm: Optional[str] = None, to: Optional[str] = None) -> dict:
+        """As stn.explain on the network now."""
+        request: dict = {"op": "explain"}
+        if frm is not None:
+            request["from"] = frm
+        if to is not None:
+            request["to"] = to
+        return self._ask(request)["explain"]
+
+    def check(self) -> dict:
+        """As stn.check on the network now (dynamic controllability with contingent links)."""
+        return self._ask({"op": "check"})["check"]
+
+    def network(self) -> Network:
+        """The network now, as a Network of its own."""
+        return loads(_json_text(self._ask({"op": "dump"})["network"]))
+
+    def stats(self) -> dict:
+        """Sizes (timepoints, constraints, arcs, depth) and counters of the engine."""
+        return self._ask({"op": "stats"})
 
 
 _FAMILIES = ("random", "chains", "jobshop", "grid", "scalefree", "chordal", "workers")

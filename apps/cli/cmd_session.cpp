@@ -1,0 +1,197 @@
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <utility>
+
+#include "cli/commands.hpp"
+#include "cli/common.hpp"
+#include "cli/session_resume.hpp"
+#include "stn/error.hpp"
+#include "stn/session.hpp"
+
+namespace stn_cli {
+inline namespace STN_TICKS {
+
+namespace {
+
+struct SessionOptions {
+  std::string file;  // empty: start from an empty network
+  stn::FileFormat from = stn::FileFormat::automatic;
+  stn::ForeignOptions foreign;
+  std::string origin;
+  bool timings = false;
+};
+
+/// How long the requests of each op took to answer, for --timings.
+class Timings {
+ public:
+  void record(const std::string& op, std::chrono::nanoseconds took) {
+    for (auto& [name, samples] : ops_) {
+      if (name == op) return samples.push_back(took.count());
+    }
+    ops_.push_back({op, {took.count()}});
+  }
+  /// A line per op: how many, the median, the 99th percentile and the longest, in microseconds.
+  [[nodiscard]] std::string text() {
+    std::string text;
+    for (auto& [name, taken] : ops_) {
+      auto& samples = taken;
+      std::sort(samples.begin(), samples.end());
+      auto at = [&samples](double share) {
+        const auto k = static_cast<std::size_t>(share * static_cast<double>(samples.size() - 1));
+        return micros(samples[k]);
+      };
+      text += "stn: timings: " + (name.empty() ? std::string("(bad)") : name) + " " +
+              std::to_string(samples.size()) + " requests, median " + at(0.5) +
+              " us, 99th percentile " + at(0.99) + " us, longest " + at(1.0) + " us\n";
+    }
+    return text;
+  }
+
+ private:
+  static std::string micros(std::int64_t nanoseconds) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f", static_cast<double>(nanoseconds) / 1000.0);
+    return text;
+  }
+  std::vector<std::pair<std::string, std::vector<std::int64_t>>> ops_;
+};
+
+/// A request longer than this is answered with an error, unread: no line may take the memory.
+constexpr std::size_t kMaxRequest = std::size_t{16} << 20;
+
+/// Reads the next line of `in` into `line` (without its newline); false at the end. A line
+/// longer than kMaxRequest is skipped to its end and `line` holds nothing, `too_long` set.
+bool next_line(std::FILE* in, std::string& line, bool& too_long) {
+  line.clear();
+  too_long = false;
+  char chunk[1 << 16];
+  bool any = false;
+  while (std::fgets(chunk, sizeof chunk, in) != nullptr) {
+    any = true;
+    std::string_view part(chunk);
+    const bool ends = !part.empty() && part.back() == '\n';
+    if (ends) part.remove_suffix(1);
+    if (!too_long) line.append(part);
+    if (line.size() > kMaxRequest) too_long = true, line.clear();
+    if (ends) break;
+  }
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  return any;
+}
+
+bool is_regular_file(std::FILE* out) {
+  struct stat status {};
+  return ::fstat(::fileno(out), &status) == 0 && S_ISREG(status.st_mode);
+}
+
+stn::Network starting_network(const SessionOptions& options) {
+  stn::Network network;
+  if (!options.file.empty()) {
+    if (options.file == "-")
+      throw stn::Error(
+          "the session reads its requests on standard input: give the network as a FILE");
+    network = load_network({options.file, options.from, options.foreign}, Use::stnu);
+  }
+  if (!options.origin.empty()) network.origin = network.timepoints.intern(options.origin);
+  return network;
+}
+
+int run_session(const SessionOptions& options) {
+  auto opened = stn::open_session(starting_network(options), false);
+  if (!opened.session) {
+    std::cerr << opened.refusal.report;
+    return opened.refusal.status;
+  }
+  auto& session = *opened.session;
+  const bool flush = !is_regular_file(stdout);
+  std::string line, answer;
+  bool too_long = false;
+  Timings timings;
+  std::uint64_t number = 0;
+  bool held = false;  // `line` holds a request read before: the one a narrower session passed on
+  if (session_resume) {
+    // Going on from a session in int64 ticks: its changes again, silently, then its request.
+    for (const auto& change : session_resume->history) (void)session.answer(change, 0);
+    line = std::move(session_resume->pending);
+    number = session_resume->line - 1;
+    held = true;
+    session_resume.reset();
+  }
+  while (std::exchange(held, false) || next_line(stdin, line, too_long)) {
+    ++number;
+    if (too_long) {
+      answer = R"({"ok": false, "error": "the request is longer than 16 MiB", "line": )" +
+               std::to_string(number) + "}";
+    } else if (line.find_first_not_of(" \t") == std::string::npos) {
+      continue;  // a blank line is no request
+    } else {
+      try {
+        const auto started = std::chrono::steady_clock::now();
+        answer = session.answer(line, number);
+        if (options.timings)
+          timings.record(session.last_op(), std::chrono::steady_clock::now() - started);
+      } catch (const stn::WiderTicksNeeded&) {
+#ifdef STN_WITH_WIDE_TICKS
+        // main.cpp runs the command again in 128-bit ticks, which goes on from here.
+        std::fflush(stdout);
+        session_resume = SessionResume{session.history(), line, number};
+        throw;
+#else
+        answer = R"x({"ok": false, "error": "a number of this request needs 128-bit ticks, )x"
+                 R"x(which this build of stn leaves out (configured with -DSTN_WIDE_TICKS=OFF)", )x"
+                 R"x("line": )x" +
+                 std::to_string(number) + "}";
+#endif
+      }
+    }
+    answer += '\n';
+    std::fwrite(answer.data(), 1, answer.size(), stdout);
+    if (flush) std::fflush(stdout);
+  }
+  std::fflush(stdout);
+  if (options.timings) std::cerr << timings.text();
+  return kExitOk;
+}
+
+}  // namespace
+
+void setup_session(CLI::App& stn, int& status) {
+  auto options = std::make_shared<SessionOptions>();
+  auto* command = stn.add_subcommand(
+      "session", "An incremental network that answers requests (JSON lines) as it changes");
+  command->footer(
+      "Reads requests on standard input, one JSON object per line, and writes one JSON object\n"
+      "per request on standard output, in order (flushed after each unless it is a file):\n\n"
+      "  {\"op\": \"add\", \"id\": \"c1\", \"from\": \"A\", \"to\": \"B\", \"bounds\": [2, 5]}\n"
+      "      {\"ok\": true, \"consistent\": true}       (timepoints are made by use)\n"
+      "  {\"op\": \"add\", \"id\": \"c2\", \"from\": \"B\", \"to\": \"A\", \"bounds\": [1, 3]}\n"
+      "      {\"ok\": true, \"consistent\": false, \"sum\": -3, \"conflict\": [...]}  (not added)\n"
+      "  {\"op\": \"bound\", \"from\": \"A\", \"to\": \"B\"}   {\"ok\": true, \"bounds\": [2, "
+      "5]}\n\n"
+      "ops: add (id, from, to, bounds, contingent, label), remove (id or constraint),\n"
+      "tighten (id or constraint, bounds: tighter or looser), push, pop (undo since the push),\n"
+      "bound (from, to), window (timepoint), schedule, explain (from, to: as `stn explain`),\n"
+      "check (as `stn check`), dump (format), stats, hello (the protocol version). \"tag\" is\n"
+      "echoed. A bad request is answered {\"ok\": false, \"error\": ..., \"line\": N} and changes\n"
+      "nothing; the session goes on until the end of its input. The README has a transcript.\n\n"
+      "Exit status: 0 at the end of the input, 1 when FILE is inconsistent (the conflict is on\n"
+      "standard error), 2 bad usage or input, 3 internal error.");
+  command->add_option("FILE", options->file,
+                      "the network to start from (any format of `stn convert --help`); none: an "
+                      "empty one");
+  add_from_option(*command, options->from);
+  add_foreign_options(*command, options->foreign);
+  command->add_option("--origin", options->origin,
+                      "the timepoint that windows and schedules are relative to (made if new)");
+  command->add_flag("--timings", options->timings,
+                    "at the end, how long the requests of each op took to answer (median, 99th "
+                    "percentile, longest), on standard error");
+  on_run(*command, options, status, run_session);
+}
+
+}  // namespace STN_TICKS
+}  // namespace stn_cli
