@@ -404,3 +404,93 @@ def test_dispatcher_refuses_as_dispatch_does():
     step = executive.next()
     executive.execute(step["event"], step["time"])
     assert executive.schedule["A"] == 0 and not executive.done
+
+
+def session_stream(names, count, seed):
+    """Random requests of every op over `names` (and a few new timepoints), as JSON lines."""
+    rng = random.Random(seed)
+    lines = []
+    for k in range(count):
+        a, b = rng.choice(names + ["n1", "n2"]), rng.choice(names + ["n1"])
+        roll = rng.random()
+        if roll < 0.4:
+            low = rng.randrange(-20, 20)
+            bounds = [low, low + rng.randrange(0, 30)]
+            if rng.random() < 0.2:
+                bounds[rng.randrange(2)] = None
+            if rng.random() < 0.2:
+                bounds[1] = f"{bounds[1]}.5" if bounds[1] is not None else None
+            lines.append(json.dumps({"op": "add", "id": f"q{k}", "from": a, "to": b}) [:-1]
+                         + ", \"bounds\": [" + ", ".join("null" if x is None else str(x) for x in bounds) + "]}")
+        elif roll < 0.5:
+            lines.append(json.dumps({"op": "remove", "id": f"q{rng.randrange(k + 1)}"}))
+        elif roll < 0.6:
+            lines.append(json.dumps({"op": rng.choice(["push", "pop"])}))
+        elif roll < 0.75:
+            lines.append(json.dumps({"op": "bound", "from": a, "to": b, "tag": k}))
+        elif roll < 0.85:
+            lines.append(json.dumps({"op": "window", "timepoint": a}))
+        elif roll < 0.9:
+            lines.append(json.dumps({"op": rng.choice(["schedule", "stats", "check", "hello"])}))
+        else:
+            lines.append(json.dumps({"op": "add", "from": a})[: rng.randrange(5, 20)])  # garbage
+    return lines
+
+
+@pytest.mark.parametrize("path", [p for p in NETWORK_FILES if p.suffix == ".json"][:12], ids=lambda p: p.name)
+def test_session_answers_as_stn_session(path):
+    network = stn.read(path)
+    status, out, err = cli("session", str(path), stdin=b"")
+    if status != 0:
+        with pytest.raises(stn.Inconsistent if status == 1 else stn.Error):
+            stn.Session(network)
+        return
+    lines = session_stream(network.timepoints or ["a"], 120, len(path.name))
+    status, out, err = cli("session", str(path), stdin="".join(line + "\n" for line in lines).encode())
+    assert status == 0, err
+    session = stn.Session(network)
+    expected = out.splitlines()
+    assert len(expected) == len(lines)
+    for line, answer in zip(lines, expected):
+        assert session.request(line) == parsed(answer), line
+
+
+def test_session_methods():
+    session = stn.Session(origin="start")
+    assert session.request({"op": "hello"}) == {"ok": True, "protocol": 1, "timepoints": 1,
+                                                "constraints": 0}
+    assert session.add("start", "a", 1, 5, id="sa") == {"consistent": True}
+    assert session.add("a", "b", decimal.Decimal("0.5"), None, id="ab") == {"consistent": True}
+    assert session.bound("start", "b") == [decimal.Decimal("1.5"), None]
+    assert session.window("b") == [decimal.Decimal("1.5"), None]
+    assert session.push() == 1
+    refused = session.add("b", "start", 0, 1)
+    assert refused["consistent"] is False and refused["conflict"][0]["from"] == "start"
+    session.tighten("sa", 2, 3)
+    assert session.window("a") == [2, 3]
+    assert session.pop() == 0
+    assert session.window("a") == [1, 5]
+    session.remove("ab")
+    assert session.stats()["constraints"] == 1
+    assert session.check()["consistent"] is True
+    assert session.explain("start", "a")["upper"]["bound"] == 5
+    assert set(session.schedule()) == {"start", "a", "b"}
+    assert [c.id for c in session.network().constraints] == ["sa"]
+    with pytest.raises(stn.Error, match="no constraint has id"):
+        session.remove("ab")
+    with pytest.raises(stn.Error, match="pop without a push"):
+        session.pop()
+    assert session.request("{bad")["ok"] is False
+
+
+def test_session_goes_on_in_wider_ticks():
+    session = stn.Session(stn.read(ROOT / "data" / "lecture-abcd.json"))
+    assert session.tick_bits == 64
+    before = session.bound("A", "D")
+    session.push()
+    assert session.add("A", "E", 0, "100000000000000000000", id="far")["consistent"] is True
+    assert session.tick_bits == 128
+    assert session.bound("A", "E") == [0, 100000000000000000000]
+    assert session.bound("A", "D") == before
+    session.pop()
+    assert session.request({"op": "window", "timepoint": "E"})["ok"] is False
