@@ -87,6 +87,9 @@ else()
 endif()
 add_subdirectory(lib)
 add_subdirectory(apps)
+# The library's time per request of an incremental network, for scripts/bench (built on demand).
+add_executable(stn_session_latency EXCLUDE_FROM_ALL bench/session_latency.cpp)
+target_link_libraries(stn_session_latency PRIVATE stn_all64 ${STN_CGRAPH})
 
 include(CTest)
 if(BUILD_TESTING)

@@ -11,7 +11,9 @@ same alternation: its ratio column is new / baseline, an A/B of a change. The "e
 compare dispatch and greedy schedules with minimize on the same file, the "explain" rows explain
 with check on the same file; a row times one observed event's answer through
 `stn dispatch --observe -` (bench/observe_latency.cpp); the "python" rows time the Python module
-in-process beside the command line as a subprocess (bench/python_calls.py).
+in-process beside the command line as a subprocess (bench/python_calls.py); the "session" rows
+time `stn session` on a stream of mixed requests (bench/session_stream.py, with unified-planning's
+DeltaSTN beside it when STN_DELTA_STN points at its delta_stn.py).
 """
 import argparse
 import json
@@ -283,6 +285,12 @@ def main():
         python = subprocess.run(["/usr/bin/python3", str(ROOT / "bench/python_calls.py"), str(STN.parents[1]),
                                  *(["--quick"] if options.quick else [])], capture_output=True, text=True)
         for row in python.stdout.splitlines():
+            lines.append(row)
+            print(row, flush=True)
+    if not options.only or "session" in options.only:
+        session = subprocess.run(["/usr/bin/python3", str(ROOT / "bench/session_stream.py"), str(STN), str(CACHE),
+                                  *(["--quick"] if options.quick else [])], capture_output=True, text=True)
+        for row in session.stdout.splitlines():
             lines.append(row)
             print(row, flush=True)
     if options.write:

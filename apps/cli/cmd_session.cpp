@@ -1,6 +1,8 @@
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -63,25 +65,60 @@ class Timings {
 /// A request longer than this is answered with an error, unread: no line may take the memory.
 constexpr std::size_t kMaxRequest = std::size_t{16} << 20;
 
-/// Reads the next line of `in` into `line` (without its newline); false at the end. A line
-/// longer than kMaxRequest is skipped to its end and `line` holds nothing, `too_long` set.
-bool next_line(std::FILE* in, std::string& line, bool& too_long) {
-  line.clear();
-  too_long = false;
-  char chunk[1 << 16];
-  bool any = false;
-  while (std::fgets(chunk, sizeof chunk, in) != nullptr) {
-    any = true;
-    std::string_view part(chunk);
-    const bool ends = !part.empty() && part.back() == '\n';
-    if (ends) part.remove_suffix(1);
-    if (!too_long) line.append(part);
-    if (line.size() > kMaxRequest) too_long = true, line.clear();
-    if (ends) break;
+/// The lines of standard input, read in blocks. `wait` is called before each read that may
+/// block: answers written by then are flushed exactly when the requester may be waiting.
+class Requests {
+ public:
+  /// `pending`: what was read already (by a session in narrower ticks).
+  explicit Requests(std::string pending) : buffer_(std::move(pending)) {}
+
+  /// The next line (without its end) into `line`; false at the end of the input. A line longer
+  /// than kMaxRequest is skipped to its end: `line` empty and `too_long` set.
+  template <typename Wait>
+  bool next(std::string& line, bool& too_long, Wait wait) {
+    line.clear();
+    too_long = false;
+    for (;;) {
+      if (const auto end = buffer_.find('\n', start_); end != std::string::npos) {
+        if (!too_long) line.assign(buffer_, start_, end - start_);
+        start_ = end + 1;
+        break;
+      }
+      if (buffer_.size() - start_ > kMaxRequest) {
+        too_long = true;  // what is read of it so far goes
+        buffer_.clear();
+        start_ = 0;
+      }
+      if (done_) {
+        if (start_ == buffer_.size() && !too_long) return false;
+        if (!too_long) line.assign(buffer_, start_);  // the last line, without its end
+        buffer_.clear();
+        start_ = 0;
+        break;
+      }
+      buffer_.erase(0, start_);
+      start_ = 0;
+      wait();
+      char chunk[1 << 16];
+      const auto got = ::read(STDIN_FILENO, chunk, sizeof chunk);
+      if (got < 0 && errno == EINTR) continue;
+      if (got <= 0) {
+        done_ = true;
+      } else {
+        buffer_.append(chunk, static_cast<std::size_t>(got));
+      }
+    }
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    return true;
   }
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-  return any;
-}
+  /// What is read and not yet taken.
+  [[nodiscard]] std::string rest() const { return buffer_.substr(start_); }
+
+ private:
+  std::string buffer_;
+  std::size_t start_ = 0;
+  bool done_ = false;
+};
 
 bool is_regular_file(std::FILE* out) {
   struct stat status {};
@@ -113,6 +150,7 @@ int run_session(const SessionOptions& options) {
   Timings timings;
   std::uint64_t number = 0;
   bool held = false;  // `line` holds a request read before: the one a narrower session passed on
+  Requests requests(session_resume ? std::move(session_resume->rest) : std::string());
   if (session_resume) {
     // Going on from a session in int64 ticks: its changes again, silently, then its request.
     for (const auto& change : session_resume->history) (void)session.answer(change, 0);
@@ -121,7 +159,10 @@ int run_session(const SessionOptions& options) {
     held = true;
     session_resume.reset();
   }
-  while (std::exchange(held, false) || next_line(stdin, line, too_long)) {
+  const auto wait = [flush] {
+    if (flush) std::fflush(stdout);
+  };
+  while (std::exchange(held, false) || requests.next(line, too_long, wait)) {
     ++number;
     if (too_long) {
       answer = R"({"ok": false, "error": "the request is longer than 16 MiB", "line": )" +
@@ -138,7 +179,7 @@ int run_session(const SessionOptions& options) {
 #ifdef STN_WITH_WIDE_TICKS
         // main.cpp runs the command again in 128-bit ticks, which goes on from here.
         std::fflush(stdout);
-        session_resume = SessionResume{session.history(), line, number};
+        session_resume = SessionResume{session.history(), line, number, requests.rest()};
         throw;
 #else
         answer = R"x({"ok": false, "error": "a number of this request needs 128-bit ticks, )x"
@@ -150,7 +191,6 @@ int run_session(const SessionOptions& options) {
     }
     answer += '\n';
     std::fwrite(answer.data(), 1, answer.size(), stdout);
-    if (flush) std::fflush(stdout);
   }
   std::fflush(stdout);
   if (options.timings) std::cerr << timings.text();
@@ -165,7 +205,8 @@ void setup_session(CLI::App& stn, int& status) {
       "session", "An incremental network that answers requests (JSON lines) as it changes");
   command->footer(
       "Reads requests on standard input, one JSON object per line, and writes one JSON object\n"
-      "per request on standard output, in order (flushed after each unless it is a file):\n\n"
+      "per request on standard output, in order (flushed whenever it waits for the next\n"
+      "request, unless the output is a file):\n\n"
       "  {\"op\": \"add\", \"id\": \"c1\", \"from\": \"A\", \"to\": \"B\", \"bounds\": [2, 5]}\n"
       "      {\"ok\": true, \"consistent\": true}       (timepoints are made by use)\n"
       "  {\"op\": \"add\", \"id\": \"c2\", \"from\": \"B\", \"to\": \"A\", \"bounds\": [1, 3]}\n"

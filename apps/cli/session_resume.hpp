@@ -15,6 +15,7 @@ struct SessionResume {
   std::vector<std::string> history;  ///< the requests that changed the network, in order
   std::string pending;               ///< the request that needs wider ticks
   std::uint64_t line = 0;            ///< its line
+  std::string rest;                  ///< the input read after it, not yet answered
 };
 
 /// Set by the int64 session before it throws WiderTicksNeeded; taken by the 128-bit one.

@@ -8,28 +8,6 @@
 namespace stn {
 inline namespace STN_TICKS {
 
-namespace {
-
-/// A min-heap of (key, timepoint) on a vector: std::priority_queue keeps the largest first.
-using HeapEntry = std::pair<Ticks, TimepointId>;
-constexpr auto kHeapOrder = [](const HeapEntry& a, const HeapEntry& b) {
-  return a.first > b.first;
-};
-
-void heap_push(std::vector<HeapEntry>& heap, Ticks key, TimepointId v) {
-  heap.emplace_back(key, v);
-  std::push_heap(heap.begin(), heap.end(), kHeapOrder);
-}
-
-HeapEntry heap_pop(std::vector<HeapEntry>& heap) {
-  std::pop_heap(heap.begin(), heap.end(), kHeapOrder);
-  const auto top = heap.back();
-  heap.pop_back();
-  return top;
-}
-
-}  // namespace
-
 IncrementalNetwork::IncrementalNetwork(Network network, std::vector<Ticks> potential)
     : network_(std::move(network)), potential_(std::move(potential)) {
   if (potential_.size() != network_.timepoints.size())
@@ -373,15 +351,10 @@ void IncrementalNetwork::set_potential(TimepointId v, Ticks value) {
 
 void IncrementalNetwork::grow_scratch() {
   const auto n = potential_.size();
-  if (stamp_.size() >= n) return;
-  const auto size = std::max<std::size_t>(n, stamp_.size() * 2);
-  stamp_.resize(size, 0);
-  stamp_back_.resize(size, 0);
-  key_.resize(size);
-  key_back_.resize(size);
-  parent_.resize(size);
-  done_.resize(size);
-  done_back_.resize(size);
+  if (forward_.size() >= n) return;
+  const auto size = std::max<std::size_t>(n, forward_.size() * 2);
+  forward_.resize(size);
+  backward_.resize(size);
 }
 
 std::optional<NegativeCycle> IncrementalNetwork::satisfy(const CycleArc& arc) {
@@ -391,37 +364,39 @@ std::optional<NegativeCycle> IncrementalNetwork::satisfy(const CycleArc& arc) {
   if (potential_[v] <= reach) return std::nullopt;
   if (u == v) return NegativeCycle{{arc}, arc.weight};
   // key(x): how far x's potential must drop (negative). The keys of a search from v over
-  // reduced weights, which are >= 0 for every arc already in: each timepoint settles once.
+  // reduced weights, which are >= 0 for every arc already in: each timepoint settles once, in
+  // order of its key, so that a monotone queue serves.
   ++epoch_;
-  heap_.clear();
+  const auto first = reach - potential_[v];
+  queue_.reset(first);
   auto offer = [&](TimepointId x, Ticks key, std::uint32_t via) {
-    if (stamp_[x] != epoch_) {
-      stamp_[x] = epoch_;
-      done_[x] = false;
-    } else if (done_[x] || key >= key_[x]) {
-      return;
-    }
-    key_[x] = key;
-    parent_[x] = via;
-    heap_push(heap_, key, x);
+    auto& record = visit(forward_, x);
+    if (record.done || (record.parent != 0 && key >= record.key)) return;
+    record.key = key;
+    record.parent = via + 1;  // 0: not offered yet
+    queue_.push(key, x);
   };
-  offer(v, reach - potential_[v], arc.source.packed);
-  while (!heap_.empty()) {
-    const auto [key, x] = heap_pop(heap_);
-    if (done_[x] || key != key_[x]) continue;  // stale
+  offer(v, first, arc.source.packed);
+  while (!queue_.empty()) {
+    const auto top = queue_.top();
+    queue_.pop();
+    const auto x = top.node;
+    auto& record = forward_[x];
+    const auto key = RadixHeap::distance_of(top.key);
+    if (record.done || key != record.key) continue;  // stale
     if (x == u) {
       // The path v .. u and the new arc u -> v weigh `key` < 0 together.
       NegativeCycle cycle{{arc}, key};
       std::vector<CycleArc> path;
       for (auto y = u; y != v;) {
-        const auto a = arc_of(parent_[y]);
+        const auto a = arc_of(forward_[y].parent - 1);
         path.push_back(a);
         y = a.from;
       }
       cycle.arcs.insert(cycle.arcs.end(), path.rbegin(), path.rend());
       return cycle;
     }
-    done_[x] = true;
+    record.done = true;
     const auto moved = stn::add(potential_[x], key);
     set_potential(x, moved);
     for (const auto& e : out_[x]) {
@@ -435,52 +410,53 @@ std::optional<NegativeCycle> IncrementalNetwork::satisfy(const CycleArc& arc) {
 std::optional<Ticks> IncrementalNetwork::distance(TimepointId from, TimepointId to) {
   if (from == to) return Ticks{0};
   ++epoch_;
-  heap_.clear();
-  heap_back_.clear();
+  queue_.reset(0);
+  queue_back_.reset(0);
   // Reduced lengths from `from` forward and to `to` backward; the true length of a path is
-  // its reduced length - potential[from] + potential[to].
-  auto offer = [&](bool forward, TimepointId x, Ticks d) {
-    auto& stamp = forward ? stamp_ : stamp_back_;
-    auto& key = forward ? key_ : key_back_;
-    auto& done = forward ? done_ : done_back_;
-    if (stamp[x] != epoch_) {
-      stamp[x] = epoch_;
-      done[x] = false;
-    } else if (done[x] || d >= key[x]) {
-      return;
-    }
-    key[x] = d;
-    heap_push(forward ? heap_ : heap_back_, d, x);
-  };
+  // its reduced length - potential[from] + potential[to]. `best`: the shortest path seen.
   std::optional<Ticks> best;
-  auto meet = [&](TimepointId x) {
-    if (stamp_[x] == epoch_ && stamp_back_[x] == epoch_) {
-      const auto d = stn::add(key_[x], key_back_[x]);
-      if (!best || d < *best) best = d;
-    }
+  std::size_t queued = 0, queued_back = 0;
+  auto offer = [&](bool forward, TimepointId x, Ticks d) {
+    auto& record = visit(forward ? forward_ : backward_, x);
+    if (record.done || (record.parent != 0 && d >= record.key)) return;
+    record.key = d;
+    record.parent = 1;
+    (forward ? queue_ : queue_back_).push(d, x);
+    ++(forward ? queued : queued_back);
   };
   offer(true, from, 0);
   offer(false, to, 0);
-  auto settle = [&](bool forward) {
-    auto& heap = forward ? heap_ : heap_back_;
-    auto& key = forward ? key_ : key_back_;
-    auto& done = forward ? done_ : done_back_;
-    const auto [d, x] = heap_pop(heap);
-    if (done[x] || d != key[x]) return;
-    done[x] = true;
-    const auto& edges = forward ? out_[x] : in_[x];
-    for (const auto& e : edges) {
+  auto least = [](RadixHeap& queue) { return RadixHeap::distance_of(queue.top().key); };
+  while (!queue_.empty() && !queue_back_.empty()) {
+    // Every path not yet seen is at least as long as the two least keys together.
+    const auto radius = least(queue_), radius_back = least(queue_back_);
+    if (best && stn::add(radius, radius_back) >= *best) break;
+    // The side with the smaller frontier goes on.
+    const bool forward = queued <= queued_back;
+    auto& queue = forward ? queue_ : queue_back_;
+    const auto x = queue.top().node;
+    const auto d = forward ? radius : radius_back;
+    queue.pop();
+    --(forward ? queued : queued_back);
+    auto& record = (forward ? forward_ : backward_)[x];
+    if (record.done || d != record.key) continue;  // stale
+    record.done = true;
+    const auto other_radius = forward ? radius_back : radius;
+    const auto& other_side = forward ? backward_ : forward_;
+    for (const auto& e : forward ? out_[x] : in_[x]) {
       const auto tail = forward ? x : e.other, head = forward ? e.other : x;
       const auto reduced = stn::add(stn::add(e.weight, potential_[tail]), negate(potential_[head]));
-      offer(forward, e.other, stn::add(d, reduced));
-      meet(e.other);
+      const auto k = stn::add(d, reduced);
+      // A path through this arc and what the other side knows of its far end.
+      if (const auto& there = other_side[e.other]; there.stamp == epoch_) {
+        const auto through = stn::add(k, there.key);
+        if (!best || through < *best) best = through;
+      }
+      // Beyond it, a path is at least k and the other side's radius long (its far end not
+      // settled there) or was just counted (settled): when that reaches `best`, no need.
+      if (best && stn::add(k, other_radius) >= *best) continue;
+      offer(forward, e.other, k);
     }
-  };
-  auto top = [](const std::vector<HeapEntry>& heap) { return heap.front().first; };
-  while (!heap_.empty() && !heap_back_.empty()) {
-    // Every path not yet seen is at least as long as the two least keys together.
-    if (best && stn::add(top(heap_), top(heap_back_)) >= *best) break;
-    settle(heap_.size() <= heap_back_.size());
   }
   if (!best) return std::nullopt;
   return stn::add(stn::add(*best, negate(potential_[from])), potential_[to]);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "stn/consistency.hpp"
+#include "stn/monotone_queue.hpp"
 #include "stn/network.hpp"
 #include "stn/tick_width.hpp"
 
@@ -149,14 +150,23 @@ class IncrementalNetwork {
   std::size_t live_ = 0, arcs_ = 0;
   Counters counters_;
 
-  // Scratch of the searches, valid where stamp_[v] == epoch_ (so a search costs what it
-  // touches, not O(n)).
-  std::vector<std::uint32_t> stamp_, stamp_back_;
+  // Scratch of the searches, one record per timepoint and direction, valid where its stamp
+  // is epoch_ (so that a search costs what it touches, not O(n)).
+  struct Visit {
+    std::uint32_t stamp = 0;
+    std::uint32_t parent = 0;  ///< the arc (packed) by which a moved potential came
+    Ticks key = 0;
+    bool done = false;
+  };
+  /// `v`'s record of this search, fresh when it has none yet.
+  Visit& visit(std::vector<Visit>& visits, TimepointId v) {
+    auto& record = visits[v];
+    if (record.stamp != epoch_) record = {epoch_, 0, 0, false};
+    return record;
+  }
+  std::vector<Visit> forward_, backward_;
   std::uint32_t epoch_ = 0;
-  std::vector<Ticks> key_, key_back_;
-  std::vector<std::uint32_t> parent_;  ///< the arc (packed) by which a moved potential came
-  std::vector<std::uint8_t> done_, done_back_;
-  std::vector<std::pair<Ticks, TimepointId>> heap_, heap_back_;
+  RadixHeap queue_, queue_back_;
 };
 
 }  // namespace STN_TICKS

@@ -25,6 +25,10 @@ class RadixHeap {
   static UnsignedTicks key_of(Ticks d) {
     return static_cast<UnsignedTicks>(d) ^ (UnsignedTicks{1} << (kKeyBits - 1));
   }
+  /// The distance of a key: the inverse of key_of.
+  static Ticks distance_of(UnsignedTicks key) {
+    return static_cast<Ticks>(key ^ (UnsignedTicks{1} << (kKeyBits - 1)));
+  }
 
   /// Empties the heap; no key pushed after is below `least`.
   void reset(Ticks least);
