@@ -156,6 +156,8 @@ LATENCY = {"name": "observe 100,000 events, one at a time", "target": "median <=
 def build():
     subprocess.run([str(ROOT / "scripts/setup")], check=True)
     subprocess.run([str(ROOT / "scripts/build"), "build-release"], check=True, stdout=subprocess.DEVNULL)
+    subprocess.run(["cmake", "--build", str(ROOT / "build-release"), "--target", "stn_session_latency"], check=True,
+                   stdout=subprocess.DEVNULL)
     subprocess.run(["cmake", "-S", str(ROOT / "bench"), "-B", str(PEERS), "-DCMAKE_BUILD_TYPE=Release"], check=True,
                    stdout=subprocess.DEVNULL)
     subprocess.run(["cmake", "--build", str(PEERS), "-j", str(os.cpu_count())], check=True, stdout=subprocess.DEVNULL)

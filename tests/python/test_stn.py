@@ -494,3 +494,19 @@ def test_session_goes_on_in_wider_ticks():
     assert session.bound("A", "D") == before
     session.pop()
     assert session.request({"op": "window", "timepoint": "E"})["ok"] is False
+
+
+def test_readme_python_examples(monkeypatch):
+    """The README's Python examples print what it shows (run from the project's root)."""
+    import doctest
+    import re
+    monkeypatch.chdir(ROOT)
+    blocks = re.findall(r"```python\n(.*?)```", (ROOT / "README.md").read_text(), re.S)
+    assert blocks
+    names: dict = {}  # the blocks go on from one another, as a reader's session does
+    for number, block in enumerate(blocks):
+        test = doctest.DocTestParser().get_doctest(block, names, f"README block {number}", "README.md", 0)
+        runner = doctest.DocTestRunner(optionflags=doctest.ELLIPSIS)
+        runner.run(test, clear_globs=False)
+        names.update(test.globs)
+        assert runner.failures == 0, f"README block {number}"

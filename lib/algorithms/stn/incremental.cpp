@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "stn/error.hpp"
+#include "stn/pair_naming.hpp"
 
 namespace stn {
 inline namespace STN_TICKS {
@@ -34,13 +35,7 @@ IncrementalNetwork::IncrementalNetwork(Network network, std::vector<Ticks> poten
 }
 
 Network IncrementalNetwork::snapshot() const {
-  Network copy;
-  copy.name = network_.name;
-  copy.units = network_.units;
-  copy.origin = network_.origin;
-  copy.decimals = network_.decimals;
-  copy.timepoints = network_.timepoints;
-  copy.meta = network_.meta;
+  auto copy = with_header_of(network_);
   copy.constraints.reserve(live_);
   bool annotated = false;
   for (std::uint32_t slot = 0; slot < alive_.size(); ++slot) {
@@ -104,6 +99,11 @@ std::optional<NegativeCycle> IncrementalNetwork::add(const Constraint& constrain
   alive_[slot] = true;
   ++live_;
   trail_.emplace_back(Undo::Kind::added, slot);
+  return link_or_undo(slot, mark);
+}
+
+std::optional<NegativeCycle> IncrementalNetwork::link_or_undo(std::uint32_t slot,
+                                                              std::size_t mark) {
   try {
     if (auto conflict = link_bounds(slot)) {
       ++counters_.conflicts;
@@ -139,18 +139,7 @@ std::optional<NegativeCycle> IncrementalNetwork::set_bounds(std::uint32_t slot, 
   trail_.emplace_back(Undo::Kind::bounds, slot, 0, c.lower, c.upper);
   c.lower = lower;
   c.upper = upper;
-  try {
-    if (auto conflict = link_bounds(slot)) {
-      ++counters_.conflicts;
-      undo_to(mark);
-      return conflict;
-    }
-  } catch (...) {
-    undo_to(mark);
-    throw;
-  }
-  settle();
-  return std::nullopt;
+  return link_or_undo(slot, mark);
 }
 
 std::optional<std::string> IncrementalNetwork::raise_decimals(int places) {

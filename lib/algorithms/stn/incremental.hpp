@@ -120,6 +120,8 @@ class IncrementalNetwork {
   /// the conflict when one cannot be satisfied (then the caller undoes).
   std::optional<NegativeCycle> link_bounds(std::uint32_t slot);
   void unlink_bounds(std::uint32_t slot);
+  /// link_bounds, and on a conflict (or an error) the trail undone down to `mark`.
+  std::optional<NegativeCycle> link_or_undo(std::uint32_t slot, std::size_t mark);
   /// Puts arc `arc` (tail -> head, weight) at the end of its two lists.
   void link(std::uint32_t arc);
   /// Takes `arc` out of its lists (the last of each list moves into its place), and returns
