@@ -2,13 +2,24 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
 namespace stn {
 inline namespace STN_TICKS {
 namespace test {
+
+int scaled(int rounds) {
+  static const int divisor = [] {
+    const char* text = std::getenv("STN_TEST_SCALE");
+    const int value = text != nullptr ? std::atoi(text) : 1;
+    return value > 1 ? value : 1;
+  }();
+  return std::max(1, rounds / divisor);
+}
 
 Oracle floyd_warshall(const Network& network) {
   const auto n = network.timepoints.size();

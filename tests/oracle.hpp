@@ -38,6 +38,11 @@ struct Oracle {
 };
 [[nodiscard]] Oracle floyd_warshall(const Network& network);
 
+/// How many rounds a long property test runs: `rounds`, divided by STN_TEST_SCALE when the
+/// environment sets it (the sanitized build of CI runs every test on a share of the random
+/// networks that the normal build runs them all on). At least 1.
+[[nodiscard]] int scaled(int rounds);
+
 struct RandomOptions {
   int max_timepoints = 8;
   bool consistent = false;  ///< bounds around a hidden schedule

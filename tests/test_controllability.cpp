@@ -57,7 +57,7 @@ TEST_CASE("controllability::check_dynamic_controllability against the closure of
 TEST_CASE("controllability::check_dynamic_controllability against the game, played out") {
   std::mt19937_64 rng(31);
   int controllable = 0, uncontrollable = 0;
-  for (int round = 0; round < 1500; ++round) {
+  for (int round = 0; round < test::scaled(1500); ++round) {
     const auto network = test::random_tiny_stnu(rng);
     CAPTURE(round);
     Ticks span = 0;  // room enough for any strategy: the bounds' magnitudes, summed
@@ -68,14 +68,14 @@ TEST_CASE("controllability::check_dynamic_controllability against the game, play
       CHECK(dynamic(network, algorithm).controllable() == game);
     (game ? controllable : uncontrollable) += 1;
   }
-  CHECK(controllable > 150);
-  CHECK(uncontrollable > 150);
+  CHECK(controllable > test::scaled(150));
+  CHECK(uncontrollable > test::scaled(150));
 }
 
 TEST_CASE("controllability::check_strong_controllability against the vertices of the box") {
   std::mt19937_64 rng(23);
   int strong = 0, weak = 0;
-  for (int round = 0; round < 3000; ++round) {
+  for (int round = 0; round < test::scaled(3000); ++round) {
     const auto network = test::random_stnu(rng, 7);
     CAPTURE(round);
     const auto answer = check_strong_controllability(network);
@@ -92,8 +92,8 @@ TEST_CASE("controllability::check_strong_controllability against the vertices of
       CHECK(sum < 0);
     }
   }
-  CHECK(strong > 300);
-  CHECK(weak > 300);
+  CHECK(strong > test::scaled(300));
+  CHECK(weak > test::scaled(300));
 }
 
 TEST_CASE("controllability::worked examples") {

@@ -119,7 +119,7 @@ TEST_CASE("dispatcher::agrees with the reference executive, step by step") {
   std::mt19937_64 rng(1998);
   const auto picks = {Pick::earliest, Pick::latest, Pick::middle, Pick::random};
   SUBCASE("small random networks, rigid components among them") {
-    for (int round = 0; round < 600; ++round) {
+    for (int round = 0; round < test::scaled(600); ++round) {
       const auto input = test::random_network(rng, test::consistent_options(round, 2, 3, 8));
       const auto form = test::form_of(input);
       CAPTURE(round);

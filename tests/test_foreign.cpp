@@ -120,7 +120,7 @@ std::string json_text(const Network& network) {
 
 TEST_CASE("foreign: random networks through every writer and back") {
   std::mt19937_64 rng(11);
-  for (int round = 0; round < 200; ++round) {
+  for (int round = 0; round < test::scaled(200); ++round) {
     auto network = test::random_network(
         rng, {.max_timepoints = 7, .consistent = round % 2 == 0, .decimals = round % 3 == 0});
     add_contingent_links(network, rng);

@@ -95,7 +95,7 @@ Bound random_bound(std::mt19937_64& rng, Ticks around, Ticks spread) {
 TEST_CASE("incremental: every change answers as Floyd-Warshall on the network it leaves") {
   std::mt19937_64 rng(36);
   int conflicts = 0, adds = 0, pops = 0;
-  for (int round = 0; round < 400; ++round) {
+  for (int round = 0; round < test::scaled(400); ++round) {
     const int size = 1 + static_cast<int>(rng() % (round % 10 == 0 ? 25 : 8));
     auto network = test::random_network(rng, test::consistent_options(round, 5, 1000, size));
     network.decimals = 0;
@@ -190,7 +190,7 @@ TEST_CASE("incremental: every change answers as Floyd-Warshall on the network it
   // The sequences must exercise both outcomes and the undo.
   CHECK(conflicts > adds / 10);
   CHECK(conflicts < adds * 9 / 10);
-  CHECK(pops > 1000);
+  CHECK(pops > test::scaled(1000));
 }
 
 TEST_CASE("incremental: raising the decimals keeps every answer, scaled") {

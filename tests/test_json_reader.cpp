@@ -339,7 +339,7 @@ TEST_CASE("json_reader::read_json: the fast driver reads as nlohmann-json does")
   const std::string alphabet = "{}[],:\"\\ \n0123456789-+.eEatrufnl\x01\xff";
   std::mt19937_64 rng(20261219);
   int errors = 0, read = 0, pieces_taken = 0;
-  for (int round = 0; round < 3000; ++round) {
+  for (int round = 0; round < test::scaled(3000); ++round) {
     test::RandomOptions options;
     options.decimals = round % 2 == 0;
     options.max_timepoints = 6;
@@ -383,9 +383,9 @@ TEST_CASE("json_reader::read_json: the fast driver reads as nlohmann-json does")
     CHECK(fast == outcome_on_two_threads(text, pieces_taken));
     (fast.starts_with("error ") ? errors : read) += 1;
   }
-  CHECK(errors > 500);
-  CHECK(read > 1000);
-  CHECK(pieces_taken > 300);
+  CHECK(errors > test::scaled(500));
+  CHECK(read > test::scaled(1000));
+  CHECK(pieces_taken > test::scaled(300));
 }
 
 TEST_CASE("json_reader::read_json: two threads read as one does") {

@@ -79,7 +79,7 @@ TEST_CASE("network::Timepoints::first_repeat against a scan of every pair") {
   // earlier one, found by comparing each with all before it; every name then found at its
   // first place.
   std::mt19937_64 rng(20261220);
-  for (int round = 0; round < 300; ++round) {
+  for (int round = 0; round < test::scaled(300); ++round) {
     const auto count = round % 10 == 0 ? 3000 + rng() % 3000 : rng() % 60;
     const auto kinds = 1 + count * (1 + rng() % 20);  // few kinds: repeats likely
     Timepoints timepoints;

@@ -214,7 +214,8 @@ TEST_CASE("session: random requests, garbage among them, answer as the oracle on
 
 TEST_CASE("session: an answer quoting a garbled request is valid UTF-8") {
   auto session = open(test::make_network({{"A", "B", "0", "10"}}));
-  for (const std::string garbled : {"\xff\xfe{", "{\"op\": \xc0\xaf}", "\xed\xa0\x80", "\xf4\x90\x80\x80"}) {
+  for (const std::string garbled :
+       {"\xff\xfe{", "{\"op\": \xc0\xaf}", "\xed\xa0\x80", "\xf4\x90\x80\x80"}) {
     const auto answer = session.answer(garbled, 1);
     INFO(answer);
     CHECK(answer_json(answer).member("ok")->text == "false");  // nlohmann checks UTF-8 strictly

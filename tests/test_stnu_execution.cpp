@@ -190,14 +190,14 @@ TEST_CASE("stnu execution: executable timepoints tied [0, 0] to a contingent end
 TEST_CASE("stnu execution: tiny STNUs the game calls DC run against every nature") {
   std::mt19937_64 rng(43);
   int networks = 0;
-  for (int round = 0; round < 600; ++round) {
+  for (int round = 0; round < test::scaled(600); ++round) {
     const auto network = test::random_tiny_stnu(rng);
     if (!test::dc_by_game(network, 40)) continue;
     CAPTURE(round);
     ++networks;
     run_all(network, natures(contingent_links(network), 1000, rng));
   }
-  CHECK(networks > 60);
+  CHECK(networks > test::scaled(60));
 }
 
 TEST_CASE("stnu execution: the workers family, random and extreme natures") {
