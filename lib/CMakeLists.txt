@@ -89,6 +89,7 @@ stn_layer(report TICKED
   SOURCES report/stn/report.cpp report/stn/controllability_report.cpp
           report/stn/dispatch_trace.cpp report/stn/answers.cpp
           report/stn/explain_report.cpp report/stn/info_report.cpp report/stn/session.cpp
+          report/stn/live_run.cpp
   TICKED_LINKS io execution)
 stn_layer(draw TICKED
   SOURCES draw/stn/drawing.cpp draw/stn/dot_writer.cpp draw/stn/timeline.cpp
@@ -134,7 +135,7 @@ set(STN_PUBLIC_HEADERS
   plan/stn/plan.hpp plan/stn/rmpl.hpp
   report/stn/report.hpp report/stn/controllability_report.hpp report/stn/dispatch_trace.hpp
   report/stn/answers.hpp report/stn/explain_report.hpp
-  report/stn/info_report.hpp report/stn/session.hpp
+  report/stn/info_report.hpp report/stn/session.hpp report/stn/live_run.hpp
   draw/stn/drawing.hpp draw/stn/dot_writer.hpp draw/stn/timeline.hpp)
 install(FILES ${STN_PUBLIC_HEADERS} DESTINATION include/stn)
 install(EXPORT stnTargets NAMESPACE stn:: DESTINATION lib/cmake/stn)

@@ -2,7 +2,9 @@
 
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <iostream>
 
@@ -13,6 +15,7 @@
 #include "stn/error.hpp"
 #include "stn/executive.hpp"
 #include "stn/input.hpp"
+#include "stn/live_run.hpp"
 #include "stn/observations.hpp"
 #include "stn/progress.hpp"
 #include "stn/stnu_execution.hpp"
@@ -31,6 +34,7 @@ struct DispatchOptions {
   stn::Pick nature = stn::Pick::random;  ///< with contingent links: nature's durations
   const CLI::Option* nature_option = nullptr;
   const CLI::Option* seed_option = nullptr;
+  const CLI::Option* pick_option = nullptr;
   std::vector<std::string> delays;
   std::string noise;
   std::string observe;
@@ -39,6 +43,7 @@ struct DispatchOptions {
   stn::Enabled enabled = stn::Enabled::changes;  ///< after each observation
   std::string output;
   double time_scale = 1.0;
+  std::string start;  ///< --start: the plan's time when the run begins
   int decimals = 3;
   OutputFormat format = OutputFormat::text;
   unsigned threads = 0;
@@ -47,7 +52,7 @@ struct DispatchOptions {
 stn::SimulationOptions simulation_options(const DispatchOptions& options,
                                           const stn::Network& network) {
   stn::SimulationOptions simulation;
-  simulation.pick = options.pick.pick;  // earliest with --realtime, which refuses --pick
+  simulation.pick = options.pick.pick;
   simulation.seed = options.pick.seed;
   for (const auto& text : options.delays) {
     const auto [event, delay] = stn::parse_delay(text, network);
@@ -96,11 +101,8 @@ int simulate(const DispatchOptions& options, const stn::DispatchableForm& form,
              : kExitNo;
 }
 
-/// Runs an observed event, or says why not.
-using Execute = std::function<std::optional<stn::Refusal>(stn::TimepointId, stn::Ticks)>;
-
 int observe(const DispatchOptions& options, const stn::DispatchableForm& form,
-            const stn::Dispatcher& dispatcher, const Execute& execute, stn::Trace& trace) {
+            const stn::Dispatcher& dispatcher, const stn::Take& execute, stn::Trace& trace) {
   stn::LineStream lines(options.observe);
   stn::ObservationReader observations(lines, form.network);
   int status = kExitOk;
@@ -117,43 +119,58 @@ int observe(const DispatchOptions& options, const stn::DispatchableForm& form,
       continue;
     }
     if (!observed) break;
-    // Subsystems each report their own member of a rigid unit, at the unit's time.
-    if (dispatcher.executed(observed->event) &&
-        dispatcher.time(observed->event) == observed->time &&
-        dispatcher.unit(observed->event).size() > 1) {
-      trace.ran_with_unit(observed->event);
-      continue;
-    }
-    const auto window = trace.window(observed->event);
-    if (const auto refusal = execute(observed->event, observed->time)) {
-      // The state stays as it was: the run goes on.
-      trace.refused(form.network.timepoints.name(observed->event), observed->time, *refusal);
+    // A refused one leaves the state as it was: the run goes on.
+    if (!stn::take_observation(observed->event, observed->time, dispatcher, trace, execute, "",
+                               options.enabled))
       status = kExitNo;
-      continue;
-    }
-    trace.step(observed->event, window, "", options.enabled);
   }
   if (!options.partial && !dispatcher.finished()) {
-    std::string left;
-    for (stn::TimepointId v = 0; v < form.network.timepoints.size(); ++v) {
-      if (!dispatcher.executed(v))
-        left += (left.empty() ? "" : ", ") + form.network.timepoints.name(v);
-    }
     std::cerr << "stn: unfinished: the observations end with events not executed: "
-              << stn::printable(left) << " (--partial if that is meant)\n";
+              << stn::unexecuted(dispatcher) << " (--partial if that is meant)\n";
     status = kExitNo;
   }
   return status;
 }
 
+/// --realtime --observe: the executive on the wall clock, the stream's lines answered as
+/// they come (`executive`: the STNU one, or null).
+/// (`plan_decimals`: the places of the plan's own numbers; the form may have more, for observed
+/// times.)
+template <typename Executive>
+int live(const DispatchOptions& options, int plan_decimals, const stn::DispatchableForm& form,
+         Executive& executive, stn::Trace& trace) {
+  stn::LiveOptions live;
+  for (int k = plan_decimals; k < form.network.decimals; ++k) live.tolerance *= 10;
+  live.time_scale = options.time_scale;
+  live.pick = options.pick.pick;
+  live.seed = options.pick.seed;
+  live.enabled = options.enabled;
+  live.partial = options.partial;
+  if (!options.start.empty()) {
+    // Seconds since the epoch, as `date +%s.%N` prints them: only a clock's, so a double.
+    char* end = nullptr;
+    const double epoch = std::strtod(options.start.c_str(), &end);
+    if (end == options.start.c_str() || *end != '\0' || !(epoch >= 0))
+      throw stn::Error("--start: expected seconds since 1970 (as `date +%s.%N` prints them), got " +
+                       stn::quote_name(options.start));
+    const std::chrono::duration<double> since_epoch =
+        std::chrono::system_clock::now().time_since_epoch();
+    live.start_offset = std::chrono::duration<double>(epoch - since_epoch.count());
+  }
+  stn::LineStream stream(options.observe);
+  return stn::live_run(executive, stream, trace, live,
+                       [](const char* kind, const std::string& message) {
+                         std::cerr << "stn: " << kind << ": " << message << "\n";
+                       });
+}
+
 /// A network with contingent links: its dispatchable form run by the STNU executive, nature
 /// simulated by --nature or observed.
 int dispatch_stnu(const DispatchOptions& options, const stn::Network& network) {
-  if (options.realtime) {
+  if (options.realtime && options.observe.empty()) {
     throw stn::Error(
-        "--realtime: not for a network with contingent links: the executive must observe when "
-        "nature ends each link, which a run on the clock alone cannot (--simulate draws nature's "
-        "durations with --nature; --observe reads them)");
+        "--realtime on a network with contingent links needs --observe: on the clock, nature's "
+        "ends are observed, never drawn (--simulate draws them with --nature, off the clock)");
   }
   if (!options.delays.empty() || !options.noise.empty()) {
     throw stn::Error(std::string(!options.delays.empty() ? "--delay" : "--noise") +
@@ -178,7 +195,9 @@ int dispatch_stnu(const DispatchOptions& options, const stn::Network& network) {
   const auto trace = trace_of(options, form, dispatcher, !options.observe.empty());
   trace->set_executive(executive);
   int status = kExitOk;
-  if (options.observe.empty()) {
+  if (options.realtime) {
+    status = live(options, network.decimals, form, executive, *trace);
+  } else if (options.observe.empty()) {
     // Nature draws from its own stream: the executive's picks do not change its durations.
     stn::StnuSimulation simulation(executive, options.pick.pick,
                                    stn::nature_by(options.nature, options.pick.seed + 1),
@@ -204,6 +223,14 @@ int run_dispatch(const DispatchOptions& options) {
   if (options.observe == "-" && stn::is_standard_input(options.input.file))
     throw stn::Error(
         "--observe -: the plan is read from standard input; give one of them as a file");
+  if (!options.observe.empty() && !options.realtime) {
+    for (const auto* option : {options.pick_option, options.seed_option}) {
+      if (option->count() > 0)
+        throw stn::Error(option->get_name() +
+                         ": with --observe, only on the clock (--realtime), where the "
+                         "executive times its own events; without it every time is observed");
+    }
+  }
   if (options.decimals > stn::kMaxDecimals)
     throw stn::Error("--decimals: at most " + std::to_string(stn::kMaxDecimals));
   // At most a day of wall clock per time unit: a run must end, and its sleeps must be clocks'.
@@ -237,7 +264,9 @@ int run_dispatch(const DispatchOptions& options) {
   if (form.virtual_origin)
     (void)dispatcher.execute(form.origin, 0);  // it precedes everything, at 0
   const auto status =
-      options.observe.empty()
+      options.realtime && !options.observe.empty()
+          ? live(options, network.decimals, form, dispatcher, *trace)
+      : options.observe.empty()
           ? simulate(options, form, dispatcher, *trace)
           : observe(
                 options, form, dispatcher,
@@ -272,6 +301,14 @@ void setup_dispatch(CLI::App& stn, int& status) {
       "                        at the end are listed and exit 1, unless --partial\n"
       "  --realtime            prints `TIME EVENT` when each event is due on the wall clock\n"
       "                        (--time-scale seconds per unit), for pipelines to act on\n"
+      "  --realtime --observe  the live executive: on the clock (from --start), it dispatches\n"
+      "                        its events at the times --pick chooses while the stream (a file,\n"
+      "                        a FIFO, -) reports the others, an STNU's contingent ends among\n"
+      "                        them, each line answered as it arrives (a time still to come is\n"
+      "                        a bad line); a contingent end not reported by the last time its\n"
+      "                        link allows fails the plan (`deadline of C passed`, exit 1). It\n"
+      "                        sleeps until its next event or the next line; a clock that slips\n"
+      "                        more than a tick is said on standard error\n"
       "The modes exclude each other, and options of one mode are refused in another. One event\n"
       "costs its edges in the dispatchable network (times log n), not the plan.\n"
       "With contingent links (an STNU), the executive runs its dispatchable form (stn minimize):\n"
@@ -329,10 +366,15 @@ void setup_dispatch(CLI::App& stn, int& status) {
           ->capture_default_str();
   partial->needs(observe);
   enabled->needs(observe);
-  realtime->excludes(command->get_option("--pick"));
   scale->needs(realtime);
-  for (auto* simulation_only : {simulate, delay, noise, realtime, command->get_option("--pick"),
-                                command->get_option("--seed"), command->get_option("--nature")})
+  command
+      ->add_option("--start", options->start,
+                   "with --realtime: when time 0 is, in seconds since 1970 (`date +%s.%N`; "
+                   "by default the start of the run), so that others can keep the same clock")
+      ->needs(realtime);
+  // --pick and --seed choose the executive's own times: with --observe only on the clock.
+  options->pick_option = command->get_option("--pick");
+  for (auto* simulation_only : {simulate, delay, noise, command->get_option("--nature")})
     observe->excludes(simulation_only);
   command
       ->add_option("--decimals", options->decimals, "decimal places of observed times and delays")

@@ -1,12 +1,14 @@
 #include "stn/input.hpp"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
+#include <climits>
 #include <cstring>
 #include <optional>
 #include <utility>
@@ -183,6 +185,24 @@ std::optional<std::string_view> LineStream::next() {
       throw Error("a line longer than " + std::to_string(kMaxLine) + " bytes", {line_ + 1, 1},
                   name_);
     read_more();
+  }
+}
+
+bool LineStream::ready_by(std::chrono::steady_clock::time_point deadline) {
+  for (;;) {
+    if (fd_ < 0 || buffer_.find('\n', std::max(start_, searched_)) != std::string::npos)
+      return true;
+    searched_ = buffer_.size();  // no line end before it
+    const auto left =
+        std::chrono::ceil<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) return false;
+    pollfd wanted{fd_, POLLIN, 0};
+    const auto got =
+        ::poll(&wanted, 1, static_cast<int>(std::min<std::int64_t>(left.count(), INT_MAX)));
+    if (got < 0 && errno == EINTR) continue;
+    if (got < 0)
+      throw Error(std::string("cannot wait for input: ") + std::strerror(errno), {}, name_);
+    if (got > 0) read_more();  // readable, or the writer has gone: a byte or the end
   }
 }
 

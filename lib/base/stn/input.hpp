@@ -3,6 +3,7 @@
 /// Files (and standard input redirected from one) are mapped: up to 1 GB faulted in at once,
 /// larger ones paged in on demand and released behind the reader. A pipe is read into memory.
 
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -98,6 +99,9 @@ class LineStream {
   /// The next line without its end ('\n'), valid until the next call; nothing at the end.
   /// Throws stn::Error for a read error, or a line longer than kMaxLine bytes.
   [[nodiscard]] std::optional<std::string_view> next();
+  /// Waits, without using the processor, until next() can answer at once (a whole line has
+  /// arrived, or the input has ended), or until `deadline`: true in the first case.
+  [[nodiscard]] bool ready_by(std::chrono::steady_clock::time_point deadline);
   /// The number of the line last given, from 1.
   [[nodiscard]] std::uint64_t line() const { return line_; }
 

@@ -147,6 +147,44 @@ void Trace::due(TimepointId event, Ticks time) {
   }
 }
 
+void Trace::overdue(TimepointId contingent, Ticks latest) {
+  const auto at = form_.network.decimal_text(latest);
+  if (json_) {
+    return line(JsonBuilder::object()
+                    .string("deadline_passed", name(contingent))
+                    .raw("time", at)
+                    .raw("failed", "true")
+                    .text());
+  }
+  line("deadline of " + name(contingent) + " passed at " + at +
+       ": nature's end of its link was not observed in time; the plan has failed");
+}
+
+bool take_observation(TimepointId event, Ticks time, const Dispatcher& dispatcher, Trace& trace,
+                      const Take& take, const std::string& note, Enabled enabled) {
+  if (dispatcher.executed(event) && dispatcher.time(event) == time &&
+      dispatcher.unit(event).size() > 1) {
+    trace.ran_with_unit(event);
+    return true;
+  }
+  const auto window = trace.window(event);
+  if (const auto refusal = take(event, time)) {
+    trace.refused(dispatcher.network().timepoints.name(event), time, *refusal);
+    return false;
+  }
+  trace.step(event, window, note, enabled);
+  return true;
+}
+
+std::string unexecuted(const Dispatcher& dispatcher) {
+  const auto& timepoints = dispatcher.network().timepoints;
+  std::string left;
+  for (TimepointId v = 0; v < timepoints.size(); ++v) {
+    if (!dispatcher.executed(v)) left += (left.empty() ? "" : ", ") + timepoints.name(v);
+  }
+  return printable(left);
+}
+
 bool trace_simulation(Simulation& simulation, Dispatcher& dispatcher, Trace& trace, bool due,
                       ProgressStage* progress) {
   const auto& network = dispatcher.network();

@@ -1,6 +1,8 @@
 #pragma once
 /// The trace `stn dispatch` prints: one line per dispatched unit, as text or JSON lines.
 
+#include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -62,6 +64,9 @@ class Trace {
   /// A member of a rigid unit reported at the time the unit ran: a confirmation, not an error.
   void ran_with_unit(TimepointId event);
   void due(TimepointId event, Ticks time);
+  /// A contingent end not observed by `latest`, the last time its link allows: the plan has
+  /// failed.
+  void overdue(TimepointId contingent, Ticks latest);
 
  private:
   void line(std::string_view text) {
@@ -102,6 +107,17 @@ class Trace {
   std::string printable_;  // the line as printed
   std::string unwritten_;  // the target of a recording's output, never written
 };
+
+/// Takes one observation, `event` run at `time`: a member of a rigid unit reported at the
+/// time its unit ran is a confirmation (subsystems each report their own); any other is run by
+/// `take`, and traced as a step (with `note` and what `enabled` asks) or as a refusal, which
+/// leaves the state as it was. False when refused.
+using Take = std::function<std::optional<Refusal>(TimepointId, Ticks)>;
+bool take_observation(TimepointId event, Ticks time, const Dispatcher& dispatcher, Trace& trace,
+                      const Take& take, const std::string& note, Enabled enabled);
+
+/// The events not executed yet, by name, comma-separated and printable.
+[[nodiscard]] std::string unexecuted(const Dispatcher& dispatcher);
 
 /// Runs `simulation` to its end on `dispatcher`, tracing each step (`due`: as the clock's
 /// `TIME EVENT` lines), `progress` advanced by the events run when given. False when the

@@ -436,7 +436,9 @@ std::string Session::answer(std::string_view request, std::uint64_t line) {
     return "{\"ok\": true" + members + (tag.empty() ? "" : ", \"tag\": " + tag) + "}";
   } catch (const Error& e) {
     auto object = JsonBuilder::object();
-    object.raw("ok", "false").string("error", valid_utf8(e.message())).raw("line", std::to_string(line));
+    object.raw("ok", "false")
+        .string("error", valid_utf8(e.message()))
+        .raw("line", std::to_string(line));
     if (e.place().column != 0) object.raw("column", std::to_string(e.place().column));
     if (!tag.empty()) object.raw("tag", tag);
     return object.text();

@@ -164,13 +164,13 @@ Usage mistakes say what was meant, and where to read more:
   refused: B at 6: too late: B had to run by 5 (violates "CB" C -> B [1, 1])
   [1]
   $ stn dispatch --observe - --pick latest data/lecture-abcd.json < /dev/null
-  stn: error: --pick excludes --observe
-  (try `stn dispatch --help`)
+  stn: error: --pick: with --observe, only on the clock (--realtime), where the executive times its own events; without it every time is observed
   [2]
-  $ stn dispatch --realtime --pick latest data/lecture-abcd.json
-  stn: error: --pick excludes --realtime
-  (try `stn dispatch --help`)
-  [2]
+  $ stn dispatch --realtime --pick latest --time-scale 0.001 data/lecture-abcd.json
+  0 A
+  9 C
+  10 B
+  11 D
   $ stn dispatch --time-scale 2 data/lecture-abcd.json
   stn: error: --time-scale requires --realtime
   (try `stn dispatch --help`)

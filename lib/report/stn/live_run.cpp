@@ -1,0 +1,174 @@
+#include "stn/live_run.hpp"
+
+#include <cmath>
+#include <thread>
+
+#include "stn/error.hpp"
+#include "stn/observations.hpp"
+#include "stn/text_table.hpp"
+
+namespace stn {
+inline namespace STN_TICKS {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// The wall clock in ticks of the network, from the moment time 0 is.
+class TickClock {
+ public:
+  TickClock(const Network& network, const LiveOptions& options)
+      : zero_(Clock::now() + std::chrono::duration_cast<Clock::duration>(options.start_offset)),
+        seconds_per_tick_(options.time_scale / std::pow(10.0, network.decimals)) {}
+  /// The tick that has begun now.
+  [[nodiscard]] Ticks now() const {
+    const std::chrono::duration<double> since = Clock::now() - zero_;
+    return static_cast<Ticks>(std::floor(since.count() / seconds_per_tick_));
+  }
+  /// How many ticks `seconds` of wall clock hold.
+  [[nodiscard]] Ticks ticks_in(double seconds) const {
+    return static_cast<Ticks>(seconds / seconds_per_tick_);
+  }
+  /// When `tick` begins.
+  [[nodiscard]] Clock::time_point at(Ticks tick) const {
+    return zero_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                       static_cast<double>(tick) * seconds_per_tick_));
+  }
+
+ private:
+  Clock::time_point zero_;
+  double seconds_per_tick_;
+};
+
+/// The contingent end whose link's upper bound comes first, with that time: the latest nature
+/// may end it. Nothing without links in progress.
+std::optional<std::pair<TimepointId, Ticks>> first_overdue(const StnuExecutive* executive) {
+  if (executive == nullptr) return std::nullopt;
+  const auto& dispatcher = executive->dispatcher();
+  std::optional<std::pair<TimepointId, Ticks>> first;
+  for (const auto& link : executive->links()) {
+    if (!dispatcher.executed(link.activation) || dispatcher.executed(link.contingent)) continue;
+    const auto latest = add(*dispatcher.time(link.activation), link.upper);
+    if (!first || latest < first->second) first.emplace(link.contingent, latest);
+  }
+  return first;
+}
+
+/// The executive of a live run: the STN dispatcher, or the STNU executive around one.
+struct Executive {
+  const Dispatcher& dispatcher;
+  const StnuExecutive* stnu;  ///< null for a network without contingent links
+  std::function<std::optional<Step>(Pick, std::mt19937_64&)> next;
+  Take execute, observe;
+};
+
+int run(const Executive& executive, LineStream& stream, Trace& trace, const LiveOptions& options,
+        const Warn& warn) {
+  const auto& dispatcher = executive.dispatcher;
+  const auto& network = dispatcher.network();
+  const TickClock clock(network, options);
+  std::mt19937_64 rng(options.seed);
+  ObservationReader observations(stream, network);
+  auto name = [&](TimepointId v) { return network.timepoints.name(v); };
+  int status = 0;
+  bool listening = true;  // the stream has not ended
+  trace.enabled();
+  while (!dispatcher.finished()) {
+    // What the clock brings next: the executive's own step, or a tick past the latest time
+    // nature may end a link in progress.
+    const auto step = executive.next(options.pick, rng);
+    const auto overdue = first_overdue(executive.stnu);
+    std::optional<Ticks> due;
+    if (step) due = step->time;
+    if (overdue && (!due || overdue->second + 1 < *due)) due = overdue->second + 1;
+    if (!due && !listening) break;  // nothing will come: the run ends unfinished
+    const auto wake = due ? clock.at(*due) : Clock::time_point::max();
+    if (listening && stream.ready_by(wake)) {
+      std::optional<Observation> observed;
+      try {
+        observed = observations.next();
+      } catch (const Error& e) {
+        warn("error", e.located());
+        trace.bad_line(e.located());
+        continue;
+      }
+      if (!observed) {
+        listening = false;
+        continue;
+      }
+      const auto now = clock.now();
+      if (observed->time > now + 1) {
+        // The stream reports what has happened: a time to come is a mistake of its writer.
+        const auto message = stream.name() + ":" + std::to_string(stream.line()) +
+                             ":1: " + name(observed->event) + " observed at " +
+                             network.decimal_text(observed->time) + ", but the clock says " +
+                             network.decimal_text(now) + ": a time still to come";
+        warn("error", message);
+        trace.bad_line(message);
+        continue;
+      }
+      if (!take_observation(observed->event, observed->time, dispatcher, trace, executive.observe,
+                            "observed", options.enabled))
+        status = 1;
+      continue;
+    }
+    if (!listening) std::this_thread::sleep_until(wake);
+    if (overdue && (!step || overdue->second < step->time) && clock.now() > overdue->second) {
+      trace.overdue(overdue->first, overdue->second);
+      status = 1;
+      break;
+    }
+    if (!step) continue;
+    // The step runs at its time, unless the clock has slipped past it by more than the
+    // tolerance: then it runs now. A slip of more than a tick and the 2 ms a sleep may take to
+    // wake is said.
+    auto time = step->time;
+    if (const auto now = clock.now(), late = now - time;
+        late > std::max<Ticks>(1, clock.ticks_in(0.002))) {
+      const bool now_then = late > options.tolerance;
+      warn("note", name(step->event) + " was due at " + network.decimal_text(time) +
+                       ", the clock says " + network.decimal_text(now) +
+                       (now_then ? ": it runs now (a busy machine, or a start in the past)"
+                                 : ": it runs at its time, the slip within a tick of the plan"));
+      if (now_then) time = now;
+    }
+    if (const auto refusal = executive.execute(step->event, time)) {
+      trace.refused(name(step->event), time, *refusal);
+      status = 1;
+      break;
+    }
+    trace.step(step->event, step->window, "", Enabled::none);
+  }
+  if (status == 0 && !options.partial && !dispatcher.finished()) {
+    warn("unfinished", "the observations ended with events the executive cannot run: " +
+                           unexecuted(dispatcher) + " (--partial if that is meant)");
+    status = 1;
+  }
+  return status;
+}
+
+}  // namespace
+
+int live_run(Dispatcher& dispatcher, LineStream& stream, Trace& trace, const LiveOptions& options,
+             const Warn& warn) {
+  auto run_it = [&](TimepointId v, Ticks t) { return dispatcher.execute(v, t); };
+  return run({dispatcher, nullptr,
+              [&](Pick pick, std::mt19937_64& rng) { return next_step(dispatcher, pick, rng); },
+              run_it, run_it},
+             stream, trace, options, warn);
+}
+
+int live_run(StnuExecutive& executive, LineStream& stream, Trace& trace, const LiveOptions& options,
+             const Warn& warn) {
+  return run({executive.dispatcher(), &executive,
+              [&](Pick pick, std::mt19937_64& rng) { return executive.next(pick, rng); },
+              [&](TimepointId v, Ticks t) { return executive.execute(v, t); },
+              [&](TimepointId v, Ticks t) {
+                return executive.link_ending_at(v) ? executive.observe(v, t)
+                                                   : executive.execute(v, t);
+              }},
+             stream, trace, options, warn);
+}
+
+}  // namespace STN_TICKS
+}  // namespace stn

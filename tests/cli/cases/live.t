@@ -1,0 +1,81 @@
+`stn dispatch --realtime --observe`: the live executive. It runs on the wall clock (here 0.2 s
+per time unit, time 0 a little after the command starts, kept by `--start` so that the feeder
+has the same clock), dispatching its own events at the times `--pick` chooses while a stream
+reports the others; tests/cli/feeder.py writes the stream's lines into a FIFO on a schedule.
+The times are ticks, not wall clock: the trace is the same on a busy machine (a slip of more
+than a tick would be said on standard error).
+
+The rover's drive is nature's: the executive starts it, the stream reports its end, the
+executive docks. Two garbage lines before time 0 are answered on standard error and the run
+goes on and meets the plan:
+
+  $ S=$(python3 -c 'import time; print(time.time() + 1.5)'); mkfifo $SCRATCH/obs1; python3 tests/cli/feeder.py $SCRATCH/obs1 $S 0.2 '-3:nobody 3' '-2:drive end x' '31.5:drive end 31' & stn dispatch --realtime --observe $SCRATCH/obs1 --start $S --time-scale 0.2 --decimals 0 --pick middle data/formats/rovers.stnu 2>&1 | sed "s|$SCRATCH|SCRATCH|"
+  enabled: Z [0, ∞), drive start [0, ∞)
+  stn: error: SCRATCH/obs1:1:1: unknown event "nobody"
+  stn: error: SCRATCH/obs1:2:11: the time "x" is not a number
+  0  Z  window [0, ∞)  ->  drive start [0, 19], drive end [20, 59] (nature), dock [21, 60]
+  9  drive start  window [0, 19]  ->  drive end [29, 49] (nature)
+  31  drive end  window [29, 49]  (observed)  ->  dock [32, 36]
+  newly enabled: dock [32, 36]
+  34  dock  window [32, 36]
+
+The same as JSON lines (the errors in the trace too):
+
+  $ S=$(python3 -c 'import time; print(time.time() + 1.5)'); mkfifo $SCRATCH/obs2; python3 tests/cli/feeder.py $SCRATCH/obs2 $S 0.2 '-2:drive end x' '31.5:drive end 31' & stn dispatch --realtime --observe $SCRATCH/obs2 --start $S --time-scale 0.2 --decimals 0 --pick middle --format json data/formats/rovers.stnu 2>/dev/null | sed "s|$SCRATCH|SCRATCH|"
+  {"enabled": {"Z": [0, null], "drive start": [0, null]}}
+  {"error": "SCRATCH/obs2:1:11: the time \"x\" is not a number"}
+  {"time": 0, "events": ["Z"], "window": [0, null], "updates": {"drive start": [0, 19], "drive end": [20, 59], "dock": [21, 60]}}
+  {"time": 9, "events": ["drive start"], "window": [0, 19], "updates": {"drive end": [29, 49]}}
+  {"time": 31, "events": ["drive end"], "window": [29, 49], "nature": true, "note": "observed", "updates": {"dock": [32, 36]}, "newly_enabled": {"dock": [32, 36]}}
+  {"time": 34, "events": ["dock"], "window": [32, 36], "updates": {}}
+
+When nature's end is not reported by the last time its link allows, the plan has failed:
+
+  $ stn dispatch --realtime --observe /dev/null --time-scale 0.01 --decimals 0 data/formats/rovers.stnu
+  enabled: Z [0, ∞), drive start [0, ∞)
+  0  Z  window [0, ∞)  ->  drive start [0, 19], drive end [20, 59] (nature), dock [21, 60]
+  0  drive start  window [0, 19]  ->  drive end [20, 40] (nature)
+  deadline of drive end passed at 40: nature's end of its link was not observed in time; the plan has failed
+  [1]
+
+An STN: every event is the executive's, at its latest here, unless the stream reports it
+first; the stream ended at once:
+
+  $ stn dispatch --realtime --observe /dev/null --time-scale 0.02 --pick latest data/lecture-abcd.json
+  enabled: A [0, 0], C [0, 9]
+  0  A  window [0, 0]
+  9  C  window [0, 9]  ->  B [10, 10]
+  10  B  window [10, 10]  ->  D [11, 11]
+  11  D  window [11, 11]
+
+A time still to come, or an event that already ran, is refused and the run goes on:
+
+  $ S=$(python3 -c 'import time; print(time.time() + 1.5)'); mkfifo $SCRATCH/obs3; python3 tests/cli/feeder.py $SCRATCH/obs3 $S 0.2 '-2:C 30' '3:A 0' & stn dispatch --realtime --observe $SCRATCH/obs3 --start $S --time-scale 0.2 --pick latest --format json data/lecture-abcd.json 2>/dev/null | sed -E "s|$SCRATCH|SCRATCH|; s/says -?[0-9.]+/says NOW/"
+  {"enabled": {"A": [0, 0], "C": [0, 9]}}
+  {"error": "SCRATCH/obs3:1:1: C observed at 30, but the clock says NOW: a time still to come"}
+  {"time": 0, "events": ["A"], "window": [0, 0], "updates": {}}
+  {"refused": "A", "time": 0, "reason": "it has already run, at 0", "violates": []}
+  {"time": 9, "events": ["C"], "window": [0, 9], "updates": {"B": [10, 10]}}
+  {"time": 10, "events": ["B"], "window": [10, 10], "updates": {"D": [11, 11]}}
+  {"time": 11, "events": ["D"], "window": [11, 11], "updates": {}}
+
+A start that has passed makes the executive late for its first event:
+
+  $ stn dispatch --realtime --observe /dev/null --start 1 --decimals 0 data/lecture-abcd.json 2>&1 | sed -E 's/says [0-9.]+/says NOW/; s/at [0-9.]+: too late/at NOW: too late/'
+  enabled: A [0, 0], C [0, 9]
+  stn: note: A was due at 0, the clock says NOW: it runs now (a busy machine, or a start in the past)
+  refused: A at NOW: too late: A had to run by 0 (its window relative to the origin)
+
+The mistakes people make:
+
+  $ stn dispatch --realtime data/formats/rovers.stnu
+  stn: error: --realtime on a network with contingent links needs --observe: on the clock, nature's ends are observed, never drawn (--simulate draws them with --nature, off the clock)
+  [2]
+
+  $ stn dispatch --observe /dev/null --pick latest data/lecture-abcd.json
+  stn: error: --pick: with --observe, only on the clock (--realtime), where the executive times its own events; without it every time is observed
+  [2]
+
+  $ stn dispatch --realtime --observe /dev/null --start soon data/lecture-abcd.json
+  stn: error: --start: expected seconds since 1970 (as `date +%s.%N` prints them), got "soon"
+  [2]
