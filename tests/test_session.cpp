@@ -194,8 +194,9 @@ TEST_CASE("session: random requests, garbage among them, answer as the oracle on
       REQUIRE(!oracle.negative_cycle);
       if (const auto* pair = root.member("bounds")) {
         ++bounds;
-        const auto* from = parse_json_tree(request, 0, request.size()).member("from");
-        const auto* to = parse_json_tree(request, 0, request.size()).member("to");
+        const auto asked = test::json_of(request);
+        const auto* from = asked.member("from");
+        const auto* to = asked.member("to");
         const auto a = *snapshot.timepoints.find(from->text),
                    b = *snapshot.timepoints.find(to->text);
         const auto& upper = oracle.d[a][b];

@@ -153,9 +153,12 @@ int live(const DispatchOptions& options, int plan_decimals, const stn::Dispatcha
     if (end == options.start.c_str() || *end != '\0' || !(epoch >= 0))
       throw stn::Error("--start: expected seconds since 1970 (as `date +%s.%N` prints them), got " +
                        stn::quote_name(options.start));
+    // Taken now, before the stream opens (a FIFO waits for its writer).
     const std::chrono::duration<double> since_epoch =
         std::chrono::system_clock::now().time_since_epoch();
-    live.start_offset = std::chrono::duration<double>(epoch - since_epoch.count());
+    live.zero = std::chrono::steady_clock::now() +
+                std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                    std::chrono::duration<double>(epoch - since_epoch.count()));
   }
   stn::LineStream stream(options.observe);
   return stn::live_run(executive, stream, trace, live,

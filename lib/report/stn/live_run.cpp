@@ -18,16 +18,12 @@ using Clock = std::chrono::steady_clock;
 class TickClock {
  public:
   TickClock(const Network& network, const LiveOptions& options)
-      : zero_(Clock::now() + std::chrono::duration_cast<Clock::duration>(options.start_offset)),
+      : zero_(options.zero.value_or(Clock::now())),
         seconds_per_tick_(options.time_scale / std::pow(10.0, network.decimals)) {}
   /// The tick that has begun now.
   [[nodiscard]] Ticks now() const {
     const std::chrono::duration<double> since = Clock::now() - zero_;
     return static_cast<Ticks>(std::floor(since.count() / seconds_per_tick_));
-  }
-  /// How many ticks `seconds` of wall clock hold.
-  [[nodiscard]] Ticks ticks_in(double seconds) const {
-    return static_cast<Ticks>(seconds / seconds_per_tick_);
   }
   /// When `tick` begins.
   [[nodiscard]] Clock::time_point at(Ticks tick) const {
@@ -97,7 +93,7 @@ int run(const Executive& executive, LineStream& stream, Trace& trace, const Live
         continue;
       }
       const auto now = clock.now();
-      if (observed->time > now + 1) {
+      if (observed->time > now + options.tolerance) {
         // The stream reports what has happened: a time to come is a mistake of its writer.
         const auto message = stream.name() + ":" + std::to_string(stream.line()) +
                              ":1: " + name(observed->event) + " observed at " +
@@ -119,18 +115,14 @@ int run(const Executive& executive, LineStream& stream, Trace& trace, const Live
       break;
     }
     if (!step) continue;
-    // The step runs at its time, unless the clock has slipped past it by more than the
-    // tolerance: then it runs now. A slip of more than a tick and the 2 ms a sleep may take to
-    // wake is said.
+    // The step runs at its time, unless the clock has slipped past it by more than a tick of
+    // the plan: then it runs now, and that is said.
     auto time = step->time;
-    if (const auto now = clock.now(), late = now - time;
-        late > std::max<Ticks>(1, clock.ticks_in(0.002))) {
-      const bool now_then = late > options.tolerance;
+    if (const auto now = clock.now(); now - time > options.tolerance) {
       warn("note", name(step->event) + " was due at " + network.decimal_text(time) +
                        ", the clock says " + network.decimal_text(now) +
-                       (now_then ? ": it runs now (a busy machine, or a start in the past)"
-                                 : ": it runs at its time, the slip within a tick of the plan"));
-      if (now_then) time = now;
+                       ": it runs now (a busy machine, or a start in the past)");
+      time = now;
     }
     if (const auto refusal = executive.execute(step->event, time)) {
       trace.refused(name(step->event), time, *refusal);

@@ -22,9 +22,8 @@ inline namespace STN_TICKS {
 
 struct LiveOptions {
   double time_scale = 1.0;  ///< wall-clock seconds per time unit
-  /// When time 0 is on the wall clock: its offset from the start of the run (negative: it
-  /// has passed).
-  std::chrono::duration<double> start_offset{0};
+  /// When time 0 is on the wall clock; nothing: when the run starts.
+  std::optional<std::chrono::steady_clock::time_point> zero;
   Pick pick = Pick::earliest;
   std::uint64_t seed = 1;
   Enabled enabled = Enabled::changes;  ///< after each observation
