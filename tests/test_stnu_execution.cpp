@@ -25,7 +25,7 @@ struct Run {
 };
 
 Run run(const DispatchableForm& form, std::size_t timepoints, const std::vector<Ticks>& durations,
-        Pick pick, std::uint64_t seed) {
+        Pick pick, std::uint64_t seed, SimulationOptions perturbation = {}) {
   StnuExecutive executive(form);
   std::size_t k = 0;
   const auto links = executive.links();
@@ -34,10 +34,14 @@ Run run(const DispatchableForm& form, std::size_t timepoints, const std::vector<
     }
     return durations[k];
   };
-  StnuSimulation simulation(executive, pick, nature, seed);
+  StnuSimulation simulation(executive, pick, nature, seed, std::move(perturbation));
   Run result;
   try {
-    while (simulation.next()) {
+    while (const auto step = simulation.next()) {
+      if (step->refused) {
+        result.failure = "refused: " + step->refused->reason;
+        return result;
+      }
     }
   } catch (const std::logic_error& e) {
     result.failure = e.what();
@@ -215,6 +219,55 @@ TEST_CASE("stnu execution: the workers family, random and extreme natures") {
       REQUIRE(check_dynamic_controllability(network, distance_graph(network)).controllable());
       run_all(network, natures(contingent_links(network), 8, rng));
     }
+  }
+}
+
+TEST_CASE("stnu execution: noise moves the executive's events only as far as the form allows") {
+  // Noise, like a random pick, stays inside each event's window and before every pending
+  // deadline: whatever nature does, the run meets every constraint.
+  std::mt19937_64 rng(48);
+  for (const std::uint32_t n : {60U, 150U}) {
+    for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+      GenerateOptions options;
+      options.family = Family::workers;
+      options.timepoints = n;
+      options.seed = seed;
+      options.controllable = true;
+      const auto network = generate_stnu(options);
+      const auto dispatchable = dispatchable_stnu(network, distance_graph(network));
+      REQUIRE(dispatchable.network);
+      const auto form = runnable_stnu(*dispatchable.network);
+      for (const auto& durations : natures(contingent_links(network), 6, rng)) {
+        SimulationOptions perturbation;
+        perturbation.noise = 5;
+        const auto result =
+            run(form, network.timepoints.size(), durations, Pick::earliest, seed, perturbation);
+        CAPTURE(n);
+        CHECK(result.failure == "");
+        if (result.failure.empty()) CHECK(holds(network, result.times, durations));
+      }
+    }
+  }
+}
+
+TEST_CASE("stnu execution: a delay beyond the form's flexibility is refused and ends the run") {
+  // A -> C in [2, 10] (nature), A -> X within [0, 3]: X delayed by 2 runs, by 5 it is too late.
+  auto network = test::make_network({{"A", "C", "2", "10"}, {"A", "X", "0", "3"}});
+  network.annotations.resize(2);
+  network.annotations[0].contingent = true;
+  const auto dispatchable = dispatchable_stnu(network, distance_graph(network));
+  REQUIRE(dispatchable.network);
+  const auto form = runnable_stnu(*dispatchable.network);
+  const auto x = *form.network.timepoints.find("X");
+  for (const auto& [by, refused] : {std::pair<Ticks, bool>{2, false}, {5, true}}) {
+    const auto delay = by;
+    const bool fails = refused;
+    SimulationOptions perturbation;
+    perturbation.delays[x] = delay;
+    const auto result = run(form, network.timepoints.size(), {4}, Pick::earliest, 1, perturbation);
+    CAPTURE(delay);
+    CHECK(result.failure.starts_with("refused: too late") == fails);
+    if (!fails) CHECK(holds(network, result.times, {4}));
   }
 }
 

@@ -175,11 +175,6 @@ int dispatch_stnu(const DispatchOptions& options, const stn::Network& network) {
         "--realtime on a network with contingent links needs --observe: on the clock, nature's "
         "ends are observed, never drawn (--simulate draws them with --nature, off the clock)");
   }
-  if (!options.delays.empty() || !options.noise.empty()) {
-    throw stn::Error(std::string(!options.delays.empty() ? "--delay" : "--noise") +
-                     ": not for a network with contingent links: the durations that vary are "
-                     "nature's (--nature picks them, or --observe reads them)");
-  }
   const auto graph = stn::distance_graph(network);
   // A form that `stn minimize` wrote runs as it is; a plan is made dispatchable first.
   auto dispatchable =
@@ -202,10 +197,11 @@ int dispatch_stnu(const DispatchOptions& options, const stn::Network& network) {
     status = live(options, network.decimals, form, executive, *trace);
   } else if (options.observe.empty()) {
     // Nature draws from its own stream: the executive's picks do not change its durations.
+    // --delay and --noise move the executive's own steps.
     stn::StnuSimulation simulation(executive, options.pick.pick,
                                    stn::nature_by(options.nature, options.pick.seed + 1),
-                                   options.pick.seed);
-    stn::trace_stnu_simulation(simulation, executive, *trace);
+                                   options.pick.seed, simulation_options(options, form.network));
+    if (!stn::trace_stnu_simulation(simulation, executive, *trace)) status = kExitNo;
   } else {
     status = observe(
         options, form, dispatcher,
@@ -317,8 +313,9 @@ void setup_dispatch(CLI::App& stn, int& status) {
       "With contingent links (an STNU), the executive runs its dispatchable form (stn minimize):\n"
       "an executable event also waits as the form's waits say (until the link's end is observed\n"
       "or the wait is over); contingent events are nature's: --nature picks their durations in\n"
-      "--simulate, and in --observe they are read like any event, refused outside their link's\n"
-      "bounds or before its activation. Nature's events of a tick come before the executive's.\n"
+      "--simulate (--delay and --noise move the executive's own), and in --observe they are\n"
+      "read like any event, refused outside their link's bounds or before its activation.\n"
+      "Nature's events of a tick come before the executive's.\n"
       "A network that is not dynamically controllable exits 1 with the certificate. A form\n"
       "that `stn minimize` wrote (\"form\": \"dispatchable\") runs as it is, not derived again.\n"
       "Options about contingent links on a network without any (--nature) are a note, not an\n"

@@ -96,6 +96,27 @@ std::vector<Ticks> greedy_schedule(const DispatchableForm& form, Pick pick, std:
   return times;
 }
 
+Perturbed perturbed(const SimulationOptions& options, const Network& network, TimepointId origin,
+                    const Step& step, std::optional<Ticks> deadline, std::mt19937_64& rng) {
+  Perturbed result{step.time, {}};
+  if (const auto it = options.delays.find(step.event);
+      it != options.delays.end() && it->second != 0) {
+    result.time = add(result.time, it->second);
+    result.note = "planned " + network.decimal_text(step.time) + ", delayed by " +
+                  network.decimal_text(it->second);
+  } else if (options.noise > 0 && step.event != origin) {
+    // Noise explores the flexibility: never past the window or a pending deadline.
+    auto room = options.noise;
+    for (const auto& latest : {step.window.latest, deadline}) {
+      if (latest) room = std::min(room, std::max<Ticks>(0, add(*latest, negate(step.time))));
+    }
+    result.time = add(result.time, uniform_ticks(rng, 0, room));
+  }
+  if (result.time != step.time && result.note.empty())
+    result.note = "planned " + network.decimal_text(step.time);
+  return result;
+}
+
 Simulation::Simulation(const Dispatcher& dispatcher, const Network& network, TimepointId origin,
                        SimulationOptions options)
     : dispatcher_(dispatcher),
@@ -108,23 +129,8 @@ std::optional<SimulatedStep> Simulation::next() {
   if (dispatcher_.finished()) return std::nullopt;
   const auto step = next_step(dispatcher_, options_.pick, rng_);
   if (!step) throw std::logic_error("the dispatcher got stuck");
-  SimulatedStep result{*step, step->time, {}};
-  if (const auto it = options_.delays.find(step->event);
-      it != options_.delays.end() && it->second != 0) {
-    result.time = add(result.time, it->second);
-    result.note = "planned " + network_.decimal_text(step->time) + ", delayed by " +
-                  network_.decimal_text(it->second);
-  } else if (options_.noise > 0 && step->event != origin_) {
-    // Noise explores the flexibility: never past the window or a pending deadline.
-    auto room = options_.noise;
-    const auto deadline = dispatcher_.deadline();
-    for (const auto& latest : {step->window.latest, deadline}) {
-      if (latest) room = std::min(room, std::max<Ticks>(0, add(*latest, negate(step->time))));
-    }
-    result.time = add(result.time, uniform_ticks(rng_, 0, room));
-  }
-  if (result.time != step->time && result.note.empty())
-    result.note = "planned " + network_.decimal_text(step->time);
+  auto [time, note] = perturbed(options_, network_, origin_, *step, dispatcher_.deadline(), rng_);
+  SimulatedStep result{*step, time, std::move(note)};
   if (options_.time_scale > 0) {
     const auto seconds =
         static_cast<double>(result.time) * options_.time_scale / std::pow(10.0, network_.decimals);

@@ -93,6 +93,18 @@ struct SimulationOptions {
   double time_scale = 0;
 };
 
+/// The time a planned `step` of the executive runs at, and what the trace says of it ("planned
+/// 3, delayed by 2"; empty when on plan): delayed as `options.delays` say for its event, or
+/// else (never the origin) by a random noise in [0, options.noise] that its window and the
+/// pending `deadline` allow.
+struct Perturbed {
+  Ticks time = 0;
+  std::string note;
+};
+[[nodiscard]] Perturbed perturbed(const SimulationOptions& options, const Network& network,
+                                  TimepointId origin, const Step& step,
+                                  std::optional<Ticks> deadline, std::mt19937_64& rng);
+
 /// One step of a simulated run: the planned step and the time it actually runs at.
 struct SimulatedStep {
   Step planned;

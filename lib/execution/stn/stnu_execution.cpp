@@ -355,8 +355,12 @@ Nature nature_by(Pick pick, std::uint64_t seed) {
 }
 
 StnuSimulation::StnuSimulation(StnuExecutive& executive, Pick pick, Nature nature,
-                               std::uint64_t seed)
-    : executive_(executive), pick_(pick), nature_(std::move(nature)), rng_(seed) {
+                               std::uint64_t seed, SimulationOptions perturbation)
+    : executive_(executive),
+      pick_(pick),
+      nature_(std::move(nature)),
+      perturbation_(std::move(perturbation)),
+      rng_(seed) {
   const auto& d = executive_.dispatcher();
   for (std::uint32_t k = 0; k < executive.links().size(); ++k) {
     const auto a = executive.links()[k].activation;
@@ -376,17 +380,42 @@ std::optional<StnuStep> StnuSimulation::next() {
   // An end of [0, 0] ran with its activation, in its unit.
   while (!due_.empty() && d.executed(links[due_.top().second].contingent)) due_.pop();
   const auto move = executive_.next(pick_, rng_);
+  // The executive's step as it really runs (delayed, noised): nature's ends due by then come
+  // first, and the executive decides again after them.
+  std::optional<Perturbed> moved;
+  if (move) {
+    moved = perturbed(perturbation_, executive_.network(), executive_.origin(), *move, d.deadline(),
+                      rng_);
+  }
   StnuStep step;
   std::optional<Refusal> refusal;
-  if (!due_.empty() && (!move || due_.top().first <= move->time)) {  // nature first in a tick
+  if (!due_.empty() && (!move || due_.top().first <= moved->time)) {  // nature first in a tick
+    // A delayed step that nature overtook: the executive runs it when it can, if it can.
+    if (move && moved->time != move->time) delayed_.emplace(move->event, moved->time);
     const auto [time, link] = due_.top();
     due_.pop();
-    step = {links[link].contingent, time, from_now(d.window(links[link].contingent), d.now()),
-            true};
+    step = {links[link].contingent,
+            time,
+            from_now(d.window(links[link].contingent), d.now()),
+            true,
+            {},
+            {}};
     refusal = executive_.observe(step.event, step.time);
   } else if (move) {
-    step = {move->event, move->time, from_now(move->window, d.now()), false};
+    step = {
+        move->event, moved->time, from_now(move->window, d.now()), false, std::move(moved->note),
+        {}};
     refusal = executive_.execute(step.event, step.time);
+    if (refusal && step.time != move->time) {
+      step.refused = std::move(refusal);
+      return step;
+    }
+  } else if (delayed_ && !d.executed(delayed_->first)) {
+    // Nothing can run: the delay took that step past what the plan allows.
+    step = {delayed_->first, delayed_->second, d.window(delayed_->first), false, {}, {}};
+    step.refused = executive_.execute(step.event, step.time);
+    if (!step.refused) throw std::logic_error("the executive is stuck, yet the delayed step runs");
+    return step;
   } else {
     throw std::logic_error("the executive is stuck: no event can run");
   }

@@ -66,6 +66,8 @@ class StnuExecutive {
   [[nodiscard]] const Dispatcher& dispatcher() const { return dispatcher_; }
   /// The dispatchable form's network.
   [[nodiscard]] const Network& network() const { return form_.network; }
+  /// The form's origin (a virtual one, before every event).
+  [[nodiscard]] TimepointId origin() const { return form_.origin; }
   [[nodiscard]] const std::vector<ContingentLink>& links() const { return links_; }
   /// The links that start at `v`.
   [[nodiscard]] const std::vector<std::uint32_t>& links_from(TimepointId v) const {
@@ -130,15 +132,23 @@ struct StnuStep {
   Ticks time = 0;
   Window window;        ///< the event's window just before
   bool nature = false;  ///< a contingent end, observed
+  std::string note;     ///< the executive's step perturbed: "planned 3, delayed by 2"
+  /// The executive's step refused (a delay beyond what the plan absorbs): the run ends.
+  std::optional<Refusal> refused;
 };
 
 /// A simulated run: the executive against `nature`, one step at a time.
 class StnuSimulation {
  public:
   /// REQUIRES: `executive` outlives the simulation and has run nothing yet but the origin.
-  StnuSimulation(StnuExecutive& executive, Pick pick, Nature nature, std::uint64_t seed);
-  /// The next step, run; nothing when every event has run. Throws std::logic_error with the
-  /// reason when the executive is stuck or a step is refused (never, on a DC network).
+  /// `perturbation`: the delays and noise of the executive's own steps (pick and seed are
+  /// the arguments').
+  StnuSimulation(StnuExecutive& executive, Pick pick, Nature nature, std::uint64_t seed,
+                 SimulationOptions perturbation = {});
+  /// The next step, run (or, when a delay takes the executive's step past what the plan
+  /// allows, refused: then the run ends); nothing when every event has run. Throws
+  /// std::logic_error with the reason when the executive is stuck or a step on plan is
+  /// refused (never, on a DC network).
   [[nodiscard]] std::optional<StnuStep> next();
 
  private:
@@ -148,6 +158,9 @@ class StnuSimulation {
   StnuExecutive& executive_;
   Pick pick_;
   Nature nature_;
+  SimulationOptions perturbation_;
+  /// The last step a delay moved past one of nature's ends, and when it was to run.
+  std::optional<std::pair<TimepointId, Ticks>> delayed_;
   std::mt19937_64 rng_;
   /// The ends nature has drawn: (time, link), by time (ties by link).
   std::priority_queue<std::pair<Ticks, std::uint32_t>, std::vector<std::pair<Ticks, std::uint32_t>>,

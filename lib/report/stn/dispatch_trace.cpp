@@ -217,12 +217,17 @@ std::string nature_note(const StnuExecutive& executive, TimepointId contingent) 
 
 }  // namespace
 
-void trace_stnu_simulation(StnuSimulation& simulation, const StnuExecutive& executive,
+bool trace_stnu_simulation(StnuSimulation& simulation, const StnuExecutive& executive,
                            Trace& trace) {
   while (const auto step = simulation.next()) {
-    trace.step(step->event, step->window, step->nature ? nature_note(executive, step->event) : "",
-               Enabled::none);
+    if (step->refused) {
+      trace.refused(executive.network().timepoints.name(step->event), step->time, *step->refused);
+      return false;
+    }
+    trace.step(step->event, step->window,
+               step->nature ? nature_note(executive, step->event) : step->note, Enabled::none);
   }
+  return true;
 }
 
 }  // namespace STN_TICKS

@@ -126,8 +126,9 @@ bool trace_simulation(Simulation& simulation, Dispatcher& dispatcher, Trace& tra
                       ProgressStage* progress);
 
 /// Runs the STNU executive's simulation to its end, tracing each step; nature's ends say the
-/// duration it chose (`nature: 7 after A, in [3, 10]`).
-void trace_stnu_simulation(StnuSimulation& simulation, const StnuExecutive& executive,
+/// duration it chose (`nature: 7 after A, in [3, 10]`). False when a delayed step of the
+/// executive was refused, traced as such.
+bool trace_stnu_simulation(StnuSimulation& simulation, const StnuExecutive& executive,
                            Trace& trace);
 
 }  // namespace STN_TICKS

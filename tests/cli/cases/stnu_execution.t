@@ -88,11 +88,26 @@ Schedule prints one only when strongly controllable:
     sample     the executive  [6, ∞)
   [1]
 
-Options that make no sense here are refused:
+`--delay` and `--noise` move the executive's own events (nature's durations stay nature's):
+what the form absorbs runs, a delay beyond it is refused with the constraint it breaks:
 
-  $ stn dispatch --delay sample=+1 data/stnu/sample.json
-  stn: error: --delay: not for a network with contingent links: the durations that vary are nature's (--nature picks them, or --observe reads them)
-  [2]
+  $ stn dispatch --delay start=+2 --nature earliest data/stnu/sample.json
+  2  start  window [0, ∞)  (planned 0, delayed by 2)  ->  warm [7, 12] (nature), sample [10, ∞)
+  7  warm  window [7, 12]  (nature: 5 after start, in [5, 10])  ->  sample [8, 8]
+  8  sample  window [8, 8]
+
+  $ stn dispatch --delay 'drive start=+25' --nature latest data/formats/rovers.stnu
+  0  Z  window [0, ∞)  ->  drive start [0, 19], drive end [20, 59] (nature), dock [21, 60]
+  refused: drive start at 25: too late: drive start had to run by 19 (violates Z -> drive start [0, 19])
+  [1]
+
+  $ stn dispatch --noise 5 --seed 3 --nature middle --format json data/formats/rovers.stnu | jq -c '{time, events, note}'
+  {"time":3,"events":["Z"],"note":"planned 0"}
+  {"time":4,"events":["drive start"],"note":"planned 3"}
+  {"time":34,"events":["drive end"],"note":"nature: 30 after drive start, in [20, 40]"}
+  {"time":37,"events":["dock"],"note":"planned 35"}
+
+Options that make no sense here are a note:
 
   $ stn dispatch --nature latest data/lecture-abcd.json 2>&1 | head -1
   stn: note: data/lecture-abcd.json: --nature: the network has no contingent links, so it does not apply
