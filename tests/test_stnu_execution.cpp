@@ -112,6 +112,16 @@ std::vector<std::vector<Ticks>> natures(const std::vector<ContingentLink>& links
   return result;
 }
 
+/// The workers family's DC instance of `n` timepoints drawn with `seed`.
+Network workers_dc(std::uint32_t n, std::uint64_t seed) {
+  GenerateOptions options;
+  options.family = Family::workers;
+  options.timepoints = n;
+  options.seed = seed;
+  options.controllable = true;
+  return generate_stnu(options);
+}
+
 /// Runs `network` (DC) against `natures` with every pick; counts the runs.
 int run_all(const Network& network, const std::vector<std::vector<Ticks>>& cases) {
   const auto dispatchable = dispatchable_stnu(network, distance_graph(network));
@@ -208,12 +218,7 @@ TEST_CASE("stnu execution: the workers family, random and extreme natures") {
   std::mt19937_64 rng(47);
   for (const std::uint32_t n : {60U, 150U, 300U, 1000U}) {
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-      GenerateOptions options;
-      options.family = Family::workers;
-      options.timepoints = n;
-      options.seed = seed;
-      options.controllable = true;
-      const auto network = generate_stnu(options);
+      const auto network = workers_dc(n, seed);
       CAPTURE(n);
       CAPTURE(seed);
       REQUIRE(check_dynamic_controllability(network, distance_graph(network)).controllable());
@@ -228,12 +233,7 @@ TEST_CASE("stnu execution: noise moves the executive's events only as far as the
   std::mt19937_64 rng(48);
   for (const std::uint32_t n : {60U, 150U}) {
     for (std::uint64_t seed = 1; seed <= 2; ++seed) {
-      GenerateOptions options;
-      options.family = Family::workers;
-      options.timepoints = n;
-      options.seed = seed;
-      options.controllable = true;
-      const auto network = generate_stnu(options);
+      const auto network = workers_dc(n, seed);
       const auto dispatchable = dispatchable_stnu(network, distance_graph(network));
       REQUIRE(dispatchable.network);
       const auto form = runnable_stnu(*dispatchable.network);
