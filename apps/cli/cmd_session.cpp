@@ -165,8 +165,7 @@ int run_session(const SessionOptions& options) {
   while (std::exchange(held, false) || requests.next(line, too_long, wait)) {
     ++number;
     if (too_long) {
-      answer = R"({"ok": false, "error": "the request is longer than 16 MiB", "line": )" +
-               std::to_string(number) + "}";
+      answer = stn::Session::refusal("the request is longer than 16 MiB", number);
     } else if (line.find_first_not_of(" \t") == std::string::npos) {
       continue;  // a blank line is no request
     } else {
@@ -182,10 +181,10 @@ int run_session(const SessionOptions& options) {
         session_resume = SessionResume{session.history(), line, number, requests.rest()};
         throw;
 #else
-        answer = R"x({"ok": false, "error": "a number of this request needs 128-bit ticks, )x"
-                 R"x(which this build of stn leaves out (configured with -DSTN_WIDE_TICKS=OFF)", )x"
-                 R"x("line": )x" +
-                 std::to_string(number) + "}";
+        answer = stn::Session::refusal(
+            "a number of this request needs 128-bit ticks, which this build of stn leaves out "
+            "(configured with -DSTN_WIDE_TICKS=OFF)",
+            number);
 #endif
       }
     }

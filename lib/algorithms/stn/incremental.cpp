@@ -67,7 +67,7 @@ TimepointId IncrementalNetwork::timepoint(std::string_view name) {
 }
 
 std::optional<std::uint32_t> IncrementalNetwork::find(std::string_view id) const {
-  const auto at = ids_.find(std::string(id));
+  const auto at = ids_.find(id);
   if (at == ids_.end()) return std::nullopt;
   return at->second;
 }

@@ -145,7 +145,12 @@ class IncrementalNetwork {
   std::vector<std::vector<Edge>> out_, in_;
   /// Where each linked arc stands in out_[tail] and in_[head], by ArcSource::packed.
   std::vector<std::uint32_t> out_at_, in_at_;
-  std::unordered_map<std::string, std::uint32_t> ids_;
+  /// Looked up by string_view: no string made per request.
+  struct IdHash {
+    using is_transparent = void;
+    std::size_t operator()(std::string_view id) const { return std::hash<std::string_view>{}(id); }
+  };
+  std::unordered_map<std::string, std::uint32_t, IdHash, std::equal_to<>> ids_;
   std::vector<std::uint32_t> free_;  ///< free slots, the next on top
   std::vector<Undo> trail_;
   std::vector<std::size_t> marks_;

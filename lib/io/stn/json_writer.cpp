@@ -6,10 +6,41 @@
 namespace stn {
 inline namespace STN_TICKS {
 
+namespace {
+
+/// The length of the valid UTF-8 sequence that `text` starts with (RFC 3629: no overlong
+/// forms, no surrogates, nothing above U+10FFFF), or 0. REQUIRES: text[0] >= 0x80.
+std::size_t utf8_length(std::string_view text) {
+  const auto c = static_cast<unsigned char>(text[0]);
+  std::size_t length = 0;
+  unsigned char low = 0x80, high = 0xBF;  // the range of the second byte
+  if (c >= 0xC2 && c <= 0xDF) {
+    length = 2;
+  } else if (c >= 0xE0 && c <= 0xEF) {
+    length = 3;
+    low = c == 0xE0 ? 0xA0 : 0x80;
+    high = c == 0xED ? 0x9F : 0xBF;
+  } else if (c >= 0xF0 && c <= 0xF4) {
+    length = 4;
+    low = c == 0xF0 ? 0x90 : 0x80;
+    high = c == 0xF4 ? 0x8F : 0xBF;
+  }
+  if (length == 0 || length > text.size()) return 0;
+  for (std::size_t k = 1; k < length; ++k) {
+    const auto next = static_cast<unsigned char>(text[k]);
+    if (k == 1 ? next < low || next > high : (next >> 6) != 0x2) return 0;
+  }
+  return length;
+}
+
+}  // namespace
+
 void append_quoted(std::string& out, std::string_view text) {
+  // Control characters and quotes are escaped; bytes that are not UTF-8 (a name in a DIMACS
+  // file, a parser's message quoting a garbled line) become U+FFFD, so the text stays JSON.
   const auto needs_escape = [](char ch) {
     const auto c = static_cast<unsigned char>(ch);
-    return c < 0x20 || c == '"' || c == '\\';
+    return c < 0x20 || c == '"' || c == '\\' || c >= 0x80;
   };
   out += '"';
   while (true) {
@@ -35,6 +66,12 @@ void append_quoted(std::string& out, std::string_view text) {
         out += "\\r";
         break;
       default: {
+        if (c >= 0x80) {
+          const auto length = utf8_length(text.substr(plain));
+          out.append(length > 0 ? text.substr(plain, length) : "\xEF\xBF\xBD");
+          text.remove_prefix(plain + std::max<std::size_t>(length, 1));
+          continue;
+        }
         char buf[8];
         std::snprintf(buf, sizeof buf, "\\u%04x", c);
         out += buf;

@@ -84,47 +84,6 @@ std::string tag_json(const JsonNode& request) {
   }
 }
 
-/// `text` with every byte that is not part of valid UTF-8 replaced by U+FFFD: a parser's
-/// message may quote the bytes of a garbled request, and an answer must stay valid JSON.
-std::string valid_utf8(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
-  for (std::size_t i = 0; i < text.size();) {
-    const auto c = byte(i);
-    // RFC 3629: the length from the first byte, and the range of the second (no overlong
-    // forms, no surrogates, nothing above U+10FFFF).
-    std::size_t length = 0;
-    unsigned char low = 0x80, high = 0xBF;
-    if (c < 0x80) {
-      length = 1;
-    } else if (c >= 0xC2 && c <= 0xDF) {
-      length = 2;
-    } else if (c >= 0xE0 && c <= 0xEF) {
-      length = 3;
-      low = c == 0xE0 ? 0xA0 : 0x80;
-      high = c == 0xED ? 0x9F : 0xBF;
-    } else if (c >= 0xF0 && c <= 0xF4) {
-      length = 4;
-      low = c == 0xF0 ? 0x90 : 0x80;
-      high = c == 0xF4 ? 0x8F : 0xBF;
-    }
-    bool valid = length != 0 && i + length <= text.size();
-    for (std::size_t k = 1; valid && k < length; ++k) {
-      const auto next = byte(i + k);
-      valid = k == 1 ? next >= low && next <= high : (next >> 6) == 0x2;
-    }
-    if (valid) {
-      out.append(text.substr(i, length));
-      i += length;
-    } else {
-      out += "\xEF\xBF\xBD";  // U+FFFD
-      ++i;
-    }
-  }
-  return out;
-}
-
 /// A JSON document on one line: the writers' line breaks are whitespace between tokens (a
 /// string never holds one unescaped).
 std::string one_line(const std::string& json) {
@@ -358,12 +317,14 @@ std::string answer_member(std::string_view key, const Answer& answer) {
 Session::Session(Network network, std::vector<Ticks> potential)
     : network_(std::move(network), std::move(potential)) {}
 
-std::string Session::run(const JsonNode& request) {
+std::string Session::run(const JsonNode& request, std::string_view text) {
   const auto& op = text_of(request, "op");
   last_op_ = op;
   const auto changed = [&](std::string members) {
 #ifndef STN_WIDE_TICKS
-    history_.emplace_back(request_text_);
+    history_.emplace_back(text);
+#else
+    (void)text;  // a 128-bit session has no wider one to go on in
 #endif
     return members;
   };
@@ -431,18 +392,20 @@ std::string Session::answer(std::string_view request, std::uint64_t line) {
     if (root.kind != Kind::object)
       throw Error(std::string("a request is a JSON object, not ") + root.what());
     tag = tag_json(root);
-    request_text_ = request;
-    auto members = run(root);
+    auto members = run(root, request);
     return "{\"ok\": true" + members + (tag.empty() ? "" : ", \"tag\": " + tag) + "}";
   } catch (const Error& e) {
-    auto object = JsonBuilder::object();
-    object.raw("ok", "false")
-        .string("error", valid_utf8(e.message()))
-        .raw("line", std::to_string(line));
-    if (e.place().column != 0) object.raw("column", std::to_string(e.place().column));
-    if (!tag.empty()) object.raw("tag", tag);
-    return object.text();
+    return refusal(e.message(), line, e.place().column, tag);
   }
+}
+
+std::string Session::refusal(std::string_view message, std::uint64_t line, std::uint64_t column,
+                             std::string_view tag) {
+  auto object = JsonBuilder::object();
+  object.raw("ok", "false").string("error", message).raw("line", std::to_string(line));
+  if (column != 0) object.raw("column", std::to_string(column));
+  if (!tag.empty()) object.raw("tag", tag);
+  return object.text();
 }
 
 OpenedSession open_session(Network network, bool json) {

@@ -32,6 +32,11 @@ class Session {
   /// not fit int64 ticks: the session can go on in 128-bit ticks from history().
   [[nodiscard]] std::string answer(std::string_view request, std::uint64_t line);
 
+  /// The answer to a request that cannot be answered: `{"ok": false, "error": message,
+  /// "line": line}`, with the column when not 0 and the tag's JSON when not empty.
+  [[nodiscard]] static std::string refusal(std::string_view message, std::uint64_t line,
+                                           std::uint64_t column = 0, std::string_view tag = {});
+
   /// The requests that changed the network, in order (push and pop included): replayed on a
   /// session from the same network, they make the same state.
   [[nodiscard]] const std::vector<std::string>& history() const { return history_; }
@@ -40,12 +45,12 @@ class Session {
   [[nodiscard]] const std::string& last_op() const { return last_op_; }
 
  private:
-  /// The members of the answer after `"ok": true`. Throws stn::Error for a bad request.
-  std::string run(const JsonNode& request);
+  /// The members of the answer after `"ok": true` to `request`, parsed from `text`. Throws
+  /// stn::Error for a bad request.
+  std::string run(const JsonNode& request, std::string_view text);
 
   IncrementalNetwork network_;
   std::vector<std::string> history_;
-  std::string request_text_;  ///< the request being answered, for history_
   std::string last_op_;
 };
 
