@@ -8,6 +8,21 @@
 
 using namespace stn;
 
+namespace stn {
+inline namespace STN_TICKS {
+struct IncrementalNetworkProbe {
+  static void set_epoch(IncrementalNetwork& engine, std::uint32_t epoch) { engine.epoch_ = epoch; }
+  /// The three solutions the engine keeps, each as times of the distance graph: its
+  /// potential, the earliest one (minus the reversed graph's potential), and the searches'.
+  static std::vector<std::vector<Ticks>> solutions(const IncrementalNetwork& engine) {
+    std::vector<Ticks> earliest;
+    for (const auto q : engine.reverse_) earliest.push_back(-q);
+    return {engine.potential_, earliest, engine.middle_};
+  }
+};
+}  // namespace STN_TICKS
+}  // namespace stn
+
 namespace {
 
 IncrementalNetwork start(const Network& network) {
@@ -56,11 +71,14 @@ void check_conflict(const IncrementalNetwork& engine, const NegativeCycle& cycle
   CHECK(sum < 0);
 }
 
-/// After every change: the potential satisfies every live constraint, and the distances
-/// between `pairs` random pairs are Floyd-Warshall's on the live network.
+/// After every change: the potential and the two other solutions kept satisfy every live
+/// constraint, and the distances between `pairs` random pairs are Floyd-Warshall's on the live
+/// network.
 void check_answers(IncrementalNetwork& engine, std::mt19937_64& rng, int pairs) {
   const auto snapshot = engine.snapshot();
   CHECK(satisfies(snapshot, engine.potential()));
+  for (const auto& solution : IncrementalNetworkProbe::solutions(engine))
+    CHECK(satisfies(snapshot, solution));
   CHECK(engine.arc_count() == distance_graph(snapshot).arcs.size());
   const auto oracle = test::floyd_warshall(snapshot);
   REQUIRE(!oracle.negative_cycle);
@@ -228,14 +246,6 @@ TEST_CASE("incremental: a constraint that conflicts with itself, and one on a si
   CHECK(!engine.add(Constraint{1, 1, Ticks{0}, Ticks{4}}, {}).has_value());
   CHECK(engine.constraint_count() == 2);
 }
-
-namespace stn {
-inline namespace STN_TICKS {
-struct IncrementalNetworkProbe {
-  static void set_epoch(IncrementalNetwork& engine, std::uint32_t epoch) { engine.epoch_ = epoch; }
-};
-}  // namespace STN_TICKS
-}  // namespace stn
 
 TEST_CASE("incremental: the searches' stamps wrap after 2^32 searches without a stale record") {
   // A -> B -> C -> D, [1, 2] each: D is 3 to 6 after A. One search stamps some records; the

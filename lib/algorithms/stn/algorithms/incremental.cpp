@@ -1,6 +1,7 @@
 #include "stn/algorithms/incremental.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 #include "stn/base/error.hpp"
@@ -32,6 +33,65 @@ IncrementalNetwork::IncrementalNetwork(Network network, std::vector<Ticks> poten
     if (!id.empty()) ids_.emplace(id, slot);  // the first of equal ids answers to it
   }
   grow_scratch();
+  reach_extremes();
+}
+
+void IncrementalNetwork::reach_extremes() {
+  const auto n = static_cast<TimepointId>(potential_.size());
+  reverse_.assign(n, 0);
+  middle_.assign(n, 0);
+  if (n == 0) return;
+  const auto [low_at, high_at] = std::minmax_element(potential_.begin(), potential_.end());
+  const auto low = *low_at, high = *high_at;
+  // A Dijkstra over reduced weights from a virtual end joined to every timepoint by arcs of
+  // weight 0: forward from a start at `high`, the latest solution D(v) = high + min_u d(u, v);
+  // backward from a finish at `low`, the earliest E(v) = low - min_u d(v, u). Both lie in
+  // [low, high], as potential_ is feasible. keys[v]: the reduced length of v's path.
+  auto reach = [&](Side side, std::vector<Ticks>& keys) {
+    const bool forward = side == kForward;
+    next_epoch();
+    queue_.reset(0);
+    for (TimepointId v = 0; v < n; ++v) {
+      auto& record = visit(forward_, v);
+      record.key =
+          forward ? stn::add(high, negate(potential_[v])) : stn::add(potential_[v], negate(low));
+      record.parent = 1;
+      queue_.push(record.key, v);
+    }
+    while (!queue_.empty()) {
+      const auto top = queue_.top();
+      queue_.pop();
+      const auto x = top.node;
+      auto& record = forward_[x];
+      const auto d = RadixHeap::distance_of(top.key);
+      if (record.done || d != record.key) continue;  // stale
+      record.done = true;
+      keys[x] = d;
+      for (const auto& e : forward ? out_[x] : in_[x]) {
+        const auto tail = forward ? x : e.other, head = forward ? e.other : x;
+        const auto k =
+            stn::add(d, stn::add(stn::add(e.weight, potential_[tail]), negate(potential_[head])));
+        auto& next = visit(forward_, e.other);
+        if (next.done || k >= next.key) continue;
+        next.key = k;
+        queue_.push(k, e.other);
+      }
+    }
+  };
+  std::vector<Ticks> latest(n), earliest(n);
+  reach(kForward, latest);
+  reach(kBackward, earliest);
+  for (TimepointId v = 0; v < n; ++v) {
+    reverse_[v] = stn::add(earliest[v], negate(potential_[v]));  // -E(v)
+    potential_[v] = stn::add(potential_[v], latest[v]);          // D(v)
+    update_middle(v);
+  }
+}
+
+void IncrementalNetwork::update_middle(TimepointId v) {
+  // floor((a + b) / 2) without the sum: both halves of every bit, the shared ones whole.
+  const auto a = potential_[v], b = negate(reverse_[v]);
+  middle_[v] = (a & b) + ((a ^ b) >> 1);
 }
 
 Network IncrementalNetwork::snapshot() const {
@@ -58,6 +118,8 @@ TimepointId IncrementalNetwork::timepoint(std::string_view name) {
   const auto id = network_.timepoints.intern(name);
   if (network_.timepoints.size() == before) return id;
   potential_.push_back(0);  // an isolated timepoint: any time will do
+  reverse_.push_back(0);
+  middle_.push_back(0);
   out_.emplace_back();
   in_.emplace_back();
   grow_scratch();
@@ -147,13 +209,14 @@ std::optional<std::string> IncrementalNetwork::raise_decimals(int places) {
   const int k = places - network_.decimals;
   // Everything that holds ticks is scaled into copies first: all or nothing.
   auto scaled = [k](Ticks t) { return checked_scale(t, k); };
-  std::vector<Ticks> potential(potential_.size());
+  std::vector<Ticks> potential(potential_.size()), reverse(reverse_.size());
   for (std::size_t v = 0; v < potential.size(); ++v) {
-    const auto p = scaled(potential_[v]);
-    if (!p)
+    const auto p = scaled(potential_[v]), q = scaled(reverse_[v]);
+    if (!p || !q || *q == std::numeric_limits<Ticks>::min())
       return "with " + std::to_string(places) + " decimal places, the times no longer fit in " +
              kTicksName + " ticks";
     potential[v] = *p;
+    reverse[v] = *q;
   }
   auto trail = trail_;
   for (auto& undo : trail) {
@@ -172,6 +235,8 @@ std::optional<std::string> IncrementalNetwork::raise_decimals(int places) {
            network_.describe(*failed) + " no longer fits in " + kTicksName + " ticks";
   }
   potential_ = std::move(potential);
+  reverse_ = std::move(reverse);
+  for (TimepointId v = 0; v < potential_.size(); ++v) update_middle(v);
   trail_ = std::move(trail);
   for (TimepointId v = 0; v < out_.size(); ++v) {
     for (auto& e : out_[v]) e.weight = arc_of(e.arc).weight;
@@ -209,6 +274,11 @@ void IncrementalNetwork::undo_to(std::size_t size) {
     switch (undo.kind) {
       case Undo::Kind::potential:
         potential_[undo.index] = undo.old;
+        update_middle(undo.index);
+        break;
+      case Undo::Kind::reverse_potential:
+        reverse_[undo.index] = undo.old;
+        update_middle(undo.index);
         break;
       case Undo::Kind::linked:
         (void)unlink(undo.index);
@@ -239,6 +309,8 @@ void IncrementalNetwork::undo_to(std::size_t size) {
       case Undo::Kind::timepoint:
         network_.timepoints.pop_back();
         potential_.pop_back();
+        reverse_.pop_back();
+        middle_.pop_back();
         out_.pop_back();
         in_.pop_back();
         break;
@@ -305,7 +377,10 @@ std::optional<NegativeCycle> IncrementalNetwork::link_bounds(std::uint32_t slot)
   }
   for (const auto source : {ArcSource::upper_of(slot), ArcSource::lower_of(slot)}) {
     if (!(source.is_lower() ? c.lower : c.upper)) continue;
-    if (auto conflict = satisfy(arc_of(source.packed))) return conflict;
+    const auto arc = arc_of(source.packed);
+    if (auto conflict = satisfy(arc, kForward)) return conflict;
+    // The network with the arc is consistent now, so that the reversed one is too.
+    if (auto conflict = satisfy(arc, kBackward)) return conflict;
     link(source.packed);
     ++arcs_;
     trail_.emplace_back(Undo::Kind::linked, source.packed);
@@ -332,10 +407,13 @@ void IncrementalNetwork::forget_id(std::uint32_t slot) {
     ids_.erase(at);
 }
 
-void IncrementalNetwork::set_potential(TimepointId v, Ticks value) {
-  trail_.emplace_back(Undo::Kind::potential, v, potential_[v]);
-  potential_[v] = value;
-  ++counters_.moved;
+void IncrementalNetwork::set_potential(Side side, TimepointId v, Ticks value) {
+  auto& potential = side == kForward ? potential_ : reverse_;
+  trail_.emplace_back(side == kForward ? Undo::Kind::potential : Undo::Kind::reverse_potential, v,
+                      potential[v]);
+  potential[v] = value;
+  update_middle(v);
+  if (side == kForward) ++counters_.moved;
 }
 
 void IncrementalNetwork::next_epoch() {
@@ -352,17 +430,21 @@ void IncrementalNetwork::grow_scratch() {
   backward_.resize(size);
 }
 
-std::optional<NegativeCycle> IncrementalNetwork::satisfy(const CycleArc& arc) {
-  const auto u = arc.from, v = arc.to;
+std::optional<NegativeCycle> IncrementalNetwork::satisfy(const CycleArc& arc, Side side) {
+  // The arc u -> v of this side's graph (reversed on the backward side).
+  const bool forward = side == kForward;
+  const auto u = forward ? arc.from : arc.to, v = forward ? arc.to : arc.from;
+  auto& potential = forward ? potential_ : reverse_;
+  const auto& lists = forward ? out_ : in_;
   // The arc asks potential[v] <= potential[u] + weight.
-  const auto reach = stn::add(potential_[u], arc.weight);
-  if (potential_[v] <= reach) return std::nullopt;
+  const auto reach = stn::add(potential[u], arc.weight);
+  if (potential[v] <= reach) return std::nullopt;
   if (u == v) return NegativeCycle{{arc}, arc.weight};
   // key(x): how far x's potential must drop (negative). The keys of a search from v over
   // reduced weights, which are >= 0 for every arc already in: each timepoint settles once, in
   // order of its key, so that a monotone queue serves.
   next_epoch();
-  const auto first = reach - potential_[v];
+  const auto first = reach - potential[v];
   queue_.reset(first);
   auto offer = [&](TimepointId x, Ticks key, std::uint32_t via) {
     auto& record = visit(forward_, x);
@@ -380,22 +462,24 @@ std::optional<NegativeCycle> IncrementalNetwork::satisfy(const CycleArc& arc) {
     const auto key = RadixHeap::distance_of(top.key);
     if (record.done || key != record.key) continue;  // stale
     if (x == u) {
-      // The path v .. u and the new arc u -> v weigh `key` < 0 together.
+      // The path v .. u and the new arc u -> v weigh `key` < 0 together; the cycle's arcs in
+      // the distance graph's order, the new one first.
       NegativeCycle cycle{{arc}, key};
       std::vector<CycleArc> path;
       for (auto y = u; y != v;) {
         const auto a = arc_of(forward_[y].parent - 1);
         path.push_back(a);
-        y = a.from;
+        y = forward ? a.from : a.to;
       }
-      cycle.arcs.insert(cycle.arcs.end(), path.rbegin(), path.rend());
+      if (forward) std::reverse(path.begin(), path.end());
+      cycle.arcs.insert(cycle.arcs.end(), path.begin(), path.end());
       return cycle;
     }
     record.done = true;
-    const auto moved = stn::add(potential_[x], key);
-    set_potential(x, moved);
-    for (const auto& e : out_[x]) {
-      const auto k = stn::add(stn::add(moved, e.weight), negate(potential_[e.other]));
+    const auto moved = stn::add(potential[x], key);
+    set_potential(side, x, moved);
+    for (const auto& e : lists[x]) {
+      const auto k = stn::add(stn::add(moved, e.weight), negate(potential[e.other]));
       if (k < 0) offer(e.other, k, e.arc);
     }
   }
@@ -440,7 +524,7 @@ std::optional<Ticks> IncrementalNetwork::distance(TimepointId from, TimepointId 
     const auto& other_side = forward ? backward_ : forward_;
     for (const auto& e : forward ? out_[x] : in_[x]) {
       const auto tail = forward ? x : e.other, head = forward ? e.other : x;
-      const auto reduced = stn::add(stn::add(e.weight, potential_[tail]), negate(potential_[head]));
+      const auto reduced = stn::add(stn::add(e.weight, middle_[tail]), negate(middle_[head]));
       const auto k = stn::add(d, reduced);
       // A path through this arc and what the other side knows of its far end.
       if (const auto& there = other_side[e.other]; there.stamp == epoch_) {
@@ -454,7 +538,7 @@ std::optional<Ticks> IncrementalNetwork::distance(TimepointId from, TimepointId 
     }
   }
   if (!best) return std::nullopt;
-  return stn::add(stn::add(*best, negate(potential_[from])), potential_[to]);
+  return stn::add(stn::add(*best, negate(middle_[from])), middle_[to]);
 }
 
 }  // namespace STN_TICKS

@@ -4,7 +4,9 @@
 /// costs what it moves (Dijkstra over reduced weights from its head, stopping with the negative
 /// cycle when the search comes back to its tail: Cotton & Maler 2006, after Ramalingam, Song,
 /// Joskowicz & Miller 1999), removing one costs O(1), and push/pop undo every change since the
-/// matching push from a trail, in time proportional to what changed.
+/// matching push from a trail, in time proportional to what changed. A second solution is kept
+/// the same way, on the reversed graph, so that the searches for bounds run over reduced
+/// weights of the solution halfway between the two (see distance()).
 
 #include <cstdint>
 #include <optional>
@@ -29,7 +31,8 @@ class IncrementalNetwork {
 
  public:
   /// Starts from `network` with `potential` feasible for its distance graph
-  /// (check_network's). REQUIRES: potential.size() == network.timepoints.size().
+  /// (check_network's), which only serves to find the latest and the earliest solutions within
+  /// its range (two Dijkstras). REQUIRES: potential.size() == network.timepoints.size().
   IncrementalNetwork(Network network, std::vector<Ticks> potential);
 
   /// The network with every slot, live or not; network().constraints[slot] is a constraint
@@ -71,7 +74,12 @@ class IncrementalNetwork {
   [[nodiscard]] std::size_t depth() const { return marks_.size(); }
 
   /// The tightest bound on t(to) - t(from) (the shortest path), or nothing when unbounded: by
-  /// Dijkstra over reduced weights from both ends until the two searches meet.
+  /// Dijkstra over reduced weights from both ends until the two searches meet. The reduced
+  /// weights are those of the solution halfway between the two kept: each addition leaves the
+  /// solution it moves tight on the arcs it moved along, and the sum of the reduced lengths
+  /// from -> to and to -> from is the same under any solution (the width of the window),
+  /// so a solution at one end of many windows makes one of the two searches long. On the
+  /// session benchmark's network this halves the arcs a bound looks at.
   [[nodiscard]] std::optional<Ticks> distance(TimepointId from, TimepointId to);
 
   /// What the engine has done, for `stats`.
@@ -96,6 +104,7 @@ class IncrementalNetwork {
   struct Undo {
     enum class Kind : std::uint8_t {
       potential,
+      reverse_potential,
       linked,
       unlinked,
       added,
@@ -107,8 +116,8 @@ class IncrementalNetwork {
          Bound upper_before = {})
         : kind(what), index(at), old(before), lower(lower_before), upper(upper_before) {}
     Kind kind;
-    std::uint32_t index;  ///< a timepoint (potential, timepoint), an arc (linked, unlinked), a slot
-    Ticks old;            ///< the potential before (potential)
+    std::uint32_t index;  ///< a timepoint, an arc (linked, unlinked) or a slot
+    Ticks old;            ///< the potential before (potential, reverse_potential)
     Bound lower, upper;   ///< the bounds before (bounds)
     /// Where the arc stood in its two lists (unlinked): its slot's new bounds reuse its id.
     std::uint32_t out_at = 0, in_at = 0;
@@ -133,9 +142,17 @@ class IncrementalNetwork {
   void relink(std::uint32_t arc, std::uint32_t out_at, std::uint32_t in_at);
   /// The arc's ends and weight from its slot's bounds.
   [[nodiscard]] CycleArc arc_of(std::uint32_t arc) const;
-  /// Lowers potentials so that `arc` holds, or returns the negative cycle it closes.
-  std::optional<NegativeCycle> satisfy(const CycleArc& arc);
-  void set_potential(TimepointId v, Ticks value);
+  /// One of the two solutions kept: potential_ on the distance graph, reverse_ on the reversed
+  /// one.
+  enum Side : std::uint8_t { kForward = 0, kBackward = 1 };
+  /// Lowers `side`'s potentials so that `arc` holds, or returns the negative cycle it closes.
+  std::optional<NegativeCycle> satisfy(const CycleArc& arc, Side side);
+  void set_potential(Side side, TimepointId v, Ticks value);
+  /// Sets both solutions to the latest and the earliest ones within the range of potential_,
+  /// which must be feasible.
+  void reach_extremes();
+  /// The searches' potential of v, halfway between the two solutions.
+  void update_middle(TimepointId v);
   /// Drops the id of `slot`'s constraint from ids_, if it answers to it.
   void forget_id(std::uint32_t slot);
   void grow_scratch();
@@ -144,6 +161,11 @@ class IncrementalNetwork {
   Network network_;
   std::vector<bool> alive_;
   std::vector<Ticks> potential_;
+  /// A solution of the reversed graph: minus the earliest solution at its start. Kept feasible
+  /// as potential_ is, and undone with it.
+  std::vector<Ticks> reverse_;
+  /// Halfway between potential_ and -reverse_, rounded down: feasible as both are.
+  std::vector<Ticks> middle_;
   std::vector<std::vector<Edge>> out_, in_;
   /// Where each linked arc stands in out_[tail] and in_[head], by ArcSource::packed.
   std::vector<std::uint32_t> out_at_, in_at_;
