@@ -51,30 +51,25 @@ void IncrementalNetwork::reach_extremes() {
     const bool forward = side == kForward;
     next_epoch();
     queue_.reset(0);
+    auto& scratch = scratch_[kForward];
     for (TimepointId v = 0; v < n; ++v) {
-      auto& record = visit(forward_, v);
-      record.key =
+      const auto k =
           forward ? stn::add(high, negate(potential_[v])) : stn::add(potential_[v], negate(low));
-      record.parent = 1;
-      queue_.push(record.key, v);
+      (void)improve(scratch, v, k);
+      queue_.push(k, v);
     }
     while (!queue_.empty()) {
       const auto top = queue_.top();
       queue_.pop();
       const auto x = top.node;
-      auto& record = forward_[x];
       const auto d = RadixHeap::distance_of(top.key);
-      if (record.done || d != record.key) continue;  // stale
-      record.done = true;
+      if (!take(scratch, x, d)) continue;  // stale
       keys[x] = d;
       for (const auto& e : forward ? out_[x] : in_[x]) {
         const auto tail = forward ? x : e.other, head = forward ? e.other : x;
         const auto k =
             stn::add(d, stn::add(stn::add(e.weight, potential_[tail]), negate(potential_[head])));
-        auto& next = visit(forward_, e.other);
-        if (next.done || k >= next.key) continue;
-        next.key = k;
-        queue_.push(k, e.other);
+        if (improve(scratch, e.other, k)) queue_.push(k, e.other);
       }
     }
   };
@@ -417,17 +412,23 @@ void IncrementalNetwork::set_potential(Side side, TimepointId v, Ticks value) {
 }
 
 void IncrementalNetwork::next_epoch() {
-  if (++epoch_ != 0) return;
-  for (auto* visits : {&forward_, &backward_}) std::fill(visits->begin(), visits->end(), Visit{});
-  epoch_ = 1;
+  if (epoch_ <= UINT32_MAX - 3) {
+    epoch_ += 2;
+    return;
+  }
+  for (auto& scratch : scratch_) std::fill(scratch.stamp.begin(), scratch.stamp.end(), 0);
+  epoch_ = 2;
 }
 
 void IncrementalNetwork::grow_scratch() {
   const auto n = potential_.size();
-  if (forward_.size() >= n) return;
-  const auto size = std::max<std::size_t>(n, forward_.size() * 2);
-  forward_.resize(size);
-  backward_.resize(size);
+  if (parent_.size() >= n) return;
+  const auto size = std::max<std::size_t>(n, parent_.size() * 2);
+  for (auto& scratch : scratch_) {
+    scratch.stamp.resize(size, 0);
+    scratch.key.resize(size);
+  }
+  parent_.resize(size);
 }
 
 std::optional<NegativeCycle> IncrementalNetwork::satisfy(const CycleArc& arc, Side side) {
@@ -446,11 +447,10 @@ std::optional<NegativeCycle> IncrementalNetwork::satisfy(const CycleArc& arc, Si
   next_epoch();
   const auto first = reach - potential[v];
   queue_.reset(first);
+  auto& scratch = scratch_[kForward];
   auto offer = [&](TimepointId x, Ticks key, std::uint32_t via) {
-    auto& record = visit(forward_, x);
-    if (record.done || (record.parent != 0 && key >= record.key)) return;
-    record.key = key;
-    record.parent = via + 1;  // 0: not offered yet
+    if (!improve(scratch, x, key)) return;
+    parent_[x] = via;
     queue_.push(key, x);
   };
   offer(v, first, arc.source.packed);
@@ -458,16 +458,15 @@ std::optional<NegativeCycle> IncrementalNetwork::satisfy(const CycleArc& arc, Si
     const auto top = queue_.top();
     queue_.pop();
     const auto x = top.node;
-    auto& record = forward_[x];
     const auto key = RadixHeap::distance_of(top.key);
-    if (record.done || key != record.key) continue;  // stale
+    if (!take(scratch, x, key)) continue;  // stale
     if (x == u) {
       // The path v .. u and the new arc u -> v weigh `key` < 0 together; the cycle's arcs in
       // the distance graph's order, the new one first.
       NegativeCycle cycle{{arc}, key};
       std::vector<CycleArc> path;
       for (auto y = u; y != v;) {
-        const auto a = arc_of(forward_[y].parent - 1);
+        const auto a = arc_of(parent_[y]);
         path.push_back(a);
         y = forward ? a.from : a.to;
       }
@@ -475,7 +474,6 @@ std::optional<NegativeCycle> IncrementalNetwork::satisfy(const CycleArc& arc, Si
       cycle.arcs.insert(cycle.arcs.end(), path.begin(), path.end());
       return cycle;
     }
-    record.done = true;
     const auto moved = stn::add(potential[x], key);
     set_potential(side, x, moved);
     for (const auto& e : lists[x]) {
@@ -496,10 +494,7 @@ std::optional<Ticks> IncrementalNetwork::distance(TimepointId from, TimepointId 
   std::optional<Ticks> best;
   std::size_t queued = 0, queued_back = 0;
   auto offer = [&](bool forward, TimepointId x, Ticks d) {
-    auto& record = visit(forward ? forward_ : backward_, x);
-    if (record.done || (record.parent != 0 && d >= record.key)) return;
-    record.key = d;
-    record.parent = 1;
+    if (!improve(scratch_[forward ? kForward : kBackward], x, d)) return;
     (forward ? queue_ : queue_back_).push(d, x);
     ++(forward ? queued : queued_back);
   };
@@ -517,18 +512,16 @@ std::optional<Ticks> IncrementalNetwork::distance(TimepointId from, TimepointId 
     const auto d = forward ? radius : radius_back;
     queue.pop();
     --(forward ? queued : queued_back);
-    auto& record = (forward ? forward_ : backward_)[x];
-    if (record.done || d != record.key) continue;  // stale
-    record.done = true;
+    if (!take(scratch_[forward ? kForward : kBackward], x, d)) continue;  // stale
     const auto other_radius = forward ? radius_back : radius;
-    const auto& other_side = forward ? backward_ : forward_;
+    const auto& other_side = scratch_[forward ? kBackward : kForward];
     for (const auto& e : forward ? out_[x] : in_[x]) {
       const auto tail = forward ? x : e.other, head = forward ? e.other : x;
       const auto reduced = stn::add(stn::add(e.weight, middle_[tail]), negate(middle_[head]));
       const auto k = stn::add(d, reduced);
       // A path through this arc and what the other side knows of its far end.
-      if (const auto& there = other_side[e.other]; there.stamp == epoch_) {
-        const auto through = stn::add(k, there.key);
+      if (seen(other_side, e.other)) {
+        const auto through = stn::add(k, other_side.key[e.other]);
         if (!best || through < *best) best = through;
       }
       // Beyond it, a path is at least k and the other side's radius long (its far end not

@@ -181,25 +181,36 @@ class IncrementalNetwork {
   std::size_t live_ = 0, arcs_ = 0;
   Counters counters_;
 
-  // Scratch of the searches, one record per timepoint and direction, valid where its stamp
-  // is epoch_ (so that a search costs what it touches, not O(n)).
-  struct Visit {
-    std::uint32_t stamp = 0;
-    std::uint32_t parent = 0;  ///< the arc (packed) by which a moved potential came
-    Ticks key = 0;
-    bool done = false;
+  // Scratch of the searches, per direction: a stamp per timepoint (offered in this search when
+  // it is epoch_, settled when it is epoch_ + 1, nothing when older: a search costs what it
+  // touches, not O(n)), and the key where the stamp is this search's. The stamps lie apart
+  // from the keys, so that a look at a timepoint reads 4 bytes of an array of 4 n.
+  struct Scratch {
+    std::vector<std::uint32_t> stamp;
+    std::vector<Ticks> key;
   };
-  /// `v`'s record of this search, fresh when it has none yet.
-  Visit& visit(std::vector<Visit>& visits, TimepointId v) {
-    auto& record = visits[v];
-    if (record.stamp != epoch_) record = {epoch_, 0, 0, false};
-    return record;
+  [[nodiscard]] bool seen(const Scratch& s, TimepointId v) const { return s.stamp[v] >= epoch_; }
+  /// Gives v the key `key` unless it is settled or offered at no more; whether it did.
+  bool improve(Scratch& s, TimepointId v, Ticks key) const {
+    const auto stamp = s.stamp[v];
+    if (stamp == epoch_ + 1 || (stamp == epoch_ && key >= s.key[v])) return false;
+    s.stamp[v] = epoch_;
+    s.key[v] = key;
+    return true;
   }
-  /// A new search's stamp. Once in 2^32 searches (a long session) the stamps wrap: every
-  /// record is cleared then, so that none left from long ago passes for one of this search.
+  /// Settles v, taken from a queue at `key`; false when that entry is stale.
+  bool take(Scratch& s, TimepointId v, Ticks key) const {
+    if (s.stamp[v] != epoch_ || s.key[v] != key) return false;
+    s.stamp[v] = epoch_ + 1;
+    return true;
+  }
+  /// A new search's stamps. Once in 2^31 searches (a long session) they wrap: every stamp is
+  /// cleared then, so that none left from long ago passes for one of this search.
   void next_epoch();
-  std::vector<Visit> forward_, backward_;
-  std::uint32_t epoch_ = 0;
+  Scratch scratch_[2];
+  /// satisfy's: the arc (packed) by which each moved potential came.
+  std::vector<std::uint32_t> parent_;
+  std::uint32_t epoch_ = 0;  ///< even; the stamps 0 and 1 belong to no search
   RadixHeap queue_, queue_back_;
 };
 
