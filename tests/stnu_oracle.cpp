@@ -1,7 +1,10 @@
 #include "stnu_oracle.hpp"
 
 #include <algorithm>
-#include <map>
+#include <array>
+#include <cstdint>
+#include <stdexcept>
+#include <unordered_map>
 
 #include "stn/stnu/controllability.hpp"
 
@@ -96,21 +99,33 @@ Network random_tiny_stnu(std::mt19937_64& rng) {
 
 namespace {
 
-/// The game of dc_by_game: a state is the tick and each timepoint's time (or -1: not yet).
+/// The game of dc_by_game: a state is the tick and each timepoint's time (or -1: not yet), the
+/// times in an array (no allocation per move) and the memo's key the state packed one byte a
+/// field.
 class Game {
  public:
+  static constexpr std::size_t kMaxTimepoints = 7;
+  using Times = std::array<int, kMaxTimepoints>;
+
   Game(const Network& network, int horizon)
       : network_(network), links_(contingent_links(network)), horizon_(horizon) {
+    // Every field of a state below 256, and the tick and the times in 64 bits.
+    if (network.timepoints.size() > kMaxTimepoints || horizon >= 254)
+      throw std::logic_error("dc_by_game: at most 7 timepoints and a horizon below 254");
     link_of_.assign(network.timepoints.size(), -1);
     for (std::size_t k = 0; k < links_.size(); ++k)
       link_of_[links_[k].contingent] = static_cast<int>(k);
   }
 
-  bool executive_wins(int tick, std::vector<int> times) {
+  bool executive_wins(int tick, const Times& times) {
     if (!holds(times)) return false;
-    if (std::all_of(times.begin(), times.end(), [](int t) { return t >= 0; })) return true;
+    const auto n = network_.timepoints.size();
+    if (std::all_of(times.begin(), times.begin() + static_cast<std::ptrdiff_t>(n),
+                    [](int t) { return t >= 0; }))
+      return true;
     if (tick > horizon_) return false;
-    const auto key = std::make_pair(tick, times);
+    auto key = static_cast<std::uint64_t>(tick);
+    for (std::size_t v = 0; v < n; ++v) key = key << 8 | static_cast<std::uint64_t>(times[v] + 1);
     if (const auto it = memo_.find(key); it != memo_.end()) return it->second;
     const auto result = nature_moves(tick, times);
     memo_[key] = result;
@@ -119,7 +134,7 @@ class Game {
 
  private:
   /// Every requirement between timepoints that have run holds.
-  bool holds(const std::vector<int>& times) const {
+  bool holds(const Times& times) const {
     for (std::size_t i = 0; i < network_.constraints.size(); ++i) {
       if (network_.is_contingent(i)) continue;
       const auto& c = network_.constraints[i];
@@ -131,7 +146,7 @@ class Game {
   }
 
   /// Nature ends any subset of the links that may end now, and every one that must.
-  bool nature_moves(int tick, const std::vector<int>& times) {
+  bool nature_moves(int tick, const Times& times) {
     std::vector<int> may, must;
     for (std::size_t k = 0; k < links_.size(); ++k) {
       const auto& l = links_[k];
@@ -154,9 +169,9 @@ class Game {
   }
 
   /// The executive executes some of its timepoints now (having seen nature's move).
-  bool executive_moves(int tick, const std::vector<int>& times) {
+  bool executive_moves(int tick, const Times& times) {
     std::vector<int> waiting;
-    for (std::size_t v = 0; v < times.size(); ++v) {
+    for (std::size_t v = 0; v < network_.timepoints.size(); ++v) {
       if (times[v] < 0 && link_of_[v] < 0) waiting.push_back(static_cast<int>(v));
     }
     for (unsigned subset = 0; subset < (1U << waiting.size()); ++subset) {
@@ -173,13 +188,15 @@ class Game {
   std::vector<ContingentLink> links_;
   std::vector<int> link_of_;
   int horizon_;
-  std::map<std::pair<int, std::vector<int>>, bool> memo_;
+  std::unordered_map<std::uint64_t, bool> memo_;
 };
 
 }  // namespace
 
 bool dc_by_game(const Network& network, int horizon) {
-  return Game(network, horizon).executive_wins(0, std::vector<int>(network.timepoints.size(), -1));
+  Game::Times none;
+  none.fill(-1);
+  return Game(network, horizon).executive_wins(0, none);
 }
 
 namespace {

@@ -29,7 +29,8 @@ namespace test {
 /// tick nature ends any running links it may (and those at their upper bound), then the
 /// executive, having seen that, executes any set of its timepoints; it wins if every
 /// timepoint runs by the horizon and every requirement holds. Exhaustive, memoized: for
-/// networks of a handful of timepoints. REQUIRES: every link's lower bound >= 1.
+/// networks of a handful of timepoints. REQUIRES: every link's lower bound >= 1, at most 7
+/// timepoints, horizon < 254.
 [[nodiscard]] bool dc_by_game(const Network& network, int horizon);
 
 /// Dynamic controllability by the closure of Morris & Muscettola (2005): the edge-generation
