@@ -1,6 +1,8 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <set>
+#include <span>
 
 #include "oracle.hpp"
 #include "reference_executive.hpp"
@@ -146,9 +148,12 @@ TEST_CASE("dispatcher::agrees with the reference executive, step by step") {
     }
   }
   SUBCASE("plans of thousands of events") {
-    for (const auto& options :
-         {GenerateOptions{.family = Family::jobshop, .width = 20, .length = 60},
-          GenerateOptions{.family = Family::chains, .width = 40, .length = 50}}) {
+    const std::vector<GenerateOptions> plans = {
+        {.family = Family::chains, .width = 40, .length = 50},
+        {.family = Family::jobshop, .width = 20, .length = 60}};
+    // A share of them under STN_TEST_SCALE (the sanitized build), the first at least.
+    for (const auto& options : std::span(plans).first(
+             std::min<std::size_t>(plans.size(), static_cast<std::size_t>(test::scaled(2))))) {
       const auto form = test::form_of(generate(options));
       CAPTURE(static_cast<int>(options.family));
       REQUIRE(form.network.timepoints.size() > 1000);

@@ -148,7 +148,7 @@ int run_all(const Network& network, const std::vector<std::vector<Ticks>>& cases
 TEST_CASE("stnu execution: every nature, every pick, on random DC STNUs") {
   std::mt19937_64 rng(41);
   int networks = 0, runs = 0;
-  for (int round = 0; round < 2000; ++round) {
+  for (int round = 0; round < test::scaled(2000); ++round) {
     auto network = test::random_stnu(rng, round % 3 == 0 ? 9 : 6);
     if (round % 2 == 0) network.origin = 0;       // an origin is an event like any other
     if (!test::dc_by_closure(network)) continue;  // the oracle, not the checker, says DC
@@ -157,7 +157,7 @@ TEST_CASE("stnu execution: every nature, every pick, on random DC STNUs") {
     runs += run_all(network, natures(contingent_links(network), 120, rng));
   }
   MESSAGE(networks << " networks, " << runs << " runs");
-  CHECK(networks > 400);
+  CHECK(networks > test::scaled(400));
 }
 
 TEST_CASE("stnu execution: executable timepoints tied [0, 0] to a contingent end") {
@@ -217,7 +217,7 @@ TEST_CASE("stnu execution: tiny STNUs the game calls DC run against every nature
 TEST_CASE("stnu execution: the workers family, random and extreme natures") {
   std::mt19937_64 rng(47);
   for (const std::uint32_t n : {60U, 150U, 300U, 1000U}) {
-    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    for (std::uint64_t seed = 1; seed <= static_cast<std::uint64_t>(test::scaled(3)); ++seed) {
       const auto network = workers_dc(n, seed);
       CAPTURE(n);
       CAPTURE(seed);
