@@ -85,6 +85,9 @@ def check_readme(root, env, int64_only=False):
     return failures
 
 
+# The case files that take longest (gigabyte and hostile inputs, the live executive's clock).
+LONGEST = ("huge_files.t", "hostile.t", "live.t", "live_observed.t")
+
 NEEDS_WIDE = "which this build of stn leaves out (configured with -DSTN_WIDE_TICKS=OFF)"
 
 
@@ -127,10 +130,15 @@ def main():
         env["STN_TICKS"] = "128"
     failures = 0
     cases = sorted((root / "tests/cli/cases").glob("*.t"))
-    # The case files run side by side (each in its own scratch folder), reported in order.
-    with concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
-        for case_failures, report in pool.map(
-                lambda case: check_case(case, env, root, update, wide, int64_only), cases):
+    # The case files run side by side (each in its own scratch folder), the longest first so
+    # that no long one starts last, two more at a time than there are cores (the live
+    # executive's cases mostly wait on the clock); reported in order.
+    first = [case for case in cases if case.name in LONGEST]
+    with concurrent.futures.ThreadPoolExecutor(max_workers=(os.cpu_count() or 1) + 2) as pool:
+        runs = {case: pool.submit(check_case, case, env, root, update, wide, int64_only)
+                for case in first + [case for case in cases if case not in first]}
+        for case in cases:
+            case_failures, report = runs[case].result()
             failures += case_failures
             sys.stdout.write(report)
     with tempfile.TemporaryDirectory() as scratch:
