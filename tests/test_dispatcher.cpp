@@ -1,8 +1,6 @@
 #include <doctest/doctest.h>
 
-#include <algorithm>
 #include <set>
-#include <span>
 
 #include "oracle.hpp"
 #include "reference_executive.hpp"
@@ -148,12 +146,11 @@ TEST_CASE("dispatcher::agrees with the reference executive, step by step") {
     }
   }
   SUBCASE("plans of thousands of events") {
-    const std::vector<GenerateOptions> plans = {
-        {.family = Family::chains, .width = 40, .length = 50},
-        {.family = Family::jobshop, .width = 20, .length = 60}};
+    std::vector<GenerateOptions> plans = {{.family = Family::chains, .width = 40, .length = 50},
+                                          {.family = Family::jobshop, .width = 20, .length = 60}};
     // A share of them under STN_TEST_SCALE (the sanitized build), the first at least.
-    for (const auto& options : std::span(plans).first(
-             std::min<std::size_t>(plans.size(), static_cast<std::size_t>(test::scaled(2))))) {
+    plans.resize(static_cast<std::size_t>(test::scaled(static_cast<int>(plans.size()))));
+    for (const auto& options : plans) {
       const auto form = test::form_of(generate(options));
       CAPTURE(static_cast<int>(options.family));
       REQUIRE(form.network.timepoints.size() > 1000);

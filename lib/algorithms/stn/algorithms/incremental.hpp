@@ -164,7 +164,8 @@ class IncrementalNetwork {
   /// A solution of the reversed graph: minus the earliest solution at its start. Kept feasible
   /// as potential_ is, and undone with it.
   std::vector<Ticks> reverse_;
-  /// Halfway between potential_ and -reverse_, rounded down: feasible as both are.
+  /// Halfway between potential_ and -reverse_, rounded down: feasible as both are. Kept, not
+  /// derived at each arc a search looks at (two loads more there: a bound 12-20% slower).
   std::vector<Ticks> middle_;
   std::vector<std::vector<Edge>> out_, in_;
   /// Where each linked arc stands in out_[tail] and in_[head], by ArcSource::packed.
