@@ -3,7 +3,7 @@
 // STREAM holds one request per line, as bench/session_stream.py writes it in plain words:
 // `add ID FROM TO LOWER UPPER`, `remove ID`, `bound FROM TO`, `push`, `pop` (integer bounds).
 // Each is run on stn::IncrementalNetwork and timed; the program prints, per op,
-// `OP COUNT MEDIAN_US P99_US`, and `refused N` (the adds that conflicted).
+// `OP COUNT MEDIAN_US P99_US TOTAL_MS`, and `refused N` (the adds that conflicted).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -64,8 +64,11 @@ int main(int argc, char** argv) {
   }
   for (auto& [name, times] : took) {
     std::sort(times.begin(), times.end());
-    std::printf("%s %zu %.3f %.3f\n", name.c_str(), times.size(), times[times.size() / 2],
-                times[static_cast<std::size_t>(0.99 * static_cast<double>(times.size() - 1))]);
+    double total = 0;
+    for (const auto t : times) total += t;
+    std::printf("%s %zu %.3f %.3f %.1f\n", name.c_str(), times.size(), times[times.size() / 2],
+                times[static_cast<std::size_t>(0.99 * static_cast<double>(times.size() - 1))],
+                total / 1000);
   }
   std::printf("refused %zu\n", refused);
   return 0;

@@ -484,54 +484,63 @@ std::optional<NegativeCycle> IncrementalNetwork::satisfy(const CycleArc& arc, Si
   return std::nullopt;
 }
 
+template <IncrementalNetwork::Side kSide>
+void IncrementalNetwork::grow(Meeting& meeting, Ticks radius, Ticks other_radius) {
+  constexpr bool forward = kSide == kForward;
+  auto& queue = forward ? queue_ : queue_back_;
+  auto& side = scratch_[kSide];
+  const auto& other_side = scratch_[forward ? kBackward : kForward];
+  const auto x = queue.top().node;
+  queue.pop();
+  --meeting.queued[kSide];
+  if (!take(side, x, radius)) return;  // stale
+  const auto here = middle_[x];
+  for (const auto& e : forward ? out_[x] : in_[x]) {
+    const auto there = middle_[e.other];
+    const auto reduced = forward ? stn::add(stn::add(e.weight, here), negate(there))
+                                 : stn::add(stn::add(e.weight, there), negate(here));
+    const auto k = stn::add(radius, reduced);
+    // A path through this arc and what the other side knows of its far end.
+    if (seen(other_side, e.other)) {
+      const auto through = stn::add(k, other_side.key[e.other]);
+      meeting.best = std::min(meeting.best, through);
+    }
+    // Beyond it, a path is at least k and the other side's radius long (its far end not
+    // settled there) or was just counted (settled): when that reaches the best, no need.
+    // (Written as a difference: with no path seen yet, the best is the largest tick.)
+    if (k >= meeting.best - other_radius) continue;
+    if (!improve(side, e.other, k)) continue;
+    queue.push(k, e.other);
+    ++meeting.queued[kSide];
+  }
+}
+
 std::optional<Ticks> IncrementalNetwork::distance(TimepointId from, TimepointId to) {
   if (from == to) return Ticks{0};
   next_epoch();
   queue_.reset(0);
   queue_back_.reset(0);
   // Reduced lengths from `from` forward and to `to` backward; the true length of a path is
-  // its reduced length - potential[from] + potential[to]. `best`: the shortest path seen.
-  std::optional<Ticks> best;
-  std::size_t queued = 0, queued_back = 0;
-  auto offer = [&](bool forward, TimepointId x, Ticks d) {
-    if (!improve(scratch_[forward ? kForward : kBackward], x, d)) return;
-    (forward ? queue_ : queue_back_).push(d, x);
-    ++(forward ? queued : queued_back);
-  };
-  offer(true, from, 0);
-  offer(false, to, 0);
+  // its reduced length - potential[from] + potential[to].
+  Meeting meeting;
+  (void)improve(scratch_[kForward], from, 0);
+  queue_.push(0, from);
+  (void)improve(scratch_[kBackward], to, 0);
+  queue_back_.push(0, to);
   auto least = [](RadixHeap& queue) { return RadixHeap::distance_of(queue.top().key); };
   while (!queue_.empty() && !queue_back_.empty()) {
     // Every path not yet seen is at least as long as the two least keys together.
     const auto radius = least(queue_), radius_back = least(queue_back_);
-    if (best && stn::add(radius, radius_back) >= *best) break;
+    if (radius >= meeting.best - radius_back) break;
     // The side with the smaller frontier goes on.
-    const bool forward = queued <= queued_back;
-    auto& queue = forward ? queue_ : queue_back_;
-    const auto x = queue.top().node;
-    const auto d = forward ? radius : radius_back;
-    queue.pop();
-    --(forward ? queued : queued_back);
-    if (!take(scratch_[forward ? kForward : kBackward], x, d)) continue;  // stale
-    const auto other_radius = forward ? radius_back : radius;
-    const auto& other_side = scratch_[forward ? kBackward : kForward];
-    for (const auto& e : forward ? out_[x] : in_[x]) {
-      const auto tail = forward ? x : e.other, head = forward ? e.other : x;
-      const auto reduced = stn::add(stn::add(e.weight, middle_[tail]), negate(middle_[head]));
-      const auto k = stn::add(d, reduced);
-      // A path through this arc and what the other side knows of its far end.
-      if (seen(other_side, e.other)) {
-        const auto through = stn::add(k, other_side.key[e.other]);
-        if (!best || through < *best) best = through;
-      }
-      // Beyond it, a path is at least k and the other side's radius long (its far end not
-      // settled there) or was just counted (settled): when that reaches `best`, no need.
-      if (best && stn::add(k, other_radius) >= *best) continue;
-      offer(forward, e.other, k);
+    if (meeting.queued[kForward] <= meeting.queued[kBackward]) {
+      grow<kForward>(meeting, radius, radius_back);
+    } else {
+      grow<kBackward>(meeting, radius_back, radius);
     }
   }
-  if (!best) return std::nullopt;
-  return stn::add(stn::add(*best, negate(middle_[from])), middle_[to]);
+  if (meeting.best == kNoPath) return std::nullopt;
+  return stn::add(stn::add(meeting.best, negate(middle_[from])), middle_[to]);
 }
 
 }  // namespace STN_TICKS

@@ -153,6 +153,17 @@ class IncrementalNetwork {
   void reach_extremes();
   /// The searches' potential of v, halfway between the two solutions.
   void update_middle(TimepointId v);
+  /// What distance()'s two searches know: the shortest reduced length of a path seen (kNoPath
+  /// while none), and how many entries each queue holds.
+  static constexpr Ticks kNoPath = kTicksMax;
+  struct Meeting {
+    Ticks best = kNoPath;
+    std::size_t queued[2] = {1, 1};
+  };
+  /// Settles the least entry of `kSide`'s queue, at key `radius` (the other side's least is
+  /// `other_radius`), and offers its neighbours.
+  template <Side kSide>
+  void grow(Meeting& meeting, Ticks radius, Ticks other_radius);
   /// Drops the id of `slot`'s constraint from ids_, if it answers to it.
   void forget_id(std::uint32_t slot);
   void grow_scratch();
