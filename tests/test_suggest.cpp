@@ -17,4 +17,8 @@ TEST_CASE("suggest::nearest") {
   CHECK_FALSE(nearest("ab", commands).has_value());  // short words need exact matches
   CHECK(did_you_mean("orign", {"origin", "name"}) == " (did you mean origin?)");
   CHECK(did_you_mean("zzz", {"origin"}).empty());
+  // Another case of the same name, however short, before any nearer spelling.
+  CHECK(nearest("a", {"B", "A"}) == "A");
+  CHECK(nearest("start", {"stat", "Start"}) == "Start");
+  CHECK_FALSE(nearest("a", {"b", "ab"}).has_value());
 }

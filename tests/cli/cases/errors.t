@@ -251,3 +251,9 @@ An option given two values in one go does not swallow the file, and says how to 
   stn: error: unexpected argument "data/lecture-abcd.json" (the command reads one FILE; an option takes one value each time: repeat it, or join the values with commas)
   (try `stn dispatch --help`)
   [2]
+
+A timepoint named in other capitals is suggested as it is written, however short its name.
+
+  $ stn explain data/lecture-abcd.json a B
+  stn: error: no timepoint "a" (did you mean A?)
+  [2]

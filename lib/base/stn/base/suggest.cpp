@@ -1,6 +1,7 @@
 #include "stn/base/suggest.hpp"
 
 #include <algorithm>
+#include <cctype>
 
 namespace stn {
 
@@ -28,6 +29,16 @@ std::optional<std::string> nearest(std::string_view word,
                                    const std::vector<std::string>& candidates) {
   constexpr std::size_t kMaxLength = 64;  // names longer than this are not typed by hand
   if (word.empty() || word.size() > kMaxLength) return std::nullopt;
+  // The same name in other capitals first: a one-letter name has no other near enough.
+  const auto folded = [](std::string_view a, std::string_view b) {
+    return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](char x, char y) {
+      return std::tolower(static_cast<unsigned char>(x)) ==
+             std::tolower(static_cast<unsigned char>(y));
+    });
+  };
+  for (const auto& candidate : candidates) {
+    if (candidate != word && folded(word, candidate)) return candidate;
+  }
   std::optional<std::string> best;
   auto allowed = std::min<std::size_t>(2, (word.size() - 1) / 2);
   for (const auto& candidate : candidates) {

@@ -8,9 +8,9 @@
 
 namespace stn {
 
-/// The candidate nearest to `word` by edit distance (insertions, deletions, substitutions and
-/// swaps of neighbours), when it is near enough to be what was meant: at most 2 edits, and
-/// fewer than half of the word's length.
+/// The candidate that is `word` in other capitals, else the one nearest to it by edit distance
+/// (insertions, deletions, substitutions and swaps of neighbours) when it is near enough to be
+/// what was meant: at most 2 edits, and fewer than half of the word's length.
 [[nodiscard]] std::optional<std::string> nearest(std::string_view word,
                                                  const std::vector<std::string>& candidates);
 
