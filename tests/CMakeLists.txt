@@ -52,6 +52,12 @@ if(STN_WIDE_TICKS)
   add_executable(stn_tests_wide $<TARGET_OBJECTS:stn_test_main> ${STN_TICKED_TESTS})
   target_compile_definitions(stn_tests_wide PRIVATE STN_WIDE_TICKS)
 endif()
+# An assertion as one call, without an object and a try block of its own: clang with
+# AddressSanitizer took 17% less over a test file (an exception inside an assertion's
+# expression fails its test case instead of only the assertion).
+foreach(target stn_test_main stn_tests ${STN_WIDE_TESTS})
+  target_compile_definitions(${target} PRIVATE DOCTEST_CONFIG_SUPER_FAST_ASSERTS)
+endforeach()
 # Larger batches than the library's: every test file parses doctest and most of the library.
 set_target_properties(stn_tests ${STN_WIDE_TESTS} PROPERTIES UNITY_BUILD_BATCH_SIZE 12)
 # The tests themselves at -O1 in an optimised build: they drive the library (built at its own
