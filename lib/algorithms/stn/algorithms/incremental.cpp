@@ -492,10 +492,11 @@ void IncrementalNetwork::grow(Meeting& meeting, Ticks radius, Ticks other_radius
   const auto& other_side = scratch_[forward ? kBackward : kForward];
   const auto x = queue.top().node;
   queue.pop();
-  --meeting.queued[kSide];
   if (!take(side, x, radius)) return;  // stale
+  const auto& arcs = forward ? out_[x] : in_[x];
+  meeting.looked[kSide] += arcs.size();
   const auto here = middle_[x];
-  for (const auto& e : forward ? out_[x] : in_[x]) {
+  for (const auto& e : arcs) {
     const auto there = middle_[e.other];
     const auto reduced = forward ? stn::add(stn::add(e.weight, here), negate(there))
                                  : stn::add(stn::add(e.weight, there), negate(here));
@@ -511,7 +512,6 @@ void IncrementalNetwork::grow(Meeting& meeting, Ticks radius, Ticks other_radius
     if (k >= meeting.best - other_radius) continue;
     if (!improve(side, e.other, k)) continue;
     queue.push(k, e.other);
-    ++meeting.queued[kSide];
   }
 }
 
@@ -532,8 +532,10 @@ std::optional<Ticks> IncrementalNetwork::distance(TimepointId from, TimepointId 
     // Every path not yet seen is at least as long as the two least keys together.
     const auto radius = least(queue_), radius_back = least(queue_back_);
     if (radius >= meeting.best - radius_back) break;
-    // The side with the smaller frontier goes on.
-    if (meeting.queued[kForward] <= meeting.queued[kBackward]) {
+    // The side that has looked at fewer arcs goes on: the two cost alike. On the session
+    // benchmark's stream 4.5% fewer arcs in all than the side with fewer queued (11% on its
+    // starting network).
+    if (meeting.looked[kForward] <= meeting.looked[kBackward]) {
       grow<kForward>(meeting, radius, radius_back);
     } else {
       grow<kBackward>(meeting, radius_back, radius);

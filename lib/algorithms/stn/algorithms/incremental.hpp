@@ -154,11 +154,11 @@ class IncrementalNetwork {
   /// The searches' potential of v, halfway between the two solutions.
   void update_middle(TimepointId v);
   /// What distance()'s two searches know: the shortest reduced length of a path seen (kNoPath
-  /// while none), and how many entries each queue holds.
+  /// while none), and how many arcs each has looked at.
   static constexpr Ticks kNoPath = kTicksMax;
   struct Meeting {
     Ticks best = kNoPath;
-    std::size_t queued[2] = {1, 1};
+    std::size_t looked[2] = {0, 0};
   };
   /// Settles the least entry of `kSide`'s queue, at key `radius` (the other side's least is
   /// `other_radius`), and offers its neighbours.
