@@ -124,5 +124,148 @@ JsonNode parse_json_tree(std::string_view whole, std::size_t offset, std::size_t
   return builder.take();
 }
 
+namespace {
+
+/// parse_flat_json_tree's reader: every method reads one token at `at_` and returns false for
+/// anything outside its language, leaving the rest to the general parser.
+class FlatReader {
+ public:
+  explicit FlatReader(std::string_view text) : text_(text) {}
+
+  bool object(JsonNode& node) {
+    skip();
+    if (!take('{')) return false;
+    node.kind = JsonNode::Kind::object;
+    node.text.clear();
+    node.offset = at_ - 1;
+    std::size_t members = 0;
+    skip();
+    if (!take('}')) {
+      do {
+        skip();
+        if (members == node.keys.size()) node.keys.emplace_back();
+        if (members == node.children.size()) node.children.emplace_back();
+        if (!string(node.keys[members])) return false;
+        skip();
+        if (!take(':')) return false;
+        skip();
+        if (!value(node.children[members], true)) return false;
+        ++members;
+        skip();
+      } while (take(','));
+      if (!take('}')) return false;
+    }
+    node.keys.resize(members);
+    node.children.resize(members);
+    skip();
+    return at_ == text_.size();
+  }
+
+ private:
+  /// A member's value; an array (of scalars) only when `nested` is allowed.
+  bool value(JsonNode& node, bool nested) {
+    node.offset = at_;
+    node.keys.clear();
+    if (at_ == text_.size()) return false;
+    const char c = text_[at_];
+    if (c == '"') {
+      node.kind = JsonNode::Kind::string;
+      node.children.clear();
+      return string(node.text);
+    }
+    if (c == '[') {
+      if (!nested) return false;
+      ++at_;
+      node.kind = JsonNode::Kind::array;
+      node.text.clear();
+      std::size_t items = 0;
+      skip();
+      if (!take(']')) {
+        do {
+          skip();
+          if (items == node.children.size()) node.children.emplace_back();
+          if (!value(node.children[items], false)) return false;
+          ++items;
+          skip();
+        } while (take(','));
+        if (!take(']')) return false;
+      }
+      node.children.resize(items);
+      return true;
+    }
+    node.children.clear();
+    for (const auto& [word, kind] : {std::pair{std::string_view("true"), JsonNode::Kind::boolean},
+                                     {"false", JsonNode::Kind::boolean},
+                                     {"null", JsonNode::Kind::null}}) {
+      if (text_.substr(at_, word.size()) == word) {
+        at_ += word.size();
+        node.kind = kind;
+        node.text = word;
+        return at_ == text_.size() || !is_word(text_[at_]);
+      }
+    }
+    node.kind = JsonNode::Kind::number;
+    return number(node.text);
+  }
+
+  /// A string of printable ASCII without escapes, its value into `out`.
+  bool string(std::string& out) {
+    if (!take('"')) return false;
+    const auto start = at_;
+    while (at_ < text_.size() && text_[at_] != '"') {
+      const auto c = static_cast<unsigned char>(text_[at_]);
+      if (c < 0x20 || c > 0x7e || c == '\\') return false;
+      ++at_;
+    }
+    if (at_ == text_.size()) return false;
+    out.assign(text_.substr(start, at_ - start));
+    ++at_;
+    return true;
+  }
+
+  /// -?(0|[1-9][0-9]*)(.[0-9]+)? as written. Not "-0", which the general parser writes as 0,
+  /// nor exponents.
+  bool number(std::string& out) {
+    const auto start = at_;
+    take('-');
+    const auto digits = at_;
+    while (at_ < text_.size() && is_digit(text_[at_])) ++at_;
+    if (at_ == digits || (text_[digits] == '0' && at_ - digits > 1)) return false;
+    if (take('.')) {
+      const auto fraction = at_;
+      while (at_ < text_.size() && is_digit(text_[at_])) ++at_;
+      if (at_ == fraction) return false;
+    } else if (text_[start] == '-' && text_[digits] == '0') {
+      return false;
+    }
+    if (at_ < text_.size() && is_word(text_[at_])) return false;  // 1e5, 12abc
+    out.assign(text_.substr(start, at_ - start));
+    return true;
+  }
+
+  static bool is_digit(char c) { return c >= '0' && c <= '9'; }
+  static bool is_word(char c) {
+    return is_digit(c) || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '.' ||
+           c == '-' || c == '+';
+  }
+  void skip() {
+    while (at_ < text_.size() && (text_[at_] == ' ' || text_[at_] == '\t')) ++at_;
+  }
+  bool take(char c) {
+    if (at_ == text_.size() || text_[at_] != c) return false;
+    ++at_;
+    return true;
+  }
+
+  std::string_view text_;
+  std::size_t at_ = 0;
+};
+
+}  // namespace
+
+bool parse_flat_json_tree(std::string_view text, JsonNode& out) {
+  return FlatReader(text).object(out);
+}
+
 }  // namespace STN_TICKS
 }  // namespace stn

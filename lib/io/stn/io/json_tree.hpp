@@ -30,5 +30,13 @@ struct JsonNode {
 [[nodiscard]] JsonNode parse_json_tree(std::string_view whole, std::size_t offset,
                                        std::size_t length, std::size_t max_depth = 64);
 
+/// The common case of a request, without the general parser: `text` when it is one object
+/// whose members are strings of printable ASCII without escapes, numbers, true, false, null,
+/// or arrays of those, with spaces or tabs between tokens. Then `out` is the tree that
+/// parse_json_tree(text, 0, text.size()) builds, and the answer true; for anything else false
+/// (`out` is then unspecified), and parse_json_tree reads it, or says what is wrong with it.
+/// `out` may hold an earlier tree: its storage is reused.
+[[nodiscard]] bool parse_flat_json_tree(std::string_view text, JsonNode& out);
+
 }  // namespace STN_TICKS
 }  // namespace stn

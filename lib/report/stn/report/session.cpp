@@ -388,7 +388,9 @@ std::string Session::answer(std::string_view request, std::uint64_t line) {
   std::string tag;
   last_op_.clear();
   try {
-    const auto root = parse_json_tree(request, 0, request.size(), kMaxDepth);
+    JsonNode root;
+    if (!parse_flat_json_tree(request, root))
+      root = parse_json_tree(request, 0, request.size(), kMaxDepth);
     if (root.kind != Kind::object)
       throw Error(std::string("a request is a JSON object, not ") + root.what());
     tag = tag_json(root);
