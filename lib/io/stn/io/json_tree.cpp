@@ -1,6 +1,7 @@
 #include "stn/io/json_tree.hpp"
 
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "stn/base/error.hpp"
 #include "stn/base/input.hpp"
@@ -138,30 +139,40 @@ class FlatReader {
     node.kind = JsonNode::Kind::object;
     node.text.clear();
     node.offset = at_ - 1;
-    std::size_t members = 0;
-    skip();
-    if (!take('}')) {
-      do {
-        skip();
-        if (members == node.keys.size()) node.keys.emplace_back();
-        if (members == node.children.size()) node.children.emplace_back();
-        if (!string(node.keys[members])) return false;
-        skip();
-        if (!take(':')) return false;
-        skip();
-        if (!value(node.children[members], true)) return false;
-        ++members;
-        skip();
-      } while (take(','));
-      if (!take('}')) return false;
-    }
-    node.keys.resize(members);
-    node.children.resize(members);
+    const auto members = list('}', [&](std::size_t k) {
+      if (k == node.keys.size()) node.keys.emplace_back();
+      if (k == node.children.size()) node.children.emplace_back();
+      if (!string(node.keys[k])) return false;
+      skip();
+      if (!take(':')) return false;
+      skip();
+      return value(node.children[k], true);
+    });
+    if (!members) return false;
+    node.keys.resize(*members);
+    node.children.resize(*members);
     skip();
     return at_ == text_.size();
   }
 
  private:
+  /// Items separated by commas up to `close`, each read by `item(k)` (k from 0): how many, or
+  /// nothing when one is not read or `close` is missing.
+  template <typename Item>
+  std::optional<std::size_t> list(char close, Item item) {
+    std::size_t count = 0;
+    skip();
+    if (take(close)) return count;
+    do {
+      skip();
+      if (!item(count)) return std::nullopt;
+      ++count;
+      skip();
+    } while (take(','));
+    if (!take(close)) return std::nullopt;
+    return count;
+  }
+
   /// A member's value; an array (of scalars) only when `nested` is allowed.
   bool value(JsonNode& node, bool nested) {
     node.offset = at_;
@@ -178,19 +189,12 @@ class FlatReader {
       ++at_;
       node.kind = JsonNode::Kind::array;
       node.text.clear();
-      std::size_t items = 0;
-      skip();
-      if (!take(']')) {
-        do {
-          skip();
-          if (items == node.children.size()) node.children.emplace_back();
-          if (!value(node.children[items], false)) return false;
-          ++items;
-          skip();
-        } while (take(','));
-        if (!take(']')) return false;
-      }
-      node.children.resize(items);
+      const auto items = list(']', [&](std::size_t k) {
+        if (k == node.children.size()) node.children.emplace_back();
+        return value(node.children[k], false);
+      });
+      if (!items) return false;
+      node.children.resize(*items);
       return true;
     }
     node.children.clear();
