@@ -247,6 +247,18 @@ TEST_CASE("incremental: a constraint that conflicts with itself, and one on a si
   CHECK(engine.constraint_count() == 2);
 }
 
+TEST_CASE("incremental: a bound of the largest tick is a bound, not none") {
+  // P -> Q at most kTicksMax, no lower bound: with both times 0 the path's reduced length is
+  // the largest tick itself, which the searches also start from as "no path yet".
+  auto engine = start(Network{});
+  const auto p = engine.timepoint("P"), q = engine.timepoint("Q");
+  REQUIRE(!engine.add(Constraint{p, q, std::nullopt, kTicksMax}, {}).has_value());
+  CHECK(engine.distance(p, q) == kTicksMax);
+  CHECK(!engine.distance(q, p).has_value());
+  REQUIRE(!engine.add(Constraint{q, p, std::nullopt, kTicksMax}, {}).has_value());
+  CHECK(engine.distance(q, p) == kTicksMax);
+}
+
 TEST_CASE("incremental: the searches' stamps wrap after 2^32 searches without a stale record") {
   // A -> B -> C -> D, [1, 2] each: D is 3 to 6 after A. One search stamps some records; the
   // stamp then wraps, and the records left at 0 (never touched) or at 1 (that search's) must

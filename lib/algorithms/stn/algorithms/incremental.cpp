@@ -505,6 +505,7 @@ void IncrementalNetwork::grow(Meeting& meeting, Ticks radius, Ticks other_radius
     if (seen(other_side, e.other)) {
       const auto through = stn::add(k, other_side.key[e.other]);
       meeting.best = std::min(meeting.best, through);
+      meeting.met = true;
     }
     // Beyond it, a path is at least k and the other side's radius long (its far end not
     // settled there) or was just counted (settled): when that reaches the best, no need.
@@ -541,7 +542,7 @@ std::optional<Ticks> IncrementalNetwork::distance(TimepointId from, TimepointId 
       grow<kBackward>(meeting, radius_back, radius);
     }
   }
-  if (meeting.best == kNoPath) return std::nullopt;
+  if (!meeting.met) return std::nullopt;
   return stn::add(stn::add(meeting.best, negate(middle_[from])), middle_[to]);
 }
 

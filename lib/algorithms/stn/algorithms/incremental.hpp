@@ -153,11 +153,12 @@ class IncrementalNetwork {
   void reach_extremes();
   /// The searches' potential of v, halfway between the two solutions.
   void update_middle(TimepointId v);
-  /// What distance()'s two searches know: the shortest reduced length of a path seen (kNoPath
-  /// while none), and how many arcs each has looked at.
-  static constexpr Ticks kNoPath = kTicksMax;
+  /// What distance()'s two searches know: whether they have met, the shortest reduced length
+  /// of a path seen (the largest tick while none: a path may weigh that much too), and how many
+  /// arcs each has looked at.
   struct Meeting {
-    Ticks best = kNoPath;
+    bool met = false;
+    Ticks best = kTicksMax;
     std::size_t looked[2] = {0, 0};
   };
   /// Settles the least entry of `kSide`'s queue, at key `radius` (the other side's least is
