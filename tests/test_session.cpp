@@ -104,6 +104,8 @@ TEST_CASE("session: a bad request is answered with its line and changes nothing"
       {R"({"op": "dump", "format": "jsn"})", "unknown format \"jsn\" (did you mean json?)"},
       {R"({"op": "hello", "tag": [1]})", "\"tag\" must be"},
       {R"({"op": "add", "from": "", "to": "B", "bounds": [0, 1]})", "cannot be empty"},
+      {R"({"op": "bound", "from": "A", "to": "B", "from": "C"})", "member \"from\" is given twice"},
+      {R"({"op": "push", "op": "pop"})", "member \"op\" is given twice"},
   };
   std::uint64_t line = 10;
   for (const auto& entry : bad) {

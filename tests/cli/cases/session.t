@@ -103,3 +103,8 @@ Requests that arrive over time (a FIFO, a planner) are answered as they arrive:
   $ printf '%s\n' '{"op": "hello"}' '{"op": "bound", "from": "A", "to": "B"}' '{"op": "bound", "from": "A", "to": "C"}' | stn session --timings data/lecture-abcd.json 2>&1 >/dev/null | sed -E 's/[0-9]+\.[0-9]+ us/T us/g'
   stn: timings: hello 1 requests, median T us, 99th percentile T us, longest T us
   stn: timings: bound 2 requests, median T us, 99th percentile T us, longest T us
+
+A member given twice is refused, not one of the two taken (the tag still echoed):
+
+  $ printf '%s\n' '{"op": "bound", "from": "A", "to": "B", "from": "C", "tag": 3}' | stn session data/lecture-abcd.json
+  {"ok": false, "error": "member \"from\" is given twice", "line": 1, "tag": 3}

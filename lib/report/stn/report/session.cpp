@@ -66,6 +66,17 @@ void refuse_unknown_members(const JsonNode& request,
   }
 }
 
+/// A member given twice is a mistake that JSON leaves to the reader: refused, not one of the
+/// two taken silently. Requests have a handful of members.
+void refuse_repeated_members(const JsonNode& request) {
+  for (std::size_t i = 1; i < request.keys.size(); ++i) {
+    const auto& key = request.keys[i];
+    if (std::find(request.keys.begin(), request.keys.begin() + static_cast<std::ptrdiff_t>(i),
+                  key) != request.keys.begin() + static_cast<std::ptrdiff_t>(i))
+      throw Error("member \"" + key + "\" is given twice");
+  }
+}
+
 /// The "tag" member's JSON to echo, or empty.
 std::string tag_json(const JsonNode& request) {
   const auto* tag = request.member("tag");
@@ -394,6 +405,7 @@ std::string Session::answer(std::string_view request, std::uint64_t line) {
     if (root.kind != Kind::object)
       throw Error(std::string("a request is a JSON object, not ") + root.what());
     tag = tag_json(root);
+    refuse_repeated_members(root);
     auto members = run(root, request);
     return "{\"ok\": true" + members + (tag.empty() ? "" : ", \"tag\": " + tag) + "}";
   } catch (const Error& e) {
