@@ -10,8 +10,8 @@ constraint of the plan (the contingent links included) at the times the trace gi
 
 Times are ticks (the trace's), not the wall clock. A run whose executive slipped by more than
 a tick says so on standard error ("stn: note: ... was due"): it is not held to the plan (the
-machine was too busy for the time scale), and when every run slipped the test is skipped
-(exit 77)."""
+machine was too busy for the time scale), nor to answering the garbage line, and when every
+run slipped the test is skipped (exit 77)."""
 import json
 import queue
 import random
@@ -93,12 +93,14 @@ def main():
             subprocess.run([stn, "gen", "workers", "-n", "30", "--dc", "--seed", str(k + 1), "--to",
                             "json"], stdout=out, check=True)
         status, times, errors, trace, network = run(stn, path, k + 1)
-        if "unknown event \"nobody\"" not in errors:
-            failures.append(f"run {k}: the garbage line was not answered: {errors}")
         if "was due at" in errors:
+            # Nothing is asked of it then: late, it may see a link's upper bound pass before
+            # nature's report, and stop before it reads the garbage line.
             print(f"run {k}: the executive slipped (a busy machine): not held to the plan")
             continue
         held += 1
+        if "unknown event \"nobody\"" not in errors:
+            failures.append(f"run {k}: the garbage line was not answered: {errors}")
         broken = constraints_met(network, times) if len(times) == len(network["timepoints"]) else \
             ["events not run: " + ", ".join(set(network["timepoints"]) - set(times))]
         if status != 0 or broken:
