@@ -257,6 +257,12 @@ TEST_CASE("incremental: a bound of the largest tick is a bound, not none") {
   CHECK(!engine.distance(q, p).has_value());
   REQUIRE(!engine.add(Constraint{q, p, std::nullopt, kTicksMax}, {}).has_value());
   CHECK(engine.distance(q, p) == kTicksMax);
+  // Two arcs, the first of the largest tick: the searches have not met when it is looked at.
+  auto chain = start(Network{});
+  const auto a = chain.timepoint("A"), b = chain.timepoint("B"), c = chain.timepoint("C");
+  REQUIRE(!chain.add(Constraint{a, b, std::nullopt, kTicksMax}, {}).has_value());
+  REQUIRE(!chain.add(Constraint{b, c, std::nullopt, Ticks{0}}, {}).has_value());
+  CHECK(chain.distance(a, c) == kTicksMax);
 }
 
 TEST_CASE("incremental: the searches' stamps wrap after 2^32 searches without a stale record") {

@@ -509,8 +509,7 @@ void IncrementalNetwork::grow(Meeting& meeting, Ticks radius, Ticks other_radius
     }
     // Beyond it, a path is at least k and the other side's radius long (its far end not
     // settled there) or was just counted (settled): when that reaches the best, no need.
-    // (Written as a difference: with no path seen yet, the best is the largest tick.)
-    if (k >= meeting.best - other_radius) continue;
+    if (meeting.met && k >= meeting.best - other_radius) continue;
     if (!improve(side, e.other, k)) continue;
     queue.push(k, e.other);
   }
@@ -532,7 +531,7 @@ std::optional<Ticks> IncrementalNetwork::distance(TimepointId from, TimepointId 
   while (!queue_.empty() && !queue_back_.empty()) {
     // Every path not yet seen is at least as long as the two least keys together.
     const auto radius = least(queue_), radius_back = least(queue_back_);
-    if (radius >= meeting.best - radius_back) break;
+    if (meeting.met && radius >= meeting.best - radius_back) break;
     // The side that has looked at fewer arcs goes on: the two cost alike. On the session
     // benchmark's stream 4.5% fewer arcs in all than the side with fewer queued (11% on its
     // starting network).

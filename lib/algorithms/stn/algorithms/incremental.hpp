@@ -153,12 +153,12 @@ class IncrementalNetwork {
   void reach_extremes();
   /// The searches' potential of v, halfway between the two solutions.
   void update_middle(TimepointId v);
-  /// What distance()'s two searches know: whether they have met, the shortest reduced length
-  /// of a path seen (the largest tick while none: a path may weigh that much too), and how many
-  /// arcs each has looked at.
+  /// What distance()'s two searches know: whether they have met, and then the shortest reduced
+  /// length of a path seen (nothing is pruned before: a path may weigh the largest tick), and
+  /// how many arcs each has looked at.
   struct Meeting {
     bool met = false;
-    Ticks best = kTicksMax;
+    Ticks best = kTicksMax;  ///< the one value that every `through` improves on or equals
     std::size_t looked[2] = {0, 0};
   };
   /// Settles the least entry of `kSide`'s queue, at key `radius` (the other side's least is
