@@ -69,11 +69,10 @@ void refuse_unknown_members(const JsonNode& request,
 /// A member given twice is a mistake that JSON leaves to the reader: refused, not one of the
 /// two taken silently. Requests have a handful of members.
 void refuse_repeated_members(const JsonNode& request) {
-  for (std::size_t i = 1; i < request.keys.size(); ++i) {
-    const auto& key = request.keys[i];
-    if (std::find(request.keys.begin(), request.keys.begin() + static_cast<std::ptrdiff_t>(i),
-                  key) != request.keys.begin() + static_cast<std::ptrdiff_t>(i))
-      throw Error("member \"" + key + "\" is given twice");
+  const auto& keys = request.keys;
+  for (auto key = keys.begin(); key != keys.end(); ++key) {
+    if (std::find(keys.begin(), key, *key) != key)
+      throw Error("member \"" + *key + "\" is given twice");
   }
 }
 
