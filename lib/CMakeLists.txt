@@ -64,7 +64,7 @@ stn_layer(io TICKED
   PRIVATE_LINKS nlohmann_json::nlohmann_json ${STN_PUGIXML})
 stn_layer(algorithms TICKED
   SOURCES consistency.cpp dijkstra.cpp monotone_queue.cpp apsp.cpp rigid.cpp minimize.cpp
-          schedule.cpp explain.cpp incremental.cpp
+          schedule.cpp explain.cpp incremental.cpp incremental_searches.cpp
   TICKED_LINKS model)
 stn_layer(stnu TICKED
   SOURCES controllability.cpp morris2014.cpp rul.cpp semi_reducible.cpp strong_controllability.cpp
