@@ -88,6 +88,15 @@ TEST_CASE("dimacs_reader::errors") {
         "1:14: the p line declares 2000000 nodes for 0 arcs: past 1048576 nodes, stn wants at "
         "least one arc "
         "per four nodes");
+  // A count of arcs that the file's bytes cannot hold does not let millions of nodes through
+  // (it named them all before the count was found wrong: seconds, and under the sanitizers a
+  // fuzzer's timeout).
+  CHECK(dimacs_reader_error_of("p sp 77737717 735777777777\n") ==
+        "1:15: the p line declares 77737717 nodes for 735777777777 arcs (a file of 27 bytes "
+        "holds at most 3): past 1048576 nodes, stn wants at least one arc per four nodes");
+  // Bytes enough for the arcs: the count is checked at the end, as any other.
+  CHECK(dimacs_reader_error_of("p sp 2000000 500000\nc " + std::string(4'000'000, 'x') + "\n") ==
+        "1:1: the p line declares 500000 arcs, the file has 0");
   CHECK(dimacs_reader_error_of("p sp 999999999999 0\n") ==
         "1:6: too many nodes: 999999999999 (at most 100000000)");
 }

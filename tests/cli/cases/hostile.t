@@ -66,6 +66,12 @@ gigabytes):
   stn: error: <stdin>:1:15: the p line declares 10000000 nodes for 0 arcs: past 1048576 nodes, stn wants at least one arc per four nodes
   [2]
 
+Nor can a count of arcs that the file's bytes cannot hold (an arc line takes at least 8):
+
+  $ printf 'p sp 77737717 735777777777\n' | stn check
+  stn: error: <stdin>:1:15: the p line declares 77737717 nodes for 735777777777 arcs (a file of 27 bytes holds at most 3): past 1048576 nodes, stn wants at least one arc per four nodes
+  [2]
+
 Standard input redirected from a file is mapped like a file, from where the shell left it:
 
   $ stn check < data/lecture-abcd.json
@@ -102,3 +108,4 @@ bytes) answer at once:
   dimacs-huge-p-line-2.dimacs 2
   dimacs-huge-p-line-3.dimacs 2
   dimacs-huge-p-line-4.dimacs 2
+  dimacs-huge-p-line-5.dimacs 2

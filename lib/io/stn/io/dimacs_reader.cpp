@@ -172,17 +172,21 @@ void read_problem(LineReader& line, DimacsState& state, std::uint64_t line_numbe
     line.fail("too many nodes: " + std::to_string(state.nodes) + " (at most " +
               std::to_string(kMaxNodes) + ")");
   state.arcs_declared = line.unsigned_field("the number of arcs");
-  if (state.nodes > kMaxIsolatedNodes && state.arcs_declared < state.nodes / 4) {
-    line.fail("the p line declares " + std::to_string(state.nodes) + " nodes for " +
-              std::to_string(state.arcs_declared) + " arcs: past " +
-              std::to_string(kMaxIsolatedNodes) +
+  // An arc line takes at least 8 bytes ("a 1 2 0" and its newline; the last may have none): a
+  // count the file cannot hold must not make us name millions of nodes before it is found wrong.
+  const std::uint64_t room = (state.text_size + 1) / 8;
+  if (state.nodes > kMaxIsolatedNodes && std::min(state.arcs_declared, room) < state.nodes / 4) {
+    auto arcs = std::to_string(state.arcs_declared) + " arcs";
+    if (state.arcs_declared > room) {
+      arcs += " (a file of " + std::to_string(state.text_size) + " bytes holds at most " +
+              std::to_string(room) + ")";
+    }
+    line.fail("the p line declares " + std::to_string(state.nodes) + " nodes for " + arcs +
+              ": past " + std::to_string(kMaxIsolatedNodes) +
               " nodes, stn wants at least one arc per four nodes");
   }
   line.end_of_line();
-  // An arc line takes at least 8 bytes: a p line that overstates the count cannot make us reserve
-  // more.
-  state.network.constraints.reserve(
-      std::min<std::uint64_t>(state.arcs_declared, state.text_size / 8));
+  state.network.constraints.reserve(std::min(state.arcs_declared, room));
   state.has_problem = true;
   state.problem_line = line_number;
 }
