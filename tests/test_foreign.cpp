@@ -6,6 +6,7 @@
 #include "oracle.hpp"
 #include "stn/io/reader.hpp"
 #include "stn/io/writer.hpp"
+#include "stn/stnu/controllability.hpp"
 
 using namespace stn;
 
@@ -112,6 +113,25 @@ bool same_through_tool_graphml(const Network& network, const Network& back) {
   return links == network.contingent_count();
 }
 
+/// What the CSTNU Tool's checkers take for granted, and its RUL2021 needs to answer right: no
+/// timepoint activates two links, and none activates one and ends another.
+bool activations_apart(const Network& network) {
+  std::set<TimepointId> starts, ends;
+  for (std::size_t i = 0; i < network.constraints.size(); ++i) {
+    if (network.is_contingent(i)) ends.insert(network.constraints[i].to);
+  }
+  for (std::size_t i = 0; i < network.constraints.size(); ++i) {
+    if (!network.is_contingent(i)) continue;
+    const auto a = network.constraints[i].from;
+    if (!starts.insert(a).second || ends.count(a) > 0) return false;
+  }
+  return true;
+}
+
+bool controllable(const Network& network) {
+  return check_dynamic_controllability(network, distance_graph(network)).controllable();
+}
+
 std::string json_text(const Network& network) {
   return test::written([&](Output& out) { (void)write_network(out, network, FileFormat::json); });
 }
@@ -143,6 +163,8 @@ TEST_CASE("foreign: random networks through every writer and back") {
       }
       if (format.format == FileFormat::graphml) {
         CHECK(same_through_tool_graphml(network, back));
+        CHECK(activations_apart(back));
+        CHECK(controllable(back) == controllable(network));
         continue;
       }
       CHECK(back.timepoints.size() == network.timepoints.size());

@@ -1,6 +1,6 @@
 GraphML as the CSTNU Tool reads it: node coordinates, one edge per ordered pair, no timepoint
-that activates two contingent links. What the writer changed is said on standard error, and
-stn reads the file back to the same answers.
+that activates two contingent links or activates one and ends another. What the writer
+changed is said on standard error, and stn reads the file back to the same answers.
 
 Parallel bounds on one ordered pair are merged into the tightest:
 
@@ -52,18 +52,39 @@ A timepoint that activates two links: the second starts at a new timepoint tied 
   dynamically controllable: 3 timepoints, 2 contingent links, 1 requirement constraint
   dynamically controllable: 4 timepoints, 2 contingent links, 4 requirement constraints
 
+A link that starts at another's contingent end starts at a new timepoint tied to that end: the
+Tool reads the chain as it is, but its RUL2021 (its default), RUL2018 and FD_STNU then call
+this network controllable, which nature's choice of 44 and 63 (107 > 102) shows it is not; its
+Morris2014 agrees with stn, and so do all four on the file as written:
+
+  $ printf '{"constraints": [{"from": "t0", "to": "t1", "bounds": [25, 44], "contingent": true}, {"from": "t1", "to": "t9", "bounds": [47, 63], "contingent": true}, {"from": "t0", "to": "t9", "bounds": [0, 102]}]}' > $SCRATCH/chain.json
+  $ stn convert --to graphml $SCRATCH/chain.json > $SCRATCH/chain.graphml
+  stn: note: graphml: changed for the CSTNU Tool, whose RUL2021 misjudges a contingent link that starts at another's contingent end: 1 link starts at a new timepoint tied to that end at distance 0 (an equivalent network)
+  $ grep -o 'source="[^"]*" target="[^"]*"' $SCRATCH/chain.graphml
+  source="t0" target="t1"
+  source="t0" target="t9"
+  source="t1" target="t0"
+  source="t1" target="t1_2"
+  source="t9" target="t0"
+  source="t9" target="t1_2"
+  source="t1_2" target="t1"
+  source="t1_2" target="t9"
+  $ stn check $SCRATCH/chain.json | head -1; stn check $SCRATCH/chain.graphml | head -1
+  not dynamically controllable: 3 timepoints, 2 contingent links, 1 requirement constraint
+  not dynamically controllable: 4 timepoints, 2 contingent links, 4 requirement constraints
+
 Generated STNUs (parallel requirements among the lanes) keep their verdict through GraphML:
 
   $ for seed in 1 2 3 4 5 6; do for side in --dc --not-dc; do stn gen workers -n 60 --seed $seed $side > $SCRATCH/w.json; stn convert --to graphml $SCRATCH/w.json 2>/dev/null | stn check --edges-only - | head -1 | cut -d: -f1; stn check $SCRATCH/w.json | head -1 | cut -d: -f1; done; done | sort | uniq -c
        12 dynamically controllable
        12 not dynamically controllable
 
-Two links between the same timepoints, in turn (A ends one and starts the other): the second
-starts at a new timepoint, so that no ordered pair holds two contingent edges (the answer, of
-course inconsistent, is the same):
+Two links between the same timepoints, in turn (A ends one and starts the other): each starts
+at a new timepoint tied to the other's end, so that no ordered pair holds two contingent edges
+(the answer, of course inconsistent, is the same):
 
   $ printf '{"constraints": [{"from": "A", "to": "B", "bounds": [1, 2], "contingent": true}, {"from": "B", "to": "A", "bounds": [1, 2], "contingent": true}]}' | stn convert --to graphml | stn check --edges-only - | head -1
-  inconsistent: 3 bounds conflict: their arcs form a cycle of weight -2 < 0
-  stn: note: graphml: changed for the CSTNU Tool, which refuses a timepoint that activates two contingent links (and holds one edge per ordered pair): 1 link starts at a new timepoint tied to its activation at distance 0 (an equivalent network)
+  inconsistent: 4 bounds conflict: their arcs form a cycle of weight -2 < 0
+  stn: note: graphml: changed for the CSTNU Tool, whose RUL2021 misjudges a contingent link that starts at another's contingent end: 2 links start at a new timepoint tied to that end at distance 0 (an equivalent network)
   $ printf '{"constraints": [{"from": "A", "to": "B", "bounds": [1, 2], "contingent": true}, {"from": "B", "to": "A", "bounds": [1, 2], "contingent": true}]}' | stn check - | head -1
   inconsistent: 2 bounds conflict: their arcs form a cycle of weight -2 < 0

@@ -28,10 +28,13 @@ void add_data(pugi::xml_node& element, const char* key, const std::string& value
 }
 
 /// The network as the CSTNU Tool holds it: one edge per ordered pair of nodes, a contingent
-/// link's two edges carrying its cases, and no node that activates two links. Where the
-/// network has what the Tool refuses, an equivalent one: an activation tied at distance 0 to
-/// a new node that takes the second link, or the requirement that would lie beside a
-/// contingent edge (when it is tighter than the link itself).
+/// link's two edges carrying its cases, no node that activates two links, and none that
+/// activates a link and is another's contingent end (the Tool reads it, but its RUL2021,
+/// RUL2018 and FD_STNU then call a chain of two links whose sum breaks a requirement
+/// controllable; its Morris2014 does not). Where the network has what the Tool refuses or
+/// misreads, an equivalent one: an activation tied at distance 0 to a new node that takes the
+/// link, or the requirement that would lie beside a contingent edge (when it is tighter than
+/// the link itself).
 class ToolGraph {
  public:
   explicit ToolGraph(const Network& network) {
@@ -39,14 +42,23 @@ class ToolGraph {
       names_.push_back(network.timepoints.name(v));
     taken_.insert(names_.begin(), names_.end());
     std::vector<bool> activates(network.timepoints.size(), false);
-    // The links first: each needs its own activation node.
+    std::vector<bool> contingent_end(network.timepoints.size(), false);
+    for (std::size_t i = 0; i < network.constraints.size(); ++i) {
+      if (network.is_contingent(i)) contingent_end[network.constraints[i].to] = true;
+    }
+    // The links first: each needs its own activation node, one the agent executes.
     for (std::size_t i = 0; i < network.constraints.size(); ++i) {
       if (!network.is_contingent(i)) continue;
       const auto& c = network.constraints[i];
       auto start = c.from;
-      // A second link from the same timepoint, or one whose edges would lie on the pairs of
+      // The link starts at a twin of its activation when that is another link's contingent
+      // end, or activates a link already, or when the link's edges would lie on the pairs of
       // another link's (two links between the same two timepoints, in turn).
-      if (activates[start] || edges_.count({start, c.to}) > 0 || edges_.count({c.to, start}) > 0) {
+      if (contingent_end[start]) {
+        start = twin(start);
+        ++chained_links_;
+      } else if (activates[start] || edges_.count({start, c.to}) > 0 ||
+                 edges_.count({c.to, start}) > 0) {
         start = twin(start);
         ++moved_links_;
       }
@@ -92,6 +104,12 @@ class ToolGraph {
           "links (and holds one edge per ordered pair): " +
           some(moved_links_, "link starts", "links start") +
           " at a new timepoint tied to its activation at distance 0 (an equivalent network)");
+    if (chained_links_ > 0)
+      dropped.push_back(
+          "changed for the CSTNU Tool, whose RUL2021 misjudges a contingent link that starts at "
+          "another's contingent end: " +
+          some(chained_links_, "link starts", "links start") +
+          " at a new timepoint tied to that end at distance 0 (an equivalent network)");
     if (moved_requirements_ > 0)
       dropped.push_back(
           "changed for the CSTNU Tool, which holds one edge per ordered pair: " +
@@ -152,7 +170,8 @@ class ToolGraph {
   std::set<std::string> taken_;
   std::map<std::pair<TimepointId, TimepointId>, Edge> edges_;
   std::map<TimepointId, std::optional<TimepointId>> requirement_twin_;
-  std::size_t merged_ = 0, implied_ = 0, moved_links_ = 0, moved_requirements_ = 0;
+  std::size_t merged_ = 0, implied_ = 0, moved_links_ = 0, chained_links_ = 0,
+              moved_requirements_ = 0;
 };
 
 /// A node's place in the Tool's editor: a grid, a row of ten at a time.
