@@ -15,12 +15,16 @@ in-process beside the command line as a subprocess (bench/python_calls.py); the 
 time `stn session` on a stream of mixed requests (bench/session_stream.py, with unified-planning's
 DeltaSTN beside it when STN_DELTA_STN points at its delta_stn.py). The "lanes" rows check the
 CSTNU Tool's own benchmark family (`stn gen lanes`, as GraphML), with the Tool beside stn when
-STN_CSTNU_TOOL names its jar and java is installed (its default DC check, whole process; its
-answer is not parsed), and say "not run" otherwise.
+STN_CSTNU_TOOL names its jar (or class path: bench/cstnu_tool/build.sh makes one from the Tool's
+source) and java is installed (STN_CSTNU_JAVA names another: the Tool 5.0 needs Java 21), its
+default DC check (RUL2021) beside stn, whole process and as its own timer reports the check;
+"not run" otherwise. The "hard" rows check bench/hard_stnu.py's family, converted to GraphML
+(which both read), beside the Tool the same way.
 """
 import argparse
 import json
 import os
+import re
 import shutil
 import signal
 import statistics
@@ -142,19 +146,43 @@ for n, target in DC_TARGETS.items():
 
 # The CSTNU Tool's benchmark family, drawn as its generator draws it, read as the Tool writes it.
 TOOL_JAR = os.environ.get("STN_CSTNU_TOOL")
+TOOL_JAVA = os.environ.get("STN_CSTNU_JAVA", "java")
 TOOL = "CSTNU Tool (whole process)"
+TOOL_TIMER = "CSTNU Tool (its own timer: the check)"
+
+
+def tool_argv():
+    """The Tool's DC check of a GraphML file, or nothing when it is not there."""
+    if TOOL_JAR and shutil.which(TOOL_JAVA):
+        return [TOOL_JAVA, "-cp", TOOL_JAR, "it.univr.di.cstnu.algorithms.STNU", "{}"]
+    return None
+
 LANES_TARGETS = {1000: "<= 0.04 s (Tool 0.72-0.83 s)", 2500: "<= 0.10 s (Tool 3.8 s)", 10000: ""}
 for n, target in LANES_TARGETS.items():
     for side in ("dc", "not-dc"):
         tools = {"stn check (dynamic)": [str(STN), "check", "-q"],
                  "stn check --algorithm morris2014": [str(STN), "check", "-q", "--algorithm", "morris2014"]}
-        if TOOL_JAR and shutil.which("java"):
-            tools[TOOL] = ["java", "-cp", TOOL_JAR, "it.univr.di.cstnu.algorithms.STNU", "{}"]
+        if tool_argv():
+            tools[TOOL] = tool_argv()
         CASES.append(case(f"check STNU lanes n={n}, {side.replace('-', ' ').upper()}", target,
                           ["lanes", "-n", str(n), f"--{side}", "--to", "graphml"], tools,
                           ["lanes", "-n", str(n // 5), f"--{side}", "--to", "graphml"],
                           {0: "controllable", 1: "not controllable"}))
         CASES[-1]["needs_tool"] = True
+
+# The hard family (bench/hard_stnu.py N N/10 10N 1000 3: requirements between timepoints at most
+# 30 apart in numbering, links up to 20 wide), DC at these sizes, as GraphML.
+HARD_TARGETS = {1000: "<= 0.03 s (20x the Tool's warm 0.64 s)", 2500: "<= 0.38 s (20x the Tool's warm 7.6 s)",
+                10000: "<= 2 s"}
+for n, target in HARD_TARGETS.items():
+    tools = {"stn check (dynamic)": [str(STN), "check", "-q"]}
+    if n <= 2500:
+        tools["stn check --algorithm morris2014"] = [str(STN), "check", "-q", "--algorithm", "morris2014"]
+    if tool_argv():
+        tools[TOOL] = tool_argv()
+    CASES.append(case(f"check STNU hard n={n}, DC", target, ["hard", str(n), "--to", "graphml"], tools,
+                      ["hard", str(n // 5), "--to", "graphml"], {0: "controllable", 1: "not controllable"}))
+    CASES[-1]["needs_tool"] = True
 
 # Executing STNUs, DC instances: the dispatchable form and a simulated run (nature random),
 # beside the DC check of the same file that both begin with. On the workers family, and on the
@@ -195,29 +223,44 @@ def instance(gen):
     if not path.exists():
         CACHE.mkdir(parents=True, exist_ok=True)
         args = [a for a in gen if a not in ("--to", fmt)]
-        subprocess.run([str(STN), "gen", *args, "--seed", "1", "--to", fmt, "-o", str(path)], check=True)
+        if args[0] == "hard":  # bench/hard_stnu.py's family, in JSON, then converted
+            n = int(args[1])
+            family = subprocess.run(["/usr/bin/python3", str(ROOT / "bench/hard_stnu.py"), str(n), str(n // 10),
+                                     str(10 * n), "1000", "3"], check=True, capture_output=True).stdout
+            subprocess.run([str(STN), "convert", "--to", fmt, "-o", str(path), "-"], input=family, check=True,
+                           stderr=subprocess.DEVNULL)
+        else:
+            subprocess.run([str(STN), "gen", *args, "--seed", "1", "--to", fmt, "-o", str(path)], check=True)
     return path
 
 
 def measure(argv, path, timeout):
-    """(seconds, peak MB, exit status) of one whole-process run."""
+    """(seconds, peak MB, exit status, report) of one whole-process run; the report is None but
+    for the CSTNU Tool: its own timer ("The global execution time has been N ns") and its
+    verdict, from its output."""
     # A session of its own, so that a timeout kills the tool too, not only /usr/bin/time.
     # The file goes where the command says {}, else last.
     argv = [str(path) if a == "{}" else a for a in argv] if "{}" in argv else [*argv, str(path)]
     # Wall time by the clock here (to the millisecond; /usr/bin/time's %e has 10 ms steps).
     started = time.perf_counter()
-    process = subprocess.Popen(["/usr/bin/time", "-f", "%e %M", *argv], stdout=subprocess.DEVNULL,
+    timed = argv[0] == TOOL_JAVA
+    process = subprocess.Popen(["/usr/bin/time", "-f", "%e %M", *argv],
+                               stdout=subprocess.PIPE if timed else subprocess.DEVNULL,
                                stderr=subprocess.PIPE, text=True, start_new_session=True)
     try:
-        _, stderr = process.communicate(timeout=timeout)
+        stdout, stderr = process.communicate(timeout=timeout)
         elapsed = time.perf_counter() - started
     except subprocess.TimeoutExpired:
         os.killpg(process.pid, signal.SIGKILL)
         process.communicate()
-        return None, None, "timeout"
-    result = subprocess.CompletedProcess(process.args, process.returncode, None, stderr)
-    kb = result.stderr.strip().splitlines()[-1].split()[-1]
-    return elapsed, int(kb) / 1024, result.returncode
+        return None, None, "timeout", None
+    kb = stderr.strip().splitlines()[-1].split()[-1]
+    if not timed:
+        return elapsed, int(kb) / 1024, process.returncode, None
+    own = re.search(r"global execution time has been (\d+) ns", stdout)
+    verdict = "not controllable" if "is NOT dynamic controllable" in stdout else \
+        "controllable" if "is dynamic controllable" in stdout else "no verdict"
+    return elapsed, int(kb) / 1024, process.returncode, (int(own.group(1)) / 1e9 if own else None, verdict)
 
 
 def observe_latency(gen, runs):
@@ -286,13 +329,13 @@ def main():
         first = next(iter(c["tools"]))
         medians = {}
         for tool, runs_of in samples.items():
-            times = [t for t, _, _ in runs_of if t is not None]
+            times = [t for t, _, _, _ in runs_of if t is not None]
             medians[tool] = statistics.median(times) if len(times) == len(runs_of) else None
         for tool, runs_of in samples.items():
-            median, peak = medians[tool], max((m for _, m, _ in runs_of if m is not None), default=None)
+            median, peak = medians[tool], max((m for _, m, _, _ in runs_of if m is not None), default=None)
             status = runs_of[-1][2]
             answers = CONSISTENCY if tool.endswith("(as an STN)") else c["answers"]
-            answer = "" if tool == TOOL else answers.get(status, str(status))
+            answer = (runs_of[-1][3] or (None, ""))[1] if tool == TOOL else answers.get(status, str(status))
             # A baseline row compares with the same command of this stn; the rest with the first.
             against = tool.removesuffix(" (baseline)").removesuffix(" (128-bit ticks)") \
                 if tool.endswith((" (baseline)", " (128-bit ticks)")) else first
@@ -304,6 +347,13 @@ def main():
                   f"{head} > {limit:.0f} | | | timeout |"
             lines.append(row)
             print(row, flush=True)
+            own = [report[0] for _, _, _, report in runs_of if report and report[0] is not None]
+            if tool == TOOL and own:
+                mine = statistics.median(own)
+                ratio = f"{medians[first] / mine:.2f}" if medians[first] else ""
+                row = f"| {c['name']} | {described} | {c['target']} | {TOOL_TIMER} | {mine:.3f} | | {ratio} | |"
+                lines.append(row)
+                print(row, flush=True)
         if c.get("needs_tool") and TOOL not in tools:
             row = f"| {c['name']} | {described} | {c['target']} | {TOOL} | | | | not run (STN_CSTNU_TOOL: its jar) |"
             lines.append(row)

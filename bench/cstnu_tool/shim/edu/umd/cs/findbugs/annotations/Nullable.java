@@ -1,0 +1,4 @@
+package edu.umd.cs.findbugs.annotations;
+import java.lang.annotation.*;
+@Retention(RetentionPolicy.CLASS)
+public @interface Nullable {}

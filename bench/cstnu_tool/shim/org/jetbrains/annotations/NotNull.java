@@ -1,0 +1,4 @@
+package org.jetbrains.annotations;
+import java.lang.annotation.*;
+@Retention(RetentionPolicy.CLASS)
+public @interface NotNull { String value() default ""; boolean pure() default false; String mutates() default ""; }
