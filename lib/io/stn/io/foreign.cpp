@@ -100,7 +100,7 @@ TimepointId DeclaredNames::declare(Network& network, const std::string& name, Pl
   return network.timepoints.intern(name);
 }
 
-TimepointId DeclaredNames::find(const Network& network, const std::string& name, Place place) {
+TimepointId DeclaredNames::find(const Network& network, std::string_view name, Place place) {
   if (const auto id = network.timepoints.find(name)) return *id;
   throw Error(
       "timepoint " + quote_name(name) + " is not declared" + network.timepoints.did_you_mean(name),

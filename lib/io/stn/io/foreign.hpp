@@ -46,8 +46,7 @@ class DeclaredNames {
   /// Declares `name` (at `place`); a name declared twice is an error naming both lines.
   TimepointId declare(Network& network, const std::string& name, Place place);
   /// The timepoint named `name`, or an error (with a did-you-mean) at `place`.
-  [[nodiscard]] static TimepointId find(const Network& network, const std::string& name,
-                                        Place place);
+  [[nodiscard]] static TimepointId find(const Network& network, std::string_view name, Place place);
 
  private:
   std::unordered_map<std::string, std::uint64_t> lines_;

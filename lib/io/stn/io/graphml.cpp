@@ -1,5 +1,6 @@
 #include "stn/io/graphml.hpp"
 
+#include <array>
 #include <map>
 #include <optional>
 
@@ -27,6 +28,8 @@ class GraphmlReader {
     const auto root = doc_.child("graphml");
     if (!root) throw Error("no <graphml> element", Place{1, 1});
     read_keys(root);
+    node_defaults_ = defaults_of("node", kNodeData);
+    edge_defaults_ = defaults_of("edge", kEdgeData);
     const auto graph = root.child("graph");
     if (!graph) throw Error("no <graph> in <graphml>", places_.of(root));
     if (const char* direction = graph.attribute("edgedefault").value();
@@ -52,17 +55,37 @@ class GraphmlReader {
     }
   }
 
-  /// The values of `element`'s data, by key name, defaults first.
-  std::map<std::string, std::string> data_of(const pugi::xml_node& element, const char* kind) {
-    std::map<std::string, std::string> values;
-    const auto prefix = std::string(kind) + ":";
-    for (const auto& [key, value] : defaults_) {
-      if (key.starts_with(prefix)) values[key.substr(prefix.size())] = value;
+  /// The data a node and an edge are read for, by key name.
+  static constexpr std::array<std::string_view, 1> kNodeData{"Obs"};
+  static constexpr std::array<std::string_view, 3> kEdgeData{"Type", "Value", "LabeledValue"};
+
+  /// The defaults of `names` for elements of `kind` (views into defaults_; empty when none).
+  template <std::size_t N>
+  std::array<std::string_view, N> defaults_of(const char* kind,
+                                              const std::array<std::string_view, N>& names) const {
+    std::array<std::string_view, N> values;
+    for (std::size_t i = 0; i < N; ++i) {
+      if (const auto found = defaults_.find(std::string(kind) + ":" + std::string(names[i]));
+          found != defaults_.end())
+        values[i] = found->second;
     }
+    return values;
+  }
+
+  /// The values of `element`'s data named in `names`, its defaults where it has none: views
+  /// into the document (no string or map made per element: a file of the Tool's holds an edge
+  /// per ordered pair, tens of thousands of them).
+  template <std::size_t N>
+  std::array<std::string_view, N> data_of(const pugi::xml_node& element,
+                                          const std::array<std::string_view, N>& names,
+                                          std::array<std::string_view, N> values) const {
     for (const auto& data : element.children("data")) {
-      const std::string key = data.attribute("key").value();
+      const std::string_view key = data.attribute("key").value();
       const auto named = names_.find(key);
-      values[named == names_.end() ? key : named->second] = text_of(data);
+      const std::string_view name = named == names_.end() ? key : std::string_view(named->second);
+      for (std::size_t i = 0; i < N; ++i) {
+        if (name == names[i]) values[i] = trimmed(data.text().get());
+      }
     }
     return values;
   }
@@ -84,9 +107,8 @@ class GraphmlReader {
     const auto place = places_.of(element);
     const std::string id = element.attribute("id").value();
     if (id.empty()) throw Error("a node without an id", place);
-    const auto data = data_of(element, "node");
-    const auto obs = data.find("Obs");
-    if (obs != data.end() && !obs->second.empty())
+    const auto [obs] = data_of(element, kNodeData, node_defaults_);
+    if (!obs.empty())
       throw Error("node " + quote_name(id) +
                       " observes a proposition: a conditional network, "
                       "not an STN",
@@ -94,7 +116,7 @@ class GraphmlReader {
     names_declared_.declare(network_, id, place);
   }
 
-  std::optional<Decimal> number(const std::string& text, Place place) const {
+  std::optional<Decimal> number(std::string_view text, Place place) const {
     const auto parsed = parse_decimal(text);
     if (!parsed.value) throw Error("expected a number, got " + quote_name(text), place);
     return parsed.value;
@@ -102,14 +124,11 @@ class GraphmlReader {
 
   void edge(const pugi::xml_node& element) {
     const auto place = places_.of(element);
-    const std::string source = element.attribute("source").value();
-    const std::string target = element.attribute("target").value();
+    const std::string_view source = element.attribute("source").value();
+    const std::string_view target = element.attribute("target").value();
     const auto from = DeclaredNames::find(network_, source, place);
     const auto to = DeclaredNames::find(network_, target, place);
-    auto data = data_of(element, "edge");
-    const auto& type = data["Type"];
-    const auto& value = data["Value"];
-    const auto& labelled = data["LabeledValue"];
+    const auto [type, value, labelled] = data_of(element, kEdgeData, edge_defaults_);
     if (!labelled.empty() && !labelled.starts_with("LC(") && !labelled.starts_with("UC(")) {
       throw Error("a labelled value " + quote_name(labelled) +
                       " with propositional labels: a conditional network, not an STN",
@@ -118,7 +137,8 @@ class GraphmlReader {
     if (type == "contingent") return contingent_edge(from, to, value, labelled, place);
     const bool derived = type == "derived" || type == "internal";
     if (!derived && type != "requirement" && !type.empty()) {
-      throw Error("edge " + source + " -> " + target + " has the unknown Type " + quote_name(type) +
+      throw Error("edge " + std::string(source) + " -> " + std::string(target) +
+                      " has the unknown Type " + quote_name(type) +
                       " (the CSTNU Tool's types: requirement, contingent, derived, internal)",
                   place);
     }
@@ -127,14 +147,15 @@ class GraphmlReader {
       return;
     }
     if (value.empty() && labelled.empty())
-      throw Error("edge " + source + " -> " + target + " has no Value", place);
+      throw Error("edge " + std::string(source) + " -> " + std::string(target) + " has no Value",
+                  place);
     if (!value.empty()) add(from, to, {std::nullopt, number(value, place)}, place.line, false);
     if (!labelled.empty()) wait_edge(from, to, labelled, place);
   }
 
   /// `UC(C):-w` on X -> A: X waits until C has come or w has passed since A (the CSTNU Tool's
   /// wait), read as the wait `A -> X [w, null]` that `stn minimize` writes.
-  void wait_edge(TimepointId from, TimepointId to, const std::string& labelled, Place place) {
+  void wait_edge(TimepointId from, TimepointId to, std::string_view labelled, Place place) {
     const auto [node, value] = label_parts(labelled, place);
     if (!labelled.starts_with("UC(")) {
       throw Error("a lower-case value " + quote_name(labelled) +
@@ -145,16 +166,16 @@ class GraphmlReader {
   }
 
   /// `LC(C):x` or `UC(C):-y`: the node named and the number.
-  std::pair<std::string, std::optional<Decimal>> label_parts(const std::string& text,
+  std::pair<std::string, std::optional<Decimal>> label_parts(std::string_view text,
                                                              Place place) const {
     const auto open = text.find('('), close = text.find("):");
-    if (text.size() < 6 || open != 2 || close == std::string::npos)
+    if (text.size() < 6 || open != 2 || close == std::string_view::npos)
       throw Error("expected LC(NODE):VALUE or UC(NODE):VALUE, got " + quote_name(text), place);
-    return {text.substr(3, close - 3), number(text.substr(close + 2), place)};
+    return {std::string(text.substr(3, close - 3)), number(text.substr(close + 2), place)};
   }
 
-  void contingent_edge(TimepointId from, TimepointId to, const std::string& value,
-                       const std::string& labelled, Place place) {
+  void contingent_edge(TimepointId from, TimepointId to, std::string_view value,
+                       std::string_view labelled, Place place) {
     if (!labelled.empty()) {
       const auto [node, x] = label_parts(labelled, place);
       const auto kind = labelled.substr(0, 2);
@@ -293,8 +314,10 @@ class GraphmlReader {
   const ForeignOptions& options_;
   pugi::xml_document doc_;
   XmlPlaces places_;
-  std::map<std::string, std::string> names_;     // key id -> attribute name
-  std::map<std::string, std::string> defaults_;  // "for:name" -> default value
+  std::map<std::string, std::string, std::less<>> names_;  // key id -> attribute name
+  std::map<std::string, std::string> defaults_;            // "for:name" -> default value
+  std::array<std::string_view, kNodeData.size()> node_defaults_;
+  std::array<std::string_view, kEdgeData.size()> edge_defaults_;
   Network network_;
   DeclaredNames names_declared_;
   std::map<std::pair<TimepointId, TimepointId>, LinkParts> links_;  // (activation, contingent)
