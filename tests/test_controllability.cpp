@@ -168,6 +168,42 @@ TEST_CASE("controllability::worked examples") {
     CHECK(sc.link_cycle->sum == -10);
     CHECK_FALSE(semi_reducible_problem(network, *sc.link_cycle));
   }
+  SUBCASE("a search that waits for two links, one of which needs it back: not DC") {
+    // C's search reaches A1 and A2 (links not yet bypassed) and waits for both. Whichever of
+    // theirs runs first reaches A, whose link is in progress: the cycle A -> C1 -UC-> A1 -> C
+    // -UC-> A (or through A2 and C2), 5 - 10 + 5 - 10. The other link, queued on the stack
+    // between the two, is no part of it.
+    const auto network = stnu({{"A", "C", "1", "10"},
+                               {"A1", "C1", "1", "10"},
+                               {"A2", "C2", "1", "10"},
+                               {"A", "C1", "-", "5"},
+                               {"A", "C2", "-", "5"},
+                               {"A1", "C", "-", "5"},
+                               {"A2", "C", "-", "5"}},
+                              3);
+    CHECK_FALSE(against_closure(network));
+    const auto answer = dynamic(network);
+    REQUIRE(answer.cycle);
+    CHECK(answer.cycle->sum == -10);
+    CHECK(answer.cycle->steps.size() == 4);
+  }
+  SUBCASE("a queued link that comes up again in the chain is closed once") {
+    // C waits for A1 (reached first) and A2; C1's search waits for A2 in turn, so A2's link
+    // stands twice on the stack; C2's reaches A: A -> C2 -UC-> A2 -> C1 -UC-> A1 -> C -UC-> A.
+    const auto network = stnu({{"A", "C", "1", "10"},
+                               {"A1", "C1", "1", "10"},
+                               {"A2", "C2", "1", "10"},
+                               {"A1", "C", "-", "3"},
+                               {"A2", "C", "-", "5"},
+                               {"A2", "C1", "-", "5"},
+                               {"A", "C2", "-", "5"}},
+                              3);
+    CHECK_FALSE(against_closure(network));
+    const auto answer = dynamic(network);
+    REQUIRE(answer.cycle);
+    CHECK(answer.cycle->sum == -17);
+    CHECK(answer.cycle->steps.size() == 6);
+  }
   SUBCASE("an inconsistent network is reported as inconsistent") {
     const auto network = stnu({{"A", "C", "1", "10"}, {"A", "C", "11", "12"}}, 1);
     CHECK(dynamic(network).inconsistent);

@@ -9,10 +9,11 @@
 /// edges to another such node, then its edge, is lighter (the edge would add nothing); nodes
 /// nearer than that keep the label, so the search goes on behind them, through lower-case edges of
 /// other links (the cross case), never through the link's own. Expanding the activation of a link
-/// not yet bypassed needs that link's edges first: the search is interrupted, the other link
-/// bypassed, and the search restarted. An interruption that comes back to a link in progress
-/// closes a semi-reducible negative cycle, as does a negative loop at A or a negative cycle in the
-/// LO-graph with the bypass edges. Otherwise the network is dynamically controllable.
+/// not yet bypassed needs that link's edges first: the search goes on around it, collecting
+/// every such link (as RUL2021 does), and when it ends they are bypassed and the search run
+/// again (not resumed). A search that comes to a link in progress closes a semi-reducible
+/// negative cycle, as does a negative loop at A or a negative cycle in the LO-graph with the
+/// bypass edges. Otherwise the network is dynamically controllable.
 
 #include <algorithm>
 #include <numeric>
@@ -60,7 +61,8 @@ struct Moat {
   std::vector<std::uint32_t> path;  // C ~> Y, edge ids in path order
 };
 
-enum class Status : std::uint8_t { unstarted, in_progress, done };
+/// queued: on the stack, needed by a link in progress, its own search not begun.
+enum class Status : std::uint8_t { unstarted, queued, in_progress, done };
 
 class Rul {
  public:
@@ -151,8 +153,13 @@ class Rul {
   std::vector<bool> tree_sorted_;
   /// Each link's last search: the executable nodes it expanded, with their distance to C.
   std::vector<std::vector<std::pair<TimepointId, Ticks>>> expanded_;
-  std::vector<bool> contingent_;      // by timepoint: some link's contingent end
-  std::vector<std::uint32_t> stack_;  // links in progress, each needing the one above it
+  std::vector<bool> contingent_;  // by timepoint: some link's contingent end
+  /// Links in progress, each needing the next one in progress above it, and between them the
+  /// queued links that one of them needs too (a link may stand twice: only its highest place
+  /// is in the chain).
+  std::vector<std::uint32_t> stack_;
+  /// The unfinished links whose activations the last interrupted search reached.
+  std::vector<std::uint32_t> waiting_;
   // Scratch of one search, one record per node (a relaxation touches one cache line), reset
   // by stamp.
   struct Mark {
@@ -255,27 +262,37 @@ bool Rul::check_lo_graph() {
 /// Bypasses `first` and every link its searches need first, depth first.
 bool Rul::bypass_all(std::uint32_t first) {
   stack_ = {first};
-  status_[first] = Status::in_progress;
   while (!stack_.empty()) {
     const auto link = stack_.back();
+    if (status_[link] == Status::done) {  // a lower place of a link bypassed above it
+      stack_.pop_back();
+      continue;
+    }
+    status_[link] = Status::in_progress;
     const auto first_bypass = edges_.size();
     const auto outcome = search(link);
     if (outcome.what == Outcome::cycle) return false;
     if (outcome.what == Outcome::interrupted) {
-      if (status_[outcome.link] == Status::in_progress) {
+      if (outcome.link != kNone) {  // it reached a link in progress: the chain is a cycle
         // A(other) ~> C(top) -UC-> A(top) ~> C(below) -UC-> ... ~> C(other) -UC-> A(other).
+        std::vector<bool> closed(links_.size(), false);
         auto level = stack_.size();
         auto from = links_[outcome.link].activation;
         for (;;) {
           const auto at = stack_[--level];
+          if (status_[at] != Status::in_progress || closed[at]) continue;
+          closed[at] = true;
           close_at(at, from);
           if (at == outcome.link) break;
           from = links_[at].activation;
         }
         return false;
       }
-      stack_.push_back(outcome.link);
-      status_[outcome.link] = Status::in_progress;
+      // Every link it waits for, bypassed first (the first reached on top), then it again.
+      for (auto k = waiting_.size(); k-- > 0;) {
+        status_[waiting_[k]] = Status::queued;
+        stack_.push_back(waiting_[k]);
+      }
       continue;
     }
     stack_.pop_back();
@@ -384,6 +401,7 @@ Rul::Outcome Rul::search(std::uint32_t link) {
     return outcome;
   };
   const auto own_lower_case = lower_edge_[link];
+  waiting_.clear();
   while (const auto next = settle_next()) {
     const auto [key, x] = *next;
     tree.emplace_back(x, mark_[x].parent);
@@ -401,10 +419,17 @@ Rul::Outcome Rul::search(std::uint32_t link) {
       bypass.emplace_back(x, add(distance, negate(l.upper)));
       continue;
     }
+    // An activation of a link not yet bypassed is not expanded: the search goes on around it,
+    // collecting every such link, so that all are bypassed before the search runs again
+    // (RUL2021 collects them too). A link in progress closes a cycle at once.
+    bool blocked = false;
     for (const auto other : activated_[x]) {
-      if (other != link && status_[other] != Status::done)
-        return finish({Outcome::interrupted, other});
+      if (other == link || status_[other] == Status::done) continue;
+      if (status_[other] == Status::in_progress) return finish({Outcome::interrupted, other});
+      waiting_.push_back(other);
+      blocked = true;
     }
+    if (blocked) continue;
     if (waits_ && !contingent_[x]) expanded.emplace_back(x, distance);
     for (const auto& in : in_[x]) {
       if (in.edge != own_lower_case) offer(in.from, add(key, in.reduced), in.edge);
@@ -415,6 +440,7 @@ Rul::Outcome Rul::search(std::uint32_t link) {
       offer(edge.from, add(key, reduced_weight(edge)), moat->second);
     }
   }
+  if (!waiting_.empty()) return finish({Outcome::interrupted});
   drop_dominated(bypass);
   for (const auto& [from, weight] : bypass) {
     bypasses_.push_back({link, from});
