@@ -61,8 +61,7 @@ struct Moat {
   std::vector<std::uint32_t> path;  // C ~> Y, edge ids in path order
 };
 
-/// queued: on the stack, needed by a link in progress, its own search not begun.
-enum class Status : std::uint8_t { unstarted, queued, in_progress, done };
+enum class Status : std::uint8_t { unstarted, in_progress, done };
 
 class Rul {
  public:
@@ -155,8 +154,8 @@ class Rul {
   std::vector<std::vector<std::pair<TimepointId, Ticks>>> expanded_;
   std::vector<bool> contingent_;  // by timepoint: some link's contingent end
   /// Links in progress, each needing the next one in progress above it, and between them the
-  /// queued links that one of them needs too (a link may stand twice: only its highest place
-  /// is in the chain).
+  /// links, not yet started, that one of them needs too (a link may stand twice: only its
+  /// highest place is in the chain).
   std::vector<std::uint32_t> stack_;
   /// The unfinished links whose activations the last interrupted search reached.
   std::vector<std::uint32_t> waiting_;
@@ -289,10 +288,7 @@ bool Rul::bypass_all(std::uint32_t first) {
         return false;
       }
       // Every link it waits for, bypassed first (the first reached on top), then it again.
-      for (auto k = waiting_.size(); k-- > 0;) {
-        status_[waiting_[k]] = Status::queued;
-        stack_.push_back(waiting_[k]);
-      }
+      stack_.insert(stack_.end(), waiting_.rbegin(), waiting_.rend());
       continue;
     }
     stack_.pop_back();
